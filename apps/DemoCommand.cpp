@@ -1,0 +1,103 @@
+// `dsem demo`: random sphero-polyhedra dropped onto a fixed plate.
+#include "apps/Commands.hpp"
+#include "engines/Collider.hpp"
+#include "engines/ContactLaw.hpp"
+#include "engines/NewtonIntegrator.hpp"
+#include "engines/ProgressReporter.hpp"
+#include "scene/DemoScenes.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace dsem::cli {
+
+namespace {
+const char* kDemoHelp =
+    "usage: dsem demo [flags]\n"
+    "  --bodies N     number of falling bodies (default 300)\n"
+    "  --time T       simulated time in s (default 0.6)\n"
+    "  --seed S       random seed for shapes and placement (default 1)\n"
+    "  --threads N    OpenMP threads (default: all cores)\n"
+    "  --quiet        no progress lines\n";
+}
+
+int demoCommand(const Args& args) {
+  DropSceneOptions opt;
+  double duration = 0.6;
+  bool quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::fputs(kDemoHelp, stdout);
+      return 0;
+    } else if (a == "--bodies") {
+      opt.bodies = static_cast<int>(parseInteger(a, value()));
+      if (opt.bodies < 1 || opt.bodies > 1000000) throw UsageError("--bodies must be in [1, 1000000]");
+    } else if (a == "--time") {
+      duration = parseNumber(a, value());
+      if (!(duration > 0)) throw UsageError("--time must be > 0");
+    } else if (a == "--seed") {
+      opt.seed = static_cast<std::uint64_t>(parseInteger(a, value()));
+    } else if (a == "--threads") {
+      const long t = parseInteger(a, value());
+      if (t < 1 || t > 1024) throw UsageError("--threads must be in [1, 1024]");
+      omp_set_num_threads(static_cast<int>(t));
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else {
+      throw UsageError("unknown flag '" + a + "' (see dsem demo --help)");
+    }
+  }
+
+  Scene scene;
+  scene.log = &std::cout;
+  const int plate = buildDropScene(scene, opt);
+  std::printf("demo: %d sphero-polyhedra dropped onto a fixed plate, %d thread(s)\n", opt.bodies,
+              omp_get_max_threads());
+  scene.prepare();
+  const long steps = static_cast<long>(std::ceil(duration / scene.clock.dt));
+  if (!quiet) {
+    auto& progress = scene.addEngine<ProgressReporter>(steps);
+    progress.period = std::max(1L, steps / 20);
+    scene.prepare();
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  scene.run(steps);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Summary: where the bodies came to rest.
+  double lowest = INFINITY, highest = -INFINITY, maxSpeed = 0;
+  const double plateTop = scene.bodies[plate].position.z() + 0.005 + 2 * opt.sweepRadius;
+  int below = 0;
+  for (int i = 0; i < static_cast<int>(scene.bodies.size()); ++i) {
+    if (i == plate) continue;
+    const Body& b = scene.bodies[i];
+    lowest = std::min(lowest, b.position.z());
+    highest = std::max(highest, b.position.z());
+    maxSpeed = std::max(maxSpeed, b.velocity.norm());
+    if (b.position.z() < plateTop) ++below;
+  }
+  const auto* collider = scene.findEngine<Collider>();
+  const auto* law = scene.findEngine<ContactLaw>();
+  std::printf("summary:\n");
+  std::printf("  bodies            %zu (incl. plate)\n", scene.bodies.size());
+  std::printf("  steps             %ld, dt = %.4e s, simulated %.4f s\n", scene.clock.step, scene.clock.dt, scene.clock.time);
+  std::printf("  kinetic energy    %.4e J, max speed %.4e m/s\n", scene.kineticEnergy(), maxSpeed);
+  std::printf("  body centres z    %.4f .. %.4f m (plate top at %.4f m), %d below the plate top\n", lowest, highest,
+              plateTop, below);
+  std::printf("  contacts          %zu body pairs listed, %ld feature pairs touching, %ld collider rebuilds\n",
+              scene.contacts.contacts.size(), law ? law->activePairs() : 0L, collider ? collider->rebuildCount() : 0L);
+  std::printf("  wall time         %.2f s, %.3e particle-steps/s\n", wall,
+              static_cast<double>(scene.bodies.size()) * static_cast<double>(steps) / wall);
+  return below == 0 ? 0 : 1;
+}
+
+}  // namespace dsem::cli

@@ -1,0 +1,51 @@
+// The dsem command line: `dsem <subcommand> [flags]`.
+#include "apps/Commands.hpp"
+#include "scene/Scene.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+namespace {
+
+const char* kUsage =
+    "dsem — bonded sphero-polyhedra (DSEM) for brittle fracture\n"
+    "\n"
+    "usage: dsem <command> [flags]\n"
+    "\n"
+    "commands:\n"
+    "  demo       drop a few hundred sphero-polyhedra onto a fixed plate\n"
+    "  help       this text; `dsem <command> --help` for a command's flags\n"
+    "  version    print the version\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string command = argv[1];
+  dsem::cli::Args args(argv + 2, argv + argc);
+  try {
+    if (command == "demo") return dsem::cli::demoCommand(args);
+    if (command == "help" || command == "--help" || command == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (command == "version" || command == "--version") {
+      std::puts("dsem 0.1.0");
+      return 0;
+    }
+    std::cerr << "dsem: unknown command '" << command << "'\n\n" << kUsage;
+    return 2;
+  } catch (const dsem::cli::UsageError& e) {
+    std::cerr << "dsem " << command << ": " << e.what() << "\n";
+    return 2;
+  } catch (const dsem::StabilityError& e) {
+    std::cerr << "dsem " << command << ": stopped: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "dsem " << command << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,239 @@
+#include "engines/Collider.hpp"
+
+#include "scene/FeatureDistance.hpp"
+#include "scene/Scene.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace dsem {
+namespace {
+
+// Narrow phase of one body pair: appends every feature pair whose core distance
+// is at most `cutoff`, in (kind, first, second) order.
+void listFeaturePairs(const WorldGeometry& g, int b1, int b2, double cutoff, std::vector<FeaturePair>& out) {
+  // Vertex of `vb` against faces of `fb`.
+  auto vertexFaces = [&](int vb, int fb, FeatureKind kind) {
+    for (int v = g.vertexBegin[vb]; v < g.vertexBegin[vb + 1]; ++v) {
+      const Vec3& p = g.vertex[v];
+      for (int f = g.faceBegin[fb]; f < g.faceBegin[fb + 1]; ++f) {
+        // The distance to the face plane bounds the distance to the face from below.
+        if (std::abs((p - g.vertex[g.faceCorner[g.faceCornerBegin[f]]]).dot(g.normal[f])) > cutoff) continue;
+        if (vertexFaceClosest(g, v, f).distance <= cutoff) {
+          if (kind == FeatureKind::VertexFace) out.push_back({kind, v, f});
+          else out.push_back({kind, f, v});
+        }
+      }
+    }
+  };
+  const std::size_t start = out.size();
+  vertexFaces(b1, b2, FeatureKind::VertexFace);
+  vertexFaces(b2, b1, FeatureKind::FaceVertex);
+  // FaceVertex pairs were produced vertex-major; the merge needs (face, vertex) order.
+  auto fvBegin = std::find_if(out.begin() + static_cast<long>(start), out.end(),
+                              [](const FeaturePair& p) { return p.kind == FeatureKind::FaceVertex; });
+  std::sort(fvBegin, out.end(), [](const FeaturePair& a, const FeaturePair& b) { return a.key() < b.key(); });
+  for (int e1 = g.edgeBegin[b1]; e1 < g.edgeBegin[b1 + 1]; ++e1) {
+    const Vec3& p0 = g.vertex[g.edge[e1][0]];
+    const Vec3& p1 = g.vertex[g.edge[e1][1]];
+    const Vec3 m1 = 0.5 * (p0 + p1);
+    const double h1 = 0.5 * (p1 - p0).norm();
+    for (int e2 = g.edgeBegin[b2]; e2 < g.edgeBegin[b2 + 1]; ++e2) {
+      const Vec3& q0 = g.vertex[g.edge[e2][0]];
+      const Vec3& q1 = g.vertex[g.edge[e2][1]];
+      const double h2 = 0.5 * (q1 - q0).norm();
+      if ((0.5 * (q0 + q1) - m1).norm() > h1 + h2 + cutoff) continue;
+      if (segmentSegment(p0, p1, q0, q1).distance <= cutoff) out.push_back({FeatureKind::EdgeEdge, e1, e2});
+    }
+  }
+}
+
+}  // namespace
+
+void Collider::prepare(Scene& scene) {
+  if (skin_ <= 0 || autoSkin_) {
+    autoSkin_ = true;
+    double minSweep = std::numeric_limits<double>::infinity(), minSize = minSweep;
+    for (const auto& b : scene.bodies) {
+      const Shape& s = scene.shapes[b.shape];
+      if (s.sweepRadius > 0) minSweep = std::min(minSweep, s.sweepRadius);
+      minSize = std::min(minSize, s.boundingRadius());
+    }
+    skin_ = std::isfinite(minSweep) ? 0.5 * minSweep : (std::isfinite(minSize) ? 0.05 * minSize : 1e-3);
+  }
+  rebuild(scene);
+}
+
+double Collider::maxDisplacementSinceRebuild(const Scene& scene) const {
+  const long n = static_cast<long>(scene.bodies.size());
+  double worst = 0;
+#pragma omp parallel for schedule(static) reduction(max : worst)
+  for (long i = 0; i < n; ++i) {
+    const Body& b = scene.bodies[i];
+    // A core point at distance rho from the centre moves by at most
+    // |dx| + 2 sin(theta/2) rho, and 2 sin(theta/2) = 2 |vec(q q0^-1)|.
+    const Quat rel = b.orientation * refOrientation_[i].conjugate();
+    const double d = (b.position - refPosition_[i]).norm() + 2.0 * rel.vec().norm() * scene.shapes[b.shape].coreRadius;
+    worst = std::max(worst, d);
+  }
+  return worst;
+}
+
+void Collider::run(Scene& scene) {
+  scene.geometry.updatePositions(scene);
+  if (2.0 * maxDisplacementSinceRebuild(scene) > skin_) rebuild(scene);
+}
+
+void Collider::broadPhase(const Scene& scene) {
+  const int n = static_cast<int>(scene.bodies.size());
+  candidates_.clear();
+  smallBodies_.clear();
+  largeBodies_.clear();
+  if (n < 2) return;
+  std::vector<double> radii(n);
+  for (int i = 0; i < n; ++i) radii[i] = scene.shapes[scene.bodies[i].shape].boundingRadius();
+  std::vector<double> sorted = radii;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const double median = sorted[n / 2];
+  for (int i = 0; i < n; ++i) (radii[i] > 8.0 * median ? largeBodies_ : smallBodies_).push_back(i);
+
+  // Cell list over the small bodies.
+  double rmax = 0;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (int i : smallBodies_) {
+    rmax = std::max(rmax, radii[i]);
+    lo = lo.cwiseMin(scene.bodies[i].position);
+    hi = hi.cwiseMax(scene.bodies[i].position);
+  }
+  if (!smallBodies_.empty()) {
+    double cell = 2.0 * rmax + skin_;
+    Eigen::Array3i dims;
+    // Cap the grid at ~8 cells per body; larger cells stay correct, just slower.
+    for (;;) {
+      for (int k = 0; k < 3; ++k) dims[k] = std::max(1, static_cast<int>((hi[k] - lo[k]) / cell) + 1);
+      if (static_cast<double>(dims.prod()) <= 8.0 * static_cast<double>(smallBodies_.size()) + 27) break;
+      cell *= 1.5;
+    }
+    const int cells = dims.prod();
+    auto cellIndex = [&](const Vec3& p, int k) {
+      return std::clamp(static_cast<int>((p[k] - lo[k]) / cell), 0, dims[k] - 1);
+    };
+    cellOfBody_.assign(n, -1);
+    cellStart_.assign(cells + 1, 0);
+    for (int i : smallBodies_) {
+      const Vec3& p = scene.bodies[i].position;
+      cellOfBody_[i] = (cellIndex(p, 2) * dims[1] + cellIndex(p, 1)) * dims[0] + cellIndex(p, 0);
+      ++cellStart_[cellOfBody_[i] + 1];
+    }
+    for (int c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
+    cellBodies_.assign(smallBodies_.size(), 0);
+    std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+    for (int i : smallBodies_) cellBodies_[fill[cellOfBody_[i]]++] = i;
+
+    for (int i : smallBodies_) {
+      const Vec3& p = scene.bodies[i].position;
+      const int cx = cellIndex(p, 0), cy = cellIndex(p, 1), cz = cellIndex(p, 2);
+      for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
+        for (int y = std::max(0, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y)
+          for (int x = std::max(0, cx - 1); x <= std::min(dims[0] - 1, cx + 1); ++x) {
+            const int c = (z * dims[1] + y) * dims[0] + x;
+            for (int k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
+              const int j = cellBodies_[k];
+              if (j <= i) continue;
+              const double reach = radii[i] + radii[j] + skin_;
+              if ((scene.bodies[j].position - p).squaredNorm() <= reach * reach) candidates_.emplace_back(i, j);
+            }
+          }
+    }
+  }
+  // Large bodies: the largest signed distance to the core's face planes is a lower
+  // bound of the distance to the core.
+  const WorldGeometry& g = scene.geometry;
+  for (int L : largeBodies_) {
+    const Shape& sl = scene.shapes[scene.bodies[L].shape];
+    for (int j = 0; j < n; ++j) {
+      if (j == L) continue;
+      if (radii[j] > 8.0 * median && j < L) continue;  // large–large pair seen from j
+      const Vec3& p = scene.bodies[j].position;
+      double planeDistance = -std::numeric_limits<double>::infinity();
+      for (int f = g.faceBegin[L]; f < g.faceBegin[L + 1]; ++f)
+        planeDistance = std::max(planeDistance, (p - g.vertex[g.faceCorner[g.faceCornerBegin[f]]]).dot(g.normal[f]));
+      const Shape& sj = scene.shapes[scene.bodies[j].shape];
+      if (planeDistance <= sj.coreRadius + sj.sweepRadius + sl.sweepRadius + skin_)
+        candidates_.emplace_back(std::min(L, j), std::max(L, j));
+    }
+  }
+  std::sort(candidates_.begin(), candidates_.end());
+  candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
+}
+
+void Collider::rebuild(Scene& scene) {
+  ++rebuilds_;
+  scene.geometry.updatePositions(scene);
+  broadPhase(scene);
+  const WorldGeometry& g = scene.geometry;
+
+  // Narrow phase, each thread on a contiguous block of candidates so that the
+  // concatenated result is in candidate order whatever the thread count.
+  const int threads = omp_get_max_threads();
+  std::vector<std::vector<FeaturePair>> pairsOf(threads);
+  std::vector<std::vector<Contact>> contactsOf(threads);
+  const long m = static_cast<long>(candidates_.size());
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const long begin = m * t / nt, end = m * (t + 1) / nt;
+    auto& pairs = pairsOf[t];
+    auto& cs = contactsOf[t];
+    for (long c = begin; c < end; ++c) {
+      const auto [i, j] = candidates_[c];
+      const double cutoff = scene.shapes[scene.bodies[i].shape].sweepRadius +
+                            scene.shapes[scene.bodies[j].shape].sweepRadius + skin_;
+      const int before = static_cast<int>(pairs.size());
+      listFeaturePairs(g, i, j, cutoff, pairs);
+      const int count = static_cast<int>(pairs.size()) - before;
+      if (count > 0) cs.push_back({i, j, before, count});
+    }
+  }
+  ContactList fresh;
+  for (int t = 0; t < threads; ++t) {
+    const int offset = static_cast<int>(fresh.pairs.size());
+    for (auto c : contactsOf[t]) {
+      c.firstPair += offset;
+      fresh.contacts.push_back(c);
+    }
+    fresh.pairs.insert(fresh.pairs.end(), pairsOf[t].begin(), pairsOf[t].end());
+  }
+
+  // Carry tangential springs over: both lists are sorted by body pair, and each
+  // contact's pairs by key.
+  const ContactList& old = scene.contacts;
+  std::size_t o = 0;
+  for (const Contact& c : fresh.contacts) {
+    while (o < old.contacts.size() &&
+           std::pair(old.contacts[o].body1, old.contacts[o].body2) < std::pair(c.body1, c.body2))
+      ++o;
+    if (o == old.contacts.size()) break;
+    const Contact& oc = old.contacts[o];
+    if (oc.body1 != c.body1 || oc.body2 != c.body2) continue;
+    int k = oc.firstPair;
+    const int kEnd = oc.firstPair + oc.pairCount;
+    for (int p = c.firstPair; p < c.firstPair + c.pairCount; ++p) {
+      while (k < kEnd && old.pairs[k].key() < fresh.pairs[p].key()) ++k;
+      if (k < kEnd && old.pairs[k].key() == fresh.pairs[p].key()) fresh.pairs[p].shear = old.pairs[k].shear;
+    }
+  }
+  scene.contacts = std::move(fresh);
+
+  refPosition_.resize(scene.bodies.size());
+  refOrientation_.resize(scene.bodies.size());
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    refPosition_[i] = scene.bodies[i].position;
+    refOrientation_[i] = scene.bodies[i].orientation;
+  }
+}
+
+}  // namespace dsem

@@ -1,0 +1,50 @@
+#pragma once
+// Contact detection in two phases, rebuilt only when some body has moved far
+// enough to matter (a Verlet skin):
+//  - broad phase: a cell list over bounding spheres, O(N); bodies much larger
+//    than the rest (plates, platens) are tested against every body by the planes
+//    of their faces, still O(N) per large body;
+//  - narrow phase: for each candidate body pair, the feature pairs (vertex–face
+//    both ways, edge–edge) whose cores are within r1 + r2 + skin.
+// Between rebuilds a feature pair's distance changes by at most the sum of the two
+// bodies' largest point displacements, so rebuilding when any body has moved more
+// than skin/2 keeps every touching pair listed. Tangential springs of pairs that
+// stay listed are carried over a rebuild.
+#include "engines/Engine.hpp"
+#include "scene/Body.hpp"
+
+#include <utility>
+#include <vector>
+
+namespace dsem {
+
+class Collider : public Engine {
+ public:
+  // skin <= 0: half the smallest sweep radius (or 5 % of the smallest body when
+  // no body is rounded).
+  explicit Collider(double skin = 0) : skin_(skin) {}
+  std::string name() const override { return "Collider"; }
+  void prepare(Scene& scene) override;
+  void run(Scene& scene) override;
+
+  double skin() const { return skin_; }
+  long rebuildCount() const { return rebuilds_; }
+  // Body pairs that passed the broad phase at the last rebuild.
+  const std::vector<std::pair<int, int>>& candidates() const { return candidates_; }
+  void rebuild(Scene& scene);
+
+ private:
+  void broadPhase(const Scene& scene);
+  double maxDisplacementSinceRebuild(const Scene& scene) const;
+
+  double skin_;
+  bool autoSkin_ = false;
+  long rebuilds_ = 0;
+  std::vector<Vec3> refPosition_;
+  std::vector<Quat> refOrientation_;
+  std::vector<std::pair<int, int>> candidates_;
+  // Cell list buffers, kept between rebuilds to avoid reallocation.
+  std::vector<int> cellOfBody_, cellStart_, cellBodies_, smallBodies_, largeBodies_;
+};
+
+}  // namespace dsem

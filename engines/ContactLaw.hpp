@@ -1,0 +1,48 @@
+#pragma once
+// Contact forces on every listed feature pair (DESIGN.md section 3):
+//   normal      Fn = Kn delta - G (v_rel . n), never tensile;
+//   tangential  incremental spring xi += v_t dt, |Kt xi| <= mu Kn delta (Coulomb);
+//   damping     G chosen so that the body pair's total normal stiffness
+//               (Kn times the number of its feature pairs in contact, N) with the
+//               pair's effective mass has restitution e:
+//               G = 2 zeta sqrt(Kn m_eff / N), zeta = |ln e| / sqrt(pi^2 + ln^2 e).
+//               For N = 1 this is DESIGN.md's formula; dividing by sqrt(N) keeps
+//               e right when several feature pairs share one impact (face on face).
+// Pair parameters: Kn and Kt are the harmonic means 2 k1 k2 / (k1 + k2) of the two
+// materials (equal materials give exactly their own value), e and mu the smaller
+// of the two. This is the only place parameters are combined.
+//
+// Forces are computed per contact in parallel into per-contact slots, then added
+// to the bodies in contact order by one thread: the sum, and so the trajectory,
+// is bit-identical for any number of threads.
+#include "engines/Engine.hpp"
+#include "scene/Body.hpp"
+
+#include <vector>
+
+namespace dsem {
+
+struct PairParameters {
+  double kn, kt, friction, dampingRatio;  // dampingRatio = zeta from e
+};
+
+class ContactLaw : public Engine {
+ public:
+  std::string name() const override { return "ContactLaw"; }
+  void prepare(Scene& scene) override;
+  void run(Scene& scene) override;
+  double stiffnessBound(const Scene& scene) const override;
+
+  static PairParameters combine(const Material& a, const Material& b);
+  // Feature pairs in contact (delta > 0) at the last run.
+  long activePairs() const { return activePairs_; }
+
+ private:
+  std::vector<PairParameters> table_;  // materials x materials
+  int materialCount_ = 0;
+  std::vector<Vec3> force2_, torque1_, torque2_;  // per contact
+  std::vector<int> active_;                       // per contact
+  long activePairs_ = 0;
+};
+
+}  // namespace dsem

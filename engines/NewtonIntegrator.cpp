@@ -1,0 +1,165 @@
+#include "engines/NewtonIntegrator.hpp"
+
+#include "scene/Scene.hpp"
+
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <sstream>
+
+namespace dsem {
+namespace {
+
+// Exact free rotation about body axis `axis` for time h: the body turns by
+// phi = h pi_a / I_a about that axis, so body-frame angular momentum turns by -phi.
+inline void rotateAboutAxis(int axis, double h, const Vec3& inertia, Vec3& pi, Quat& q) {
+  const double phi = h * pi[axis] / inertia[axis];
+  const double c = std::cos(phi), s = std::sin(phi);
+  const int j = (axis + 1) % 3, k = (axis + 2) % 3;
+  const double pj = pi[j], pk = pi[k];
+  pi[j] = c * pj + s * pk;
+  pi[k] = -s * pj + c * pk;
+  Quat dq;
+  dq.w() = std::cos(0.5 * phi);
+  dq.vec() = Vec3::Zero();
+  dq.vec()[axis] = std::sin(0.5 * phi);
+  q = q * dq;
+}
+
+inline Quat rotationQuaternion(const Vec3& rotation) {
+  const double angle = rotation.norm();
+  if (angle <= 0) return Quat::Identity();
+  return Quat(Eigen::AngleAxisd(angle, rotation / angle));
+}
+
+}  // namespace
+
+CriticalTimeStep criticalTimeStep(const Scene& scene) {
+  CriticalTimeStep c;
+  for (const auto& e : scene.engines) c.stiffness = std::max(c.stiffness, e->stiffnessBound(scene));
+  c.dt = std::numeric_limits<double>::infinity();
+  if (!(c.stiffness > 0)) return c;
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const Body& b = scene.bodies[i];
+    if (b.isFixed(kDofAll)) continue;
+    const double R = scene.shapes[b.shape].boundingRadius();
+    const double w = 1.0 / b.mass + R * R / b.inertia.minCoeff();
+    const double dt = std::sqrt(1.0 / (c.stiffness * w));
+    if (dt < c.dt) c.dt = dt, c.body = static_cast<int>(i);
+  }
+  return c;
+}
+
+void NewtonIntegrator::prepare(Scene& scene) {
+  if (!(safetyFactor > 0 && safetyFactor <= 1)) throw std::invalid_argument("safety factor must be in (0, 1]");
+  if (!(damping >= 0 && damping < 1)) throw std::invalid_argument("global damping must be in [0, 1)");
+  for (const auto& b : scene.bodies)
+    if (!(b.mass > 0) || !(b.inertia.minCoeff() > 0)) throw std::invalid_argument("every body needs mass and inertia > 0");
+  critical_ = criticalTimeStep(scene);
+  if (scene.clock.dt <= 0 || autoDt_) {
+    autoDt_ = true;
+    if (!std::isfinite(critical_.dt))
+      throw std::invalid_argument("cannot choose a time step: no engine reports a stiffness; set clock.dt");
+    scene.clock.dt = safetyFactor * critical_.dt;
+  } else if (scene.clock.dt > critical_.dt) {
+    std::ostringstream msg;
+    msg << "time step " << scene.clock.dt << " s is past the stability limit " << critical_.dt
+        << " s (stiffness " << critical_.stiffness << " N/m on body " << critical_.body
+        << "); use dt <= " << safetyFactor * critical_.dt << " s or let dsem choose it";
+    throw StabilityError(msg.str());
+  }
+  if (scene.log) {
+    *scene.log << "time step: dt = " << scene.clock.dt << " s";
+    if (std::isfinite(critical_.dt))
+      *scene.log << " (" << (autoDt_ ? "automatic, " : "") << scene.clock.dt / critical_.dt << " x critical "
+                 << critical_.dt << " s from k_max = " << critical_.stiffness << " N/m on body " << critical_.body
+                 << ")";
+    *scene.log << "\n";
+  }
+}
+
+void NewtonIntegrator::run(Scene& scene) {
+  const double dt = scene.clock.dt;
+  const long n = static_cast<long>(scene.bodies.size());
+  long unstable = -1;
+#pragma omp parallel for schedule(static) reduction(max : unstable)
+  for (long i = 0; i < n; ++i) {
+    Body& b = scene.bodies[i];
+    Vec3 f = scene.force[i];
+    Vec3 t = scene.torque[i];
+    if (damping > 0) {
+      for (int k = 0; k < 3; ++k) {
+        f[k] -= damping * std::abs(f[k]) * (b.velocity[k] > 0 ? 1.0 : (b.velocity[k] < 0 ? -1.0 : 0.0));
+        t[k] -= damping * std::abs(t[k]) *
+                (b.angularVelocity[k] > 0 ? 1.0 : (b.angularVelocity[k] < 0 ? -1.0 : 0.0));
+      }
+    }
+    // Translation: kick then drift.
+    Vec3 v = b.velocity;
+    for (int k = 0; k < 3; ++k) {
+      const bool fixed = (b.fixedDofs & (kDofX << k)) || (planar && k == 2);
+      v[k] = fixed ? (planar && k == 2 && !(b.fixedDofs & kDofZ) ? 0.0 : b.prescribedVelocity[k])
+                   : v[k] + dt * (f[k] / b.mass + gravity[k]);
+    }
+    const Vec3 x = b.position + dt * v;
+
+    // Rotation.
+    Vec3 w = b.angularVelocity;
+    Quat q = b.orientation;
+    const std::uint8_t rotFixed = b.fixedDofs & kDofRotation;
+    if (planar) {
+      w.x() = w.y() = 0;
+      if (b.fixedDofs & kDofRotZ) {
+        w.z() = b.prescribedAngularVelocity.z();
+      } else {
+        // World I_zz is invariant under rotations about z.
+        const Eigen::Matrix3d R = q.toRotationMatrix();
+        const double izz = (R * b.inertia.asDiagonal() * R.transpose())(2, 2);
+        w.z() += dt * t.z() / izz;
+      }
+      q = rotationQuaternion(Vec3(0, 0, w.z() * dt)) * q;
+    } else if (rotFixed == 0) {
+      const Eigen::Matrix3d R = q.toRotationMatrix();
+      const Vec3 L = R * b.inertia.cwiseProduct(R.transpose() * w) + dt * t;  // kick
+      Vec3 pi = R.transpose() * L;
+      // Symmetric composition: 1(h/2) 2(h/2) 3(h) 2(h/2) 1(h/2).
+      rotateAboutAxis(0, 0.5 * dt, b.inertia, pi, q);
+      rotateAboutAxis(1, 0.5 * dt, b.inertia, pi, q);
+      rotateAboutAxis(2, dt, b.inertia, pi, q);
+      rotateAboutAxis(1, 0.5 * dt, b.inertia, pi, q);
+      rotateAboutAxis(0, 0.5 * dt, b.inertia, pi, q);
+      q.normalize();
+      w = q * pi.cwiseQuotient(b.inertia);
+    } else {
+      // Partly fixed rotation: prescribed components, the free ones driven by the
+      // torque through the world-frame inertia diagonal (no gyroscopic term).
+      const Eigen::Matrix3d R = q.toRotationMatrix();
+      const Eigen::Matrix3d Iw = R * b.inertia.asDiagonal() * R.transpose();
+      for (int k = 0; k < 3; ++k)
+        w[k] = (rotFixed & (kDofRotX << k)) ? b.prescribedAngularVelocity[k] : w[k] + dt * t[k] / Iw(k, k);
+      q = rotationQuaternion(w * dt) * q;
+    }
+    q.normalize();
+
+    const double step = (x - b.position).norm();
+    const bool finite = x.allFinite() && v.allFinite() && w.allFinite() && q.coeffs().allFinite();
+    if (!finite || step > maxStepFraction * scene.shapes[b.shape].boundingRadius()) {
+      unstable = std::max(unstable, i);
+      continue;  // leave this body as it was: never write a non-finite state
+    }
+    b.velocity = v;
+    b.position = x;
+    b.angularVelocity = w;
+    b.orientation = q;
+  }
+  if (unstable >= 0) {
+    std::ostringstream msg;
+    msg << "unstable at step " << scene.clock.step << " (t = " << scene.clock.time << " s): body " << unstable
+        << " moved more than " << maxStepFraction << " of its size in one step; the time step dt = " << dt
+        << " s is past the stability limit of this scene (critical estimate " << critical_.dt
+        << " s) — reduce dt or the stiffness";
+    throw StabilityError(msg.str());
+  }
+}
+
+}  // namespace dsem

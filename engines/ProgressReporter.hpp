@@ -1,0 +1,24 @@
+#pragma once
+// Prints one progress line every `period` steps: step, simulated time, kinetic
+// energy, contacts in touch and the estimated wall time left.
+#include "engines/Engine.hpp"
+
+#include <chrono>
+
+namespace dsem {
+
+class ProgressReporter : public Engine {
+ public:
+  explicit ProgressReporter(long targetStep = 0) : targetStep(targetStep) {}
+  std::string name() const override { return "ProgressReporter"; }
+  void prepare(Scene& scene) override;
+  void run(Scene& scene) override;
+
+  long targetStep;  // for the ETA; 0 = unknown
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+  long startStep_ = 0;
+};
+
+}  // namespace dsem

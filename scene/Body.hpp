@@ -1,0 +1,49 @@
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+
+namespace dsem {
+
+using Vec3 = Eigen::Vector3d;
+using Quat = Eigen::Quaterniond;
+
+// Degrees of freedom, as bit flags for Body::fixedDofs.
+enum Dof : std::uint8_t {
+  kDofX = 1, kDofY = 2, kDofZ = 4, kDofRotX = 8, kDofRotY = 16, kDofRotZ = 32,
+  kDofTranslation = kDofX | kDofY | kDofZ,
+  kDofRotation = kDofRotX | kDofRotY | kDofRotZ,
+  kDofAll = kDofTranslation | kDofRotation,
+};
+
+// One rigid sphero-polyhedron. Its shape is stored in the body's principal frame:
+// world point = position + orientation * body point.
+struct Body {
+  Vec3 position = Vec3::Zero();
+  Quat orientation = Quat::Identity();  // body frame -> world frame
+  Vec3 velocity = Vec3::Zero();
+  Vec3 angularVelocity = Vec3::Zero();  // world frame
+  double mass = 0;
+  Vec3 inertia = Vec3::Zero();  // principal moments, body frame
+  int shape = -1;
+  int material = -1;
+  // A fixed DOF is not integrated from forces: it moves at the prescribed velocity
+  // (zero unless set), like a displacement-controlled platen.
+  std::uint8_t fixedDofs = 0;
+  Vec3 prescribedVelocity = Vec3::Zero();
+  Vec3 prescribedAngularVelocity = Vec3::Zero();  // world frame
+
+  bool isFixed(std::uint8_t dofs) const { return (fixedDofs & dofs) == dofs; }
+  // Zero when translation is fully prescribed: such a body acts as infinitely heavy.
+  double inverseMass() const { return isFixed(kDofTranslation) ? 0.0 : 1.0 / mass; }
+};
+
+struct Material {
+  double density = 2650;       // kg/m^3
+  double normalStiffness = 1e7;      // Kn, N/m per contacting feature pair
+  double tangentialStiffness = 1e7;  // Kt, N/m
+  double restitution = 0.2;    // e in (0, 1]
+  double friction = 0.3;       // Coulomb mu
+};
+
+}  // namespace dsem

@@ -1,0 +1,35 @@
+#pragma once
+// Closest points of one feature pair, read from the world geometry cache.
+// onFirst lies on body1's feature, onSecond on body2's.
+#include "scene/Contact.hpp"
+#include "scene/Distance.hpp"
+#include "scene/WorldGeometry.hpp"
+
+namespace dsem {
+
+inline ClosestPoints vertexFaceClosest(const WorldGeometry& g, int vertex, int face) {
+  const int c0 = g.faceCornerBegin[face];
+  const int count = g.faceCornerBegin[face + 1] - c0;
+  const int* corner = g.faceCorner.data() + c0;
+  return vertexFace(g.vertex[vertex], [&](int k) -> const Vec3& { return g.vertex[corner[k]]; }, count, g.normal[face]);
+}
+
+inline ClosestPoints featureClosestPoints(const WorldGeometry& g, FeatureKind kind, int first, int second) {
+  switch (kind) {
+    case FeatureKind::VertexFace:
+      return vertexFaceClosest(g, first, second);
+    case FeatureKind::FaceVertex: {
+      ClosestPoints c = vertexFaceClosest(g, second, first);
+      std::swap(c.onFirst, c.onSecond);
+      return c;
+    }
+    case FeatureKind::EdgeEdge:
+    default: {
+      const auto& a = g.edge[first];
+      const auto& b = g.edge[second];
+      return segmentSegment(g.vertex[a[0]], g.vertex[a[1]], g.vertex[b[0]], g.vertex[b[1]]);
+    }
+  }
+}
+
+}  // namespace dsem

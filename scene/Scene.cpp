@@ -1,0 +1,77 @@
+#include "scene/Scene.hpp"
+
+#include <cmath>
+
+namespace dsem {
+
+int Scene::addShape(Shape s) {
+  if (!(s.volume > 0)) throw std::invalid_argument("shape has no volume: build it with a ShapeBuilder function");
+  shapes.push_back(std::move(s));
+  prepared_ = false;
+  return static_cast<int>(shapes.size()) - 1;
+}
+
+int Scene::addMaterial(const Material& m) {
+  if (!(m.density > 0)) throw std::invalid_argument("material density must be > 0");
+  if (!(m.normalStiffness > 0)) throw std::invalid_argument("normal stiffness Kn must be > 0");
+  if (!(m.tangentialStiffness >= 0)) throw std::invalid_argument("tangential stiffness Kt must be >= 0");
+  if (!(m.restitution > 0 && m.restitution <= 1)) throw std::invalid_argument("restitution e must be in (0, 1]");
+  if (!(m.friction >= 0)) throw std::invalid_argument("friction mu must be >= 0");
+  materials.push_back(m);
+  return static_cast<int>(materials.size()) - 1;
+}
+
+int Scene::addBody(int shape, int material, const Vec3& position, const Quat& orientation) {
+  if (shape < 0 || shape >= static_cast<int>(shapes.size())) throw std::out_of_range("addBody: no such shape");
+  if (material < 0 || material >= static_cast<int>(materials.size()))
+    throw std::out_of_range("addBody: no such material");
+  Body b;
+  b.shape = shape;
+  b.material = material;
+  b.position = position;
+  b.orientation = orientation.normalized();
+  const double rho = materials[material].density;
+  b.mass = rho * shapes[shape].volume;
+  b.inertia = rho * shapes[shape].unitInertia;
+  bodies.push_back(b);
+  force.emplace_back(Vec3::Zero());
+  torque.emplace_back(Vec3::Zero());
+  prepared_ = false;
+  return static_cast<int>(bodies.size()) - 1;
+}
+
+void Scene::prepare() {
+  force.assign(bodies.size(), Vec3::Zero());
+  torque.assign(bodies.size(), Vec3::Zero());
+  geometry.buildTopology(*this);
+  geometry.updatePositions(*this);
+  for (auto& e : engines) {
+    if (e->period < 1) throw std::invalid_argument("engine " + e->name() + ": period must be >= 1");
+    e->prepare(*this);
+  }
+  if (!(clock.dt > 0)) throw std::invalid_argument("no time step: add a NewtonIntegrator or set clock.dt");
+  prepared_ = true;
+}
+
+void Scene::step() {
+  if (!prepared_) prepare();
+  for (auto& e : engines)
+    if (clock.step % e->period == 0) e->run(*this);
+  ++clock.step;
+  clock.time += clock.dt;
+}
+
+void Scene::run(long steps) {
+  for (long k = 0; k < steps; ++k) step();
+}
+
+double Scene::kineticEnergy() const {
+  double e = 0;
+  for (const auto& b : bodies) {
+    const Vec3 wBody = b.orientation.conjugate() * b.angularVelocity;
+    e += 0.5 * b.mass * b.velocity.squaredNorm() + 0.5 * wBody.dot(b.inertia.cwiseProduct(wBody));
+  }
+  return e;
+}
+
+}  // namespace dsem

@@ -1,0 +1,53 @@
+#include "scene/WorldGeometry.hpp"
+
+#include "scene/Scene.hpp"
+
+namespace dsem {
+
+void WorldGeometry::buildTopology(const Scene& scene) {
+  const std::size_t n = scene.bodies.size();
+  vertexBegin.assign(1, 0);
+  faceBegin.assign(1, 0);
+  edgeBegin.assign(1, 0);
+  faceCornerBegin.assign(1, 0);
+  faceCorner.clear();
+  edge.clear();
+  bodyOfVertex.clear();
+  bodyOfFace.clear();
+  bodyOfEdge.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Shape& s = scene.shapes[scene.bodies[i].shape];
+    const int v0 = vertexBegin.back();
+    for (const auto& f : s.faces) {
+      for (int v : f.vertices) faceCorner.push_back(v0 + v);
+      faceCornerBegin.push_back(static_cast<int>(faceCorner.size()));
+      bodyOfFace.push_back(static_cast<int>(i));
+    }
+    for (const auto& e : s.edges) {
+      edge.push_back({v0 + e[0], v0 + e[1]});
+      bodyOfEdge.push_back(static_cast<int>(i));
+    }
+    bodyOfVertex.insert(bodyOfVertex.end(), s.vertices.size(), static_cast<int>(i));
+    vertexBegin.push_back(v0 + static_cast<int>(s.vertices.size()));
+    faceBegin.push_back(faceBegin.back() + static_cast<int>(s.faces.size()));
+    edgeBegin.push_back(edgeBegin.back() + static_cast<int>(s.edges.size()));
+  }
+  vertex.assign(vertexBegin.back(), Vec3::Zero());
+  normal.assign(faceBegin.back(), Vec3::Zero());
+}
+
+void WorldGeometry::updatePositions(const Scene& scene) {
+  const long n = static_cast<long>(bodyCount());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const Body& b = scene.bodies[i];
+    const Shape& s = scene.shapes[b.shape];
+    const Eigen::Matrix3d R = b.orientation.toRotationMatrix();
+    Vec3* v = vertex.data() + vertexBegin[i];
+    for (std::size_t k = 0; k < s.vertices.size(); ++k) v[k] = b.position + R * s.vertices[k];
+    Vec3* nn = normal.data() + faceBegin[i];
+    for (std::size_t k = 0; k < s.faces.size(); ++k) nn[k] = R * s.faces[k].normal;
+  }
+}
+
+}  // namespace dsem

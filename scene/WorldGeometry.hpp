@@ -1,0 +1,29 @@
+#pragma once
+// World-frame copies of every body's core vertices and face normals, refreshed
+// once per step so feature-pair kernels read contiguous memory and never
+// transform the same vertex twice. Topology is flattened with global indices.
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+namespace dsem {
+
+class Scene;
+using Vec3 = Eigen::Vector3d;
+
+struct WorldGeometry {
+  // Per body (size bodies + 1): ranges into the global arrays below.
+  std::vector<int> vertexBegin, faceBegin, edgeBegin;
+  std::vector<Vec3> vertex;  // world positions of core vertices
+  std::vector<Vec3> normal;  // world outward face normals
+  std::vector<int> faceCornerBegin;  // per face (size faces + 1), into faceCorner
+  std::vector<int> faceCorner;       // global vertex index, counter-clockwise
+  std::vector<std::array<int, 2>> edge;  // global vertex indices
+  std::vector<int> bodyOfVertex, bodyOfFace, bodyOfEdge;
+
+  std::size_t bodyCount() const { return vertexBegin.empty() ? 0 : vertexBegin.size() - 1; }
+  void buildTopology(const Scene& scene);
+  void updatePositions(const Scene& scene);  // parallel over bodies
+};
+
+}  // namespace dsem
