@@ -1,0 +1,146 @@
+// The collider's contact set equals an all-pairs brute-force search, exactly,
+// over hundreds of steps of a moving packing (Verlet skin and carried springs).
+#include "engines/Collider.hpp"
+#include "engines/ContactLaw.hpp"
+#include "engines/ForceResetter.hpp"
+#include "engines/NewtonIntegrator.hpp"
+#include "scene/Distance.hpp"
+#include "scene/Scene.hpp"
+#include "scene/ShapeBuilder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <tuple>
+
+namespace dsem {
+namespace {
+
+using Key = std::tuple<int, int, int, int, int>;  // body1, body2, kind, first, second
+
+// Every feature pair of every body pair whose cores are closer than r1 + r2, from
+// the body geometry directly (world points recomputed here, not read from the cache).
+std::set<Key> bruteForceContacts(const Scene& s) {
+  std::set<Key> out;
+  const int n = static_cast<int>(s.bodies.size());
+  std::vector<std::vector<Vec3>> world(n);
+  for (int i = 0; i < n; ++i)
+    for (const auto& v : s.shapes[s.bodies[i].shape].vertices)
+      world[i].push_back(s.bodies[i].position + s.bodies[i].orientation * v);
+  const auto& g = s.geometry;  // only for global numbering of features
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const Shape& a = s.shapes[s.bodies[i].shape];
+      const Shape& b = s.shapes[s.bodies[j].shape];
+      const double reach = a.sweepRadius + b.sweepRadius;
+      // No core point is farther than coreRadius from its centre: a cheap exact skip.
+      if ((s.bodies[i].position - s.bodies[j].position).norm() > a.coreRadius + b.coreRadius + reach) continue;
+      auto vf = [&](int bv, const Shape& sv, int bf, const Shape& sf, int kind) {
+        for (std::size_t v = 0; v < sv.vertices.size(); ++v)
+          for (std::size_t f = 0; f < sf.faces.size(); ++f) {
+            const auto& corners = sf.faces[f].vertices;
+            const Vec3 n = s.bodies[bf].orientation * sf.faces[f].normal;
+            const double d = vertexFace(world[bv][v], [&](int k) -> const Vec3& { return world[bf][corners[k]]; },
+                                        static_cast<int>(corners.size()), n).distance;
+            if (d < reach && d > 0) {
+              const int gv = g.vertexBegin[bv] + static_cast<int>(v), gf = g.faceBegin[bf] + static_cast<int>(f);
+              out.insert(kind == 0 ? Key{i, j, 0, gv, gf} : Key{i, j, 1, gf, gv});
+            }
+          }
+      };
+      vf(i, a, j, b, 0);
+      vf(j, b, i, a, 1);
+      for (std::size_t e = 0; e < a.edges.size(); ++e)
+        for (std::size_t f = 0; f < b.edges.size(); ++f) {
+          const double d = segmentSegment(world[i][a.edges[e][0]], world[i][a.edges[e][1]], world[j][b.edges[f][0]],
+                                          world[j][b.edges[f][1]]).distance;
+          if (d < reach && d > 0)
+            out.insert(Key{i, j, 2, g.edgeBegin[i] + static_cast<int>(e), g.edgeBegin[j] + static_cast<int>(f)});
+        }
+    }
+  return out;
+}
+
+std::set<Key> colliderContacts(const Scene& s) {
+  std::set<Key> out;
+  for (const auto& c : s.contacts.contacts) {
+    const double reach = s.shapes[s.bodies[c.body1].shape].sweepRadius + s.shapes[s.bodies[c.body2].shape].sweepRadius;
+    for (int k = c.firstPair; k < c.firstPair + c.pairCount; ++k) {
+      const auto& p = s.contacts.pairs[k];
+      // Recompute from the bodies, so a stale geometry cache would show up as a mismatch.
+      const auto& g = s.geometry;
+      const Body& b1 = s.bodies[c.body1];
+      const Body& b2 = s.bodies[c.body2];
+      auto w1 = [&](int gv) -> Vec3 { return b1.position + b1.orientation * s.shapes[b1.shape].vertices[gv - g.vertexBegin[c.body1]]; };
+      auto w2 = [&](int gv) -> Vec3 { return b2.position + b2.orientation * s.shapes[b2.shape].vertices[gv - g.vertexBegin[c.body2]]; };
+      double d = 0;
+      if (p.kind == FeatureKind::EdgeEdge) {
+        d = segmentSegment(w1(g.edge[p.first][0]), w1(g.edge[p.first][1]), w2(g.edge[p.second][0]),
+                           w2(g.edge[p.second][1])).distance;
+      } else {
+        const bool vfKind = p.kind == FeatureKind::VertexFace;
+        const int face = vfKind ? p.second : p.first, vert = vfKind ? p.first : p.second;
+        const Body& bf = vfKind ? b2 : b1;
+        const int c0 = g.faceCornerBegin[face], cnt = g.faceCornerBegin[face + 1] - c0;
+        auto corner = [&](int k) -> Vec3 { return vfKind ? w2(g.faceCorner[c0 + k]) : w1(g.faceCorner[c0 + k]); };
+        const Vec3 n = bf.orientation * s.shapes[bf.shape].faces[face - g.faceBegin[vfKind ? c.body2 : c.body1]].normal;
+        d = vertexFace(vfKind ? w1(vert) : w2(vert), corner, cnt, n).distance;
+      }
+      if (d < reach && d > 0) out.insert(Key{c.body1, c.body2, static_cast<int>(p.kind), p.first, p.second});
+    }
+  }
+  return out;
+}
+
+TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
+  Scene scene;
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int mat = scene.addMaterial(Material{2650, 1e6, 1e6, 0.5, 0.3});
+  const double size = 0.01, r = 0.001;
+  const int side = 7;  // 7 x 7 x 7 = 343 bodies
+  for (int ix = 0; ix < side; ++ix)
+    for (int iy = 0; iy < side; ++iy)
+      for (int iz = 0; iz < side; ++iz) {
+        std::vector<Vec3> pts;
+        while (pts.size() < 8) {
+          const Vec3 p(u(rng), u(rng), u(rng));
+          if (p.norm() < 1 && p.norm() > 0.6) pts.push_back((0.5 * size - r) * p);
+        }
+        const int sh = scene.addShape(convexHullShape(pts, r));
+        const int b = scene.addBody(sh, mat, Vec3(ix, iy, iz) * 1.0 * size,
+                                    Quat(u(rng), u(rng), u(rng), u(rng)).normalized());
+        // Converge on the centre and spin: plenty of making and breaking contacts.
+        scene.bodies[b].velocity = -0.5 * (scene.bodies[b].position - Vec3::Constant(3 * size)) / 0.004 +
+                                   0.05 * Vec3(u(rng), u(rng), u(rng));
+        scene.bodies[b].angularVelocity = 20 * Vec3(u(rng), u(rng), u(rng));
+      }
+  scene.addEngine<ForceResetter>();
+  auto& collider = scene.addEngine<Collider>();
+  scene.addEngine<ContactLaw>();
+  scene.addEngine<NewtonIntegrator>();
+  scene.prepare();
+  std::size_t maxContacts = 0;
+  const int steps = 3000, every = 50;
+  for (int s = 0; s <= steps; ++s) {
+    if (s % every == 0) {
+      // The collider has refreshed geometry at the start of the step that produced
+      // the current list; compare at the same configuration: after the collider runs.
+      scene.engines[0]->run(scene);
+      collider.run(scene);
+      const auto expected = bruteForceContacts(scene);
+      const auto listed = colliderContacts(scene);
+      ASSERT_EQ(listed, expected) << "at step " << s;
+      maxContacts = std::max(maxContacts, expected.size());
+    }
+    scene.step();
+  }
+  EXPECT_GT(maxContacts, 200u);                 // the packing really is in contact
+  EXPECT_GT(collider.rebuildCount(), 3);        // the Verlet list was rebuilt
+  EXPECT_LT(collider.rebuildCount(), steps / 2);  // ...but not every step
+  std::cout << "dt " << scene.clock.dt << ", max touching feature pairs " << maxContacts << ", rebuilds " << collider.rebuildCount() << "\n";
+}
+
+}  // namespace
+}  // namespace dsem
