@@ -19,7 +19,7 @@ namespace {
 const char* kDemoHelp =
     "usage: dsem demo [flags]\n"
     "  --bodies N     number of falling bodies (default 300)\n"
-    "  --time T       simulated time in s (default 0.6)\n"
+    "  --time T       simulated time in s (default 0.4)\n"
     "  --seed S       random seed for shapes and placement (default 1)\n"
     "  --threads N    OpenMP threads (default: all cores)\n"
     "  --quiet        no progress lines\n";
@@ -27,7 +27,7 @@ const char* kDemoHelp =
 
 int demoCommand(const Args& args) {
   DropSceneOptions opt;
-  double duration = 0.6;
+  double duration = 0.4;
   bool quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -62,12 +62,12 @@ int demoCommand(const Args& args) {
   const int plate = buildDropScene(scene, opt);
   std::printf("demo: %d sphero-polyhedra dropped onto a fixed plate, %d thread(s)\n", opt.bodies,
               omp_get_max_threads());
+  ProgressReporter* progress = quiet ? nullptr : &scene.addEngine<ProgressReporter>();
   scene.prepare();
   const long steps = static_cast<long>(std::ceil(duration / scene.clock.dt));
-  if (!quiet) {
-    auto& progress = scene.addEngine<ProgressReporter>(steps);
-    progress.period = std::max(1L, steps / 20);
-    scene.prepare();
+  if (progress) {
+    progress->targetStep = steps;
+    progress->period = std::max(1L, steps / 20);
   }
   const auto t0 = std::chrono::steady_clock::now();
   scene.run(steps);

@@ -1,1 +1,3 @@
-
+find_package(benchmark REQUIRED)
+add_executable(bench_step bench_step.cpp)
+target_link_libraries(bench_step PRIVATE dsem_core benchmark::benchmark)

@@ -153,6 +153,32 @@ dsem/fast:
 	$(MAKE) $(MAKESILENT) -f CMakeFiles/dsem.dir/build.make CMakeFiles/dsem.dir/build
 .PHONY : dsem/fast
 
+#=============================================================================
+# Target rules for targets named dsem_tests
+
+# Build rule for target.
+dsem_tests: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 dsem_tests
+.PHONY : dsem_tests
+
+# fast build rule for target.
+dsem_tests/fast:
+	$(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/build
+.PHONY : dsem_tests/fast
+
+#=============================================================================
+# Target rules for targets named bench_step
+
+# Build rule for target.
+bench_step: cmake_check_build_system
+	$(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 bench_step
+.PHONY : bench_step
+
+# fast build rule for target.
+bench_step/fast:
+	$(MAKE) $(MAKESILENT) -f bench/CMakeFiles/bench_step.dir/build.make bench/CMakeFiles/bench_step.dir/build
+.PHONY : bench_step/fast
+
 apps/DemoCommand.o: apps/DemoCommand.cpp.o
 .PHONY : apps/DemoCommand.o
 
@@ -474,8 +500,10 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... bench_step"
 	@echo "... dsem"
 	@echo "... dsem_core"
+	@echo "... dsem_tests"
 	@echo "... apps/DemoCommand.o"
 	@echo "... apps/DemoCommand.i"
 	@echo "... apps/DemoCommand.s"

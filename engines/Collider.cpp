@@ -1,6 +1,7 @@
 #include "engines/Collider.hpp"
 
 #include "scene/FeatureDistance.hpp"
+#include "scene/Parallel.hpp"
 #include "scene/Scene.hpp"
 
 #include <omp.h>
@@ -70,7 +71,7 @@ void Collider::prepare(Scene& scene) {
 double Collider::maxDisplacementSinceRebuild(const Scene& scene) const {
   const long n = static_cast<long>(scene.bodies.size());
   double worst = 0;
-#pragma omp parallel for schedule(static) reduction(max : worst)
+#pragma omp parallel for schedule(static) reduction(max : worst) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
     // A core point at distance rho from the centre moves by at most

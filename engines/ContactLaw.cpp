@@ -1,6 +1,7 @@
 #include "engines/ContactLaw.hpp"
 
 #include "scene/FeatureDistance.hpp"
+#include "scene/Parallel.hpp"
 #include "scene/Scene.hpp"
 
 #include <algorithm>
@@ -9,12 +10,39 @@
 
 namespace dsem {
 
+double clampedRestitution(double zeta) {
+  // A linear spring-dashpot that may not pull separates when Kn delta + G delta' = 0,
+  // before delta returns to zero (Schwager & Poeschel, Phys. Rev. E 78, 051304, 2008).
+  if (zeta <= 0) return 1.0;
+  if (std::abs(zeta - 1.0) < 1e-9) zeta = 1.0 + 1e-9;  // both branches meet here
+  if (zeta < 1.0) {
+    const double s = std::sqrt(1.0 - zeta * zeta);
+    const double phase = std::numbers::pi - std::atan2(2.0 * zeta * s, 1.0 - 2.0 * zeta * zeta);
+    return std::exp(-zeta / s * phase);
+  }
+  const double s = std::sqrt(zeta * zeta - 1.0);
+  const double x = std::atanh(2.0 * zeta * s / (2.0 * zeta * zeta - 1.0));
+  return std::exp(-zeta * x / s) * (zeta / s * std::sinh(x) - std::cosh(x));
+}
+
+double dampingRatioForRestitution(double e) {
+  if (!(e > 0 && e <= 1)) throw std::invalid_argument("restitution must be in (0, 1]");
+  if (e == 1.0) return 0.0;
+  // clampedRestitution falls monotonically from 1 (zeta = 0) towards 0: bisect.
+  double lo = 0.0, hi = 1.0;
+  while (clampedRestitution(hi) > e) hi *= 2.0;
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (clampedRestitution(mid) > e ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 PairParameters ContactLaw::combine(const Material& a, const Material& b) {
   auto harmonic = [](double x, double y) { return x + y > 0 ? 2.0 * x * y / (x + y) : 0.0; };
   const double e = std::min(a.restitution, b.restitution);
-  const double lnE = std::log(e);
   return {harmonic(a.normalStiffness, b.normalStiffness), harmonic(a.tangentialStiffness, b.tangentialStiffness),
-          std::min(a.friction, b.friction), std::abs(lnE) / std::sqrt(std::numbers::pi * std::numbers::pi + lnE * lnE)};
+          std::min(a.friction, b.friction), dampingRatioForRestitution(e)};
 }
 
 void ContactLaw::prepare(Scene& scene) {
@@ -22,15 +50,82 @@ void ContactLaw::prepare(Scene& scene) {
   table_.resize(static_cast<std::size_t>(materialCount_) * materialCount_);
   for (int i = 0; i < materialCount_; ++i)
     for (int j = 0; j < materialCount_; ++j) table_[i * materialCount_ + j] = combine(scene.materials[i], scene.materials[j]);
+  stiffest_.resize(table_.size());
+  for (std::size_t k = 0; k < table_.size(); ++k) stiffest_[k] = std::max(table_[k].kn, table_[k].kt);
+}
+
+int faceToFaceTouchingPairs(const Shape& s) {
+  if (!(s.sweepRadius > 0) || s.faces.empty()) return 0;
+  auto area = [&](const Face& f) {
+    Vec3 n = Vec3::Zero();
+    for (std::size_t k = 0; k < f.vertices.size(); ++k)
+      n += s.vertices[f.vertices[k]].cross(s.vertices[f.vertices[(k + 1) % f.vertices.size()]]);
+    return n.norm();
+  };
+  const Face& f = *std::max_element(s.faces.begin(), s.faces.end(),
+                                    [&](const Face& a, const Face& b) { return area(a) < area(b); });
+  Vec3 c = Vec3::Zero();
+  for (int v : f.vertices) c += s.vertices[v];
+  c /= static_cast<double>(f.vertices.size());
+  // The copy: turned half a revolution about an axis in the face plane, so its own
+  // copy of the face lies on the same plane facing the other way, then pushed to
+  // a hair under contact distance.
+  const Vec3 axis = (s.vertices[f.vertices[1]] - s.vertices[f.vertices[0]]).normalized();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(std::numbers::pi, axis).toRotationMatrix();
+  const Vec3 shift = f.normal * (2.0 * s.sweepRadius * (1.0 - 1e-6));
+  std::vector<Vec3> other;
+  for (const auto& v : s.vertices) other.push_back(c + R * (v - c) + shift);
+  const double reach = 2.0 * s.sweepRadius;
+  int count = 0;
+  auto vertexFaces = [&](const std::vector<Vec3>& verts, const std::vector<Vec3>& faceVerts, const Eigen::Matrix3d& rot) {
+    for (const auto& p : verts)
+      for (const auto& face : s.faces) {
+        const double d = vertexFace(p, [&](int k) -> const Vec3& { return faceVerts[face.vertices[k]]; },
+                                    static_cast<int>(face.vertices.size()), rot * face.normal).distance;
+        if (d < reach) ++count;
+      }
+  };
+  vertexFaces(s.vertices, other, R);
+  vertexFaces(other, s.vertices, Eigen::Matrix3d::Identity());
+  for (const auto& e1 : s.edges)
+    for (const auto& e2 : s.edges)
+      if (segmentSegment(s.vertices[e1[0]], s.vertices[e1[1]], other[e2[0]], other[e2[1]]).distance < reach) ++count;
+  return count;
 }
 
 double ContactLaw::stiffnessBound(const Scene& scene) const {
-  double k = 0;
+  // A feature pair is one spring, and one body pair can touch through many at
+  // once: an aligned face-to-face contact of two boxes has 56. The bound is the
+  // larger of the stiffest body of the present contact network and the springs of
+  // the worst face-to-face contact any shape of the scene can make.
+  double single = 0;
   for (const auto& a : scene.materials)
     for (const auto& b : scene.materials) {
       const PairParameters p = combine(a, b);
-      k = std::max({k, p.kn, p.kt});
+      single = std::max({single, p.kn, p.kt});
     }
+  std::vector<double> perBody(scene.bodies.size(), 0.0);
+  const WorldGeometry& g = scene.geometry;
+  for (const Contact& c : scene.contacts.contacts) {
+    const double reach = scene.shapes[scene.bodies[c.body1].shape].sweepRadius +
+                         scene.shapes[scene.bodies[c.body2].shape].sweepRadius;
+    int touching = 0;
+    for (int k = c.firstPair; k < c.firstPair + c.pairCount; ++k) {
+      const FeaturePair& p = scene.contacts.pairs[k];
+      if (featureClosestPoints(g, p.kind, p.first, p.second).distance < reach) ++touching;
+    }
+    perBody[c.body1] += touching * single;
+    perBody[c.body2] += touching * single;
+  }
+  int floorPairs = minimumPairsPerBody;
+  std::vector<char> seen(scene.shapes.size(), 0);
+  for (const auto& b : scene.bodies)
+    if (!seen[b.shape] && !b.isFixed(kDofAll)) {  // a fixed body's own frequency is irrelevant
+      seen[b.shape] = 1;
+      floorPairs = std::max(floorPairs, faceToFaceTouchingPairs(scene.shapes[b.shape]));
+    }
+  double k = floorPairs * single;
+  for (double v : perBody) k = std::max(k, v);
   return k;
 }
 
@@ -44,7 +139,7 @@ void ContactLaw::run(Scene& scene) {
   active_.resize(nc);
   const double dt = scene.clock.dt;
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];
@@ -107,6 +202,9 @@ void ContactLaw::run(Scene& scene) {
   long active = 0;
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
+    const double k = active_[c] * stiffest_[scene.bodies[ct.body1].material * materialCount_ + scene.bodies[ct.body2].material];
+    scene.stiffness[ct.body1] += k;
+    scene.stiffness[ct.body2] += k;
     scene.force[ct.body1] -= force2_[c];
     scene.force[ct.body2] += force2_[c];
     scene.torque[ct.body1] += torque1_[c];

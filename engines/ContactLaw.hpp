@@ -5,9 +5,13 @@
 //   damping     G chosen so that the body pair's total normal stiffness
 //               (Kn times the number of its feature pairs in contact, N) with the
 //               pair's effective mass has restitution e:
-//               G = 2 zeta sqrt(Kn m_eff / N), zeta = |ln e| / sqrt(pi^2 + ln^2 e).
-//               For N = 1 this is DESIGN.md's formula; dividing by sqrt(N) keeps
-//               e right when several feature pairs share one impact (face on face).
+//               G = 2 zeta sqrt(Kn m_eff / N).
+//               Dividing by sqrt(N) keeps e right when several feature pairs share
+//               one impact (face on face). zeta is not DESIGN.md's
+//               |ln e| / sqrt(pi^2 + ln^2 e): that holds for a dashpot that may
+//               pull, and with the no-tension clamp the bodies part early and
+//               rebound faster (e = 0.2 would come out as 0.32). zeta solves the
+//               clamped model's restitution instead (dampingRatioForRestitution).
 // Pair parameters: Kn and Kt are the harmonic means 2 k1 k2 / (k1 + k2) of the two
 // materials (equal materials give exactly their own value), e and mu the smaller
 // of the two. This is the only place parameters are combined.
@@ -17,6 +21,7 @@
 // is bit-identical for any number of threads.
 #include "engines/Engine.hpp"
 #include "scene/Body.hpp"
+#include "scene/Shape.hpp"
 
 #include <vector>
 
@@ -26,6 +31,15 @@ struct PairParameters {
   double kn, kt, friction, dampingRatio;  // dampingRatio = zeta from e
 };
 
+// Restitution of a linear spring-dashpot whose force is clamped at zero, as a
+// function of the damping ratio zeta; and its inverse.
+double clampedRestitution(double zeta);
+double dampingRatioForRestitution(double e);
+
+// Feature pairs that touch when a shape meets a copy of itself flat on its largest
+// face: how many springs one landing can switch on at once.
+int faceToFaceTouchingPairs(const Shape& shape);
+
 class ContactLaw : public Engine {
  public:
   std::string name() const override { return "ContactLaw"; }
@@ -34,11 +48,14 @@ class ContactLaw : public Engine {
   double stiffnessBound(const Scene& scene) const override;
 
   static PairParameters combine(const Material& a, const Material& b);
+  // Smallest floor of the time-step stiffness bound, in springs (see stiffnessBound).
+  int minimumPairsPerBody = 4;
   // Feature pairs in contact (delta > 0) at the last run.
   long activePairs() const { return activePairs_; }
 
  private:
   std::vector<PairParameters> table_;  // materials x materials
+  std::vector<double> stiffest_;       // max(kn, kt) per material pair
   int materialCount_ = 0;
   std::vector<Vec3> force2_, torque1_, torque2_;  // per contact
   std::vector<int> active_;                       // per contact

@@ -16,7 +16,7 @@ class Engine {
   virtual void prepare(Scene&) {}
   // The step hook.
   virtual void run(Scene& scene) = 0;
-  // Largest stiffness (N/m) this engine can put between two bodies; the
+  // Largest total stiffness (N/m) this engine puts on any one body; the
   // integrator takes the critical time step from the largest over all engines.
   virtual double stiffnessBound(const Scene&) const { return 0; }
 

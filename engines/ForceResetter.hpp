@@ -3,7 +3,7 @@
 
 namespace dsem {
 
-// Clears the per-body force and torque accumulators; first in every engine list.
+// Clears the per-body force, torque and stiffness accumulators; first in every engine list.
 class ForceResetter : public Engine {
  public:
   std::string name() const override { return "ForceResetter"; }

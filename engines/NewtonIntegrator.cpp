@@ -1,5 +1,6 @@
 #include "engines/NewtonIntegrator.hpp"
 
+#include "scene/Parallel.hpp"
 #include "scene/Scene.hpp"
 
 #include <cmath>
@@ -34,6 +35,11 @@ inline Quat rotationQuaternion(const Vec3& rotation) {
 
 }  // namespace
 
+double inverseMassAtSurface(const Scene& scene, const Body& b) {
+  const double R = scene.shapes[b.shape].boundingRadius();
+  return 1.0 / b.mass + R * R / b.inertia.minCoeff();
+}
+
 CriticalTimeStep criticalTimeStep(const Scene& scene) {
   CriticalTimeStep c;
   for (const auto& e : scene.engines) c.stiffness = std::max(c.stiffness, e->stiffnessBound(scene));
@@ -42,9 +48,7 @@ CriticalTimeStep criticalTimeStep(const Scene& scene) {
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const Body& b = scene.bodies[i];
     if (b.isFixed(kDofAll)) continue;
-    const double R = scene.shapes[b.shape].boundingRadius();
-    const double w = 1.0 / b.mass + R * R / b.inertia.minCoeff();
-    const double dt = std::sqrt(1.0 / (c.stiffness * w));
+    const double dt = std::sqrt(2.0 / (c.stiffness * inverseMassAtSurface(scene, b)));
     if (dt < c.dt) c.dt = dt, c.body = static_cast<int>(i);
   }
   return c;
@@ -56,6 +60,9 @@ void NewtonIntegrator::prepare(Scene& scene) {
   for (const auto& b : scene.bodies)
     if (!(b.mass > 0) || !(b.inertia.minCoeff() > 0)) throw std::invalid_argument("every body needs mass and inertia > 0");
   critical_ = criticalTimeStep(scene);
+  inverseMass_.resize(scene.bodies.size());
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i)
+    inverseMass_[i] = scene.bodies[i].isFixed(kDofAll) ? 0.0 : inverseMassAtSurface(scene, scene.bodies[i]);
   if (scene.clock.dt <= 0 || autoDt_) {
     autoDt_ = true;
     if (!std::isfinite(critical_.dt))
@@ -81,10 +88,12 @@ void NewtonIntegrator::prepare(Scene& scene) {
 void NewtonIntegrator::run(Scene& scene) {
   const double dt = scene.clock.dt;
   const long n = static_cast<long>(scene.bodies.size());
-  long unstable = -1;
-#pragma omp parallel for schedule(static) reduction(max : unstable)
+  long unstable = -1, overstiff = -1;
+#pragma omp parallel for schedule(static) reduction(max : unstable, overstiff) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {
     Body& b = scene.bodies[i];
+    // Gershgorin bound of the body's highest frequency: sufficient for stability.
+    if (dt * dt * scene.stiffness[i] * inverseMass_[i] > 2.0) overstiff = std::max(overstiff, i);
     Vec3 f = scene.force[i];
     Vec3 t = scene.torque[i];
     if (damping > 0) {
@@ -151,6 +160,15 @@ void NewtonIntegrator::run(Scene& scene) {
     b.position = x;
     b.angularVelocity = w;
     b.orientation = q;
+  }
+  if (overstiff >= 0) {
+    const double k = scene.stiffness[overstiff];
+    std::ostringstream msg;
+    msg << "time step past the stability limit at step " << scene.clock.step << " (t = " << scene.clock.time
+        << " s): body " << overstiff << " now carries " << k << " N/m of interaction stiffness, which needs dt <= "
+        << std::sqrt(2.0 / (k * inverseMass_[overstiff])) << " s, but dt = " << dt
+        << " s — set a smaller time step (or lower the stiffness)";
+    throw StabilityError(msg.str());
   }
   if (unstable >= 0) {
     std::ostringstream msg;

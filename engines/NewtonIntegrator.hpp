@@ -9,13 +9,21 @@
 // damping (off by default). Planar mode moves only x, y and the rotation about z.
 // Consumes Scene::force/torque (it does not clear them: ForceResetter does).
 //
-// Time step: at prepare() the critical step
-//   dt_crit = min over bodies sqrt(1 / (k_max (1/m + R^2 / I_min)))
-// is taken from the stiffest interaction any engine can create (k_max) and each
-// body's inverse mass at its bounding radius R (translation and rotation). A zero
-// clock.dt becomes safety * dt_crit; a larger given dt than dt_crit is refused.
+// Time step: the stability limit of a body carrying total interaction stiffness K is
+//   dt_crit = sqrt(2 / (K w)),  w = 1/m + R^2 / I_min,
+// w being its inverse mass at its bounding radius R (translation and rotation
+// together). By Gershgorin's theorem no mode of the linearised system is faster,
+// so dt below it is stable; for two equal masses on one spring it is the exact
+// leapfrog limit. At prepare() K is the largest stiffnessBound() of the engines
+// (for contacts: the stiffest body of the present network, at least a few springs):
+// a zero clock.dt becomes safety * dt_crit, a larger dt than dt_crit is refused.
+// Every step, each body's stiffness of that step (Scene::stiffness) is checked
+// against the same limit, so a network that stiffens past dt stops the run with
+// a clear message before anything blows up.
 #include "engines/Engine.hpp"
 #include "scene/Body.hpp"
+
+#include <vector>
 
 namespace dsem {
 
@@ -25,6 +33,7 @@ struct CriticalTimeStep {
   int body = -1;         // the limiting body
 };
 CriticalTimeStep criticalTimeStep(const Scene& scene);
+double inverseMassAtSurface(const Scene& scene, const Body& body);
 
 class NewtonIntegrator : public Engine {
  public:
@@ -44,6 +53,7 @@ class NewtonIntegrator : public Engine {
 
  private:
   CriticalTimeStep critical_;
+  std::vector<double> inverseMass_;  // w per body, 0 for fully fixed bodies
   bool autoDt_ = false;
 };
 

@@ -38,7 +38,7 @@ int buildDropScene(Scene& scene, const DropSceneOptions& o) {
   const int mat = scene.addMaterial(o.material);
   const double core = 0.5 * o.particleSize - o.sweepRadius;
   const int side = static_cast<int>(std::ceil(std::sqrt(o.bodies / 6.0)));
-  const double spacing = 1.6 * o.particleSize;
+  const double spacing = 1.3 * o.particleSize;
   const double plateTop = 0;
   for (int k = 0; k < o.bodies; ++k) {
     std::vector<Vec3> pts;
@@ -67,14 +67,14 @@ void buildDensePacking(Scene& scene, int n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
   const double r = 0.0005, half = 0.0045;   // sphero-cube of 10 mm
-  const double spacing = 2 * (half + r) - 2e-5;  // 20 um overlap with each neighbour
+  const double spacing = 2 * (half + r) - 1e-7;  // 0.1 um overlap: in contact, near rest
   const int mat = scene.addMaterial(Material{2650, 1e7, 1e7, 0.2, 0.3});
   const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n))));
   const int shape = scene.addShape(boxShape(Vec3::Constant(half), r));
   for (int k = 0; k < n; ++k) {
     const int ix = k % side, iy = (k / side) % side, iz = k / (side * side);
     const Vec3 tilt(u(rng), u(rng), u(rng));
-    const Quat q(Eigen::AngleAxisd(0.01, tilt.normalized()));  // ~0.6 degree: no degenerate alignments
+    const Quat q(Eigen::AngleAxisd(1e-6, tilt.normalized()));  // breaks exact alignment, overlap stays ~0.1 um
     scene.addBody(shape, mat, Vec3(ix, iy, iz) * spacing, q);
   }
   standardEngines(scene, Vec3::Zero());

@@ -12,7 +12,7 @@ struct DropSceneOptions {
   std::uint64_t seed = 1;
   double particleSize = 0.010;  // m, diameter of the random hulls' envelope
   double sweepRadius = 0.001;   // m
-  Material material{2650, 1e6, 1e6, 0.5, 0.4};
+  Material material{2650, 1e5, 1e5, 0.5, 0.4};
 };
 
 // Random convex sphero-polyhedra (hulls of 6–12 random points) on a lattice above a

@@ -44,7 +44,10 @@ inline ClosestPoints segmentSegment(const Vec3& p0, const Vec3& p1, const Vec3& 
     } else {
       const double b = d1.dot(d2);
       const double denom = a * e - b * b;
-      if (denom <= 1e-12 * a * e) {
+      // Parallel only below ~3e-8 rad: the general branch is accurate down to
+      // about eps/theta, while treating a nearly parallel pair as parallel would
+      // misplace the closest points by up to L sin(theta) / 2.
+      if (denom <= 1e-15 * a * e) {
         // Parallel: project q0, q1 onto p's line and take the middle of the overlap.
         const double s0 = -c / a, s1 = (b - c) / a;
         const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(1.0, std::max(s0, s1));

@@ -35,6 +35,7 @@ int Scene::addBody(int shape, int material, const Vec3& position, const Quat& or
   b.inertia = rho * shapes[shape].unitInertia;
   bodies.push_back(b);
   force.emplace_back(Vec3::Zero());
+  stiffness.push_back(0);
   torque.emplace_back(Vec3::Zero());
   prepared_ = false;
   return static_cast<int>(bodies.size()) - 1;
@@ -42,6 +43,7 @@ int Scene::addBody(int shape, int material, const Vec3& position, const Quat& or
 
 void Scene::prepare() {
   force.assign(bodies.size(), Vec3::Zero());
+  stiffness.assign(bodies.size(), 0);
   torque.assign(bodies.size(), Vec3::Zero());
   geometry.buildTopology(*this);
   geometry.updatePositions(*this);

@@ -33,6 +33,9 @@ class Scene {
   std::vector<Material> materials;
   std::vector<Body> bodies;
   std::vector<Vec3> force, torque;  // per-body accumulators, world frame
+  // Per-body sum of the stiffnesses (N/m) of the interactions acting on it this
+  // step; the integrator's stability check reads it.
+  std::vector<double> stiffness;
   ContactList contacts;
   WorldGeometry geometry;
   Clock clock;

@@ -53,8 +53,10 @@ CoreMeasures coreMeasures(const Shape& s);
 // Steiner: V = V_P + S_P r + M_P r^2 + 4/3 pi r^3.
 double steinerVolume(const Shape& s);
 
-// Exact mass properties of the sphero-polyhedron (core, face slabs, edge wedges,
-// vertex sectors), computed in the frame the shape is currently stored in.
+// Mass properties of the sphero-polyhedron by decomposition into core, face
+// slabs, edge wedges (all in closed form) and vertex sectors (ball sectors over
+// each vertex's normal cone: solid angle exact, moments by quadrature to ~1e-11),
+// in the frame the shape is currently stored in.
 UnitMassProperties spheroMassProperties(const Shape& s);
 
 // Mass properties of the core polyhedron alone (divergence theorem, exact).

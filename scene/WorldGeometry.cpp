@@ -1,5 +1,6 @@
 #include "scene/WorldGeometry.hpp"
 
+#include "scene/Parallel.hpp"
 #include "scene/Scene.hpp"
 
 namespace dsem {
@@ -38,7 +39,7 @@ void WorldGeometry::buildTopology(const Scene& scene) {
 
 void WorldGeometry::updatePositions(const Scene& scene) {
   const long n = static_cast<long>(bodyCount());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
     const Shape& s = scene.shapes[b.shape];

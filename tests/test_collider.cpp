@@ -122,7 +122,8 @@ TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
   scene.addEngine<NewtonIntegrator>();
   scene.prepare();
   std::size_t maxContacts = 0;
-  const int steps = 3000, every = 50;
+  // 3.6 ms of simulated time, compared with brute force 60 times.
+  const int steps = static_cast<int>(3.6e-3 / scene.clock.dt), every = steps / 60;
   for (int s = 0; s <= steps; ++s) {
     if (s % every == 0) {
       // The collider has refreshed geometry at the start of the step that produced

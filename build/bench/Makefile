@@ -127,6 +127,44 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+bench/CMakeFiles/bench_step.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 bench/CMakeFiles/bench_step.dir/rule
+.PHONY : bench/CMakeFiles/bench_step.dir/rule
+
+# Convenience name for target.
+bench_step: bench/CMakeFiles/bench_step.dir/rule
+.PHONY : bench_step
+
+# fast build rule for target.
+bench_step/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/bench_step.dir/build.make bench/CMakeFiles/bench_step.dir/build
+.PHONY : bench_step/fast
+
+bench_step.o: bench_step.cpp.o
+.PHONY : bench_step.o
+
+# target to build an object file
+bench_step.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/bench_step.dir/build.make bench/CMakeFiles/bench_step.dir/bench_step.cpp.o
+.PHONY : bench_step.cpp.o
+
+bench_step.i: bench_step.cpp.i
+.PHONY : bench_step.i
+
+# target to preprocess a source file
+bench_step.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/bench_step.dir/build.make bench/CMakeFiles/bench_step.dir/bench_step.cpp.i
+.PHONY : bench_step.cpp.i
+
+bench_step.s: bench_step.cpp.s
+.PHONY : bench_step.s
+
+# target to generate assembly for a file
+bench_step.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f bench/CMakeFiles/bench_step.dir/build.make bench/CMakeFiles/bench_step.dir/bench_step.cpp.s
+.PHONY : bench_step.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -136,6 +174,10 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... bench_step"
+	@echo "... bench_step.o"
+	@echo "... bench_step.i"
+	@echo "... bench_step.s"
 .PHONY : help
 
 

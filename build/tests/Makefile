@@ -127,6 +127,164 @@ depend:
 	cd /work/main/build && $(CMAKE_COMMAND) -S$(CMAKE_SOURCE_DIR) -B$(CMAKE_BINARY_DIR) --check-build-system CMakeFiles/Makefile.cmake 1
 .PHONY : depend
 
+# Convenience name for target.
+tests/CMakeFiles/dsem_tests.dir/rule:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f CMakeFiles/Makefile2 tests/CMakeFiles/dsem_tests.dir/rule
+.PHONY : tests/CMakeFiles/dsem_tests.dir/rule
+
+# Convenience name for target.
+dsem_tests: tests/CMakeFiles/dsem_tests.dir/rule
+.PHONY : dsem_tests
+
+# fast build rule for target.
+dsem_tests/fast:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/build
+.PHONY : dsem_tests/fast
+
+test_collider.o: test_collider.cpp.o
+.PHONY : test_collider.o
+
+# target to build an object file
+test_collider.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_collider.cpp.o
+.PHONY : test_collider.cpp.o
+
+test_collider.i: test_collider.cpp.i
+.PHONY : test_collider.i
+
+# target to preprocess a source file
+test_collider.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_collider.cpp.i
+.PHONY : test_collider.cpp.i
+
+test_collider.s: test_collider.cpp.s
+.PHONY : test_collider.s
+
+# target to generate assembly for a file
+test_collider.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_collider.cpp.s
+.PHONY : test_collider.cpp.s
+
+test_contact_law.o: test_contact_law.cpp.o
+.PHONY : test_contact_law.o
+
+# target to build an object file
+test_contact_law.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_contact_law.cpp.o
+.PHONY : test_contact_law.cpp.o
+
+test_contact_law.i: test_contact_law.cpp.i
+.PHONY : test_contact_law.i
+
+# target to preprocess a source file
+test_contact_law.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_contact_law.cpp.i
+.PHONY : test_contact_law.cpp.i
+
+test_contact_law.s: test_contact_law.cpp.s
+.PHONY : test_contact_law.s
+
+# target to generate assembly for a file
+test_contact_law.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_contact_law.cpp.s
+.PHONY : test_contact_law.cpp.s
+
+test_determinism.o: test_determinism.cpp.o
+.PHONY : test_determinism.o
+
+# target to build an object file
+test_determinism.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_determinism.cpp.o
+.PHONY : test_determinism.cpp.o
+
+test_determinism.i: test_determinism.cpp.i
+.PHONY : test_determinism.i
+
+# target to preprocess a source file
+test_determinism.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_determinism.cpp.i
+.PHONY : test_determinism.cpp.i
+
+test_determinism.s: test_determinism.cpp.s
+.PHONY : test_determinism.s
+
+# target to generate assembly for a file
+test_determinism.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_determinism.cpp.s
+.PHONY : test_determinism.cpp.s
+
+test_distance.o: test_distance.cpp.o
+.PHONY : test_distance.o
+
+# target to build an object file
+test_distance.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_distance.cpp.o
+.PHONY : test_distance.cpp.o
+
+test_distance.i: test_distance.cpp.i
+.PHONY : test_distance.i
+
+# target to preprocess a source file
+test_distance.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_distance.cpp.i
+.PHONY : test_distance.cpp.i
+
+test_distance.s: test_distance.cpp.s
+.PHONY : test_distance.s
+
+# target to generate assembly for a file
+test_distance.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_distance.cpp.s
+.PHONY : test_distance.cpp.s
+
+test_integrator.o: test_integrator.cpp.o
+.PHONY : test_integrator.o
+
+# target to build an object file
+test_integrator.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_integrator.cpp.o
+.PHONY : test_integrator.cpp.o
+
+test_integrator.i: test_integrator.cpp.i
+.PHONY : test_integrator.i
+
+# target to preprocess a source file
+test_integrator.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_integrator.cpp.i
+.PHONY : test_integrator.cpp.i
+
+test_integrator.s: test_integrator.cpp.s
+.PHONY : test_integrator.s
+
+# target to generate assembly for a file
+test_integrator.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_integrator.cpp.s
+.PHONY : test_integrator.cpp.s
+
+test_shape_mass.o: test_shape_mass.cpp.o
+.PHONY : test_shape_mass.o
+
+# target to build an object file
+test_shape_mass.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_shape_mass.cpp.o
+.PHONY : test_shape_mass.cpp.o
+
+test_shape_mass.i: test_shape_mass.cpp.i
+.PHONY : test_shape_mass.i
+
+# target to preprocess a source file
+test_shape_mass.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_shape_mass.cpp.i
+.PHONY : test_shape_mass.cpp.i
+
+test_shape_mass.s: test_shape_mass.cpp.s
+.PHONY : test_shape_mass.s
+
+# target to generate assembly for a file
+test_shape_mass.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_shape_mass.cpp.s
+.PHONY : test_shape_mass.cpp.s
+
 # Help Target
 help:
 	@echo "The following are some of the valid targets for this Makefile:"
@@ -136,6 +294,25 @@ help:
 	@echo "... edit_cache"
 	@echo "... rebuild_cache"
 	@echo "... test"
+	@echo "... dsem_tests"
+	@echo "... test_collider.o"
+	@echo "... test_collider.i"
+	@echo "... test_collider.s"
+	@echo "... test_contact_law.o"
+	@echo "... test_contact_law.i"
+	@echo "... test_contact_law.s"
+	@echo "... test_determinism.o"
+	@echo "... test_determinism.i"
+	@echo "... test_determinism.s"
+	@echo "... test_distance.o"
+	@echo "... test_distance.i"
+	@echo "... test_distance.s"
+	@echo "... test_integrator.o"
+	@echo "... test_integrator.i"
+	@echo "... test_integrator.s"
+	@echo "... test_shape_mass.o"
+	@echo "... test_shape_mass.i"
+	@echo "... test_shape_mass.s"
 .PHONY : help
 
 
