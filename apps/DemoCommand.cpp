@@ -19,7 +19,7 @@ namespace {
 const char* kDemoHelp =
     "usage: dsem demo [flags]\n"
     "  --bodies N     number of falling bodies (default 300)\n"
-    "  --time T       simulated time in s (default 0.4)\n"
+    "  --time T       simulated time in s (default 0.3)\n"
     "  --seed S       random seed for shapes and placement (default 1)\n"
     "  --threads N    OpenMP threads (default: all cores)\n"
     "  --quiet        no progress lines\n";
@@ -27,7 +27,7 @@ const char* kDemoHelp =
 
 int demoCommand(const Args& args) {
   DropSceneOptions opt;
-  double duration = 0.4;
+  double duration = 0.3;
   bool quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -60,7 +60,7 @@ int demoCommand(const Args& args) {
   Scene scene;
   scene.log = &std::cout;
   const int plate = buildDropScene(scene, opt);
-  std::printf("demo: %d sphero-polyhedra dropped onto a fixed plate, %d thread(s)\n", opt.bodies,
+  std::printf("demo: %d sphero-polyhedra dropped into a fixed bin, %d thread(s)\n", opt.bodies,
               omp_get_max_threads());
   ProgressReporter* progress = quiet ? nullptr : &scene.addEngine<ProgressReporter>();
   scene.prepare();
@@ -77,8 +77,7 @@ int demoCommand(const Args& args) {
   double lowest = INFINITY, highest = -INFINITY, maxSpeed = 0;
   const double plateTop = scene.bodies[plate].position.z() + 0.005 + 2 * opt.sweepRadius;
   int below = 0;
-  for (int i = 0; i < static_cast<int>(scene.bodies.size()); ++i) {
-    if (i == plate) continue;
+  for (int i = 0; i < plate; ++i) {
     const Body& b = scene.bodies[i];
     lowest = std::min(lowest, b.position.z());
     highest = std::max(highest, b.position.z());
@@ -88,15 +87,15 @@ int demoCommand(const Args& args) {
   const auto* collider = scene.findEngine<Collider>();
   const auto* law = scene.findEngine<ContactLaw>();
   std::printf("summary:\n");
-  std::printf("  bodies            %zu (incl. plate)\n", scene.bodies.size());
+  std::printf("  bodies            %d falling, plate and 4 walls fixed\n", plate);
   std::printf("  steps             %ld, dt = %.4e s, simulated %.4f s\n", scene.clock.step, scene.clock.dt, scene.clock.time);
   std::printf("  kinetic energy    %.4e J, max speed %.4e m/s\n", scene.kineticEnergy(), maxSpeed);
   std::printf("  body centres z    %.4f .. %.4f m (plate top at %.4f m), %d below the plate top\n", lowest, highest,
               plateTop, below);
-  std::printf("  contacts          %zu body pairs listed, %ld feature pairs touching, %ld collider rebuilds\n",
-              scene.contacts.contacts.size(), law ? law->activePairs() : 0L, collider ? collider->rebuildCount() : 0L);
+  std::printf("  contacts          %zu body pairs and %zu feature pairs listed, %ld touching, %ld collider rebuilds\n",
+              scene.contacts.contacts.size(), scene.contacts.pairs.size(), law ? law->activePairs() : 0L, collider ? collider->rebuildCount() : 0L);
   std::printf("  wall time         %.2f s, %.3e particle-steps/s\n", wall,
-              static_cast<double>(scene.bodies.size()) * static_cast<double>(steps) / wall);
+              static_cast<double>(plate) * static_cast<double>(steps) / wall);
   return below == 0 ? 0 : 1;
 }
 

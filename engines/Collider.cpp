@@ -84,8 +84,12 @@ double Collider::maxDisplacementSinceRebuild(const Scene& scene) const {
 }
 
 void Collider::run(Scene& scene) {
-  scene.geometry.updatePositions(scene);
-  if (2.0 * maxDisplacementSinceRebuild(scene) > skin_) rebuild(scene);
+  if (2.0 * maxDisplacementSinceRebuild(scene) > skin_) {
+    rebuild(scene);
+  } else {
+    // Only bodies with listed feature pairs are read before the next rebuild.
+    scene.geometry.updatePositions(scene, bodiesInContact_);
+  }
 }
 
 void Collider::broadPhase(const Scene& scene) {
@@ -228,6 +232,13 @@ void Collider::rebuild(Scene& scene) {
     }
   }
   scene.contacts = std::move(fresh);
+  bodiesInContact_.clear();
+  for (const Contact& c : scene.contacts.contacts) {
+    bodiesInContact_.push_back(c.body1);
+    bodiesInContact_.push_back(c.body2);
+  }
+  std::sort(bodiesInContact_.begin(), bodiesInContact_.end());
+  bodiesInContact_.erase(std::unique(bodiesInContact_.begin(), bodiesInContact_.end()), bodiesInContact_.end());
 
   refPosition_.resize(scene.bodies.size());
   refOrientation_.resize(scene.bodies.size());

@@ -44,6 +44,7 @@ class Collider : public Engine {
   std::vector<Quat> refOrientation_;
   std::vector<std::pair<int, int>> candidates_;
   // Cell list buffers, kept between rebuilds to avoid reallocation.
+  std::vector<int> bodiesInContact_;  // geometry refreshed every step for these only
   std::vector<int> cellOfBody_, cellStart_, cellBodies_, smallBodies_, largeBodies_;
 };
 

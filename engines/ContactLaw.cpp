@@ -153,9 +153,14 @@ void ContactLaw::run(Scene& scene) {
     static thread_local std::vector<ClosestPoints> closest;
     if (closest.size() < static_cast<std::size_t>(ct.pairCount)) closest.resize(ct.pairCount);
     int touching = 0;
+    const double reach = r1 + r2;
     for (int k = 0; k < ct.pairCount; ++k) {
+      if (!featuresMayTouch(g, pairs[k].kind, pairs[k].first, pairs[k].second, reach)) {
+        closest[k].distance = INFINITY;
+        continue;
+      }
       closest[k] = featureClosestPoints(g, pairs[k].kind, pairs[k].first, pairs[k].second);
-      if (closest[k].distance < r1 + r2 && closest[k].distance > 0) ++touching;
+      if (closest[k].distance < reach && closest[k].distance > 0) ++touching;
     }
     Vec3 f2 = Vec3::Zero(), t1 = Vec3::Zero(), t2 = Vec3::Zero();
     if (touching > 0) {

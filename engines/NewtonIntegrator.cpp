@@ -15,15 +15,26 @@ namespace {
 // phi = h pi_a / I_a about that axis, so body-frame angular momentum turns by -phi.
 inline void rotateAboutAxis(int axis, double h, const Vec3& inertia, Vec3& pi, Quat& q) {
   const double phi = h * pi[axis] / inertia[axis];
-  const double c = std::cos(phi), s = std::sin(phi);
+  // One sincos of the half angle serves both the quaternion and the rotation. The
+  // angle per step is tiny in practice, where a 4-term series is exact to rounding.
+  const double x = 0.5 * phi, x2 = x * x;
+  double ch, sh;
+  if (std::abs(x) < 1e-2) {
+    sh = x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
+    ch = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
+  } else {
+    ch = std::cos(x);
+    sh = std::sin(x);
+  }
+  const double c = 1.0 - 2.0 * sh * sh, s = 2.0 * sh * ch;
   const int j = (axis + 1) % 3, k = (axis + 2) % 3;
   const double pj = pi[j], pk = pi[k];
   pi[j] = c * pj + s * pk;
   pi[k] = -s * pj + c * pk;
   Quat dq;
-  dq.w() = std::cos(0.5 * phi);
+  dq.w() = ch;
   dq.vec() = Vec3::Zero();
-  dq.vec()[axis] = std::sin(0.5 * phi);
+  dq.vec()[axis] = sh;
   q = q * dq;
 }
 

@@ -54,11 +54,22 @@ int buildDropScene(Scene& scene, const DropSceneOptions& o) {
                    plateTop + (iz + 1.0) * spacing);
     scene.addBody(shape, mat, pos, randomOrientation(rng));
   }
-  const double half = 0.5 * side * spacing + 4 * o.particleSize;
+  // A bin: the plate and four low walls, all fixed, so nothing rolls off.
+  const double half = 0.5 * side * spacing + 2 * o.particleSize;
   const double thick = 0.005;
-  const int plateShape = scene.addShape(boxShape(Vec3(half, half, thick), o.sweepRadius));
+  const int layers = (o.bodies + side * side - 1) / (side * side);
+  const double wallHalfHeight = 0.5 * (layers + 1) * spacing;
+  const int plateShape = scene.addShape(boxShape(Vec3(half + 2 * thick, half + 2 * thick, thick), o.sweepRadius));
   const int plate = scene.addBody(plateShape, mat, Vec3(0, 0, plateTop - thick - o.sweepRadius));
   scene.bodies[plate].fixedDofs = kDofAll;
+  const int wallX = scene.addShape(boxShape(Vec3(thick, half, wallHalfHeight), o.sweepRadius));
+  const int wallY = scene.addShape(boxShape(Vec3(half, thick, wallHalfHeight), o.sweepRadius));
+  const double offset = half + thick + o.sweepRadius;
+  for (int sgn : {-1, 1}) {
+    scene.addBody(wallX, mat, Vec3(sgn * offset, 0, plateTop + wallHalfHeight));
+    scene.addBody(wallY, mat, Vec3(0, sgn * offset, plateTop + wallHalfHeight));
+  }
+  for (std::size_t i = plate; i < scene.bodies.size(); ++i) scene.bodies[i].fixedDofs = kDofAll;
   standardEngines(scene, Vec3(0, 0, -9.81));
   return plate;
 }

@@ -10,14 +10,15 @@ namespace dsem {
 struct DropSceneOptions {
   int bodies = 300;
   std::uint64_t seed = 1;
-  double particleSize = 0.010;  // m, diameter of the random hulls' envelope
-  double sweepRadius = 0.001;   // m
-  Material material{2650, 1e5, 1e5, 0.5, 0.4};
+  double particleSize = 0.020;  // m, diameter of the random hulls' envelope
+  double sweepRadius = 0.002;   // m
+  Material material{2650, 1e4, 1e4, 0.5, 0.4};
 };
 
 // Random convex sphero-polyhedra (hulls of 6–12 random points) on a lattice above a
-// fixed plate, under gravity. Engine list: ForceResetter, Collider, ContactLaw,
-// NewtonIntegrator. Returns the index of the plate (the last body).
+// fixed plate inside four fixed walls, under gravity. Engine list: ForceResetter,
+// Collider, ContactLaw, NewtonIntegrator. Returns the index of the plate; the
+// four walls follow it, the falling bodies precede it.
 int buildDropScene(Scene& scene, const DropSceneOptions& options);
 
 // n slightly rotated sphero-cubes on a simple cubic lattice, each overlapping its

@@ -13,6 +13,7 @@ void WorldGeometry::buildTopology(const Scene& scene) {
   faceCornerBegin.assign(1, 0);
   faceCorner.clear();
   edge.clear();
+  edgeHalfLength.clear();
   bodyOfVertex.clear();
   bodyOfFace.clear();
   bodyOfEdge.clear();
@@ -26,6 +27,7 @@ void WorldGeometry::buildTopology(const Scene& scene) {
     }
     for (const auto& e : s.edges) {
       edge.push_back({v0 + e[0], v0 + e[1]});
+      edgeHalfLength.push_back(0.5 * (s.vertices[e[0]] - s.vertices[e[1]]).norm());
       bodyOfEdge.push_back(static_cast<int>(i));
     }
     bodyOfVertex.insert(bodyOfVertex.end(), s.vertices.size(), static_cast<int>(i));
@@ -37,18 +39,26 @@ void WorldGeometry::buildTopology(const Scene& scene) {
   normal.assign(faceBegin.back(), Vec3::Zero());
 }
 
+void WorldGeometry::updateBody(const Scene& scene, int i) {
+  const Body& b = scene.bodies[i];
+  const Shape& s = scene.shapes[b.shape];
+  const Eigen::Matrix3d R = b.orientation.toRotationMatrix();
+  Vec3* v = vertex.data() + vertexBegin[i];
+  for (std::size_t k = 0; k < s.vertices.size(); ++k) v[k] = b.position + R * s.vertices[k];
+  Vec3* nn = normal.data() + faceBegin[i];
+  for (std::size_t k = 0; k < s.faces.size(); ++k) nn[k] = R * s.faces[k].normal;
+}
+
 void WorldGeometry::updatePositions(const Scene& scene) {
   const long n = static_cast<long>(bodyCount());
 #pragma omp parallel for schedule(static) if (n >= parallelThresholds.bodies)
-  for (long i = 0; i < n; ++i) {
-    const Body& b = scene.bodies[i];
-    const Shape& s = scene.shapes[b.shape];
-    const Eigen::Matrix3d R = b.orientation.toRotationMatrix();
-    Vec3* v = vertex.data() + vertexBegin[i];
-    for (std::size_t k = 0; k < s.vertices.size(); ++k) v[k] = b.position + R * s.vertices[k];
-    Vec3* nn = normal.data() + faceBegin[i];
-    for (std::size_t k = 0; k < s.faces.size(); ++k) nn[k] = R * s.faces[k].normal;
-  }
+  for (long i = 0; i < n; ++i) updateBody(scene, static_cast<int>(i));
+}
+
+void WorldGeometry::updatePositions(const Scene& scene, const std::vector<int>& bodies) {
+  const long n = static_cast<long>(bodies.size());
+#pragma omp parallel for schedule(static) if (n >= parallelThresholds.bodies)
+  for (long k = 0; k < n; ++k) updateBody(scene, bodies[k]);
 }
 
 }  // namespace dsem

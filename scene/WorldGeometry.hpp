@@ -2,6 +2,9 @@
 // World-frame copies of every body's core vertices and face normals, refreshed
 // once per step so feature-pair kernels read contiguous memory and never
 // transform the same vertex twice. Topology is flattened with global indices.
+// The Collider keeps it current for every body that has listed feature pairs;
+// other bodies' entries are as of the last rebuild (call updatePositions to
+// refresh them all).
 #include <Eigen/Core>
 #include <array>
 #include <vector>
@@ -19,11 +22,14 @@ struct WorldGeometry {
   std::vector<int> faceCornerBegin;  // per face (size faces + 1), into faceCorner
   std::vector<int> faceCorner;       // global vertex index, counter-clockwise
   std::vector<std::array<int, 2>> edge;  // global vertex indices
+  std::vector<double> edgeHalfLength;
   std::vector<int> bodyOfVertex, bodyOfFace, bodyOfEdge;
 
   std::size_t bodyCount() const { return vertexBegin.empty() ? 0 : vertexBegin.size() - 1; }
   void buildTopology(const Scene& scene);
-  void updatePositions(const Scene& scene);  // parallel over bodies
+  void updatePositions(const Scene& scene);  // every body, parallel over bodies
+  void updatePositions(const Scene& scene, const std::vector<int>& bodies);  // only these
+  void updateBody(const Scene& scene, int body);
 };
 
 }  // namespace dsem

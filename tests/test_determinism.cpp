@@ -6,11 +6,8 @@
 #include "engines/ContactLaw.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "scene/DemoScenes.hpp"
-#include "scene/Scene.hpp"
-#if __has_include("scene/Parallel.hpp")
 #include "scene/Parallel.hpp"
-#define DSEM_TEST_HAS_PARALLEL_THRESHOLDS 1
-#endif
+#include "scene/Scene.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -45,16 +42,12 @@ struct ScopedThreads {
 // Forces every parallel loop onto its parallel path (the library runs small loops
 // serially below size thresholds), so that 2 threads really split these scenes.
 struct ScopedForceParallel {
-#ifdef DSEM_TEST_HAS_PARALLEL_THRESHOLDS
   ParallelThresholds saved = parallelThresholds;
   ScopedForceParallel() {
     parallelThresholds.bodies = 0;
     parallelThresholds.contacts = 0;
   }
   ~ScopedForceParallel() { parallelThresholds = saved; }
-#else
-  ScopedForceParallel() = default;
-#endif
   ScopedForceParallel(const ScopedForceParallel&) = delete;
   ScopedForceParallel& operator=(const ScopedForceParallel&) = delete;
 };

@@ -46,14 +46,9 @@ using IntegratorGravity = OneThread;
 using IntegratorDamping = OneThread;
 using IntegratorStability = OneThread;
 
-// Adds k to a body's per-step stiffness accumulator where the Scene has one
-// (Scene::stiffness, read by the integrator's per-step stability check).
-template <class S>
-void addBodyStiffness(S& scene, int body, double k) {
-  if constexpr (requires { scene.stiffness[body] += k; }) {
-    if (static_cast<std::size_t>(body) < scene.stiffness.size()) scene.stiffness[body] += k;
-  }
-}
+// Adds k to a body's per-step stiffness accumulator (Scene::stiffness, read by
+// the integrator's per-step stability check).
+void addBodyStiffness(Scene& scene, int body, double k) { scene.stiffness[body] += k; }
 
 // Test-only Hooke spring between the centres of two bodies:
 // F on b = -k (|xb - xa| - L0) n, n = (xb - xa) / |xb - xa|, and the opposite on a.
