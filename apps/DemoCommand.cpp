@@ -1,4 +1,4 @@
-// `dsem demo`: random sphero-polyhedra dropped onto a fixed plate.
+// `dsem demo`: random sphero-polyhedra dropped into a fixed bin.
 #include "apps/Commands.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
@@ -19,7 +19,7 @@ namespace {
 const char* kDemoHelp =
     "usage: dsem demo [flags]\n"
     "  --bodies N     number of falling bodies (default 300)\n"
-    "  --time T       simulated time in s (default 0.3)\n"
+    "  --time T       simulated time in s (default 0.4)\n"
     "  --seed S       random seed for shapes and placement (default 1)\n"
     "  --threads N    OpenMP threads (default: all cores)\n"
     "  --quiet        no progress lines\n";
@@ -27,7 +27,7 @@ const char* kDemoHelp =
 
 int demoCommand(const Args& args) {
   DropSceneOptions opt;
-  double duration = 0.3;
+  double duration = 0.4;
   bool quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];

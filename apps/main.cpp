@@ -13,7 +13,7 @@ const char* kUsage =
     "usage: dsem <command> [flags]\n"
     "\n"
     "commands:\n"
-    "  demo       drop a few hundred sphero-polyhedra onto a fixed plate\n"
+    "  demo       drop a few hundred sphero-polyhedra into a fixed bin\n"
     "  help       this text; `dsem <command> --help` for a command's flags\n"
     "  version    print the version\n";
 

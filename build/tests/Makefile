@@ -141,6 +141,30 @@ dsem_tests/fast:
 	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/build
 .PHONY : dsem_tests/fast
 
+test_cli.o: test_cli.cpp.o
+.PHONY : test_cli.o
+
+# target to build an object file
+test_cli.cpp.o:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_cli.cpp.o
+.PHONY : test_cli.cpp.o
+
+test_cli.i: test_cli.cpp.i
+.PHONY : test_cli.i
+
+# target to preprocess a source file
+test_cli.cpp.i:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_cli.cpp.i
+.PHONY : test_cli.cpp.i
+
+test_cli.s: test_cli.cpp.s
+.PHONY : test_cli.s
+
+# target to generate assembly for a file
+test_cli.cpp.s:
+	cd /work/main/build && $(MAKE) $(MAKESILENT) -f tests/CMakeFiles/dsem_tests.dir/build.make tests/CMakeFiles/dsem_tests.dir/test_cli.cpp.s
+.PHONY : test_cli.cpp.s
+
 test_collider.o: test_collider.cpp.o
 .PHONY : test_collider.o
 
@@ -295,6 +319,9 @@ help:
 	@echo "... rebuild_cache"
 	@echo "... test"
 	@echo "... dsem_tests"
+	@echo "... test_cli.o"
+	@echo "... test_cli.i"
+	@echo "... test_cli.s"
 	@echo "... test_collider.o"
 	@echo "... test_collider.i"
 	@echo "... test_collider.s"
