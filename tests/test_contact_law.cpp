@@ -19,6 +19,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numbers>
 #include <ostream>
@@ -234,6 +235,8 @@ TEST_P(ContactLawRestitution, HeadOnImpactHasMaterialRestitution) {
   ASSERT_TRUE(r.separated) << "bodies still in contact at the end of the run";
   ASSERT_GT(r.pairs, 0) << "no contact happened";
   const double measured = -r.after / r.before;
+  std::printf("[ figures  ] %s: e = %.2f, measured %.4f, %ld touching feature pairs\n", impactName(kind).c_str(), e,
+              measured, r.pairs);
   EXPECT_NEAR(measured, e, 0.02 * e) << impactName(kind) << ": e = " << e << ", measured " << measured
                                      << " with N = " << r.pairs << " touching feature pairs; a spring-dashpot "
                                      << "clamped at zero force with zeta(e) = " << dampingRatioOf(e)
@@ -501,6 +504,8 @@ TEST_P(ContactLawIncline, SticksBelowFrictionAngleSlidesAbove) {
   const double freeSlide = 0.5 * g * std::sin(theta) * t * t;
   if (!slides) {
     const double deflection = mass * g * std::sin(theta) / kt;  // elastic tangential deflection
+    std::printf("[ figures  ] incline %.0f deg, mu %.2f (sticks): max slip %.3g m = %.2f x elastic deflection\n", thetaDeg, mu,
+                maxSlope, maxSlope / deflection);
     EXPECT_LT(maxSlope, 4 * deflection) << "theta " << thetaDeg << " deg below atan(mu) = "
                                         << std::atan(mu) * 180 / kPi << " deg; frictionless slide would be "
                                         << freeSlide << " m";
@@ -508,6 +513,8 @@ TEST_P(ContactLawIncline, SticksBelowFrictionAngleSlidesAbove) {
   } else {
     const double expected = g * (std::sin(theta) - mu * std::cos(theta));
     const double measured = (b.velocity.dot(downhill) - vAtWindow) / (t - tAtWindow);
+    std::printf("[ figures  ] incline %.0f deg, mu %.2f (slides): a = %.6f m/s^2 vs g(sin - mu cos) = %.6f\n", thetaDeg, mu,
+                measured, expected);
     EXPECT_NEAR(measured, expected, 0.02 * expected) << "theta " << thetaDeg << " deg, mu " << mu;
     // And the block has moved as a sliding body does, not as a stuck one.
     EXPECT_GT(maxSlope, 0.5 * 0.5 * expected * t * t);
