@@ -3,6 +3,7 @@
 // and the ordered engine list. Scene::step() runs the listed engines and nothing else.
 #include "engines/Engine.hpp"
 #include "scene/Body.hpp"
+#include "scene/Bond.hpp"
 #include "scene/Contact.hpp"
 #include "scene/Shape.hpp"
 #include "scene/WorldGeometry.hpp"
@@ -37,6 +38,7 @@ class Scene {
   // step; the integrator's stability check reads it.
   std::vector<double> stiffness;
   ContactList contacts;
+  BondList bonds;
   WorldGeometry geometry;
   Clock clock;
   std::vector<std::unique_ptr<Engine>> engines;
