@@ -43,7 +43,7 @@ int demoCommand(const Args& args) {
       if (opt.bodies < 1 || opt.bodies > 1000000) throw UsageError("--bodies must be in [1, 1000000]");
     } else if (a == "--time") {
       duration = parseNumber(a, value());
-      if (!(duration > 0)) throw UsageError("--time must be > 0");
+      if (!(duration > 0) || duration > 1e3) throw UsageError("--time must be in (0, 1000] s");
     } else if (a == "--seed") {
       opt.seed = static_cast<std::uint64_t>(parseInteger(a, value()));
     } else if (a == "--threads") {
@@ -64,7 +64,9 @@ int demoCommand(const Args& args) {
               omp_get_max_threads());
   ProgressReporter* progress = quiet ? nullptr : &scene.addEngine<ProgressReporter>();
   scene.prepare();
-  const long steps = static_cast<long>(std::ceil(duration / scene.clock.dt));
+  const double stepCount = std::ceil(duration / scene.clock.dt);
+  if (stepCount > 1e10) throw UsageError("--time " + std::to_string(duration) + " s needs more than 1e10 steps");
+  const long steps = static_cast<long>(stepCount);
   if (progress) {
     progress->targetStep = steps;
     progress->period = std::max(1L, steps / 20);
@@ -75,7 +77,7 @@ int demoCommand(const Args& args) {
 
   // Summary: where the bodies came to rest.
   double lowest = INFINITY, highest = -INFINITY, maxSpeed = 0;
-  const double plateTop = scene.bodies[plate].position.z() + 0.005 + 2 * opt.sweepRadius;
+  const double plateTop = scene.bodies[plate].position.z() + 0.005 + opt.sweepRadius;  // the plate's surface
   int below = 0;
   for (int i = 0; i < plate; ++i) {
     const Body& b = scene.bodies[i];

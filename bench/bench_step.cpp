@@ -30,5 +30,19 @@ void BM_DensePackingStep(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_DensePackingStep)->Args({1, 3000})->Args({2, 3000})->ArgNames({"threads", "bodies"})->UseRealTime();
+// A full collider rebuild (broad phase, narrow phase, spring carry-over) of the
+// same packing: the part of a step that the steady steps above do not include.
+void BM_DensePackingRebuild(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  dsem::Scene scene;
+  dsem::buildDensePacking(scene, static_cast<int>(state.range(1)));
+  scene.prepare();
+  auto* collider = scene.findEngine<dsem::Collider>();
+  for (auto _ : state) collider->rebuild(scene);
+  state.counters["listed_pairs"] = static_cast<double>(scene.contacts.pairs.size());
+}
+
+// A fixed iteration count, so 1 and 2 threads time exactly the same 30 steps.
+BENCHMARK(BM_DensePackingStep)->Args({1, 3000})->Args({2, 3000})->ArgNames({"threads", "bodies"})->Iterations(30)->UseRealTime();
+BENCHMARK(BM_DensePackingRebuild)->Args({1, 3000})->Args({2, 3000})->ArgNames({"threads", "bodies"})->Iterations(10)->UseRealTime();
 BENCHMARK_MAIN();

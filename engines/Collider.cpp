@@ -83,8 +83,12 @@ double Collider::maxDisplacementSinceRebuild(const Scene& scene) const {
   return worst;
 }
 
+bool Collider::needsRebuild(const Scene& scene) const {
+  return 2.0 * maxDisplacementSinceRebuild(scene) > skin_;
+}
+
 void Collider::run(Scene& scene) {
-  if (2.0 * maxDisplacementSinceRebuild(scene) > skin_) {
+  if (needsRebuild(scene)) {
     rebuild(scene);
   } else {
     // Only bodies with listed feature pairs are read before the next rebuild.
@@ -98,9 +102,11 @@ void Collider::broadPhase(const Scene& scene) {
   smallBodies_.clear();
   largeBodies_.clear();
   if (n < 2) return;
-  std::vector<double> radii(n);
+  std::vector<double>& radii = radii_;
+  radii.resize(n);
   for (int i = 0; i < n; ++i) radii[i] = scene.shapes[scene.bodies[i].shape].boundingRadius();
-  std::vector<double> sorted = radii;
+  std::vector<double>& sorted = sorted_;
+  sorted = radii;
   std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
   const double median = sorted[n / 2];
   for (int i = 0; i < n; ++i) (radii[i] > 8.0 * median ? largeBodies_ : smallBodies_).push_back(i);
@@ -135,7 +141,8 @@ void Collider::broadPhase(const Scene& scene) {
     }
     for (int c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
     cellBodies_.assign(smallBodies_.size(), 0);
-    std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+    std::vector<int>& fill = fill_;
+    fill.assign(cellStart_.begin(), cellStart_.end() - 1);
     for (int i : smallBodies_) cellBodies_[fill[cellOfBody_[i]]++] = i;
 
     for (int i : smallBodies_) {
@@ -147,7 +154,7 @@ void Collider::broadPhase(const Scene& scene) {
             const int c = (z * dims[1] + y) * dims[0] + x;
             for (int k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
               const int j = cellBodies_[k];
-              if (j <= i) continue;
+              if (j <= i || (scene.bodies[i].isFixed(kDofAll) && scene.bodies[j].isFixed(kDofAll))) continue;
               const double reach = radii[i] + radii[j] + skin_;
               if ((scene.bodies[j].position - p).squaredNorm() <= reach * reach) candidates_.emplace_back(i, j);
             }
@@ -160,7 +167,8 @@ void Collider::broadPhase(const Scene& scene) {
   for (int L : largeBodies_) {
     const Shape& sl = scene.shapes[scene.bodies[L].shape];
     for (int j = 0; j < n; ++j) {
-      if (j == L) continue;
+      // Two bodies that both move only as prescribed exert forces nobody integrates.
+      if (j == L || (scene.bodies[L].isFixed(kDofAll) && scene.bodies[j].isFixed(kDofAll))) continue;
       if (radii[j] > 8.0 * median && j < L) continue;  // large–large pair seen from j
       const Vec3& p = scene.bodies[j].position;
       double planeDistance = -std::numeric_limits<double>::infinity();
@@ -184,8 +192,13 @@ void Collider::rebuild(Scene& scene) {
   // Narrow phase, each thread on a contiguous block of candidates so that the
   // concatenated result is in candidate order whatever the thread count.
   const int threads = omp_get_max_threads();
-  std::vector<std::vector<FeaturePair>> pairsOf(threads);
-  std::vector<std::vector<Contact>> contactsOf(threads);
+  // Per-thread buffers are members: they keep their capacity across rebuilds.
+  pairsOf_.resize(threads);
+  contactsOf_.resize(threads);
+  for (auto& v : pairsOf_) v.clear();
+  for (auto& v : contactsOf_) v.clear();
+  auto& pairsOf = pairsOf_;
+  auto& contactsOf = contactsOf_;
   const long m = static_cast<long>(candidates_.size());
 #pragma omp parallel num_threads(threads)
   {
@@ -203,7 +216,9 @@ void Collider::rebuild(Scene& scene) {
       if (count > 0) cs.push_back({i, j, before, count});
     }
   }
-  ContactList fresh;
+  ContactList& fresh = fresh_;
+  fresh.contacts.clear();
+  fresh.pairs.clear();
   for (int t = 0; t < threads; ++t) {
     const int offset = static_cast<int>(fresh.pairs.size());
     for (auto c : contactsOf[t]) {
@@ -231,7 +246,7 @@ void Collider::rebuild(Scene& scene) {
       if (k < kEnd && old.pairs[k].key() == fresh.pairs[p].key()) fresh.pairs[p].shear = old.pairs[k].shear;
     }
   }
-  scene.contacts = std::move(fresh);
+  std::swap(scene.contacts, fresh);  // fresh_ keeps the old lists' capacity for next time
   bodiesInContact_.clear();
   for (const Contact& c : scene.contacts.contacts) {
     bodiesInContact_.push_back(c.body1);

@@ -12,6 +12,7 @@
 // stay listed are carried over a rebuild.
 #include "engines/Engine.hpp"
 #include "scene/Body.hpp"
+#include "scene/Contact.hpp"
 
 #include <utility>
 #include <vector>
@@ -32,10 +33,13 @@ class Collider : public Engine {
   // Body pairs that passed the broad phase at the last rebuild.
   const std::vector<std::pair<int, int>>& candidates() const { return candidates_; }
   void rebuild(Scene& scene);
+  // True when some body has moved far enough that the next run() rebuilds.
+  bool needsRebuild(const Scene& scene) const;
+  // Largest core-point displacement of any body since the last rebuild.
+  double maxDisplacementSinceRebuild(const Scene& scene) const;
 
  private:
   void broadPhase(const Scene& scene);
-  double maxDisplacementSinceRebuild(const Scene& scene) const;
 
   double skin_;
   bool autoSkin_ = false;
@@ -44,7 +48,12 @@ class Collider : public Engine {
   std::vector<Quat> refOrientation_;
   std::vector<std::pair<int, int>> candidates_;
   // Cell list buffers, kept between rebuilds to avoid reallocation.
-  std::vector<int> bodiesInContact_;  // geometry refreshed every step for these only
+  std::vector<int> bodiesInContact_;
+  std::vector<double> radii_, sorted_;
+  std::vector<int> fill_;
+  std::vector<std::vector<FeaturePair>> pairsOf_;
+  std::vector<std::vector<Contact>> contactsOf_;
+  ContactList fresh_;  // geometry refreshed every step for these only
   std::vector<int> cellOfBody_, cellStart_, cellBodies_, smallBodies_, largeBodies_;
 };
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace dsem {
 
@@ -38,6 +39,15 @@ double dampingRatioForRestitution(double e) {
   return 0.5 * (lo + hi);
 }
 
+double stabilityStiffness(const PairParameters& p) {
+  // Leapfrog with a velocity dashpot of ratio zeta is stable for
+  // omega dt <= 2 (sqrt(1 + zeta^2) - zeta) instead of 2: count the spring as
+  // stiffer by the square of that factor, so the integrator's undamped limit holds.
+  const double z = p.dampingRatio;
+  const double shrink = std::sqrt(1.0 + z * z) - z;
+  return std::max(p.kn, p.kt) / (shrink * shrink);
+}
+
 PairParameters ContactLaw::combine(const Material& a, const Material& b) {
   auto harmonic = [](double x, double y) { return x + y > 0 ? 2.0 * x * y / (x + y) : 0.0; };
   const double e = std::min(a.restitution, b.restitution);
@@ -51,7 +61,7 @@ void ContactLaw::prepare(Scene& scene) {
   for (int i = 0; i < materialCount_; ++i)
     for (int j = 0; j < materialCount_; ++j) table_[i * materialCount_ + j] = combine(scene.materials[i], scene.materials[j]);
   stiffest_.resize(table_.size());
-  for (std::size_t k = 0; k < table_.size(); ++k) stiffest_[k] = std::max(table_[k].kn, table_[k].kt);
+  for (std::size_t k = 0; k < table_.size(); ++k) stiffest_[k] = stabilityStiffness(table_[k]);
 }
 
 int faceToFaceTouchingPairs(const Shape& s) {
@@ -100,10 +110,7 @@ double ContactLaw::stiffnessBound(const Scene& scene) const {
   // the worst face-to-face contact any shape of the scene can make.
   double single = 0;
   for (const auto& a : scene.materials)
-    for (const auto& b : scene.materials) {
-      const PairParameters p = combine(a, b);
-      single = std::max({single, p.kn, p.kt});
-    }
+    for (const auto& b : scene.materials) single = std::max(single, stabilityStiffness(combine(a, b)));
   std::vector<double> perBody(scene.bodies.size(), 0.0);
   const WorldGeometry& g = scene.geometry;
   for (const Contact& c : scene.contacts.contacts) {
@@ -137,6 +144,7 @@ void ContactLaw::run(Scene& scene) {
   torque1_.resize(nc);
   torque2_.resize(nc);
   active_.resize(nc);
+  tooDeep_.resize(nc);
   const double dt = scene.clock.dt;
 
 #pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
@@ -163,6 +171,7 @@ void ContactLaw::run(Scene& scene) {
       if (closest[k].distance < reach && closest[k].distance > 0) ++touching;
     }
     Vec3 f2 = Vec3::Zero(), t1 = Vec3::Zero(), t2 = Vec3::Zero();
+    double deepest = 0;
     if (touching > 0) {
       const double invMassSum = b1.inverseMass() + b2.inverseMass();
       const double mEff = invMassSum > 0 ? 1.0 / invMassSum : 0.0;
@@ -175,6 +184,9 @@ void ContactLaw::run(Scene& scene) {
           fp.shear.setZero();  // the spring lives only while the features touch
           continue;
         }
+        // Past this the cores almost touch and the normal, taken between the
+        // closest core points, is about to flip: the contact would pull.
+        if (cp.distance < 0.5 * std::min(r1, r2)) deepest = std::max(deepest, delta / (r1 + r2));
         const Vec3 n = (cp.onSecond - cp.onFirst) / cp.distance;  // from body1 to body2
         // Contact point: middle of the overlap of the two swept spheres.
         const Vec3 point = cp.onFirst + (r1 - 0.5 * delta) * n;
@@ -201,12 +213,15 @@ void ContactLaw::run(Scene& scene) {
     torque1_[c] = t1;
     torque2_[c] = t2;
     active_[c] = touching;
+    tooDeep_[c] = deepest;
   }
 
   // Fixed-order reduction.
   long active = 0;
+  long deepContact = -1;
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
+    if (tooDeep_[c] > 0 && deepContact < 0) deepContact = c;
     const double k = active_[c] * stiffest_[scene.bodies[ct.body1].material * materialCount_ + scene.bodies[ct.body2].material];
     scene.stiffness[ct.body1] += k;
     scene.stiffness[ct.body2] += k;
@@ -217,6 +232,15 @@ void ContactLaw::run(Scene& scene) {
     active += active_[c];
   }
   activePairs_ = active;
+  if (deepContact >= 0) {
+    const Contact& ct = list.contacts[deepContact];
+    std::ostringstream msg;
+    msg << "bodies " << ct.body1 << " and " << ct.body2 << " interpenetrate at step " << scene.clock.step
+        << ": overlap " << tooDeep_[deepContact] << " of r1 + r2, their cores are closer than half a sweep radius"
+        << " and the contact would soon pull them together; the load is too high for Kn, or the impact too fast"
+        << " for the time step";
+    throw StabilityError(msg.str());
+  }
 }
 
 }  // namespace dsem

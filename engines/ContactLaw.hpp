@@ -16,6 +16,10 @@
 // materials (equal materials give exactly their own value), e and mu the smaller
 // of the two. This is the only place parameters are combined.
 //
+// A feature pair whose cores come closer than half the smaller sweep radius
+// stops the run with a StabilityError: beyond that the contact normal is about
+// to flip and the force would pull.
+//
 // Forces are computed per contact in parallel into per-contact slots, then added
 // to the bodies in contact order by one thread: the sum, and so the trajectory,
 // is bit-identical for any number of threads.
@@ -40,6 +44,10 @@ double dampingRatioForRestitution(double e);
 // face: how many springs one landing can switch on at once.
 int faceToFaceTouchingPairs(const Shape& shape);
 
+// Stiffness (N/m) one feature pair counts for in the time-step limit: the larger
+// of Kn and Kt, raised to account for the damping's narrowing of leapfrog's limit.
+double stabilityStiffness(const PairParameters& p);
+
 class ContactLaw : public Engine {
  public:
   std::string name() const override { return "ContactLaw"; }
@@ -59,6 +67,7 @@ class ContactLaw : public Engine {
   int materialCount_ = 0;
   std::vector<Vec3> force2_, torque1_, torque2_;  // per contact
   std::vector<int> active_;                       // per contact
+  std::vector<double> tooDeep_;                   // per contact: overlap ratio when too deep, else 0
   long activePairs_ = 0;
 };
 

@@ -47,7 +47,8 @@ TEST(Cli, BadInputIsOneClearErrorAndNonZeroExit) {
       {"demo --bodies -3", "--bodies must be in"},
       {"demo --bodies", "--bodies needs a value"},
       {"demo --time abc", "'abc' is not a number"},
-      {"demo --time -1", "--time must be > 0"},
+      {"demo --time -1", "--time must be in"},
+      {"demo --time 1e300", "--time must be in"},
       {"demo --threads 0", "--threads must be in"},
   };
   for (const auto& c : cases) {

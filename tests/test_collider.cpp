@@ -122,14 +122,21 @@ TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
   scene.addEngine<NewtonIntegrator>();
   scene.prepare();
   std::size_t maxContacts = 0;
-  // 3.6 ms of simulated time, compared with brute force 60 times.
-  const int steps = static_cast<int>(3.6e-3 / scene.clock.dt), every = steps / 60;
+  long seenRebuilds = collider.rebuildCount(), staleChecks = 0;
+  bool staleCheckedThisInterval = false;
+  // 3.6 ms of simulated time, compared with brute force 30 times at regular
+  // intervals and once per rebuild interval when the list is most stale.
+  const int steps = static_cast<int>(3.6e-3 / scene.clock.dt), every = steps / 30;
   for (int s = 0; s <= steps; ++s) {
-    if (s % every == 0) {
-      // The collider has refreshed geometry at the start of the step that produced
-      // the current list; compare at the same configuration: after the collider runs.
-      scene.engines[0]->run(scene);
-      collider.run(scene);
+    // Compare at the same configuration the contact law sees: after the collider ran.
+    scene.engines[0]->run(scene);
+    collider.run(scene);
+    if (collider.rebuildCount() != seenRebuilds) seenRebuilds = collider.rebuildCount(), staleCheckedThisInterval = false;
+    // Besides regular samples, once per rebuild interval when the list is most
+    // stale: bodies have used up 90 % of the half skin the rebuild rule allows.
+    const bool stale = !staleCheckedThisInterval && collider.maxDisplacementSinceRebuild(scene) > 0.45 * collider.skin();
+    if (s % every == 0 || stale) {
+      if (stale) staleCheckedThisInterval = true, ++staleChecks;
       const auto expected = bruteForceContacts(scene);
       const auto listed = colliderContacts(scene);
       ASSERT_EQ(listed, expected) << "at step " << s;
@@ -139,8 +146,10 @@ TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
   }
   EXPECT_GT(maxContacts, 200u);                 // the packing really is in contact
   EXPECT_GT(collider.rebuildCount(), 3);        // the Verlet list was rebuilt
+  EXPECT_GT(staleChecks, collider.rebuildCount() / 2);  // and checked when stalest
   EXPECT_LT(collider.rebuildCount(), steps / 2);  // ...but not every step
-  std::cout << "dt " << scene.clock.dt << ", max touching feature pairs " << maxContacts << ", rebuilds " << collider.rebuildCount() << "\n";
+  std::cout << "[ figures  ] " << steps << " steps, " << staleChecks << " checks at >= 90 % of the skin budget, dt "
+            << scene.clock.dt << ", max touching feature pairs " << maxContacts << ", rebuilds " << collider.rebuildCount() << "\n";
 }
 
 }  // namespace
