@@ -16,8 +16,12 @@ enum class BreakMode : std::uint8_t { ModeI = 1, ModeII = 2 };  // tensile, shea
 struct Bond {
   int body1 = -1, body2 = -1;
   int face1 = -1, face2 = -1;  // face indices in each body's shape
-  Vec3 anchor1 = Vec3::Zero();  // bond point (midpoint of the face centroids at creation), body1 frame
-  Vec3 anchor2 = Vec3::Zero();  // the same material point, body2 frame
+  // Material points on the two faces, in their bodies' frames: the bond point V
+  // (midpoint of the face centroids at creation) projected onto each face,
+  // V -/+ (L0/2) n, so that D = p2 - p1 = L0 n and both strains start at zero
+  // (as MechSys does). The bond force acts at (p1 + p2) / 2.
+  Vec3 anchor1 = Vec3::Zero();
+  Vec3 anchor2 = Vec3::Zero();
   Vec3 normal1 = Vec3::Zero();  // outward normal of face1, body1 frame
   Vec3 normal2 = Vec3::Zero();  // outward normal of face2, body2 frame
   double area = 0;    // A = (A1 + A2) / 2, m^2

@@ -1,0 +1,96 @@
+#include "engines/BondStrainUpdater.hpp"
+
+#include "scene/Parallel.hpp"
+#include "scene/Scene.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace dsem {
+
+void BondStrainUpdater::validate() const {
+  if (!(normalModulus > 0)) throw std::invalid_argument("BondStrainUpdater: normalModulus (Bn) must be > 0 Pa");
+  if (!(tangentialModulus > 0))
+    throw std::invalid_argument("BondStrainUpdater: tangentialModulus (Bt) must be > 0 Pa");
+}
+
+void BondStrainUpdater::prepare(Scene& scene) {
+  validate();
+  const int nb = static_cast<int>(scene.bodies.size());
+  const auto& bonds = scene.bonds.bonds;
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    const Bond& b = bonds[k];
+    if (b.body1 < 0 || b.body1 >= nb || b.body2 < 0 || b.body2 >= nb || b.body1 == b.body2)
+      throw std::invalid_argument("BondStrainUpdater: bond " + std::to_string(k) + " joins no valid body pair");
+    if (!(b.area > 0) || !(b.length > 0))
+      throw std::invalid_argument("BondStrainUpdater: bond " + std::to_string(k) + " needs area > 0 and length > 0");
+  }
+  force1_.resize(bonds.size());
+  torque1_.resize(bonds.size());
+  torque2_.resize(bonds.size());
+}
+
+double BondStrainUpdater::stiffnessBound(const Scene& scene) const {
+  const double modulus = std::max(normalModulus, tangentialModulus);
+  std::vector<double> perBody(scene.bodies.size(), 0.0);
+  for (const Bond& b : scene.bonds.bonds) {
+    if (b.broken) continue;
+    const double k = modulus * b.area / b.length;
+    perBody[b.body1] += k;
+    perBody[b.body2] += k;
+  }
+  double k = 0;
+  for (double v : perBody) k = std::max(k, v);
+  return k;
+}
+
+void BondStrainUpdater::run(Scene& scene) {
+  std::vector<Bond>& bonds = scene.bonds.bonds;
+  const long nb = static_cast<long>(bonds.size());
+  // No-ops unless bonds were added since prepare(): the buffers only grow.
+  force1_.resize(nb);
+  torque1_.resize(nb);
+  torque2_.resize(nb);
+  const double bn = normalModulus, bt = tangentialModulus;
+
+  // Bonds are interactions like contacts: the same fork threshold applies.
+#pragma omp parallel for schedule(static) if (nb >= parallelThresholds.contacts)
+  for (long k = 0; k < nb; ++k) {
+    Bond& bd = bonds[k];
+    if (bd.broken) continue;
+    const Body& b1 = scene.bodies[bd.body1];
+    const Body& b2 = scene.bodies[bd.body2];
+    const Vec3 n = (b1.orientation * bd.normal1 - b2.orientation * bd.normal2).normalized();
+    const Vec3 p1 = b1.position + b1.orientation * bd.anchor1;
+    const Vec3 p2 = b2.position + b2.orientation * bd.anchor2;
+    const Vec3 D = p2 - p1;
+    const double L0 = bd.length, A = bd.area;
+    const double dn = D.dot(n);
+    const Vec3 td = D - dn * n;
+    const double epsN = (dn - L0) / L0;
+    bd.strainNormal = epsN;
+    bd.strainTangential = td.norm() / L0;
+    const Vec3 f1 = (bn * A * std::max(epsN, 0.0)) * n + (bt * A / L0) * td;
+    const Vec3 x = 0.5 * (p1 + p2);
+    force1_[k] = f1;
+    torque1_[k] = (x - b1.position).cross(f1);
+    torque2_[k] = -(x - b2.position).cross(f1);
+  }
+
+  // Fixed-order reduction.
+  const double modulus = std::max(bn, bt);
+  for (long k = 0; k < nb; ++k) {
+    const Bond& bd = bonds[k];
+    if (bd.broken) continue;
+    const double stiff = modulus * bd.area / bd.length;
+    scene.stiffness[bd.body1] += stiff;
+    scene.stiffness[bd.body2] += stiff;
+    scene.force[bd.body1] += force1_[k];
+    scene.force[bd.body2] -= force1_[k];
+    scene.torque[bd.body1] += torque1_[k];
+    scene.torque[bd.body2] += torque2_[k];
+  }
+}
+
+}  // namespace dsem

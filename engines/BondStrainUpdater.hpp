@@ -1,0 +1,47 @@
+#pragma once
+// Bond strains and bond forces (DESIGN.md section 4; paper section on the DSEM
+// cohesive model). For every intact bond, from the bodies' present state:
+//   p1, p2  the anchors (BondFactory.hpp) in world; at rest p2 - p1 = L0 n
+//   n       = (n1 - n2) / |n1 - n2|, world face normals: from body1 towards body2
+//   D       = p2 - p1
+//   eps_n   = (D . n - L0) / L0          tension positive, stored signed
+//   t_d     = D - (D . n) n,  eps_t = |t_d| / L0
+//   F       = Bn A max(eps_n, 0) n + Bt A t_d / L0   on body1, -F on body2,
+// applied at (p1 + p2) / 2 with torques about each body's centre.
+//
+// Signs: a stretched bond has D . n > L0, so F on body1 points along +n, towards
+// body2, and body2 gets -F, towards body1: the bond pulls the pair together. A
+// sheared bond has t_d along the displacement of body2's anchor relative to
+// body1's; body1 is pulled along t_d and body2 back against it, which resists
+// the shear. The normal part is clamped at zero in compression: as in MechSys,
+// compression is carried by the contact law between the faces, and a bond that
+// pushed as well would count that stiffness twice. eps_n itself stays signed
+// for the failure criterion (FailureChecker).
+//
+// Bond forces go into per-bond slots in parallel, then one thread adds them to
+// the bodies in bond order: the same bits for any thread count.
+#include "engines/Engine.hpp"
+#include "scene/Body.hpp"
+
+#include <vector>
+
+namespace dsem {
+
+class BondStrainUpdater : public Engine {
+ public:
+  std::string name() const override { return "BondStrainUpdater"; }
+  void prepare(Scene& scene) override;
+  void run(Scene& scene) override;
+  // Per body, the sum over its intact bonds of max(Bn, Bt) A / L0: a bond is a
+  // normal and a tangential spring on the same pair, the stiffer one sets the step.
+  double stiffnessBound(const Scene& scene) const override;
+
+  double normalModulus = 50e9;      // Bn, Pa (paper Table 4)
+  double tangentialModulus = 10e9;  // Bt, Pa
+
+ private:
+  void validate() const;
+  std::vector<Vec3> force1_, torque1_, torque2_;  // per bond; force on body1
+};
+
+}  // namespace dsem

@@ -1,0 +1,49 @@
+#include "engines/FailureChecker.hpp"
+
+#include "engines/BondStrainUpdater.hpp"
+#include "scene/Scene.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace dsem {
+
+bool FailureChecker::exceeds(double epsN, double epsT) const {
+  if (criterion == FailureCriterion::Quadratic) return epsN * epsN + epsT * epsT > strainThreshold * strainThreshold;
+  return std::abs(epsN) + std::abs(epsT) > strainThreshold;
+}
+
+void FailureChecker::prepare(Scene& scene) {
+  if (!(strainThreshold > 0)) throw std::invalid_argument("FailureChecker: strainThreshold (eps_th) must be > 0");
+  // Strains are only as fresh as the last BondStrainUpdater run: before it in
+  // the list, this engine would judge the previous step's state.
+  int self = -1, updater = -1;
+  for (int k = 0; k < static_cast<int>(scene.engines.size()); ++k) {
+    if (scene.engines[k].get() == this) self = k;
+    if (updater < 0 && dynamic_cast<const BondStrainUpdater*>(scene.engines[k].get())) updater = k;
+  }
+  if (self >= 0 && (updater < 0 || updater > self))
+    throw std::invalid_argument("FailureChecker reads the bond strains: put a BondStrainUpdater before it in the engine list");
+}
+
+void FailureChecker::run(Scene& scene) {
+  auto& bonds = scene.bonds.bonds;
+  for (int k = 0; k < static_cast<int>(bonds.size()); ++k) {
+    Bond& b = bonds[k];
+    if (b.broken || !exceeds(b.strainNormal, b.strainTangential)) continue;
+    b.broken = true;
+    const Body& b1 = scene.bodies[b.body1];
+    const Body& b2 = scene.bodies[b.body2];
+    BondBreak br;
+    br.step = scene.clock.step;
+    br.time = scene.clock.time;
+    br.bond = k;
+    br.position = 0.5 * ((b1.position + b1.orientation * b.anchor1) + (b2.position + b2.orientation * b.anchor2));
+    br.strainNormal = b.strainNormal;
+    br.strainTangential = b.strainTangential;
+    br.mode = b.strainNormal > b.strainTangential ? BreakMode::ModeI : BreakMode::ModeII;
+    scene.bonds.breaks.push_back(br);
+  }
+}
+
+}  // namespace dsem
