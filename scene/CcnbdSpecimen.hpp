@@ -1,0 +1,52 @@
+#pragma once
+// The CCNBD specimen (DESIGN.md section 6): the disc mesh extruded by B, each
+// prism eroded by the sweep radius r (one body, one shape per triangle), and a
+// bond across every shared face. Adds bodies, shapes, one material and bonds to
+// the scene; no engines, no platens: the caller adds those.
+#include "scene/Body.hpp"
+#include "scene/DiscMesh.hpp"
+
+#include <array>
+#include <vector>
+
+namespace dsem {
+
+class Scene;
+
+struct SpecimenOptions {
+  DiscGeometry geometry;
+  DiscMeshOptions mesh;
+  // r, m. 0.05 mm: about 3 % of the cell edge at 3,164 cells (1.6 mm) and 1/6 of
+  // the smallest cell inradius there (about 0.31 mm), so the rounded edges cost
+  // about 0.46 % of the volume and each bonded face keeps 85-90 % of its area
+  // (the eroded face is len (1 - r / rho) by B - 2r).
+  // It must be at most half the smallest inradius of the mesh and a quarter of B
+  // (checked): past that the erosion takes more than half of some bonded face.
+  // Note that r is not only geometry: the bond length is L0 = 2r, so the bond
+  // stiffness Bn A / L0 scales with 1 / r.
+  double sweepRadius = 5e-5;
+  Material material;
+};
+
+struct Specimen {
+  TriangleMesh mesh;                // the 2D mesh the particles come from, disc frame
+  std::vector<int> particleBodies;  // body of triangle i (one shape each, same index order)
+  int material = -1;
+  int firstBond = 0;  // the specimen's bonds are scene.bonds.bonds[firstBond, firstBond + bondCount)
+  int bondCount = 0;  // one per interior mesh edge
+  double minInradius = 0;  // smallest triangle inradius of the mesh, m
+  double volume = 0;       // sum of the particles' volumes, m^3
+  // CMOD gauge (notched specimens): on each notch face (index 0: the +normal side,
+  // 1: the -normal side, normal from notchFrame()), the body whose notch-side edge
+  // is nearest the notch centre, and the point of that face at the centre
+  // (+-w/2 along the notch normal, z = 0) in world coordinates at build time.
+  // The point is a material point of that body; CMOD = (u0 - u1) . normal.
+  std::array<int, 2> notchBodies{-1, -1};
+  std::array<Vec3, 2> notchPoints{Vec3::Zero(), Vec3::Zero()};
+};
+
+// Throws std::invalid_argument (message naming the input) for bad geometry, mesh
+// options, sweep radius or material; the scene is unchanged when it throws.
+Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& options);
+
+}  // namespace dsem

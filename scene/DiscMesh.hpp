@@ -1,0 +1,71 @@
+#pragma once
+// 2D mesh of a notched Brazilian disc (DESIGN.md section 6): a constrained
+// Delaunay triangulation of the disc minus a straight through notch, refined to
+// about a target number of cells. The CCNBD specimen builder extrudes each
+// triangle into a prism. CGAL stays inside DiscMesh.cpp: this header is light.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace dsem {
+
+// Frame: origin at the disc centre, y = loading axis, z = thickness (the 2D mesh
+// lies in the x-y plane). SI units.
+struct DiscGeometry {
+  double diameter = 0.075;   // D, m
+  double thickness = 0.030;  // B, m (used by the specimen builder, validated here)
+  // The notch is a rectangular slot (flat ends, no rounding) of width w and
+  // length 2a centred at the origin: area 2 a w exactly.
+  double notchWidth = 0.0015;                  // w, m
+  double notchHalfLength = 0.65 * 0.075 / 2;   // a, m (a/R = 0.65, the ISRM face length)
+  // beta: angle from the loading axis (+y) to the notch's long axis, counter-
+  // clockwise about +z. beta = 0: notch parallel to the load (pure mode I).
+  double notchAngleDeg = 0;
+};
+
+struct DiscMeshOptions {
+  int targetCells = 3164;  // triangles; the result lands within +-3 % (the paper has 3,164)
+  // Seeds the random interior points (see meshDisc): the same seed gives the same
+  // mesh bit for bit, another seed another realisation of the same density.
+  std::uint64_t seed = 1;
+  bool notch = true;  // false: the plain disc (a Brazilian disc)
+};
+
+struct TriangleMesh {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<std::array<int, 3>> triangles;         // counter-clockwise
+  std::vector<std::array<int, 2>> neighbourPairs;    // triangle indices sharing an edge, first < second
+  // The domain that was meshed: the rim is the regular polygon of this many
+  // segments inscribed in the circle of diameter D (one vertex at polar angle
+  // 90 deg + beta), so the meshed area is (n/2) R^2 sin(2 pi / n) - 2 a w.
+  int rimSegments = 0;
+  double spacing = 0;  // m: the point spacing the target count led to (about one cell edge)
+};
+
+// Unit vectors of the notch: `axis` along its length, `normal` across it (the
+// CMOD direction), normal = axis rotated by -90 deg, so beta = 0 gives axis = +y,
+// normal = +x.
+struct NotchFrame {
+  Eigen::Vector2d axis, normal;
+};
+NotchFrame notchFrame(const DiscGeometry& g);
+
+// Throws std::invalid_argument with a message naming the bad input.
+void validateDiscInputs(const DiscGeometry& g, const DiscMeshOptions& o);
+
+// The mesh. Method: random points (dart throwing, minimum spacing s, drawn from
+// `seed`) inside the domain, whose rim polygon and notch sides are split at the
+// nominal cell size h = sqrt(2 A / N); a constrained Delaunay triangulation of
+// all of them (CGAL), refined by CGAL's Delaunay mesher with the shape bound
+// 0.125 (smallest angle >= 20.7 deg) and the edge size bound 1.6 s, the slot
+// marked as a hole by a seed point at its centre. s is iterated (secant on
+// N ~ 1/s^2) until the triangle count is within 3 % of the target; on small
+// meshes, where the count moves in steps, further dart realisations derived from
+// the seed are tried. Deterministic: the seed alone decides the points. The mesh
+// is built in the notch's own frame and rotated by beta at the end, so meshes
+// that differ only in beta are rotations of each other (same triangles, same
+// bonds): comparing angles compares the same realisation.
+TriangleMesh meshDisc(const DiscGeometry& g, const DiscMeshOptions& o);
+
+}  // namespace dsem
