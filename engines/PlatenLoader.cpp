@@ -1,0 +1,117 @@
+#include "engines/PlatenLoader.hpp"
+
+#include "engines/BondStrainUpdater.hpp"
+#include "engines/ContactLaw.hpp"
+#include "engines/NewtonIntegrator.hpp"
+#include "scene/Scene.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace dsem {
+namespace {
+
+[[noreturn]] void bad(const std::string& what, double value, const std::string& must) {
+  std::ostringstream msg;
+  msg << "PlatenLoader: " << what << " = " << value << " " << must;
+  throw std::invalid_argument(msg.str());
+}
+
+}  // namespace
+
+void PlatenLoader::prepare(Scene& scene) {
+  // `!(x > 0)` rather than `x <= 0` so that NaN is refused too.
+  if (!(strainRate > 0) || !std::isfinite(strainRate)) bad("strainRate", strainRate, "must be finite and > 0 (1/s)");
+  if (!(specimenHeight > 0) || !std::isfinite(specimenHeight))
+    bad("specimenHeight", specimenHeight, "must be finite and > 0 (m)");
+  if (!(failureDropFraction > 0 && failureDropFraction < 1))
+    bad("failureDropFraction", failureDropFraction, "must be in (0, 1)");
+  if (!(minimumPeak >= 0) || !std::isfinite(minimumPeak)) bad("minimumPeak", minimumPeak, "must be finite and >= 0 (N)");
+  if (!(targetLoad >= 0) || !std::isfinite(targetLoad)) bad("targetLoad", targetLoad, "must be finite and >= 0 (N, 0 = none)");
+
+  const int n = static_cast<int>(scene.bodies.size());
+  for (const auto& [label, index] : {std::pair<const char*, int>{"topPlaten", topPlaten}, {"bottomPlaten", bottomPlaten}}) {
+    if (index < 0 || index >= n)
+      bad(label, index, "is not a body index (the scene has " + std::to_string(n) + " bodies)");
+    // A partly free platen would be pushed around by the specimen and the
+    // prescribed closing would no longer hold.
+    if (scene.bodies[index].fixedDofs != kDofAll)
+      bad(label, index, "must have all its degrees of freedom fixed (fixedDofs = kDofAll)");
+  }
+  if (topPlaten == bottomPlaten) bad("topPlaten", topPlaten, "must differ from bottomPlaten");
+  if (!(scene.bodies[topPlaten].position.y() > scene.bodies[bottomPlaten].position.y()))
+    bad("topPlaten", topPlaten, "must lie above (+y of) bottomPlaten, or the platens would move apart");
+
+  int self = -1;
+  for (int k = 0; k < static_cast<int>(scene.engines.size()); ++k)
+    if (scene.engines[k].get() == this) self = k;
+  if (self >= 0) {
+    for (int k = 0; k < static_cast<int>(scene.engines.size()); ++k) {
+      const Engine* e = scene.engines[k].get();
+      const bool force = dynamic_cast<const ContactLaw*>(e) || dynamic_cast<const BondStrainUpdater*>(e);
+      if (force && k > self)
+        throw std::invalid_argument("PlatenLoader reads this step's forces: put " + e->name() + " before it");
+      if (dynamic_cast<const NewtonIntegrator*>(e) && k < self)
+        throw std::invalid_argument("PlatenLoader must run before the NewtonIntegrator, or load and displacement "
+                                    "would belong to different steps");
+    }
+  }
+
+  if (!referenceSet_) {
+    topY0_ = scene.bodies[topPlaten].position.y();
+    bottomY0_ = scene.bodies[bottomPlaten].position.y();
+    referenceSet_ = true;
+  }
+  if (finished_) {
+    halt(scene);
+    return;
+  }
+  const double half = 0.5 * closingSpeed();
+  Body& top = scene.bodies[topPlaten];
+  Body& bottom = scene.bodies[bottomPlaten];
+  top.prescribedVelocity = Vec3(0, -half, 0);
+  bottom.prescribedVelocity = Vec3(0, half, 0);
+  top.prescribedAngularVelocity.setZero();
+  bottom.prescribedAngularVelocity.setZero();
+  // The integrator copies prescribed velocities into the velocities; setting them
+  // here too makes the state consistent before the first step.
+  top.velocity = top.prescribedVelocity;
+  bottom.velocity = bottom.prescribedVelocity;
+}
+
+void PlatenLoader::halt(Scene& scene) const {
+  for (int i : {topPlaten, bottomPlaten}) {
+    scene.bodies[i].prescribedVelocity.setZero();
+    scene.bodies[i].velocity.setZero();
+  }
+}
+
+void PlatenLoader::run(Scene& scene) {
+  loadTop_ = scene.force[topPlaten].y();
+  loadBottom_ = -scene.force[bottomPlaten].y();
+  load_ = 0.5 * (loadTop_ + loadBottom_);
+  displacement_ = (topY0_ - scene.bodies[topPlaten].position.y()) + (scene.bodies[bottomPlaten].position.y() - bottomY0_);
+  if (finished_) return;  // the reason and the peak stay as they were at the stop
+
+  if (load_ > peak_) peak_ = load_;
+  std::string reason;
+  if (targetLoad > 0 && load_ >= targetLoad) {
+    reason = "target load reached";
+  } else if (peak_ > minimumPeak && load_ < failureDropFraction * peak_) {
+    std::ostringstream msg;
+    // Whole newtons for kN-size peaks (the CCNBD case), a few digits for small ones.
+    msg << "failure: load fell below " << failureDropFraction * 100 << "% of peak " << std::fixed
+        << std::setprecision(peak_ >= 100 ? 0 : 2) << peak_ << " N";
+    reason = msg.str();
+  }
+  if (!reason.empty()) {
+    finished_ = true;
+    reason_ = std::move(reason);
+    finishStep_ = scene.clock.step;
+    halt(scene);
+  }
+}
+
+}  // namespace dsem
