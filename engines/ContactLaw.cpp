@@ -132,7 +132,8 @@ double ContactLaw::stiffnessBound(const Scene& scene) const {
       floorPairs = std::max(floorPairs, faceToFaceTouchingPairs(scene.shapes[b.shape]));
     }
   double k = floorPairs * single;
-  for (double v : perBody) k = std::max(k, v);
+  for (std::size_t i = 0; i < perBody.size(); ++i)
+    if (!scene.bodies[i].isFixed(kDofAll)) k = std::max(k, perBody[i]);
   return k;
 }
 
