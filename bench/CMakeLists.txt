@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE dsem_core benchmark::benchmark)
+add_executable(bench_ccnbd_step bench_ccnbd_step.cpp)
+target_link_libraries(bench_ccnbd_step PRIVATE dsem_core benchmark::benchmark)

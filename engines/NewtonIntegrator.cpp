@@ -46,12 +46,25 @@ inline Quat rotationQuaternion(const Vec3& rotation) {
 
 }  // namespace
 
-double inverseMassAtSurface(const Scene& scene, const Body& b) {
-  const double R = scene.shapes[b.shape].boundingRadius();
-  return 1.0 / b.mass + R * R / b.inertia.minCoeff();
+double inverseMassAtSurface(const Scene& scene, const Body& b, bool planar) {
+  const Shape& s = scene.shapes[b.shape];
+  if (!planar) {
+    const double R = s.boundingRadius();
+    return 1.0 / b.mass + R * R / b.inertia.minCoeff();
+  }
+  // Planar: only the rotation about z is free, so the lever is the in-plane
+  // radius and the inertia the world I_zz (both invariant under z-rotations).
+  const Eigen::Matrix3d R = b.orientation.toRotationMatrix();
+  double rxy = 0;
+  for (const auto& v : s.vertices) rxy = std::max(rxy, (R * v).head<2>().norm());
+  rxy += s.sweepRadius;
+  const double izz = (R * b.inertia.asDiagonal() * R.transpose())(2, 2);
+  return 1.0 / b.mass + rxy * rxy / izz;
 }
 
 CriticalTimeStep criticalTimeStep(const Scene& scene) {
+  const NewtonIntegrator* newton = scene.findEngine<NewtonIntegrator>();
+  const bool planar = newton && newton->planar;
   CriticalTimeStep c;
   for (const auto& e : scene.engines) c.stiffness = std::max(c.stiffness, e->stiffnessBound(scene));
   c.dt = std::numeric_limits<double>::infinity();
@@ -59,7 +72,7 @@ CriticalTimeStep criticalTimeStep(const Scene& scene) {
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const Body& b = scene.bodies[i];
     if (b.isFixed(kDofAll)) continue;
-    const double dt = std::sqrt(2.0 / (c.stiffness * inverseMassAtSurface(scene, b)));
+    const double dt = std::sqrt(2.0 / (c.stiffness * inverseMassAtSurface(scene, b, planar)));
     if (dt < c.dt) c.dt = dt, c.body = static_cast<int>(i);
   }
   return c;
@@ -73,7 +86,7 @@ void NewtonIntegrator::prepare(Scene& scene) {
   critical_ = criticalTimeStep(scene);
   inverseMass_.resize(scene.bodies.size());
   for (std::size_t i = 0; i < scene.bodies.size(); ++i)
-    inverseMass_[i] = scene.bodies[i].isFixed(kDofAll) ? 0.0 : inverseMassAtSurface(scene, scene.bodies[i]);
+    inverseMass_[i] = scene.bodies[i].isFixed(kDofAll) ? 0.0 : inverseMassAtSurface(scene, scene.bodies[i], planar);
   if (scene.clock.dt <= 0 || autoDt_) {
     autoDt_ = true;
     if (!std::isfinite(critical_.dt))

@@ -12,7 +12,8 @@
 // Time step: the stability limit of a body carrying total interaction stiffness K is
 //   dt_crit = sqrt(2 / (K w)),  w = 1/m + R^2 / I_min,
 // w being its inverse mass at its bounding radius R (translation and rotation
-// together). By Gershgorin's theorem no mode of the linearised system is faster,
+// together; in planar mode R is the in-plane radius and I_min the world I_zz,
+// which for a long extruded prism allows a far larger step). By Gershgorin's theorem no mode of the linearised system is faster,
 // so dt below it is stable; for two equal masses on one spring it is the exact
 // leapfrog limit. At prepare() K is the largest stiffnessBound() of the engines
 // (for contacts: the stiffest body of the present network, at least a few springs):
@@ -33,7 +34,9 @@ struct CriticalTimeStep {
   int body = -1;         // the limiting body
 };
 CriticalTimeStep criticalTimeStep(const Scene& scene);
-double inverseMassAtSurface(const Scene& scene, const Body& body);
+// w = 1/m + R^2 / I at the body's bounding radius; in planar mode the in-plane
+// radius and the world I_zz, since only the rotation about z moves.
+double inverseMassAtSurface(const Scene& scene, const Body& body, bool planar);
 
 class NewtonIntegrator : public Engine {
  public:
