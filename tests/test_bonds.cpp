@@ -17,6 +17,7 @@
 #include "scene/Parallel.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
+#include "tests/TestThreads.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -564,19 +565,7 @@ TEST(FailureChecker, SimultaneousBreaksInBondOrder) {
 
 // ---------------------------------------------------------------- BondDeterminism
 
-struct ThreadCount {
-  int saved = omp_get_max_threads(), savedDynamic = omp_get_dynamic();
-  explicit ThreadCount(int n) {
-    omp_set_dynamic(0);
-    omp_set_num_threads(n);
-  }
-  ~ThreadCount() {
-    omp_set_num_threads(saved);
-    omp_set_dynamic(savedDynamic);
-  }
-  ThreadCount(const ThreadCount&) = delete;
-  ThreadCount& operator=(const ThreadCount&) = delete;
-};
+using ThreadCount = testing::ScopedThreads;
 
 // 9 x 9 x 9 sphero-cubes bonded to their +x, +y, +z neighbours (3 * 8 * 81 =
 // 1944 bonds), then each moved by up to 1 um and turned by up to 1 mrad at random,
@@ -584,9 +573,7 @@ struct ThreadCount {
 // bond forces. Returns forces, torques, stiffnesses and strains as raw doubles.
 std::vector<double> gridBondForces(int threads, int* threadsSeen) {
   const ThreadCount tc(threads);
-  const ParallelThresholds savedThresholds = parallelThresholds;
-  parallelThresholds.bodies = 0;
-  parallelThresholds.contacts = 0;
+  const testing::ScopedForceParallel forceParallel;
 #pragma omp parallel
   {
 #pragma omp single
@@ -617,7 +604,6 @@ std::vector<double> gridBondForces(int threads, int* threadsSeen) {
   }
   BondStrainUpdater bsu;
   evaluate(scene, bsu);
-  parallelThresholds = savedThresholds;
   std::vector<double> out;
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     out.insert(out.end(), scene.force[i].data(), scene.force[i].data() + 3);

@@ -7,6 +7,7 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "scene/DemoScenes.hpp"
 #include "scene/Parallel.hpp"
+#include "tests/TestThreads.hpp"
 #include "scene/Scene.hpp"
 
 #include <gtest/gtest.h>
@@ -24,33 +25,8 @@
 namespace dsem {
 namespace {
 
-struct ScopedThreads {
-  int saved = omp_get_max_threads();
-  int savedDynamic = omp_get_dynamic();
-  explicit ScopedThreads(int n) {
-    omp_set_dynamic(0);
-    omp_set_num_threads(n);
-  }
-  ~ScopedThreads() {
-    omp_set_num_threads(saved);
-    omp_set_dynamic(savedDynamic);
-  }
-  ScopedThreads(const ScopedThreads&) = delete;
-  ScopedThreads& operator=(const ScopedThreads&) = delete;
-};
-
-// Forces every parallel loop onto its parallel path (the library runs small loops
-// serially below size thresholds), so that 2 threads really split these scenes.
-struct ScopedForceParallel {
-  ParallelThresholds saved = parallelThresholds;
-  ScopedForceParallel() {
-    parallelThresholds.bodies = 0;
-    parallelThresholds.contacts = 0;
-  }
-  ~ScopedForceParallel() { parallelThresholds = saved; }
-  ScopedForceParallel(const ScopedForceParallel&) = delete;
-  ScopedForceParallel& operator=(const ScopedForceParallel&) = delete;
-};
+using testing::ScopedForceParallel;
+using testing::ScopedThreads;
 
 int threadsInParallelRegion() {
   int n = 0;
