@@ -1,0 +1,190 @@
+#include "io/RunOutput.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+namespace dsem {
+namespace {
+
+std::runtime_error ioError(const std::string& what, const std::string& path, int err) {
+  return std::runtime_error(what + " '" + path + "': " + std::strerror(err));
+}
+
+// %.17g: the shortest printf precision that round-trips every double.
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+void requireFinite(double v, const char* column, const std::string& where) {
+  if (!std::isfinite(v))
+    throw std::runtime_error(where + ": column '" + column + "' is " + num(v) +
+                             " (non-finite values are never written)");
+}
+
+// Rename tmp over path; std::filesystem::rename replaces an existing file
+// atomically on POSIX, so readers see the old file or the new, never a mix.
+void commit(const std::string& tmp, const std::string& path) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec)
+    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+}
+
+// Whole-file writes: the content is built (and validated) in memory first, so
+// nothing touches the disk unless the data is good.
+void writeAtomically(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "w");
+  if (!f) throw ioError("cannot open", tmp, errno);
+  const bool wrote = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  const int writeErr = errno;
+  if (std::fclose(f) != 0 || !wrote) {
+    const int err = wrote ? errno : writeErr;
+    std::remove(tmp.c_str());  // a truncated whole-file write is of no use to anyone
+    throw ioError("cannot write", tmp, err);
+  }
+  commit(tmp, path);
+}
+
+}  // namespace
+
+HistoryWriter::HistoryWriter(const std::string& dir, int flushEvery)
+    : path_((std::filesystem::path(dir) / "history.csv").string()),
+      tmpPath_(path_ + ".tmp"),
+      flushEvery_(flushEvery) {
+  if (flushEvery < 1) throw std::runtime_error("HistoryWriter: flushEvery must be >= 1");
+  file_ = std::fopen(tmpPath_.c_str(), "w");
+  if (!file_) throw ioError("cannot open", tmpPath_, errno);
+  if (std::fprintf(file_, "%s\n", kHistoryHeader) < 0) {
+    const int err = errno;
+    std::fclose(file_);
+    file_ = nullptr;
+    throw ioError("cannot write", tmpPath_, err);
+  }
+}
+
+HistoryWriter::~HistoryWriter() {
+  // No rename here: reaching the destructor without close() means the run
+  // failed, and the old history.csv must survive. Keep the .tmp readable.
+  if (file_) std::fclose(file_);
+}
+
+void HistoryWriter::append(const HistoryRow& r) {
+  if (closed_) throw std::runtime_error("HistoryWriter: append after close of '" + path_ + "'");
+  const std::string where = "history row at step " + std::to_string(r.step);
+  // Check every column before writing any, so a refused row leaves no partial line.
+  requireFinite(r.time_s, "time_s", where);
+  requireFinite(r.platen_disp_m, "platen_disp_m", where);
+  requireFinite(r.load_N, "load_N", where);
+  requireFinite(r.load_top_N, "load_top_N", where);
+  requireFinite(r.load_bottom_N, "load_bottom_N", where);
+  requireFinite(r.cmod_m, "cmod_m", where);
+  requireFinite(r.kinetic_J, "kinetic_J", where);
+  if (std::fprintf(file_, "%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%ld,%.17g\n", r.step,
+                   r.time_s, r.platen_disp_m, r.load_N, r.load_top_N, r.load_bottom_N, r.cmod_m,
+                   r.broken_mode1, r.broken_mode2, r.kinetic_J) < 0)
+    throw ioError("cannot write", tmpPath_, errno);
+  if (++rows_ % flushEvery_ == 0) flush();
+}
+
+void HistoryWriter::flush() {
+  if (std::fflush(file_) != 0) throw ioError("cannot write", tmpPath_, errno);
+}
+
+void HistoryWriter::close() {
+  if (closed_) return;
+  closed_ = true;
+  std::FILE* f = file_;
+  file_ = nullptr;
+  // fclose flushes; its failure (e.g. disk full) means the .tmp is incomplete,
+  // so it must not replace a good history.csv. The .tmp stays for inspection.
+  if (std::fclose(f) != 0) throw ioError("cannot write", tmpPath_, errno);
+  commit(tmpPath_, path_);
+}
+
+void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& breaks) {
+  std::string out = std::string(kCracksHeader) + "\n";
+  for (const BondBreak& b : breaks) {
+    const std::string where = "crack at step " + std::to_string(b.step);
+    requireFinite(b.time, "time_s", where);
+    requireFinite(b.position.x(), "x_m", where);
+    requireFinite(b.position.y(), "y_m", where);
+    requireFinite(b.position.z(), "z_m", where);
+    requireFinite(b.strainNormal, "eps_n", where);
+    requireFinite(b.strainTangential, "eps_t", where);
+    out += std::to_string(b.step) + "," + num(b.time) + "," + num(b.position.x()) + "," +
+           num(b.position.y()) + "," + num(b.position.z()) + "," + num(b.strainNormal) + "," +
+           num(b.strainTangential) + "," + (b.mode == BreakMode::ModeI ? "I" : "II") + "\n";
+  }
+  writeAtomically(path, out);
+}
+
+std::string jsonEscape(const std::string& s) {
+  std::string out;
+  out.reserve(s.size() + 2);
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\b': out += "\\b"; break;
+      case '\f': out += "\\f"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (u < 0x20) {  // the other control characters have no short form
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(u));
+          out += buf;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out;
+}
+
+void writeSummaryJson(const std::string& path,
+                      const std::vector<std::pair<std::string, JsonValue>>& fields) {
+  std::set<std::string> seen;
+  std::string out = "{";
+  bool first = true;
+  for (const auto& [key, value] : fields) {
+    // Duplicate keys are legal-ish JSON but readers disagree on which wins.
+    if (!seen.insert(key).second)
+      throw std::runtime_error("summary.json: key '" + key + "' given twice");
+    std::string v;
+    if (const double* d = std::get_if<double>(&value)) {
+      if (!std::isfinite(*d))
+        throw std::runtime_error("summary.json: key '" + key + "' is " + num(*d) +
+                                 " (non-finite values are never written)");
+      v = num(*d);
+    } else if (const long* l = std::get_if<long>(&value)) {
+      v = std::to_string(*l);
+    } else if (const std::string* s = std::get_if<std::string>(&value)) {
+      v = '"';
+      v += jsonEscape(*s);
+      v += '"';
+    } else {
+      v = std::get<bool>(value) ? "true" : "false";
+    }
+    // Appended piece by piece (here and for string values above): `"x" +
+    // std::string` trips GCC 12's false -Wrestrict (GCC PR 105329).
+    out += first ? "\n  \"" : ",\n  \"";
+    out += jsonEscape(key);
+    out += "\": ";
+    out += v;
+    first = false;
+  }
+  out += first ? "}\n" : "\n}\n";
+  writeAtomically(path, out);
+}
+
+}  // namespace dsem

@@ -1,0 +1,89 @@
+#pragma once
+// What a run leaves behind in its output directory: the time history
+// (history.csv), the list of bond breaks (cracks.csv) and a flat summary
+// (summary.json). Three rules hold for all of them:
+//
+//  * Numbers are written with %.17g so they read back bit-identical; a value
+//    that is not finite is refused with a std::runtime_error naming the column
+//    (or key) - a NaN in an output file would hide the failure that made it.
+//  * Every file is first written to PATH.tmp and renamed over PATH only once it
+//    is complete and its stream closed cleanly, so a good file from an earlier
+//    run is never left half-overwritten by a run that fails.
+//  * I/O errors throw std::runtime_error with the path and strerror's reason.
+//
+// history.csv grows during a run, so HistoryWriter appends to history.csv.tmp
+// and renames it at close(). If the run dies first (an exception unwinds the
+// writer, or the process is killed) the previous history.csv stays intact and
+// history.csv.tmp holds the rows written so far, for inspection.
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "scene/Bond.hpp"
+
+namespace dsem {
+
+struct HistoryRow {
+  long step = 0;
+  double time_s = 0, platen_disp_m = 0, load_N = 0, load_top_N = 0, load_bottom_N = 0,
+         cmod_m = 0;
+  long broken_mode1 = 0, broken_mode2 = 0;
+  double kinetic_J = 0;
+};
+
+// The exact header lines, exposed so readers and tests need not repeat them.
+inline constexpr const char* kHistoryHeader =
+    "step,time_s,platen_disp_m,load_N,load_top_N,load_bottom_N,cmod_m,broken_mode1,"
+    "broken_mode2,kinetic_J";
+inline constexpr const char* kCracksHeader = "step,time_s,x_m,y_m,z_m,eps_n,eps_t,mode";
+
+class HistoryWriter {
+ public:
+  // Opens DIR/history.csv.tmp (truncating a stale one) and writes the header.
+  // DIR must already exist: creating it is the caller's decision. Rows are
+  // flushed to the .tmp every `flushEvery` rows (>= 1) so a crashed run still
+  // leaves most of its history behind.
+  explicit HistoryWriter(const std::string& dir, int flushEvery = 100);
+  // Without close() the .tmp is flushed and kept, and history.csv is left
+  // untouched: a writer destroyed by an exception means the run failed.
+  ~HistoryWriter();
+  HistoryWriter(const HistoryWriter&) = delete;
+  HistoryWriter& operator=(const HistoryWriter&) = delete;
+
+  // Throws (writing nothing) if any value is not finite, or after close().
+  void append(const HistoryRow& row);
+  // Flushes, closes and renames history.csv.tmp over history.csv. Idempotent.
+  void close();
+
+  const std::string& path() const { return path_; }        // DIR/history.csv
+  const std::string& tmpPath() const { return tmpPath_; }  // DIR/history.csv.tmp
+  long rows() const { return rows_; }
+
+ private:
+  void flush();
+  std::string path_, tmpPath_;
+  std::FILE* file_ = nullptr;
+  int flushEvery_;
+  long rows_ = 0;
+  bool closed_ = false;
+};
+
+// Writes all breaks to `path` (atomically); mode is written as I or II.
+void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& breaks);
+
+// std::string is listed before bool so that a string literal picks std::string
+// (C++20 variant conversion rules); an int literal picks long.
+using JsonValue = std::variant<double, long, std::string, bool>;
+
+// A flat JSON object, one "key": value per line, in the given order. Keys and
+// strings are escaped per RFC 8259 (bytes >= 0x80 pass through as UTF-8).
+// Throws on a non-finite double (naming the key) or a repeated key.
+void writeSummaryJson(const std::string& path,
+                      const std::vector<std::pair<std::string, JsonValue>>& fields);
+
+// Exposed for testing and for callers that embed JSON strings elsewhere.
+std::string jsonEscape(const std::string& s);
+
+}  // namespace dsem
