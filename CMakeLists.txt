@@ -32,9 +32,13 @@ target_link_libraries(dsem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE 
 # CGAL's own headers are not warning-clean under -Wpedantic; they are system headers here.
 target_compile_options(dsem_core PRIVATE -frounding-math)
 
+# The command line's pieces (subcommands, parsing) are a library so tests can reach them.
 file(GLOB DSEM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
-add_executable(dsem ${DSEM_APP_SOURCES})
-target_link_libraries(dsem PRIVATE dsem_core)
+list(REMOVE_ITEM DSEM_APP_SOURCES ${CMAKE_SOURCE_DIR}/apps/main.cpp)
+add_library(dsem_cli STATIC ${DSEM_APP_SOURCES})
+target_link_libraries(dsem_cli PUBLIC dsem_core)
+add_executable(dsem ${CMAKE_SOURCE_DIR}/apps/main.cpp)
+target_link_libraries(dsem PRIVATE dsem_cli)
 
 if(DSEM_BUILD_TESTS)
   enable_testing()

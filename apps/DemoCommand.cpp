@@ -1,5 +1,6 @@
 // `dsem demo`: random sphero-polyhedra dropped into a fixed bin.
 #include "apps/Commands.hpp"
+#include "apps/Units.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/NewtonIntegrator.hpp"
@@ -19,7 +20,7 @@ namespace {
 const char* kDemoHelp =
     "usage: dsem demo [flags]\n"
     "  --bodies N     number of falling bodies (default 300)\n"
-    "  --time T       simulated time in s (default 0.4)\n"
+    "  --time T       simulated time, s (default 0.4; accepts ms, us)\n"
     "  --seed S       random seed for shapes and placement (default 1)\n"
     "  --threads N    OpenMP threads (default: all cores)\n"
     "  --quiet        no progress lines\n";
@@ -42,7 +43,7 @@ int demoCommand(const Args& args) {
       opt.bodies = static_cast<int>(parseInteger(a, value()));
       if (opt.bodies < 1 || opt.bodies > 1000000) throw UsageError("--bodies must be in [1, 1000000]");
     } else if (a == "--time") {
-      duration = parseNumber(a, value());
+      duration = parseQuantity(a, value(), Quantity::Time);
       if (!(duration > 0) || duration > 1e3) throw UsageError("--time must be in (0, 1000] s");
     } else if (a == "--seed") {
       opt.seed = static_cast<std::uint64_t>(parseInteger(a, value()));
