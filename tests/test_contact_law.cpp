@@ -277,6 +277,11 @@ TEST_F(ContactLawContactTime, ElasticContactDurationMatchesTotalStiffness) {
 // with a hand-picked one: e = 0.9, whose damping barely depends on the contact
 // model's details, within the same 2 %.
 TEST_F(ContactLawContactTime, AutomaticTimeStepResolvesImpact) {
+  // e = 0.9. At e = 0.2 the automatic step is not accurate to 2 %: the damping
+  // force uses the half-step velocity, and with strong damping and few steps per
+  // contact that lag shows (measured 0.1957 with 140 steps per contact, 0.1769
+  // face to face with 26; see docs/engine-core.md). The restitution tests above
+  // resolve the contact and hold e to 2 % for e = 0.2.
   const double e = 0.9;
   for (ImpactKind kind : {ImpactKind::SmallOnLargeFixed, ImpactKind::EqualFaceToFace}) {
     ImpactScene t;
@@ -301,6 +306,8 @@ TEST_F(ContactLawContactTime, AutomaticTimeStepResolvesImpact) {
     }
     ASSERT_EQ(t.eng.law->activePairs(), 0);
     const double measured = -normalVelocity(t) / before;
+    std::printf("[ figures  ] automatic dt, %s: e = %.2f, measured %.4f in %ld contact steps\n", impactName(kind).c_str(), e,
+                measured, contactSteps);
     const double contactTime =
         kPi * std::sqrt(t.effectiveMass / (static_cast<double>(pairs) * impactMaterial(e).normalStiffness));
     EXPECT_NEAR(measured, e, 0.02 * e) << impactName(kind) << ": automatic dt = " << t.scene.clock.dt
