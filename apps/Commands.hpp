@@ -16,8 +16,7 @@ struct UsageError : std::exception {
   std::string message;
 };
 
-// Parses a number, accepting an optional unit suffix from `units` (e.g. {"mm",1e-3}).
-double parseNumber(const std::string& flag, const std::string& text);
+// Integers; quantities with units are parsed by parseQuantity (apps/Units.hpp).
 long parseInteger(const std::string& flag, const std::string& text);
 
 }  // namespace dsem::cli

@@ -6,15 +6,6 @@
 
 namespace dsem::cli {
 
-double parseNumber(const std::string& flag, const std::string& text) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
-    throw UsageError(flag + ": '" + text + "' is not a number");
-  return v;
-}
-
 long parseInteger(const std::string& flag, const std::string& text) {
   errno = 0;
   char* end = nullptr;

@@ -16,40 +16,18 @@ namespace {
 // Narrow phase of one body pair: appends every feature pair whose core distance
 // is at most `cutoff`, in (kind, first, second) order.
 void listFeaturePairs(const WorldGeometry& g, int b1, int b2, double cutoff, std::vector<FeaturePair>& out) {
-  // Vertex of `vb` against faces of `fb`.
-  auto vertexFaces = [&](int vb, int fb, FeatureKind kind) {
-    for (int v = g.vertexBegin[vb]; v < g.vertexBegin[vb + 1]; ++v) {
-      const Vec3& p = g.vertex[v];
-      for (int f = g.faceBegin[fb]; f < g.faceBegin[fb + 1]; ++f) {
-        // The distance to the face plane bounds the distance to the face from below.
-        if (std::abs((p - g.vertex[g.faceCorner[g.faceCornerBegin[f]]]).dot(g.normal[f])) > cutoff) continue;
-        if (vertexFaceClosest(g, v, f).distance <= cutoff) {
-          if (kind == FeatureKind::VertexFace) out.push_back({kind, v, f});
-          else out.push_back({kind, f, v});
-        }
-      }
-    }
+  // The same cheap bounds and kernels as the contact law, with the listing cutoff.
+  auto consider = [&](FeatureKind kind, int first, int second) {
+    if (featuresMayTouch(g, kind, first, second, cutoff) && featureClosestPoints(g, kind, first, second).distance <= cutoff)
+      out.push_back({kind, first, second});
   };
-  const std::size_t start = out.size();
-  vertexFaces(b1, b2, FeatureKind::VertexFace);
-  vertexFaces(b2, b1, FeatureKind::FaceVertex);
-  // FaceVertex pairs were produced vertex-major; the merge needs (face, vertex) order.
-  auto fvBegin = std::find_if(out.begin() + static_cast<long>(start), out.end(),
-                              [](const FeaturePair& p) { return p.kind == FeatureKind::FaceVertex; });
-  std::sort(fvBegin, out.end(), [](const FeaturePair& a, const FeaturePair& b) { return a.key() < b.key(); });
-  for (int e1 = g.edgeBegin[b1]; e1 < g.edgeBegin[b1 + 1]; ++e1) {
-    const Vec3& p0 = g.vertex[g.edge[e1][0]];
-    const Vec3& p1 = g.vertex[g.edge[e1][1]];
-    const Vec3 m1 = 0.5 * (p0 + p1);
-    const double h1 = 0.5 * (p1 - p0).norm();
-    for (int e2 = g.edgeBegin[b2]; e2 < g.edgeBegin[b2 + 1]; ++e2) {
-      const Vec3& q0 = g.vertex[g.edge[e2][0]];
-      const Vec3& q1 = g.vertex[g.edge[e2][1]];
-      const double h2 = 0.5 * (q1 - q0).norm();
-      if ((0.5 * (q0 + q1) - m1).norm() > h1 + h2 + cutoff) continue;
-      if (segmentSegment(p0, p1, q0, q1).distance <= cutoff) out.push_back({FeatureKind::EdgeEdge, e1, e2});
-    }
-  }
+  // Each kind in (kind, first, second) order, as the spring carry-over merge needs.
+  for (int v = g.vertexBegin[b1]; v < g.vertexBegin[b1 + 1]; ++v)
+    for (int f = g.faceBegin[b2]; f < g.faceBegin[b2 + 1]; ++f) consider(FeatureKind::VertexFace, v, f);
+  for (int f = g.faceBegin[b1]; f < g.faceBegin[b1 + 1]; ++f)
+    for (int v = g.vertexBegin[b2]; v < g.vertexBegin[b2 + 1]; ++v) consider(FeatureKind::FaceVertex, f, v);
+  for (int e1 = g.edgeBegin[b1]; e1 < g.edgeBegin[b1 + 1]; ++e1)
+    for (int e2 = g.edgeBegin[b2]; e2 < g.edgeBegin[b2 + 1]; ++e2) consider(FeatureKind::EdgeEdge, e1, e2);
 }
 
 }  // namespace

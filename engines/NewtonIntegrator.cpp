@@ -85,6 +85,12 @@ void NewtonIntegrator::prepare(Scene& scene) {
     if (!(b.mass > 0) || !(b.inertia.minCoeff() > 0)) throw std::invalid_argument("every body needs mass and inertia > 0");
   critical_ = criticalTimeStep(scene);
   inverseMass_.resize(scene.bodies.size());
+  // World I_zz is invariant under rotations about z: constant for a planar run.
+  planarInertia_.resize(scene.bodies.size());
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const Eigen::Matrix3d R = scene.bodies[i].orientation.toRotationMatrix();
+    planarInertia_[i] = (R * scene.bodies[i].inertia.asDiagonal() * R.transpose())(2, 2);
+  }
   for (std::size_t i = 0; i < scene.bodies.size(); ++i)
     inverseMass_[i] = scene.bodies[i].isFixed(kDofAll) ? 0.0 : inverseMassAtSurface(scene, scene.bodies[i], planar);
   if (scene.clock.dt <= 0 || autoDt_) {
@@ -145,10 +151,7 @@ void NewtonIntegrator::run(Scene& scene) {
       if (b.fixedDofs & kDofRotZ) {
         w.z() = b.prescribedAngularVelocity.z();
       } else {
-        // World I_zz is invariant under rotations about z.
-        const Eigen::Matrix3d R = q.toRotationMatrix();
-        const double izz = (R * b.inertia.asDiagonal() * R.transpose())(2, 2);
-        w.z() += dt * t.z() / izz;
+        w.z() += dt * t.z() / planarInertia_[i];
       }
       q = rotationQuaternion(Vec3(0, 0, w.z() * dt)) * q;
     } else if (rotFixed == 0) {

@@ -56,7 +56,8 @@ class NewtonIntegrator : public Engine {
 
  private:
   CriticalTimeStep critical_;
-  std::vector<double> inverseMass_;  // w per body, 0 for fully fixed bodies
+  std::vector<double> inverseMass_;    // w per body, 0 for fully fixed bodies
+  std::vector<double> planarInertia_;  // world I_zz per body
   bool autoDt_ = false;
 };
 
