@@ -8,6 +8,7 @@ namespace dsem::cli {
 using Args = std::vector<std::string>;
 
 int demoCommand(const Args& args);
+int ccnbdCommand(const Args& args);
 
 // Thrown for bad command-line input; main() prints it and exits with status 2.
 struct UsageError : std::exception {

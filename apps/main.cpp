@@ -13,6 +13,7 @@ const char* kUsage =
     "usage: dsem <command> [flags]\n"
     "\n"
     "commands:\n"
+    "  ccnbd      build a CCNBD specimen and load it between platens to failure\n"
     "  demo       drop a few hundred sphero-polyhedra into a fixed bin\n"
     "  help       this text; `dsem <command> --help` for a command's flags\n"
     "  version    print the version\n";
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   dsem::cli::Args args(argv + 2, argv + argc);
   try {
+    if (command == "ccnbd") return dsem::cli::ccnbdCommand(args);
     if (command == "demo") return dsem::cli::demoCommand(args);
     if (command == "help" || command == "--help" || command == "-h") {
       std::fputs(kUsage, stdout);

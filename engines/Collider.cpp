@@ -9,17 +9,43 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace dsem {
 namespace {
 
 // Narrow phase of one body pair: appends every feature pair whose core distance
 // is at most `cutoff`, in (kind, first, second) order.
-void listFeaturePairs(const WorldGeometry& g, int b1, int b2, double cutoff, std::vector<FeaturePair>& out) {
+// Weight of a feature pair whose features lie on sides a and b of the mid-plane
+// (planar mirror mode): its mirror lies on sides -a, -b. Of the two, the one with
+// the lexicographically larger sides stands for both; a pair that is its own
+// mirror (0, 0) stands for itself.
+int mirrorWeight(int a, int b) {
+  if (a == 0 && b == 0) return 1;
+  return (a > -a || (a == -a && b > -b)) ? 2 : 0;
+}
+
+void listFeaturePairs(const WorldGeometry& g, int b1, int b2, double reach, double cutoff, const signed char* vertexSide,
+                      const signed char* edgeSide, const signed char* faceSide, std::vector<FeaturePair>& out) {
   // The same cheap bounds and kernels as the contact law, with the listing cutoff.
   auto consider = [&](FeatureKind kind, int first, int second) {
-    if (featuresMayTouch(g, kind, first, second, cutoff) && featureClosestPoints(g, kind, first, second).distance <= cutoff)
-      out.push_back({kind, first, second});
+    int weight = 1;
+    if (vertexSide) {
+      switch (kind) {
+        case FeatureKind::VertexFace: weight = mirrorWeight(vertexSide[first], faceSide[second]); break;
+        case FeatureKind::FaceVertex: weight = mirrorWeight(faceSide[first], vertexSide[second]); break;
+        case FeatureKind::EdgeEdge: weight = mirrorWeight(edgeSide[first], edgeSide[second]); break;
+      }
+      if (weight == 0) return;
+    }
+    if (!featuresMayTouch(g, kind, first, second, cutoff)) return;
+    const double distance = featureClosestPoints(g, kind, first, second).distance;
+    if (distance > cutoff) return;
+    // Rounded down so that the float never claims more room than there is.
+    float gap = static_cast<float>(std::max(0.0, distance - reach));
+    if (static_cast<double>(gap) > distance - reach) gap = std::nextafter(gap, 0.0f);
+    out.push_back({kind, static_cast<std::uint8_t>(weight), gap, first, second});
   };
   // Each kind in (kind, first, second) order, as the spring carry-over merge needs.
   for (int v = g.vertexBegin[b1]; v < g.vertexBegin[b1 + 1]; ++v)
@@ -43,7 +69,49 @@ void Collider::prepare(Scene& scene) {
     }
     skin_ = std::isfinite(minSweep) ? 0.5 * minSweep : (std::isfinite(minSize) ? 0.05 * minSize : 1e-3);
   }
+  if (planarMirror) {
+    scene.geometry.updatePositions(scene);
+    classifyMirrorSides(scene);
+  }
   rebuild(scene);
+}
+
+void Collider::classifyMirrorSides(const Scene& scene) {
+  const WorldGeometry& g = scene.geometry;
+  const int n = static_cast<int>(scene.bodies.size());
+  vertexSide_.assign(g.vertex.size(), 0);
+  edgeSide_.assign(g.edge.size(), 0);
+  faceSide_.assign(g.normal.size(), 0);
+  for (int b = 0; b < n; ++b) {
+    const Body& body = scene.bodies[b];
+    const double scale = scene.shapes[body.shape].boundingRadius();
+    const double tol = 1e-9 * scale;
+    auto refuse = [&](const std::string& why) {
+      throw std::invalid_argument("Collider.planarMirror: body " + std::to_string(b) + " " + why +
+                                  "; the scene is not symmetric about z = 0, turn planarMirror off");
+    };
+    if (std::abs(body.position.z()) > tol) refuse("is not centred on z = 0");
+    // Every vertex has its mirror image in the same body.
+    for (int v = g.vertexBegin[b]; v < g.vertexBegin[b + 1]; ++v) {
+      const Vec3 mirror(g.vertex[v].x(), g.vertex[v].y(), -g.vertex[v].z());
+      bool found = false;
+      for (int u = g.vertexBegin[b]; u < g.vertexBegin[b + 1] && !found; ++u) found = (g.vertex[u] - mirror).norm() <= tol;
+      if (!found) refuse("has a vertex without a mirror image");
+      vertexSide_[v] = g.vertex[v].z() > tol ? 1 : (g.vertex[v].z() < -tol ? -1 : 0);
+    }
+    for (int e = g.edgeBegin[b]; e < g.edgeBegin[b + 1]; ++e) {
+      const int s0 = vertexSide_[g.edge[e][0]], s1 = vertexSide_[g.edge[e][1]];
+      edgeSide_[e] = static_cast<signed char>(s0 == s1 ? s0 : (s0 + s1 > 0 ? 1 : (s0 + s1 < 0 ? -1 : 0)));
+    }
+    for (int f = g.faceBegin[b]; f < g.faceBegin[b + 1]; ++f) {
+      bool above = true, below = true;
+      for (int k = g.faceCornerBegin[f]; k < g.faceCornerBegin[f + 1]; ++k) {
+        above = above && vertexSide_[g.faceCorner[k]] > 0;
+        below = below && vertexSide_[g.faceCorner[k]] < 0;
+      }
+      faceSide_[f] = static_cast<signed char>(above ? 1 : (below ? -1 : 0));
+    }
+  }
 }
 
 double Collider::maxDisplacementSinceRebuild(const Scene& scene) const {
@@ -71,6 +139,32 @@ void Collider::run(Scene& scene) {
   } else {
     // Only bodies with listed feature pairs are read before the next rebuild.
     scene.geometry.updatePositions(scene, bodiesInContact_);
+  }
+  updateSlack(scene);
+}
+
+void Collider::updateSlack(Scene& scene) const {
+  ContactList& list = scene.contacts;
+  const long nc = static_cast<long>(list.contacts.size());
+  if (!skipDistantPairs) {
+    list.slack.clear();
+    return;
+  }
+  list.slack.resize(nc);
+  // A feature pair's distance shrinks by at most the relative displacement of
+  // its two points: |dx1 - dx2| + 2 |vec(q1 q10^-1)| rho1 + 2 |vec(q2 q20^-1)| rho2.
+  // The small margin covers the rounding of the distance kernels.
+  const double margin = 1e-9 * skin_;
+#pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
+  for (long c = 0; c < nc; ++c) {
+    const int i = list.contacts[c].body1, j = list.contacts[c].body2;
+    const Body& bi = scene.bodies[i];
+    const Body& bj = scene.bodies[j];
+    const Vec3 relative = (bi.position - refPosition_[i]) - (bj.position - refPosition_[j]);
+    const double turnI = (bi.orientation * refOrientation_[i].conjugate()).vec().norm();
+    const double turnJ = (bj.orientation * refOrientation_[j].conjugate()).vec().norm();
+    list.slack[c] = relative.norm() + 2.0 * turnI * scene.shapes[bi.shape].coreRadius +
+                    2.0 * turnJ * scene.shapes[bj.shape].coreRadius + margin;
   }
 }
 
@@ -186,10 +280,14 @@ void Collider::rebuild(Scene& scene) {
     auto& cs = contactsOf[t];
     for (long c = begin; c < end; ++c) {
       const auto [i, j] = candidates_[c];
-      const double cutoff = scene.shapes[scene.bodies[i].shape].sweepRadius +
-                            scene.shapes[scene.bodies[j].shape].sweepRadius + skin_;
+      const double reach = scene.shapes[scene.bodies[i].shape].sweepRadius +
+                           scene.shapes[scene.bodies[j].shape].sweepRadius;
+      const double cutoff = reach + skin_;
       const int before = static_cast<int>(pairs.size());
-      listFeaturePairs(g, i, j, cutoff, pairs);
+      if (planarMirror)
+        listFeaturePairs(g, i, j, reach, cutoff, vertexSide_.data(), edgeSide_.data(), faceSide_.data(), pairs);
+      else
+        listFeaturePairs(g, i, j, reach, cutoff, nullptr, nullptr, nullptr, pairs);
       const int count = static_cast<int>(pairs.size()) - before;
       if (count > 0) cs.push_back({i, j, before, count});
     }
@@ -221,10 +319,14 @@ void Collider::rebuild(Scene& scene) {
     const int kEnd = oc.firstPair + oc.pairCount;
     for (int p = c.firstPair; p < c.firstPair + c.pairCount; ++p) {
       while (k < kEnd && old.pairs[k].key() < fresh.pairs[p].key()) ++k;
-      if (k < kEnd && old.pairs[k].key() == fresh.pairs[p].key()) fresh.pairs[p].shear = old.pairs[k].shear;
+      // A pair apart now is not touching: the contact law would zero its spring
+      // at this very step, and it may skip the pair from now on.
+      if (k < kEnd && old.pairs[k].key() == fresh.pairs[p].key() && fresh.pairs[p].gap == 0)
+        fresh.pairs[p].shear = old.pairs[k].shear;
     }
   }
   std::swap(scene.contacts, fresh);  // fresh_ keeps the old lists' capacity for next time
+  scene.contacts.slack.clear();  // the bounds belonged to the old list; run() sets new ones
   bodiesInContact_.clear();
   for (const Contact& c : scene.contacts.contacts) {
     bodiesInContact_.push_back(c.body1);

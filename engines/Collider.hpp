@@ -10,6 +10,15 @@
 // bodies' largest point displacements, so rebuilding when any body has moved more
 // than skin/2 keeps every touching pair listed. Tangential springs of pairs that
 // stay listed are carried over a rebuild.
+//
+// Planar mirror mode (planarMirror, for planar runs of specimens symmetric about
+// z = 0, such as extruded prisms): the motion keeps the mirror symmetry z -> -z,
+// so a feature pair above the mid-plane and its mirror image below it carry the
+// same in-plane force and the same torque about z (their z forces and x, y
+// torques cancel). Only one of each mirror pair is listed, with weight 2; pairs
+// that are their own mirror (vertical edge on vertical edge) keep weight 1. This
+// halves the feature pairs of a CCNBD disc. prepare() checks the symmetry and
+// refuses a scene without it.
 #include "engines/Engine.hpp"
 #include "scene/Body.hpp"
 #include "scene/Contact.hpp"
@@ -28,6 +37,14 @@ class Collider : public Engine {
   void prepare(Scene& scene) override;
   void run(Scene& scene) override;
 
+  bool planarMirror = false;
+  // Per-pair Verlet test: each step, every contact gets the bound of how far its
+  // two bodies have moved relative to each other since the rebuild
+  // (ContactList::slack), and the contact law skips pairs whose gap at the
+  // rebuild is larger. Exact: a skipped pair would have come out apart, with its
+  // spring zero. Off: every listed pair is evaluated every step.
+  bool skipDistantPairs = true;
+
   double skin() const { return skin_; }
   long rebuildCount() const { return rebuilds_; }
   // Body pairs that passed the broad phase at the last rebuild.
@@ -40,6 +57,7 @@ class Collider : public Engine {
 
  private:
   void broadPhase(const Scene& scene);
+  void updateSlack(Scene& scene) const;
 
   double skin_;
   bool autoSkin_ = false;
@@ -55,6 +73,10 @@ class Collider : public Engine {
   std::vector<std::vector<Contact>> contactsOf_;
   ContactList fresh_;  // geometry refreshed every step for these only
   std::vector<int> cellOfBody_, cellStart_, cellBodies_, smallBodies_, largeBodies_;
+  // Planar mirror mode: side of the mid-plane of each vertex, edge and face
+  // (+1 above, -1 below, 0 across it).
+  std::vector<signed char> vertexSide_, edgeSide_, faceSide_;
+  void classifyMirrorSides(const Scene& scene);
 };
 
 }  // namespace dsem

@@ -163,13 +163,15 @@ void ContactLaw::run(Scene& scene) {
     if (closest.size() < static_cast<std::size_t>(ct.pairCount)) closest.resize(ct.pairCount);
     int touching = 0;
     const double reach = r1 + r2;
+    const double slack = list.slack.size() == list.contacts.size() ? list.slack[c] : INFINITY;
     for (int k = 0; k < ct.pairCount; ++k) {
-      if (!featuresMayTouch(g, pairs[k].kind, pairs[k].first, pairs[k].second, reach)) {
+      if (static_cast<double>(pairs[k].gap) > slack ||
+          !featuresMayTouch(g, pairs[k].kind, pairs[k].first, pairs[k].second, reach)) {
         closest[k].distance = INFINITY;
         continue;
       }
       closest[k] = featureClosestPoints(g, pairs[k].kind, pairs[k].first, pairs[k].second);
-      if (closest[k].distance < reach && closest[k].distance > 0) ++touching;
+      if (closest[k].distance < reach && closest[k].distance > 0) touching += pairs[k].weight;
     }
     Vec3 f2 = Vec3::Zero(), t1 = Vec3::Zero(), t2 = Vec3::Zero();
     double deepest = 0;
@@ -203,9 +205,18 @@ void ContactLaw::run(Scene& scene) {
         if (shearForce > cap) fp.shear *= cap / shearForce;
         const double fn = std::max(0.0, elastic - damping * vn);
         const Vec3 f = fn * n - pp.kt * fp.shear;  // on body2
-        f2 += f;
-        t1 -= (point - b1.position).cross(f);
-        t2 += (point - b2.position).cross(f);
+        if (fp.weight == 1) {
+          f2 += f;
+          t1 -= (point - b1.position).cross(f);
+          t2 += (point - b2.position).cross(f);
+        } else {
+          // This pair and its mirror image (Collider::planarMirror): twice the
+          // in-plane force and torque about z; the z force and x, y torques cancel.
+          const Vec3 fw(2 * f.x(), 2 * f.y(), 0);
+          f2 += fw;
+          t1.z() -= (point - b1.position).cross(fw).z();
+          t2.z() += (point - b2.position).cross(fw).z();
+        }
       }
     } else {
       for (int k = 0; k < ct.pairCount; ++k) pairs[k].shear.setZero();

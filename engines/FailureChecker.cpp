@@ -3,14 +3,22 @@
 #include "engines/BondStrainUpdater.hpp"
 #include "scene/Scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace dsem {
 
 bool FailureChecker::exceeds(double epsN, double epsT) const {
+  if (!compressionCountsTowardFailure) epsN = std::max(epsN, 0.0);
   if (criterion == FailureCriterion::Quadratic) return epsN * epsN + epsT * epsT > strainThreshold * strainThreshold;
   return std::abs(epsN) + std::abs(epsT) > strainThreshold;
+}
+
+double FailureChecker::ratio(double epsN, double epsT) const {
+  if (!compressionCountsTowardFailure) epsN = std::max(epsN, 0.0);
+  if (criterion == FailureCriterion::Quadratic) return std::sqrt(epsN * epsN + epsT * epsT) / strainThreshold;
+  return (std::abs(epsN) + std::abs(epsT)) / strainThreshold;
 }
 
 void FailureChecker::prepare(Scene& scene) {
@@ -28,9 +36,16 @@ void FailureChecker::prepare(Scene& scene) {
 
 void FailureChecker::run(Scene& scene) {
   auto& bonds = scene.bonds.bonds;
+  worstRatio_ = 0;
+  worstBond_ = -1;
   for (int k = 0; k < static_cast<int>(bonds.size()); ++k) {
     Bond& b = bonds[k];
-    if (b.broken || !exceeds(b.strainNormal, b.strainTangential)) continue;
+    if (b.broken) continue;
+    if (!exceeds(b.strainNormal, b.strainTangential)) {
+      const double r = ratio(b.strainNormal, b.strainTangential);
+      if (r > worstRatio_) worstRatio_ = r, worstBond_ = k;
+      continue;
+    }
     b.broken = true;
     const Body& b1 = scene.bodies[b.body1];
     const Body& b2 = scene.bodies[b.body2];

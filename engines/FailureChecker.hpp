@@ -9,13 +9,23 @@
 // Criteria, both strict (> 1: a bond exactly on the failure surface holds):
 //   Quadratic, paper Eq. 1:  (eps_n / eps_th)^2 + (eps_t / eps_th)^2 > 1
 //   Linear,    paper Eq. 2:  (|eps_n| + |eps_t|) / eps_th > 1  (the paper's choice)
+// with eps_n read as below.
 // They are evaluated as eps_n^2 + eps_t^2 > eps_th^2 and |eps_n| + |eps_t| > eps_th,
 // which is the same for eps_th > 0 and leaves no division to round.
 //
-// The linear criterion takes |eps_n|, so compression counts towards breakage just
-// as tension does, as the paper writes it (and MechSys codes it): a bond can break
-// under compression alone at eps_n = -eps_th, although its bond force is zero in
-// compression. Such a break has eps_n < 0 <= eps_t and is recorded as mode II.
+// Compression: by default eps_n enters as |eps_n|, as paper Eq. 2 is written
+// (and DESIGN.md section 4): a bond can break under compression alone, at
+// eps_n = -eps_th, although its bond force is zero in compression (the contact
+// law carries it). Such a break has eps_n < 0 <= eps_t and is recorded as mode II.
+// With compressionCountsTowardFailure = false, eps_n enters both criteria as
+// max(eps_n, 0), the strain the bond carries. That is what one version of
+// MechSys, the paper's code, does (lib/dem/interacton.h, BInteracton::CalcForce
+// clamps its normal strain at zero ahead of the breaking test); which one the
+// paper ran is not stated. The difference is large: in a 300-cell CCNBD with the
+// Table 4 parameters the clamped disc carried 16 kN with no break (its most
+// strained bond at 6 % of the criterion at 3.8 kN), while the paper's Eq. 2
+// crushes bonds between the notch tips and the platens and fails at 1.9 kN
+// (docs/ccnbd.md).
 #include "engines/Engine.hpp"
 
 namespace dsem {
@@ -30,9 +40,21 @@ class FailureChecker : public Engine {
 
   // Whether a bond with these strains fails under the present criterion.
   bool exceeds(double epsN, double epsT) const;
+  // The criterion's left-hand side (> 1 breaks): how close a bond is to failure.
+  double ratio(double epsN, double epsT) const;
+  // Largest ratio() among the bonds still intact after the last run, and which
+  // bond that is (-1 when none is intact): progress reports show how near the
+  // specimen is to its first break.
+  double worstRatio() const { return worstRatio_; }
+  int worstBond() const { return worstBond_; }
 
   FailureCriterion criterion = FailureCriterion::Linear;
   double strainThreshold = 0.015;  // eps_th (paper Table 4)
+  bool compressionCountsTowardFailure = true;
+
+ private:
+  double worstRatio_ = 0;
+  int worstBond_ = -1;
 };
 
 }  // namespace dsem

@@ -172,8 +172,10 @@ void writeSummaryJson(const std::string& path,
       v = '"';
       v += jsonEscape(*s);
       v += '"';
+    } else if (const bool* b = std::get_if<bool>(&value)) {
+      v = *b ? "true" : "false";
     } else {
-      v = std::get<bool>(value) ? "true" : "false";
+      v = "null";
     }
     // Appended piece by piece (here and for string values above): `"x" +
     // std::string` trips GCC 12's false -Wrestrict (GCC PR 105329).

@@ -15,6 +15,7 @@
 // and renames it at close(). If the run dies first (an exception unwinds the
 // writer, or the process is killed) the previous history.csv stays intact and
 // history.csv.tmp holds the rows written so far, for inspection.
+#include <cstddef>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -74,8 +75,9 @@ class HistoryWriter {
 void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& breaks);
 
 // std::string is listed before bool so that a string literal picks std::string
-// (C++20 variant conversion rules); an int literal picks long.
-using JsonValue = std::variant<double, long, std::string, bool>;
+// (C++20 variant conversion rules); an int literal picks long. nullptr writes
+// JSON null: a value that does not exist (a load never reached), never a NaN.
+using JsonValue = std::variant<double, long, std::string, bool, std::nullptr_t>;
 
 // A flat JSON object, one "key": value per line, in the given order. Keys and
 // strings are escaped per RFC 8259 (bytes >= 0x80 pass through as UTF-8).

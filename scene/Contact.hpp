@@ -20,6 +20,13 @@ enum class FeatureKind : std::uint8_t {
 
 struct FeaturePair {
   FeatureKind kind;
+  // How many feature pairs this one stands for: 1, or 2 when the Collider's
+  // planar-mirror mode lists one pair of a mirror pair (z -> -z) for both.
+  std::uint8_t weight = 1;
+  // Core distance minus r1 + r2 when the list was built, rounded down (0 when
+  // touching then): the pair cannot touch before its bodies have moved this
+  // much relative to each other, so the contact law skips it until then.
+  float gap = 0;
   int first;   // feature of body1
   int second;  // feature of body2
   Vec3 shear = Vec3::Zero();  // tangential spring elongation, world frame (m)
@@ -35,6 +42,10 @@ struct Contact {
 struct ContactList {
   std::vector<Contact> contacts;  // sorted by (body1, body2)
   std::vector<FeaturePair> pairs;
+  // Per contact (empty: unknown, every pair is evaluated): an upper bound on how
+  // much any of its feature-pair distances can have shrunk since the list was
+  // built. The Collider sets it every step; a pair with gap > slack cannot touch.
+  std::vector<double> slack;
 };
 
 }  // namespace dsem

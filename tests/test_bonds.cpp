@@ -406,10 +406,17 @@ TEST(FailureChecker, LinearCriterionAtTheExactThreshold) {
   EXPECT_TRUE(fc.exceeds(0.015 + 1e-9, 0));
   EXPECT_FALSE(fc.exceeds(0, 0.015));
   EXPECT_TRUE(fc.exceeds(0, 0.015 + 1e-9));
-  // Paper Eq. 2 takes |eps_n|: compression counts as much as tension.
+  // Paper Eq. 2 takes |eps_n|: by default compression counts as much as tension...
   EXPECT_FALSE(fc.exceeds(-0.01, 0.005));
   EXPECT_TRUE(fc.exceeds(-0.01 - 1e-9, 0.005));
   EXPECT_TRUE(fc.exceeds(-0.015 - 1e-9, 0));
+  EXPECT_DOUBLE_EQ(fc.ratio(-0.01, 0.005), 1.0);
+  // ...and with the option off only the tension the bond carries does (MechSys).
+  fc.compressionCountsTowardFailure = false;
+  EXPECT_FALSE(fc.exceeds(-0.5, 0.005));
+  EXPECT_FALSE(fc.exceeds(-0.5, 0.015));
+  EXPECT_TRUE(fc.exceeds(-0.5, 0.015 + 1e-9));
+  EXPECT_DOUBLE_EQ(fc.ratio(-0.5, 0.0075), 0.5);
 }
 
 TEST(FailureChecker, QuadraticCriterionOnTheCircle) {
@@ -421,6 +428,11 @@ TEST(FailureChecker, QuadraticCriterionOnTheCircle) {
   EXPECT_TRUE(fc.exceeds(3.0 / 256 + 1e-9, 4.0 / 256));
   EXPECT_TRUE(fc.exceeds(3.0 / 256, 4.0 / 256 + 1e-9));
   EXPECT_FALSE(fc.exceeds(-3.0 / 256, 4.0 / 256));
+  EXPECT_TRUE(fc.exceeds(-3.0 / 256 - 1e-9, 4.0 / 256));
+  fc.compressionCountsTowardFailure = false;  // only tension counts
+  EXPECT_FALSE(fc.exceeds(-1.0, 5.0 / 256));
+  EXPECT_TRUE(fc.exceeds(-1.0, 5.0 / 256 + 1e-9));
+  fc.compressionCountsTowardFailure = true;
   // At 45 degrees on the paper's circle, eps_th = 0.015: eps = eps_th / sqrt 2.
   fc.strainThreshold = 0.015;
   const double e45 = 0.015 / std::sqrt(2.0);

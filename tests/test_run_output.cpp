@@ -252,7 +252,8 @@ TEST(RunOutput, SummaryJsonValuesAndEscaping) {
                                 {"steps", 12345},  // int literal -> long
                                 {"ok", true},
                                 {"name", "plain"},  // literal -> std::string, not bool
-                                {"weird", std::string("q\"b\\n\nt\tc\x01z\x1f")}});
+                                {"weird", std::string("q\"b\\n\nt\tc\x01z\x1f")},
+                                {"missing", nullptr}});
   const std::string text = slurp(path);
   EXPECT_EQ(text,
             "{\n"
@@ -260,7 +261,8 @@ TEST(RunOutput, SummaryJsonValuesAndEscaping) {
             "  \"steps\": 12345,\n"
             "  \"ok\": true,\n"
             "  \"name\": \"plain\",\n"
-            "  \"weird\": \"q\\\"b\\\\n\\nt\\tc\\u0001z\\u001f\"\n"
+            "  \"weird\": \"q\\\"b\\\\n\\nt\\tc\\u0001z\\u001f\",\n"
+            "  \"missing\": null\n"
             "}\n");
   EXPECT_EQ(dsem::jsonEscape("\b\f\r"), "\\b\\f\\r");
   EXPECT_EQ(dsem::jsonEscape("caf\xc3\xa9"), "caf\xc3\xa9");  // UTF-8 passes through

@@ -1,0 +1,114 @@
+#include "scene/CcnbdTest.hpp"
+
+#include "engines/BondStrainUpdater.hpp"
+#include "engines/CmodRecorder.hpp"
+#include "engines/Collider.hpp"
+#include "engines/ContactLaw.hpp"
+#include "engines/ForceResetter.hpp"
+#include "engines/NewtonIntegrator.hpp"
+#include "engines/PlatenLoader.hpp"
+#include "scene/Scene.hpp"
+#include "scene/ShapeBuilder.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace dsem {
+namespace {
+
+void require(bool ok, const std::string& what, double value, const std::string& rule) {
+  if (ok) return;
+  std::ostringstream os;
+  os.precision(6);
+  os << what << " = " << value << ": " << rule;
+  throw std::invalid_argument(os.str());
+}
+
+}  // namespace
+
+void validateCcnbdTestOptions(const CcnbdTestOptions& o) {
+  require(std::isfinite(o.bondNormalModulus) && o.bondNormalModulus > 0, "bond normal modulus Bn", o.bondNormalModulus,
+          "must be > 0 Pa");
+  require(std::isfinite(o.bondTangentialModulus) && o.bondTangentialModulus > 0, "bond tangential modulus Bt",
+          o.bondTangentialModulus, "must be > 0 Pa");
+  require(std::isfinite(o.strainThreshold) && o.strainThreshold > 0 && o.strainThreshold < 1, "eps_th",
+          o.strainThreshold, "must be in (0, 1)");
+  require(std::isfinite(o.strainRate) && o.strainRate > 0 && o.strainRate <= 1e4, "strain rate", o.strainRate,
+          "must be in (0, 1e4] 1/s");
+  require(std::isfinite(o.targetLoad) && o.targetLoad >= 0, "target load", o.targetLoad, "must be >= 0 N (0: none)");
+  require(o.failureDropFraction > 0 && o.failureDropFraction < 1, "failure drop fraction", o.failureDropFraction,
+          "must be in (0, 1)");
+  require(std::isfinite(o.platenSweepRadiusFactor) && o.platenSweepRadiusFactor >= 1 && o.platenSweepRadiusFactor <= 100,
+          "platen sweep radius factor", o.platenSweepRadiusFactor, "must be in [1, 100]");
+  require(o.timeStepSafety > 0 && o.timeStepSafety <= 1, "time step safety factor", o.timeStepSafety, "must be in (0, 1]");
+  require(std::isfinite(o.timeStep) && o.timeStep >= 0, "time step", o.timeStep, "must be >= 0 s (0: automatic)");
+}
+
+CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
+  if (!scene.bodies.empty() || !scene.engines.empty())
+    throw std::invalid_argument("buildCcnbdTest: the scene must be empty");
+  validateCcnbdTestOptions(o);
+  CcnbdTest t;
+  t.specimen = buildCcnbdSpecimen(scene, o.specimen);
+  const Specimen& sp = t.specimen;
+  const DiscGeometry& g = o.specimen.geometry;
+  const double r = o.specimen.sweepRadius;
+  const double rp = o.platenSweepRadiusFactor * r;
+
+  // The platens touch the extreme core points of the specimen at zero overlap.
+  double yMax = -INFINITY, yMin = INFINITY;
+  for (int b : sp.particleBodies) {
+    const Body& body = scene.bodies[b];
+    for (const Vec3& v : scene.shapes[body.shape].vertices) {
+      const double y = (body.position + body.orientation * v).y();
+      yMax = std::max(yMax, y);
+      yMin = std::min(yMin, y);
+    }
+  }
+  const double halfWidth = 0.3 * g.diameter;        // wider than any contact zone up to failure
+  const double halfHeight = 0.05 * g.diameter;      // stiff enough to be rigid, it is fixed anyway
+  const double halfThickness = 0.5 * g.thickness - r;  // the particles' core thickness
+  const int platenShape = scene.addShape(boxShape(Vec3(halfWidth, halfHeight, halfThickness), rp));
+  t.topPlaten = scene.addBody(platenShape, sp.material, Vec3(0, yMax + r + rp + halfHeight, 0));
+  t.bottomPlaten = scene.addBody(platenShape, sp.material, Vec3(0, yMin - r - rp - halfHeight, 0));
+  for (int p : {t.topPlaten, t.bottomPlaten}) scene.bodies[p].fixedDofs = kDofAll;
+
+  scene.addEngine<ForceResetter>();
+  // Planar runs of the extruded specimen keep its mirror symmetry about z = 0.
+  scene.addEngine<Collider>().planarMirror = o.planar;
+  scene.addEngine<ContactLaw>();
+  auto& bonds = scene.addEngine<BondStrainUpdater>();
+  bonds.normalModulus = o.bondNormalModulus;
+  bonds.tangentialModulus = o.bondTangentialModulus;
+  auto& failure = scene.addEngine<FailureChecker>();
+  failure.criterion = o.criterion;
+  failure.strainThreshold = o.strainThreshold;
+  failure.compressionCountsTowardFailure = o.compressionCountsTowardFailure;
+  auto& loader = scene.addEngine<PlatenLoader>();
+  loader.topPlaten = t.topPlaten;
+  loader.bottomPlaten = t.bottomPlaten;
+  loader.strainRate = o.strainRate;
+  loader.specimenHeight = g.diameter;
+  loader.targetLoad = o.targetLoad;
+  loader.failureDropFraction = o.failureDropFraction;
+  if (sp.notchBodies[0] >= 0 && sp.notchBodies[1] >= 0) {  // a plain Brazilian disc has no CMOD gauge
+    auto& cmod = scene.addEngine<CmodRecorder>();
+    const Eigen::Vector2d n = notchFrame(g).normal;
+    cmod.setPoints(scene, sp.notchBodies[1], sp.notchPoints[1], sp.notchBodies[0], sp.notchPoints[0],
+                   Vec3(n.x(), n.y(), 0));
+    t.cmod = &cmod;
+  }
+  auto& integrator = scene.addEngine<NewtonIntegrator>();
+  integrator.planar = o.planar;
+  integrator.safetyFactor = o.timeStepSafety;
+  scene.clock.dt = o.timeStep;
+
+  t.loader = &loader;
+  t.failure = &failure;
+  t.bonds = &bonds;
+  t.integrator = &integrator;
+  return t;
+}
+
+}  // namespace dsem

@@ -1,0 +1,68 @@
+#pragma once
+// The whole CCNBD test as one scene (DESIGN.md section 6): the bonded specimen,
+// two rigid platens touching it at +-y, and the engine list that loads it:
+//
+//   ForceResetter, Collider, ContactLaw, BondStrainUpdater, FailureChecker,
+//   PlatenLoader, CmodRecorder, NewtonIntegrator (planar)
+//
+// Only the engines the test needs; planar motion because the specimen is an
+// extrusion loaded in its plane (x, y and the rotation about z move).
+//
+// Platens: sphero-boxes whose flat face touches the specimen's extreme core
+// points at exactly zero overlap (face at y = +-(max core |y| + r + r_platen)).
+// Their core spans the specimen's core thickness (B - 2r) so that their edges
+// meet the prisms' edges in the same planes as the prisms meet each other. Their
+// sweep radius is larger than the particles' (MechSys's Brazilian test uses 5x,
+// tdem/brazil_test.cpp): the interpenetration guard of the contact law trips when
+// a particle core comes within half a sweep radius of the platen core, and the
+// load concentrated on the few particles under a flat platen needs overlaps of
+// tens of micrometres. They use the specimen's material, so the pair stiffness is
+// the particles' Kn (harmonic mean of equal values).
+#include "engines/FailureChecker.hpp"
+#include "scene/CcnbdSpecimen.hpp"
+
+namespace dsem {
+
+class Scene;
+class PlatenLoader;
+class CmodRecorder;
+class NewtonIntegrator;
+class BondStrainUpdater;
+
+struct CcnbdTestOptions {
+  SpecimenOptions specimen;                  // geometry, mesh, sweep radius, contact material
+  double bondNormalModulus = 50e9;           // Bn, Pa (paper Table 4)
+  double bondTangentialModulus = 10e9;       // Bt, Pa
+  FailureCriterion criterion = FailureCriterion::Linear;
+  double strainThreshold = 0.015;            // eps_th
+  bool compressionCountsTowardFailure = true;   // paper Eq. 2 as written; see FailureChecker
+  double strainRate = 1.0;                   // 1/s: platen closing speed / D
+  double targetLoad = 0;                     // N; 0 = run to failure
+  double failureDropFraction = 0.5;          // failure: load below this fraction of the peak
+  double platenSweepRadiusFactor = 5;        // platen sweep radius / particle sweep radius
+  double timeStep = 0;                       // s; 0 = automatic (timeStepSafety x the stability limit)
+  // 0.7 of the Gershgorin limit: measured to change neither the CMOD nor the
+  // peak load against 0.35 (docs/ccnbd.md), and twice as fast.
+  double timeStepSafety = 0.7;
+  bool planar = true;
+};
+
+struct CcnbdTest {
+  Specimen specimen;
+  int topPlaten = -1, bottomPlaten = -1;
+  PlatenLoader* loader = nullptr;
+  CmodRecorder* cmod = nullptr;
+  FailureChecker* failure = nullptr;
+  BondStrainUpdater* bonds = nullptr;
+  NewtonIntegrator* integrator = nullptr;
+};
+
+// Builds everything into an empty scene (it throws std::invalid_argument, naming
+// the input, for anything out of range: the specimen's checks plus the moduli,
+// threshold, rate and platen factor here). The scene is not prepared.
+CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& options);
+
+// Checks every option without building anything.
+void validateCcnbdTestOptions(const CcnbdTestOptions& options);
+
+}  // namespace dsem

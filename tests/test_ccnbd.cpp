@@ -1,0 +1,307 @@
+// The CCNBD test end to end (scene/CcnbdTest, `dsem ccnbd`): platens placed at
+// zero overlap, planar-mirror listing and per-pair skipping against the plain
+// evaluation, a small notched disc broken to failure with complete, finite
+// output files, and bad input refused before anything is written.
+#include "engines/Collider.hpp"
+#include "engines/CmodRecorder.hpp"
+#include "engines/ContactLaw.hpp"
+#include "engines/PlatenLoader.hpp"
+#include "io/RunOutput.hpp"
+#include "scene/CcnbdTest.hpp"
+#include "scene/Scene.hpp"
+#include "TestThreads.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+namespace {
+
+using namespace dsem;
+
+CcnbdTestOptions smallDisc(int cells = 150) {
+  CcnbdTestOptions o;
+  o.specimen.mesh.targetCells = cells;
+  o.specimen.material = Material{2650, 1e7, 1e7, 0.2, 0.3};
+  o.strainRate = 4;
+  return o;
+}
+
+// Runs `steps` steps and returns every body's position and velocity, flat.
+std::vector<double> stateAfter(Scene& scene, long steps) {
+  for (long s = 0; s < steps; ++s) scene.step();
+  std::vector<double> out;
+  for (const Body& b : scene.bodies)
+    for (int k = 0; k < 3; ++k) out.push_back(b.position[k]), out.push_back(b.velocity[k]);
+  return out;
+}
+
+TEST(CcnbdTest, PlatensStartTouchingAtZeroOverlapAndEnginesAreInOrder) {
+  Scene scene;
+  const CcnbdTest t = buildCcnbdTest(scene, smallDisc());
+  scene.prepare();
+  scene.step();
+  // Zero overlap: after one step of closing at v/2 the load is tiny (Kn v dt / 2 per pair).
+  EXPECT_LT(t.loader->load(), 1.0);
+  std::vector<std::string> names;
+  for (const auto& e : scene.engines) names.push_back(e->name());
+  const std::vector<std::string> expected = {"ForceResetter", "Collider",     "ContactLaw",   "BondStrainUpdater",
+                                             "FailureChecker", "PlatenLoader", "CmodRecorder", "NewtonIntegrator"};
+  EXPECT_EQ(names, expected);
+  ASSERT_NE(t.cmod, nullptr);
+  EXPECT_GT(t.specimen.bondCount, 150);
+  EXPECT_THROW(buildCcnbdTest(scene, smallDisc()), std::invalid_argument);  // not empty any more
+}
+
+TEST(CcnbdTest, BadOptionsAreRefusedWithTheirName) {
+  auto refused = [](CcnbdTestOptions o, const char* word) {
+    Scene scene;
+    try {
+      buildCcnbdTest(scene, o);
+      ADD_FAILURE() << word << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(scene.bodies.empty());
+  };
+  CcnbdTestOptions o = smallDisc();
+  o.bondNormalModulus = -1;
+  refused(o, "Bn");
+  o = smallDisc();
+  o.strainRate = 0;
+  refused(o, "strain rate");
+  o = smallDisc();
+  o.strainThreshold = NAN;
+  refused(o, "eps_th");
+  o = smallDisc();
+  o.timeStepSafety = 1.5;
+  refused(o, "safety");
+  o = smallDisc();
+  o.specimen.geometry.notchHalfLength = 0.05;  // longer than the radius
+  refused(o, "notch");
+}
+
+// The mirror listing stands one pair for two. It is not a pure rounding change:
+// bonded faces start exactly 2r apart, so whether a feature pair at zero overlap
+// counts as touching (and shares the contact's damping) is decided by rounding,
+// differently for a pair and its mirror image. The loaded disc (no breaks here)
+// must still deform the same to 1e-3, with about half the feature pairs.
+TEST(CcnbdTest, PlanarMirrorHalvesThePairsAndKeepsTheDeformation) {
+  dsem::testing::ScopedThreads one(1);
+  std::vector<std::vector<double>> displacement(2);
+  std::size_t pairs[2] = {0, 0};
+  double load[2] = {0, 0}, cmod[2] = {0, 0};
+  for (int mirror : {1, 0}) {
+    Scene scene;
+    CcnbdTestOptions o = smallDisc();
+    o.compressionCountsTowardFailure = false;  // no breaks: a smooth comparison
+    const CcnbdTest t = buildCcnbdTest(scene, o);
+    scene.findEngine<Collider>()->planarMirror = mirror == 1;
+    std::vector<Vec3> start;
+    for (const Body& b : scene.bodies) start.push_back(b.position);
+    scene.prepare();
+    for (int s = 0; s < 3000; ++s) scene.step();
+    for (std::size_t i = 0; i < start.size(); ++i)
+      for (int k = 0; k < 2; ++k) displacement[mirror].push_back(scene.bodies[i].position[k] - start[i][k]);
+    pairs[mirror] = scene.contacts.pairs.size();
+    load[mirror] = t.loader->load();
+    cmod[mirror] = t.cmod->cmod();
+    EXPECT_TRUE(scene.bonds.breaks.empty());
+  }
+  double worst = 0, scale = 0;
+  for (std::size_t i = 0; i < displacement[0].size(); ++i) {
+    worst = std::max(worst, std::abs(displacement[1][i] - displacement[0][i]));
+    scale = std::max(scale, std::abs(displacement[0][i]));
+  }
+  std::printf("[ figures ] mirror listing: %zu vs %zu feature pairs; load %.7g vs %.7g N; CMOD %.7g vs %.7g m; "
+              "worst displacement difference %.3g of the largest displacement\n",
+              pairs[1], pairs[0], load[1], load[0], cmod[1], cmod[0], worst / scale);
+  EXPECT_GT(load[0], 20.0);  // really loaded
+  EXPECT_NEAR(load[1], load[0], 1e-3 * load[0]);
+  EXPECT_NEAR(cmod[1], cmod[0], 1e-3 * std::abs(cmod[0]));
+  EXPECT_LT(worst, 1e-3 * scale);
+  EXPECT_LT(static_cast<double>(pairs[1]), 0.56 * static_cast<double>(pairs[0]));
+  EXPECT_GT(static_cast<double>(pairs[1]), 0.44 * static_cast<double>(pairs[0]));
+}
+
+// Skipping pairs whose rebuild gap exceeds their bodies' relative motion is exact:
+// bit-identical states, with and without mirror listing, 1 and 2 threads.
+TEST(CcnbdTest, SkippingDistantPairsIsBitIdentical) {
+  for (int threads : {1, 2}) {
+    dsem::testing::ScopedThreads n(threads);
+    dsem::testing::ScopedForceParallel force;
+    std::vector<double> with, without;
+    for (bool skip : {true, false}) {
+      Scene scene;
+      CcnbdTestOptions o = smallDisc();
+      o.strainRate = 20;  // fast, so that bodies move through their gaps and rebuilds happen
+      buildCcnbdTest(scene, o);
+      scene.findEngine<Collider>()->skipDistantPairs = skip;
+      scene.prepare();
+      (skip ? with : without) = stateAfter(scene, 4000);
+      if (skip) {
+        EXPECT_GE(scene.findEngine<Collider>()->rebuildCount(), 2);
+      }
+    }
+    ASSERT_EQ(with.size(), without.size());
+    EXPECT_EQ(std::memcmp(with.data(), without.data(), with.size() * sizeof(double)), 0) << threads << " threads";
+  }
+}
+
+// ------------------------------------------------------------ the command line
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result runDsem(const std::string& args) {
+  const std::string cmd = std::string(DSEM_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  Result r{-1, ""};
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
+  const int raw = pclose(pipe);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+struct TempDir {
+  std::string path;
+  TempDir() {
+    char tmpl[] = "/tmp/dsem-ccnbd-XXXXXX";
+    path = mkdtemp(tmpl);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+std::vector<std::vector<std::string>> readCsv(const std::string& path, std::string& header) {
+  std::ifstream f(path);
+  std::getline(f, header);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(f, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
+  TempDir dir;
+  const Result r = runDsem("ccnbd --particles 200 --strain-rate 4 --threads 2 --out " + dir.path);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("time step: dt ="), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("failure: load fell below 50% of peak"), std::string::npos) << r.output;
+
+  std::string header;
+  const auto rows = readCsv(dir.path + "/history.csv", header);
+  EXPECT_EQ(header, kHistoryHeader);
+  ASSERT_GT(rows.size(), 50u);
+  long lastStep = -1;
+  double peak = 0;
+  for (const auto& row : rows) {
+    ASSERT_EQ(row.size(), 10u);
+    for (const auto& cell : row) {
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      ASSERT_TRUE(end != cell.c_str() && *end == 0 && std::isfinite(v)) << cell;
+    }
+    const long step = std::stol(row[0]);
+    EXPECT_GT(step, lastStep);
+    lastStep = step;
+    peak = std::max(peak, std::stod(row[3]));
+  }
+  const auto& last = rows.back();
+  EXPECT_GT(std::stol(last[7]) + std::stol(last[8]), 0);  // bonds broke
+  EXPECT_LT(std::stod(last[3]), 0.5 * peak + 1e-9);      // and the load fell
+
+  const auto cracks = readCsv(dir.path + "/cracks.csv", header);
+  EXPECT_EQ(header, kCracksHeader);
+  EXPECT_EQ(static_cast<long>(cracks.size()), std::stol(last[7]) + std::stol(last[8]));
+
+  const std::string summary = slurp(dir.path + "/summary.json");
+  for (const char* key : {"\"particles\"", "\"bonds\"", "\"dt_s\"", "\"steps\"", "\"peak_load_N\"", "\"cmod_at_2000N_m\"",
+                          "\"wall_s\"", "\"particle_steps_per_s\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  EXPECT_NE(summary.find("\"steps\": " + last[0]), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("nan"), std::string::npos);
+  // The pictures, when matplotlib is there (the README installs it).
+  if (std::filesystem::exists("/usr/bin/python3")) {
+    EXPECT_GT(std::filesystem::file_size(dir.path + "/load_cmod.png"), 10000u) << r.output;
+    EXPECT_GT(std::filesystem::file_size(dir.path + "/cracks.png"), 10000u) << r.output;
+  }
+}
+
+TEST(CcnbdCli, UntilLoadStopsAtTheTarget) {
+  TempDir dir;
+  const Result r = runDsem("ccnbd --particles 120 --strain-rate 4 --until-load 0.2kN --quiet --out " + dir.path);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("target load reached"), std::string::npos) << r.output;
+  std::string header;
+  const auto rows = readCsv(dir.path + "/history.csv", header);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_GE(std::stod(rows.back()[3]), 200.0);
+  EXPECT_LT(std::stod(rows.back()[3]), 260.0);
+}
+
+TEST(CcnbdCli, HelpListsEveryFlagWithUnitAndDefault) {
+  const Result r = runDsem("ccnbd --help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* flag : {"--beta deg", "--out", "--particles", "--seed", "--criterion", "--diameter m", "--thickness m",
+                           "--notch-width m", "--notch-half-length m", "--sweep-radius m", "--kn N/m", "--kt N/m",
+                           "--restitution", "--mu", "--bn Pa", "--bt Pa", "--eps-th", "--density kg/m^3",
+                           "--strain-rate 1/s", "--until-failure", "--until-load", "--threads"})
+    EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
+  EXPECT_NE(r.output.find("(default 5e+10)"), std::string::npos);  // Bn
+  EXPECT_NE(r.output.find("(default 0.015)"), std::string::npos);  // eps_th
+}
+
+TEST(CcnbdCli, BadInputIsRefusedBeforeAnythingIsWritten) {
+  const struct {
+    const char* args;
+    const char* message;
+  } cases[] = {
+      {"--notch-half-length 40mm", "notch"},
+      {"--notch-width 0", "--notch-width must be > 0"},
+      {"--kn -1e7", "--kn must be > 0"},
+      {"--bn 50kN", "--bn"},  // a force is not a modulus
+      {"--criterion cubic", "--criterion must be linear or quadratic"},
+      {"--particles 5", "--particles must be in"},
+      {"--beta", "--beta needs a value"},
+      {"--frobnicate 3", "unknown flag '--frobnicate'"},
+      {"--sweep-radius 2mm", "sweep"},
+      {"--dt 1e-3", "time step"},
+  };
+  for (const auto& c : cases) {
+    TempDir dir;
+    const std::string out = dir.path + "/run";
+    const Result r = runDsem("ccnbd --particles 120 --quiet --out " + out + " " + c.args);
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_NE(r.status, 4) << c.args;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << " -> " << r.output;
+    EXPECT_EQ(r.output.find("nan"), std::string::npos) << c.args;
+    EXPECT_FALSE(std::filesystem::exists(out + "/history.csv")) << c.args;
+  }
+}
+
+}  // namespace
