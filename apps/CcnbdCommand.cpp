@@ -15,6 +15,8 @@
 
 #include <omp.h>
 
+#include <csignal>
+
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -23,12 +25,22 @@
 #include <functional>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 namespace dsem::cli {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Ctrl-C (SIGINT) or SIGTERM ends the run after the current step, and the run
+// still writes all its files, marked as interrupted: hours of loading are not
+// lost to a stop. A second signal kills at once (the default action).
+volatile std::sig_atomic_t stopRequested = 0;
+extern "C" void requestStop(int sig) {
+  stopRequested = sig;
+  std::signal(sig, SIG_DFL);
+}
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
@@ -85,7 +97,8 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
   os << "  --quiet                   no progress lines\n\n";
   os << "Writes DIR/history.csv, cracks.csv, summary.json, load_cmod.png and cracks.png.\n"
         "Exit status: 0 finished, 1 error, 2 bad input, 3 numerical stability stop,\n"
-        "4 stopped at --max-strain before failure or the target load.\n";
+        "4 stopped at --max-strain before failure or the target load, 130 interrupted\n"
+        "(Ctrl-C or SIGTERM ends the run after the current step and still writes every file).\n";
   return os.str();
 }
 
@@ -253,6 +266,7 @@ int ccnbdCommand(const Args& args) {
   std::fflush(stdout);
 
   HistoryWriter history(s.out);
+  std::vector<std::array<double, 2>> elastic;  // (load, CMOD) at history rows before the first break
   auto cmodNow = [&] { return test.cmod ? test.cmod->cmod() : 0.0; };
   auto countBreaks = [&](long& m1, long& m2) {
     m1 = m2 = 0;
@@ -270,6 +284,8 @@ int ccnbdCommand(const Args& args) {
     countBreaks(row.broken_mode1, row.broken_mode2);
     row.kinetic_J = scene.kineticEnergy();
     history.append(row);
+    // Before the first break the response should be linear: keep the samples.
+    if (scene.bonds.breaks.empty()) elastic.push_back({row.load_N, row.cmod_m});
   };
 
   // Quantities read off every step: the CMOD where the load first reaches 2 kN
@@ -288,7 +304,10 @@ int ccnbdCommand(const Args& args) {
   const auto t0 = Clock::now();
   auto lastPrint = t0;
   appendRow();  // step 0, unloaded
-  while (!loader.finished() && scene.clock.step < stepCap) {
+  stopRequested = 0;
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+  while (!loader.finished() && scene.clock.step < stepCap && !stopRequested) {
     scene.step();
     const double load = loader.load(), cmod = cmodNow();
     for (std::size_t k = 0; k < marks.size(); ++k)
@@ -328,15 +347,39 @@ int ccnbdCommand(const Args& args) {
 
   long m1, m2;
   countBreaks(m1, m2);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   const bool finished = loader.finished();
-  const std::string reason = finished ? loader.stopReason()
-                                      : "stopped at --max-strain " + shortNumber(s.maxStrain) + " before " +
-                                            (t.targetLoad > 0 ? "the target load" : "failure");
+  const bool interrupted = !finished && stopRequested != 0;
+  const std::string reason =
+      finished ? loader.stopReason()
+               : interrupted ? std::string("interrupted by ") + (stopRequested == SIGINT ? "SIGINT" : "SIGTERM") +
+                                   " before " + (t.targetLoad > 0 ? "the target load" : "failure")
+                             : "stopped at --max-strain " + shortNumber(s.maxStrain) + " before " +
+                                   (t.targetLoad > 0 ? "the target load" : "failure");
   double firstBreakTip = NAN;
   long firstBreakStep = -1;
   if (!scene.bonds.breaks.empty()) {
     firstBreakTip = distanceToNotchTip(g, scene.bonds.breaks.front().position);
     firstBreakStep = scene.bonds.breaks.front().step;
+  }
+  // Proportionality before damage: CMOD = k load through the origin, fitted by
+  // least squares over the rows above 20 % of the load at the first break (the
+  // first contact settles below that); the residual is the largest misfit over
+  // those rows relative to the largest CMOD among them.
+  double cmodPerLoad = NAN, linearityResidual = NAN;
+  {
+    double top = 0;
+    for (const auto& e : elastic) top = std::max(top, e[0]);
+    double sll = 0, slc = 0, cmax = 0;
+    for (const auto& e : elastic)
+      if (e[0] >= 0.2 * top) sll += e[0] * e[0], slc += e[0] * e[1], cmax = std::max(cmax, std::abs(e[1]));
+    if (sll > 0 && cmax > 0 && test.cmod) {
+      cmodPerLoad = slc / sll;
+      linearityResidual = 0;
+      for (const auto& e : elastic)
+        if (e[0] >= 0.2 * top) linearityResidual = std::max(linearityResidual, std::abs(e[1] - cmodPerLoad * e[0]) / cmax);
+    }
   }
   auto orNull = [](double v) -> JsonValue { return std::isfinite(v) ? JsonValue(v) : JsonValue(nullptr); };
   const double particleSteps = static_cast<double>(particles) * static_cast<double>(scene.clock.step);
@@ -353,6 +396,8 @@ int ccnbdCommand(const Args& args) {
                     {"cmod_at_1000N_m", orNull(cmodAtMarks[1])},
                     {"cmod_at_1500N_m", orNull(cmodAtMarks[2])},
                     {"cmod_at_peak_m", peakCmod},
+                    {"cmod_per_load_before_damage_m_per_N", orNull(cmodPerLoad)},
+                    {"cmod_linearity_residual_before_damage", orNull(linearityResidual)},
                     {"platen_disp_at_peak_m", peakDisp},
                     {"step_at_peak", peakStep},
                     {"broken_mode1", m1},
@@ -394,6 +439,9 @@ int ccnbdCommand(const Args& args) {
     else std::printf(" %g N: not reached%s", marks[k], k + 1 < marks.size() ? "," : "");
   }
   std::printf("\n");
+  if (std::isfinite(cmodPerLoad))
+    std::printf("  before the first break CMOD = %.4g um/kN x load, largest misfit %.2g of the CMOD\n",
+                cmodPerLoad * 1e9, linearityResidual);
   std::printf("  broken bonds %ld mode I, %ld mode II", m1, m2);
   if (std::isfinite(firstBreakTip)) std::printf("; first break %.3g mm from a notch tip", firstBreakTip * 1e3);
   std::printf("\n  wall %.1f s, %.3e particle-steps/s\n", wall, wall > 0 ? particleSteps / wall : 0.0);
@@ -411,7 +459,7 @@ int ccnbdCommand(const Args& args) {
   const std::string plotError = drawRunPlots(s.out, pg, title.str());
   if (plotError.empty()) std::printf("  pictures: %s/load_cmod.png, %s/cracks.png\n", s.out.c_str(), s.out.c_str());
   else std::fprintf(stderr, "dsem ccnbd: warning: no pictures: %s\n", plotError.c_str());
-  return finished ? 0 : 4;
+  return finished ? 0 : (interrupted ? 130 : 4);
 }
 
 }  // namespace dsem::cli

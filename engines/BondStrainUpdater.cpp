@@ -31,15 +31,19 @@ void BondStrainUpdater::prepare(Scene& scene) {
   torque2_.resize(bonds.size());
 }
 
-double BondStrainUpdater::stiffnessBound(const Scene& scene) const {
+void BondStrainUpdater::addStiffnessBounds(const Scene& scene, std::vector<double>& perBody) const {
   const double modulus = std::max(normalModulus, tangentialModulus);
-  std::vector<double> perBody(scene.bodies.size(), 0.0);
   for (const Bond& b : scene.bonds.bonds) {
     if (b.broken) continue;
     const double k = modulus * b.area / b.length;
     perBody[b.body1] += k;
     perBody[b.body2] += k;
   }
+}
+
+double BondStrainUpdater::stiffnessBound(const Scene& scene) const {
+  std::vector<double> perBody(scene.bodies.size(), 0.0);
+  addStiffnessBounds(scene, perBody);
   double k = 0;
   for (double v : perBody) k = std::max(k, v);
   return k;

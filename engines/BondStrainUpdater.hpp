@@ -35,6 +35,7 @@ class BondStrainUpdater : public Engine {
   // Per body, the sum over its intact bonds of max(Bn, Bt) A / L0: a bond is a
   // normal and a tangential spring on the same pair, the stiffer one sets the step.
   double stiffnessBound(const Scene& scene) const override;
+  void addStiffnessBounds(const Scene& scene, std::vector<double>& perBody) const override;
 
   double normalModulus = 50e9;      // Bn, Pa (paper Table 4)
   double tangentialModulus = 10e9;  // Bt, Pa

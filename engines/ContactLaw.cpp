@@ -157,21 +157,32 @@ void ContactLaw::run(Scene& scene) {
     const PairParameters& pp = table_[b1.material * materialCount_ + b2.material];
     FeaturePair* pairs = list.pairs.data() + ct.firstPair;
 
-    // Pass 1: closest points, and how many feature pairs touch (for the damping share).
-    // The scratch buffer only grows, so steady state allocates nothing.
+    // Pass 1: closest points of the pairs that may touch, and how many touch
+    // (for the damping share). A pair apart has no spring: zeroing it here, only
+    // when it is not zero already, keeps pass 2 to the touching pairs and leaves
+    // the cache lines of the many pairs apart clean. The scratch buffers only
+    // grow, so steady state allocates nothing.
     static thread_local std::vector<ClosestPoints> closest;
-    if (closest.size() < static_cast<std::size_t>(ct.pairCount)) closest.resize(ct.pairCount);
-    int touching = 0;
+    static thread_local std::vector<int> touchingPair;
+    if (closest.size() < static_cast<std::size_t>(ct.pairCount)) {
+      closest.resize(ct.pairCount);
+      touchingPair.resize(ct.pairCount);
+    }
+    int touching = 0, touchingCount = 0;
     const double reach = r1 + r2;
     const double slack = list.slack.size() == list.contacts.size() ? list.slack[c] : INFINITY;
     for (int k = 0; k < ct.pairCount; ++k) {
-      if (static_cast<double>(pairs[k].gap) > slack ||
-          !featuresMayTouch(g, pairs[k].kind, pairs[k].first, pairs[k].second, reach)) {
-        closest[k].distance = INFINITY;
-        continue;
+      FeaturePair& fp = pairs[k];
+      if (static_cast<double>(fp.gap) <= slack && featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) {
+        const ClosestPoints cp = featureClosestPoints(g, fp.kind, fp.first, fp.second);
+        if (cp.distance < reach && cp.distance > 0) {
+          closest[touchingCount] = cp;
+          touchingPair[touchingCount++] = k;
+          touching += fp.weight;
+          continue;
+        }
       }
-      closest[k] = featureClosestPoints(g, pairs[k].kind, pairs[k].first, pairs[k].second);
-      if (closest[k].distance < reach && closest[k].distance > 0) touching += pairs[k].weight;
+      if (fp.shear.x() != 0 || fp.shear.y() != 0 || fp.shear.z() != 0) fp.shear.setZero();
     }
     Vec3 f2 = Vec3::Zero(), t1 = Vec3::Zero(), t2 = Vec3::Zero();
     double deepest = 0;
@@ -179,14 +190,10 @@ void ContactLaw::run(Scene& scene) {
       const double invMassSum = b1.inverseMass() + b2.inverseMass();
       const double mEff = invMassSum > 0 ? 1.0 / invMassSum : 0.0;
       const double damping = 2.0 * pp.dampingRatio * std::sqrt(pp.kn * mEff / touching);
-      for (int k = 0; k < ct.pairCount; ++k) {
-        FeaturePair& fp = pairs[k];
-        const ClosestPoints& cp = closest[k];
+      for (int i = 0; i < touchingCount; ++i) {
+        FeaturePair& fp = pairs[touchingPair[i]];
+        const ClosestPoints& cp = closest[i];
         const double delta = r1 + r2 - cp.distance;
-        if (!(delta > 0) || !(cp.distance > 0)) {
-          fp.shear.setZero();  // the spring lives only while the features touch
-          continue;
-        }
         // Past this the cores almost touch and the normal, taken between the
         // closest core points, is about to flip: the contact would pull.
         if (cp.distance < 0.5 * std::min(r1, r2)) deepest = std::max(deepest, delta / (r1 + r2));
@@ -218,8 +225,6 @@ void ContactLaw::run(Scene& scene) {
           t2.z() += (point - b2.position).cross(fw).z();
         }
       }
-    } else {
-      for (int k = 0; k < ct.pairCount; ++k) pairs[k].shear.setZero();
     }
     force2_[c] = f2;
     torque1_[c] = t1;

@@ -2,6 +2,7 @@
 // An engine is one verb of the simulation loop. A Scene runs its engines in list
 // order once per step; an engine with period N runs on steps that are multiples of N.
 #include <string>
+#include <vector>
 
 namespace dsem {
 
@@ -16,9 +17,17 @@ class Engine {
   virtual void prepare(Scene&) {}
   // The step hook.
   virtual void run(Scene& scene) = 0;
-  // Largest total stiffness (N/m) this engine puts on any one body; the
-  // integrator takes the critical time step from the largest over all engines.
+  // Largest total stiffness (N/m) this engine puts on any one body.
   virtual double stiffnessBound(const Scene&) const { return 0; }
+  // Adds this engine's stiffness bound for each body to perBody (sized to the
+  // bodies). The integrator sums them over the engines and takes the critical
+  // time step body by body (Gershgorin, row by row). The default charges every
+  // body with stiffnessBound(); engines that know each body's share say so.
+  virtual void addStiffnessBounds(const Scene& scene, std::vector<double>& perBody) const {
+    const double k = stiffnessBound(scene);
+    if (k > 0)
+      for (double& v : perBody) v += k;
+  }
 
   long period = 1;
 };

@@ -66,14 +66,16 @@ CriticalTimeStep criticalTimeStep(const Scene& scene) {
   const NewtonIntegrator* newton = scene.findEngine<NewtonIntegrator>();
   const bool planar = newton && newton->planar;
   CriticalTimeStep c;
-  for (const auto& e : scene.engines) c.stiffness = std::max(c.stiffness, e->stiffnessBound(scene));
+  // Each body's own stiffness, summed over the engines (contacts and bonds on
+  // one body add up), against its own inverse mass.
+  std::vector<double> perBody(scene.bodies.size(), 0.0);
+  for (const auto& e : scene.engines) e->addStiffnessBounds(scene, perBody);
   c.dt = std::numeric_limits<double>::infinity();
-  if (!(c.stiffness > 0)) return c;
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const Body& b = scene.bodies[i];
-    if (b.isFixed(kDofAll)) continue;
-    const double dt = std::sqrt(2.0 / (c.stiffness * inverseMassAtSurface(scene, b, planar)));
-    if (dt < c.dt) c.dt = dt, c.body = static_cast<int>(i);
+    if (b.isFixed(kDofAll) || !(perBody[i] > 0)) continue;
+    const double dt = std::sqrt(2.0 / (perBody[i] * inverseMassAtSurface(scene, b, planar)));
+    if (dt < c.dt) c.dt = dt, c.body = static_cast<int>(i), c.stiffness = perBody[i];
   }
   return c;
 }
@@ -109,7 +111,7 @@ void NewtonIntegrator::prepare(Scene& scene) {
     *scene.log << "time step: dt = " << scene.clock.dt << " s";
     if (std::isfinite(critical_.dt))
       *scene.log << " (" << (autoDt_ ? "automatic, " : "") << scene.clock.dt / critical_.dt << " x critical "
-                 << critical_.dt << " s from k_max = " << critical_.stiffness << " N/m on body " << critical_.body
+                 << critical_.dt << " s from stiffness " << critical_.stiffness << " N/m on body " << critical_.body
                  << ")";
     *scene.log << "\n";
   }

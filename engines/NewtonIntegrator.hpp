@@ -15,8 +15,10 @@
 // together; in planar mode R is the in-plane radius and I_min the world I_zz,
 // which for a long extruded prism allows a far larger step). By Gershgorin's theorem no mode of the linearised system is faster,
 // so dt below it is stable; for two equal masses on one spring it is the exact
-// leapfrog limit. At prepare() K is the largest stiffnessBound() of the engines
-// (for contacts: the stiffest body of the present network, at least a few springs):
+// leapfrog limit. At prepare() K is each body's stiffness bound summed over the
+// engines (Engine::addStiffnessBounds; for contacts: the stiffest body of the
+// present network, at least a few springs, charged to every body; for bonds: the
+// body's own bonds), and dt_crit is the smallest over the moving bodies:
 // a zero clock.dt becomes safety * dt_crit, a larger dt than dt_crit is refused.
 // Every step, each body's stiffness of that step (Scene::stiffness) is checked
 // against the same limit, so a network that stiffens past dt stops the run with
@@ -30,7 +32,7 @@ namespace dsem {
 
 struct CriticalTimeStep {
   double dt = 0;         // s
-  double stiffness = 0;  // N/m, the k_max used
+  double stiffness = 0;  // N/m, the stiffness bound of the limiting body
   int body = -1;         // the limiting body
 };
 CriticalTimeStep criticalTimeStep(const Scene& scene);
