@@ -55,7 +55,9 @@ struct RunSettings {
   CcnbdTestOptions test;
   std::string out;
   long historyEvery = 0;   // steps between history rows; 0 = automatic
-  double maxStrain = 0.02; // platen closure / D at which an unfinished run stops
+  // Platen closure / D at which an unfinished run stops: 0.3 % is 225 um on the
+  // default disc, half again past the furthest any run here got without failing.
+  double maxStrain = 0.003;
   long maxSteps = 0;       // 0 = from maxStrain
   bool quiet = false;
   int threads = 0;
@@ -92,7 +94,7 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
   os << "  --until-failure           stop when the load falls below half its peak (the default)\n";
   os << "  --until-load N            stop when the load reaches N newtons instead\n";
   os << "  --max-strain -            stop unfinished at this platen closure / D (default " << s.maxStrain << ")\n";
-  os << "  --history-every N         steps between history rows (default: about 2,000 rows to failure)\n";
+  os << "  --history-every N         steps between history rows (default: 5,000 rows at the --max-strain cap)\n";
   os << "  --threads N               OpenMP threads (default: all cores)\n";
   os << "  --quiet                   no progress lines\n\n";
   os << "Writes DIR/history.csv, cracks.csv, summary.json, load_cmod.png and cracks.png.\n"
@@ -250,7 +252,7 @@ int ccnbdCommand(const Args& args) {
 
   const double closing = loader.closingSpeed();
   const long stepCap = static_cast<long>(std::min(4e9, std::ceil(s.maxStrain * g.diameter / (closing * dt))));
-  if (s.historyEvery == 0) s.historyEvery = std::max(1L, stepCap / 20000);  // ~2,000 rows at 10 % of the cap
+  if (s.historyEvery == 0) s.historyEvery = std::max(1L, stepCap / 5000);  // at most ~5,000 rows
 
   std::filesystem::create_directories(s.out);
   const std::string criterionName = t.criterion == FailureCriterion::Linear ? "linear" : "quadratic";
@@ -282,15 +284,13 @@ int ccnbdCommand(const Args& args) {
     row.load_bottom_N = loader.loadBottom();
     row.cmod_m = cmodNow();
     countBreaks(row.broken_mode1, row.broken_mode2);
-    row.kinetic_J = scene.kineticEnergy();
+    row.kinetic_J = scene.kineticEnergyOfFreeBodies();  // the specimen; the platens move as prescribed
     history.append(row);
     // Before the first break the response should be linear: keep the samples.
     if (scene.bonds.breaks.empty()) elastic.push_back({row.load_N, row.cmod_m});
   };
 
-  // Quantities read off every step: the CMOD where the load first reaches 2 kN
-  // (interpolated between steps), and the state at the peak.
-  // CMOD where the load first reaches each mark (interpolated between steps).
+  // Read off every step: the state at the peak, and the CMOD where the load first reaches each mark (interpolated between steps).
   // 2 kN is the paper's calibration load; the lower ones read the elastic part of
   // specimens that fail before it.
   const double markLoad = 2000;

@@ -83,7 +83,7 @@ if notch:
     A, W = a * 1e3, w * 1e3 / 2
     pts = [(s * A * ax_[0] + t * W * nx[0], s * A * ax_[1] + t * W * nx[1]) for s, t in ((1, 1), (1, -1), (-1, -1), (-1, 1))]
     ax.add_patch(Polygon(pts, closed=True, color="0.5"))
-for mode, cmap, lab in (("I", "Oranges", "mode I (tensile)"), ("II", "Greens", "mode II (shear)")):
+for mode, cmap, lab in (("I", "Oranges", "mode I (tensile)"), ("II", "Greens", "mode II (shear or compression)")):
     sel = [r for r in c if r["mode"] == mode]
     if sel:
         ax.scatter([float(r["x_m"]) * 1e3 for r in sel], [float(r["y_m"]) * 1e3 for r in sel], s=6,

@@ -67,12 +67,23 @@ void Scene::run(long steps) {
   for (long k = 0; k < steps; ++k) step();
 }
 
+namespace {
+double bodyKineticEnergy(const Body& b) {
+  const Vec3 wBody = b.orientation.conjugate() * b.angularVelocity;
+  return 0.5 * b.mass * b.velocity.squaredNorm() + 0.5 * wBody.dot(b.inertia.cwiseProduct(wBody));
+}
+}  // namespace
+
 double Scene::kineticEnergy() const {
   double e = 0;
-  for (const auto& b : bodies) {
-    const Vec3 wBody = b.orientation.conjugate() * b.angularVelocity;
-    e += 0.5 * b.mass * b.velocity.squaredNorm() + 0.5 * wBody.dot(b.inertia.cwiseProduct(wBody));
-  }
+  for (const auto& b : bodies) e += bodyKineticEnergy(b);
+  return e;
+}
+
+double Scene::kineticEnergyOfFreeBodies() const {
+  double e = 0;
+  for (const auto& b : bodies)
+    if (!b.isFixed(kDofAll)) e += bodyKineticEnergy(b);
   return e;
 }
 

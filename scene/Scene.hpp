@@ -69,6 +69,9 @@ class Scene {
   bool prepared() const { return prepared_; }
 
   double kineticEnergy() const;
+  // Of the bodies that are not fully fixed: what moves by the dynamics, without
+  // walls and platens driven at a prescribed velocity.
+  double kineticEnergyOfFreeBodies() const;
 
  private:
   bool prepared_ = false;

@@ -240,6 +240,7 @@ TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
     lastStep = step;
     peak = std::max(peak, std::stod(row[3]));
   }
+  EXPECT_EQ(std::stod(rows.front()[9]), 0.0);  // the specimen starts at rest (the platens' motion is not counted)
   const auto& last = rows.back();
   EXPECT_GT(std::stol(last[7]) + std::stol(last[8]), 0);  // bonds broke
   // and the load fell below half the peak (the loader's, read every step; the
