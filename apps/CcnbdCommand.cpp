@@ -126,7 +126,7 @@ int ccnbdCommand(const Args& args) {
   CcnbdTestOptions& t = s.test;
   DiscGeometry& g = t.specimen.geometry;
   Material& m = t.specimen.material;
-  m = Material{2650, 1e7, 1e7, 0.2, 0.3};  // paper Table 4; density of the tuff
+  // Material's defaults are the paper's Table 4 and the tuff's density.
 
   const std::vector<QuantityFlag> flags = {
       {"beta", Quantity::Angle, "notch angle from the loading axis", &g.notchAngleDeg,
@@ -334,7 +334,7 @@ int ccnbdCommand(const Args& args) {
             "broken %ld I / %ld II (nearest intact bond at %.2f of its criterion)  %.0f steps/s  %.0f s elapsed, "
             "at most %.0f s left\n",
             scene.clock.step, scene.clock.time, loader.platenDisplacement() * 1e6, load, loader.loadTop(),
-            loader.loadBottom(), loader.peakLoad(), cmod * 1e6, m1, m2, test.failure->worstRatio(), rate, wall, (stepCap - scene.clock.step) / rate);
+            loader.loadBottom(), loader.peakLoad(), cmod * 1e6, m1, m2, test.failure->worstRatio(scene), rate, wall, (stepCap - scene.clock.step) / rate);
         std::fflush(stdout);
       }
     }

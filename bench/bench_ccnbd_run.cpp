@@ -34,7 +34,6 @@ int main(int argc, char** argv) {
   using Clock = std::chrono::steady_clock;
   dsem::Scene scene;
   dsem::CcnbdTestOptions options;  // the command's defaults
-  options.specimen.material = dsem::Material{2650, 1e7, 1e7, 0.2, 0.3};
   options.specimen.mesh.targetCells = cells;
   options.specimen.geometry.notchAngleDeg = beta;
   const auto tb = Clock::now();

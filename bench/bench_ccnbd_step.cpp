@@ -1,13 +1,8 @@
-// One time step of the default 3,164-particle CCNBD specimen (bonded sphero-
-// prisms, planar mode) with the engines a CCNBD run needs, on 1 and 2 threads.
-// The baseline for the whole-run benchmark of the CCNBD issue.
-#include "engines/BondStrainUpdater.hpp"
-#include "engines/Collider.hpp"
+// One time step of the default 3,164-particle CCNBD test, the scene `dsem ccnbd`
+// builds (buildCcnbdTest: specimen, platens, engine list, planar mirror listing),
+// on 1 and 2 threads. bench_ccnbd_run times whole runs.
 #include "engines/ContactLaw.hpp"
-#include "engines/FailureChecker.hpp"
-#include "engines/ForceResetter.hpp"
-#include "engines/NewtonIntegrator.hpp"
-#include "scene/CcnbdSpecimen.hpp"
+#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
 
 #include <benchmark/benchmark.h>
@@ -20,14 +15,8 @@ namespace {
 void BM_CcnbdSpecimenStep(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   dsem::Scene scene;
-  dsem::SpecimenOptions options;  // paper defaults: D 75 mm, B 30 mm, 3,164 cells
-  const dsem::Specimen specimen = dsem::buildCcnbdSpecimen(scene, options);
-  scene.addEngine<dsem::ForceResetter>();
-  scene.addEngine<dsem::Collider>();
-  scene.addEngine<dsem::ContactLaw>();
-  scene.addEngine<dsem::BondStrainUpdater>();
-  scene.addEngine<dsem::FailureChecker>();
-  scene.addEngine<dsem::NewtonIntegrator>().planar = true;
+  dsem::CcnbdTestOptions options;  // the command's defaults: D 75 mm, B 30 mm, 3,164 cells
+  const dsem::Specimen specimen = dsem::buildCcnbdTest(scene, options).specimen;
   // A small random in-plane velocity field, so bonds and contacts carry load.
   std::mt19937_64 rng(3);
   std::normal_distribution<double> g(0, 1e-4);

@@ -148,6 +148,7 @@ void ContactLaw::run(Scene& scene) {
   tooDeep_.resize(nc);
   const double dt = scene.clock.dt;
 
+  const bool haveSlack = list.slack.size() == list.contacts.size();  // else evaluate every pair
 #pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
@@ -170,7 +171,7 @@ void ContactLaw::run(Scene& scene) {
     }
     int touching = 0, touchingCount = 0;
     const double reach = r1 + r2;
-    const double slack = list.slack.size() == list.contacts.size() ? list.slack[c] : INFINITY;
+    const double slack = haveSlack ? list.slack[c] : INFINITY;
     for (int k = 0; k < ct.pairCount; ++k) {
       FeaturePair& fp = pairs[k];
       if (static_cast<double>(fp.gap) <= slack && featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) {

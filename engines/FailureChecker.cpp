@@ -9,16 +9,28 @@
 
 namespace dsem {
 
+// The normal strain the criterion reads (see the header on compression).
+double FailureChecker::countedNormalStrain(double epsN) const {
+  return compressionCountsTowardFailure ? epsN : std::max(epsN, 0.0);
+}
+
 bool FailureChecker::exceeds(double epsN, double epsT) const {
-  if (!compressionCountsTowardFailure) epsN = std::max(epsN, 0.0);
+  epsN = countedNormalStrain(epsN);
   if (criterion == FailureCriterion::Quadratic) return epsN * epsN + epsT * epsT > strainThreshold * strainThreshold;
   return std::abs(epsN) + std::abs(epsT) > strainThreshold;
 }
 
 double FailureChecker::ratio(double epsN, double epsT) const {
-  if (!compressionCountsTowardFailure) epsN = std::max(epsN, 0.0);
+  epsN = countedNormalStrain(epsN);
   if (criterion == FailureCriterion::Quadratic) return std::sqrt(epsN * epsN + epsT * epsT) / strainThreshold;
   return (std::abs(epsN) + std::abs(epsT)) / strainThreshold;
+}
+
+double FailureChecker::worstRatio(const Scene& scene) const {
+  double worst = 0;
+  for (const Bond& b : scene.bonds.bonds)
+    if (!b.broken) worst = std::max(worst, ratio(b.strainNormal, b.strainTangential));
+  return worst;
 }
 
 void FailureChecker::prepare(Scene& scene) {
@@ -36,16 +48,9 @@ void FailureChecker::prepare(Scene& scene) {
 
 void FailureChecker::run(Scene& scene) {
   auto& bonds = scene.bonds.bonds;
-  worstRatio_ = 0;
-  worstBond_ = -1;
   for (int k = 0; k < static_cast<int>(bonds.size()); ++k) {
     Bond& b = bonds[k];
-    if (b.broken) continue;
-    if (!exceeds(b.strainNormal, b.strainTangential)) {
-      const double r = ratio(b.strainNormal, b.strainTangential);
-      if (r > worstRatio_) worstRatio_ = r, worstBond_ = k;
-      continue;
-    }
+    if (b.broken || !exceeds(b.strainNormal, b.strainTangential)) continue;
     b.broken = true;
     const Body& b1 = scene.bodies[b.body1];
     const Body& b2 = scene.bodies[b.body2];

@@ -42,19 +42,18 @@ class FailureChecker : public Engine {
   bool exceeds(double epsN, double epsT) const;
   // The criterion's left-hand side (> 1 breaks): how close a bond is to failure.
   double ratio(double epsN, double epsT) const;
-  // Largest ratio() among the bonds still intact after the last run, and which
-  // bond that is (-1 when none is intact): progress reports show how near the
-  // specimen is to its first break.
-  double worstRatio() const { return worstRatio_; }
-  int worstBond() const { return worstBond_; }
+  // Largest ratio() among the intact bonds of the scene, from the strains the
+  // last BondStrainUpdater run stored (0 when none is intact): how near the
+  // specimen is to its next break, for progress reports. Computed on demand,
+  // not in the time step.
+  double worstRatio(const Scene& scene) const;
 
   FailureCriterion criterion = FailureCriterion::Linear;
   double strainThreshold = 0.015;  // eps_th (paper Table 4)
   bool compressionCountsTowardFailure = true;
 
  private:
-  double worstRatio_ = 0;
-  int worstBond_ = -1;
+  double countedNormalStrain(double epsN) const;
 };
 
 }  // namespace dsem

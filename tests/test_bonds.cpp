@@ -419,6 +419,24 @@ TEST(FailureChecker, LinearCriterionAtTheExactThreshold) {
   EXPECT_DOUBLE_EQ(fc.ratio(-0.5, 0.0075), 0.5);
 }
 
+// The progress report's "nearest intact bond": the largest criterion value among
+// intact bonds, here from strains set by hand (linear: (0.006 + 0.003) / 0.015).
+TEST(FailureChecker, WorstRatioIsTheLargestCriterionOfIntactBonds) {
+  Scene scene;
+  bondedPair(scene);
+  FailureChecker fc;
+  ASSERT_EQ(scene.bonds.bonds.size(), 1u);
+  scene.bonds.bonds[0].strainNormal = 0.006;
+  scene.bonds.bonds[0].strainTangential = 0.003;
+  EXPECT_NEAR(fc.worstRatio(scene), 0.6, 1e-15);
+  scene.bonds.bonds[0].strainNormal = -0.006;  // compression counts by default
+  EXPECT_NEAR(fc.worstRatio(scene), 0.6, 1e-15);
+  fc.compressionCountsTowardFailure = false;
+  EXPECT_NEAR(fc.worstRatio(scene), 0.2, 1e-15);
+  scene.bonds.bonds[0].broken = true;
+  EXPECT_EQ(fc.worstRatio(scene), 0.0);
+}
+
 TEST(FailureChecker, QuadraticCriterionOnTheCircle) {
   FailureChecker fc;
   fc.criterion = FailureCriterion::Quadratic;

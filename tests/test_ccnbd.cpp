@@ -9,6 +9,7 @@
 #include "io/RunOutput.hpp"
 #include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "TestSupport.hpp"
 #include "TestThreads.hpp"
 
 #include <gtest/gtest.h>
@@ -32,7 +33,6 @@ using namespace dsem;
 CcnbdTestOptions smallDisc(int cells = 150) {
   CcnbdTestOptions o;
   o.specimen.mesh.targetCells = cells;
-  o.specimen.material = Material{2650, 1e7, 1e7, 0.2, 0.3};
   o.strainRate = 4;
   return o;
 }
@@ -169,31 +169,10 @@ TEST(CcnbdTest, SkippingDistantPairsIsBitIdentical) {
 
 // ------------------------------------------------------------ the command line
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result runDsem(const std::string& args) {
-  const std::string cmd = std::string(DSEM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  Result r{-1, ""};
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
-
-struct TempDir {
-  std::string path;
-  TempDir() {
-    char tmpl[] = "/tmp/dsem-ccnbd-XXXXXX";
-    path = mkdtemp(tmpl);
-  }
-  ~TempDir() { std::filesystem::remove_all(path); }
-};
+using dsem::testing::CommandResult;
+using dsem::testing::runDsem;
+using dsem::testing::slurp;
+using dsem::testing::TempDir;
 
 std::vector<std::vector<std::string>> readCsv(const std::string& path, std::string& header) {
   std::ifstream f(path);
@@ -208,22 +187,16 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path, std::stri
   return rows;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
 
 TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
   TempDir dir;
-  const Result r = runDsem("ccnbd --particles 200 --strain-rate 4 --threads 2 --out " + dir.path);
+  const CommandResult r = runDsem("ccnbd --particles 200 --strain-rate 4 --threads 2 --out " + dir.path.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("time step: dt ="), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("failure: load fell below 50% of peak"), std::string::npos) << r.output;
 
   std::string header;
-  const auto rows = readCsv(dir.path + "/history.csv", header);
+  const auto rows = readCsv(dir.file("history.csv"), header);
   EXPECT_EQ(header, kHistoryHeader);
   ASSERT_GT(rows.size(), 50u);
   long lastStep = -1;
@@ -245,18 +218,18 @@ TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
   EXPECT_GT(std::stol(last[7]) + std::stol(last[8]), 0);  // bonds broke
   // and the load fell below half the peak (the loader's, read every step; the
   // history rows sample it)
-  const std::string summaryText = slurp(dir.path + "/summary.json");
+  const std::string summaryText = slurp(dir.file("summary.json"));
   const auto at = summaryText.find("\"peak_load_N\": ");
   ASSERT_NE(at, std::string::npos);
   const double loaderPeak = std::stod(summaryText.substr(at + 15));
   EXPECT_GE(loaderPeak, peak);
   EXPECT_LT(std::stod(last[3]), 0.5 * loaderPeak);
 
-  const auto cracks = readCsv(dir.path + "/cracks.csv", header);
+  const auto cracks = readCsv(dir.file("cracks.csv"), header);
   EXPECT_EQ(header, kCracksHeader);
   EXPECT_EQ(static_cast<long>(cracks.size()), std::stol(last[7]) + std::stol(last[8]));
 
-  const std::string summary = slurp(dir.path + "/summary.json");
+  const std::string summary = slurp(dir.file("summary.json"));
   for (const char* key : {"\"particles\"", "\"bonds\"", "\"dt_s\"", "\"steps\"", "\"peak_load_N\"", "\"cmod_at_2000N_m\"",
                           "\"wall_s\"", "\"particle_steps_per_s\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
@@ -264,18 +237,18 @@ TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
   EXPECT_EQ(summary.find("nan"), std::string::npos);
   // The pictures, when matplotlib is there (the README installs it).
   if (std::filesystem::exists("/usr/bin/python3")) {
-    EXPECT_GT(std::filesystem::file_size(dir.path + "/load_cmod.png"), 10000u) << r.output;
-    EXPECT_GT(std::filesystem::file_size(dir.path + "/cracks.png"), 10000u) << r.output;
+    EXPECT_GT(std::filesystem::file_size(dir.file("load_cmod.png")), 10000u) << r.output;
+    EXPECT_GT(std::filesystem::file_size(dir.file("cracks.png")), 10000u) << r.output;
   }
 }
 
 TEST(CcnbdCli, UntilLoadStopsAtTheTarget) {
   TempDir dir;
-  const Result r = runDsem("ccnbd --particles 120 --strain-rate 4 --until-load 0.2kN --quiet --out " + dir.path);
+  const CommandResult r = runDsem("ccnbd --particles 120 --strain-rate 4 --until-load 0.2kN --quiet --out " + dir.path.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("target load reached"), std::string::npos) << r.output;
   std::string header;
-  const auto rows = readCsv(dir.path + "/history.csv", header);
+  const auto rows = readCsv(dir.file("history.csv"), header);
   ASSERT_FALSE(rows.empty());
   EXPECT_GE(std::stod(rows.back()[3]), 200.0);
   EXPECT_LT(std::stod(rows.back()[3]), 260.0);
@@ -285,21 +258,21 @@ TEST(CcnbdCli, UntilLoadStopsAtTheTarget) {
 // file, marked as interrupted, with exit status 130.
 TEST(CcnbdCli, SigtermStopsTheRunAndKeepsItsFiles) {
   TempDir dir;
-  const Result r = runDsem("ccnbd --particles 200 --strain-rate 0.05 --history-every 5 --quiet --out " + dir.path +
+  const CommandResult r = runDsem("ccnbd --particles 200 --strain-rate 0.05 --history-every 5 --quiet --out " + dir.path.string() +
                            " & PID=$!; sleep 5; kill -TERM $PID; wait $PID; echo \"status $?\"");
   EXPECT_NE(r.output.find("status 130"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("interrupted by SIGTERM before failure"), std::string::npos) << r.output;
   std::string header;
-  const auto rows = readCsv(dir.path + "/history.csv", header);
+  const auto rows = readCsv(dir.file("history.csv"), header);
   EXPECT_EQ(header, kHistoryHeader);
   EXPECT_GT(rows.size(), 2u);
-  EXPECT_TRUE(std::filesystem::exists(dir.path + "/cracks.csv"));
-  const std::string summary = slurp(dir.path + "/summary.json");
+  EXPECT_TRUE(std::filesystem::exists(dir.file("cracks.csv")));
+  const std::string summary = slurp(dir.file("summary.json"));
   EXPECT_NE(summary.find("\"finished\": false"), std::string::npos) << summary;
 }
 
 TEST(CcnbdCli, HelpListsEveryFlagWithUnitAndDefault) {
-  const Result r = runDsem("ccnbd --help");
+  const CommandResult r = runDsem("ccnbd --help");
   EXPECT_EQ(r.status, 0);
   for (const char* flag : {"--beta deg", "--out", "--particles", "--seed", "--criterion", "--diameter m", "--thickness m",
                            "--notch-width m", "--notch-half-length m", "--sweep-radius m", "--kn N/m", "--kt N/m",
@@ -328,8 +301,8 @@ TEST(CcnbdCli, BadInputIsRefusedBeforeAnythingIsWritten) {
   };
   for (const auto& c : cases) {
     TempDir dir;
-    const std::string out = dir.path + "/run";
-    const Result r = runDsem("ccnbd --particles 120 --quiet --out " + out + " " + c.args);
+    const std::string out = dir.file("run");
+    const CommandResult r = runDsem("ccnbd --particles 120 --quiet --out " + out + " " + c.args);
     EXPECT_NE(r.status, 0) << c.args;
     EXPECT_NE(r.status, 4) << c.args;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << " -> " << r.output;

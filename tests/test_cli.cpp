@@ -1,5 +1,7 @@
 // The `dsem` command line: the demo runs and summarises; bad input gives one
 // clear message and a non-zero exit.
+#include "TestSupport.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -9,25 +11,11 @@
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result runDsem(const std::string& args) {
-  const std::string cmd = std::string(DSEM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  Result r{-1, ""};
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return r;
-}
+using dsem::testing::CommandResult;
+using dsem::testing::runDsem;
 
 TEST(Cli, DemoRunsAndSummarises) {
-  const Result r = runDsem("demo --bodies 24 --time 0.05 --threads 2");
+  const CommandResult r = runDsem("demo --bodies 24 --time 0.05 --threads 2");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("time step: dt ="), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ETA"), std::string::npos) << r.output;      // progress line
@@ -52,7 +40,7 @@ TEST(Cli, BadInputIsOneClearErrorAndNonZeroExit) {
       {"demo --threads 0", "--threads must be in"},
   };
   for (const auto& c : cases) {
-    const Result r = runDsem(c.args);
+    const CommandResult r = runDsem(c.args);
     EXPECT_NE(r.status, 0) << c.args;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << " -> " << r.output;
   }
@@ -61,7 +49,7 @@ TEST(Cli, BadInputIsOneClearErrorAndNonZeroExit) {
 TEST(Cli, HelpAndVersion) {
   EXPECT_EQ(runDsem("--help").status, 0);
   EXPECT_EQ(runDsem("demo --help").status, 0);
-  const Result v = runDsem("--version");
+  const CommandResult v = runDsem("--version");
   EXPECT_EQ(v.status, 0);
   EXPECT_NE(v.output.find("dsem 0."), std::string::npos);
 }

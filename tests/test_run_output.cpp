@@ -1,5 +1,7 @@
 // Run output files: exact headers, bit-exact numbers, no NaN/inf ever written,
 // and a failed write never damages a good file from an earlier run.
+#include "TestSupport.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -22,29 +24,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A fresh directory per test, removed at the end even when the test fails.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    const auto tick = std::chrono::steady_clock::now().time_since_epoch().count();
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path = fs::temp_directory_path() /
-           ("dsem_run_output_" + std::string(info->name()) + "_" + std::to_string(tick));
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using dsem::testing::slurp;
+using dsem::testing::TempDir;
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
