@@ -28,7 +28,8 @@ file(GLOB DSEM_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/io/*.cpp)
 add_library(dsem_core STATIC ${DSEM_CORE_SOURCES})
 target_include_directories(dsem_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(dsem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE CGAL::CGAL)
+target_link_libraries(dsem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX Boost::serialization Boost::iostreams
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML PRIVATE CGAL::CGAL)
 # CGAL's own headers are not warning-clean under -Wpedantic; they are system headers here.
 target_compile_options(dsem_core PRIVATE -frounding-math)
 

@@ -7,6 +7,9 @@
 namespace dsem {
 
 class Scene;
+// io/EngineSerialization.hpp: saves and restores each engine's parameters and
+// internal state for scene files and checkpoints (engines befriend it).
+struct EngineSerializer;
 
 class Engine {
  public:
