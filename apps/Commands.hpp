@@ -9,6 +9,9 @@ using Args = std::vector<std::string>;
 
 int demoCommand(const Args& args);
 int ccnbdCommand(const Args& args);
+int runCommand(const Args& args);
+int infoCommand(const Args& args);
+int convertCommand(const Args& args);
 
 // Thrown for bad command-line input; main() prints it and exits with status 2.
 struct UsageError : std::exception {

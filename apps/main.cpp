@@ -14,6 +14,9 @@ const char* kUsage =
     "\n"
     "commands:\n"
     "  ccnbd      build a CCNBD specimen and load it between platens to failure\n"
+    "  run        run a scene file (from ccnbd -o, a checkpoint or a final.bin)\n"
+    "  info       what a scene file holds: bodies, bonds, engines, step\n"
+    "  convert    a scene file in another format (.xml, .xml.gz, .bin)\n"
     "  demo       drop a few hundred sphero-polyhedra into a fixed bin\n"
     "  help       this text; `dsem <command> --help` for a command's flags\n"
     "  version    print the version\n";
@@ -29,6 +32,9 @@ int main(int argc, char** argv) {
   dsem::cli::Args args(argv + 2, argv + argc);
   try {
     if (command == "ccnbd") return dsem::cli::ccnbdCommand(args);
+    if (command == "run") return dsem::cli::runCommand(args);
+    if (command == "info") return dsem::cli::infoCommand(args);
+    if (command == "convert") return dsem::cli::convertCommand(args);
     if (command == "demo") return dsem::cli::demoCommand(args);
     if (command == "help" || command == "--help" || command == "-h") {
       std::fputs(kUsage, stdout);

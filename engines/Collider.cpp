@@ -73,6 +73,18 @@ void Collider::prepare(Scene& scene) {
     scene.geometry.updatePositions(scene);
     classifyMirrorSides(scene);
   }
+  if (restored && refPosition_.size() == scene.bodies.size()) {
+    // The lists and reference positions came from a checkpoint: rebuilding now
+    // would change when the next rebuild comes, and with it the listing.
+    bodiesInContact_.clear();
+    for (const Contact& c : scene.contacts.contacts) {
+      bodiesInContact_.push_back(c.body1);
+      bodiesInContact_.push_back(c.body2);
+    }
+    std::sort(bodiesInContact_.begin(), bodiesInContact_.end());
+    bodiesInContact_.erase(std::unique(bodiesInContact_.begin(), bodiesInContact_.end()), bodiesInContact_.end());
+    return;
+  }
   rebuild(scene);
 }
 

@@ -56,6 +56,7 @@ class Collider : public Engine {
   double maxDisplacementSinceRebuild(const Scene& scene) const;
 
  private:
+  friend struct EngineSerializer;
   void broadPhase(const Scene& scene);
   void updateSlack(Scene& scene) const;
 

@@ -33,6 +33,11 @@ class Engine {
   }
 
   long period = 1;
+  // True from the moment the engine is read from a scene file until the next
+  // Scene::prepare(): the state it holds shaped the trajectory so far, so its
+  // prepare() keeps that state instead of recomputing it. That is what makes a
+  // restart from a checkpoint exact.
+  bool restored = false;
 };
 
 }  // namespace dsem

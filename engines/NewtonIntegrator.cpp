@@ -85,6 +85,20 @@ void NewtonIntegrator::prepare(Scene& scene) {
   if (!(damping >= 0 && damping < 1)) throw std::invalid_argument("global damping must be in [0, 1)");
   for (const auto& b : scene.bodies)
     if (!(b.mass > 0) || !(b.inertia.minCoeff() > 0)) throw std::invalid_argument("every body needs mass and inertia > 0");
+  const std::size_t n = scene.bodies.size();
+  if (restored && inverseMass_.size() == n && planarInertia_.size() == n && scene.clock.dt > 0) {
+    // From a checkpoint: the step, the limit and the planar inertias it was run
+    // with. Recomputing I_zz from the present orientations would round
+    // differently, and a new automatic dt would change the trajectory.
+    if (scene.clock.dt > critical_.dt) {
+      std::ostringstream msg;
+      msg << "time step " << scene.clock.dt << " s is past the stability limit " << critical_.dt
+          << " s this scene was run with; use dt <= " << safetyFactor * critical_.dt << " s";
+      throw StabilityError(msg.str());
+    }
+    if (scene.log) *scene.log << "time step: dt = " << scene.clock.dt << " s (as saved)\n";
+    return;
+  }
   critical_ = criticalTimeStep(scene);
   inverseMass_.resize(scene.bodies.size());
   // World I_zz is invariant under rotations about z: constant for a planar run.

@@ -62,6 +62,7 @@ class PlatenLoader : public Engine {
   long finishStep() const { return finishStep_; }  // clock.step of the run that finished, -1 before
 
  private:
+  friend struct EngineSerializer;
   void halt(Scene& scene) const;
 
   bool referenceSet_ = false;

@@ -36,9 +36,11 @@ void commit(const std::string& tmp, const std::string& path) {
     throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
 }
 
+}  // namespace
+
 // Whole-file writes: the content is built (and validated) in memory first, so
 // nothing touches the disk unless the data is good.
-void writeAtomically(const std::string& path, const std::string& content) {
+void writeFileAtomically(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "w");
   if (!f) throw ioError("cannot open", tmp, errno);
@@ -51,8 +53,6 @@ void writeAtomically(const std::string& path, const std::string& content) {
   }
   commit(tmp, path);
 }
-
-}  // namespace
 
 HistoryWriter::HistoryWriter(const std::string& dir, int flushEvery)
     : path_((std::filesystem::path(dir) / "history.csv").string()),
@@ -122,7 +122,7 @@ void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& break
            num(b.position.y()) + "," + num(b.position.z()) + "," + num(b.strainNormal) + "," +
            num(b.strainTangential) + "," + (b.mode == BreakMode::ModeI ? "I" : "II") + "\n";
   }
-  writeAtomically(path, out);
+  writeFileAtomically(path, out);
 }
 
 std::string jsonEscape(const std::string& s) {
@@ -186,7 +186,7 @@ void writeSummaryJson(const std::string& path,
     first = false;
   }
   out += first ? "}\n" : "\n}\n";
-  writeAtomically(path, out);
+  writeFileAtomically(path, out);
 }
 
 }  // namespace dsem

@@ -85,6 +85,11 @@ using JsonValue = std::variant<double, long, std::string, bool, std::nullptr_t>;
 void writeSummaryJson(const std::string& path,
                       const std::vector<std::pair<std::string, JsonValue>>& fields);
 
+// Writes `content` to PATH.tmp and renames it over `path` once complete (the
+// second rule above), for any whole file. Throws std::runtime_error with the
+// path and the system's reason.
+void writeFileAtomically(const std::string& path, const std::string& content);
+
 // Exposed for testing and for callers that embed JSON strings elsewhere.
 std::string jsonEscape(const std::string& s);
 

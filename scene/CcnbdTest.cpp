@@ -5,12 +5,15 @@
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/ForceResetter.hpp"
+#include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -99,10 +102,44 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
                    Vec3(n.x(), n.y(), 0));
     t.cmod = &cmod;
   }
+  t.history = &scene.addEngine<HistoryRecorder>();
+  t.history->rowEvery = 0;  // automatic: the run driver spaces ~5,000 rows to its closure cap
   auto& integrator = scene.addEngine<NewtonIntegrator>();
   integrator.planar = o.planar;
   integrator.safetyFactor = o.timeStepSafety;
   scene.clock.dt = o.timeStep;
+
+  // The inputs, for the reports of runs made from a saved copy of this scene.
+  auto put = [&](const char* key, double v) {
+    // The shortest text that reads back as the same double (0.075, not 0.07499...).
+    char text[40];
+    for (int digits = 6; digits <= 17; ++digits) {
+      std::snprintf(text, sizeof text, "%.*g", digits, v);
+      if (std::strtod(text, nullptr) == v) break;
+    }
+    scene.info[key] = text;
+  };
+  scene.info["builder"] = "dsem ccnbd";
+  put("beta_deg", g.notchAngleDeg);
+  put("diameter_m", g.diameter);
+  put("thickness_m", g.thickness);
+  put("notch_width_m", g.notchWidth);
+  put("notch_half_length_m", g.notchHalfLength);
+  scene.info["notch"] = o.specimen.mesh.notch ? "yes" : "no";
+  put("sweep_radius_m", r);
+  put("kn_N_per_m", o.specimen.material.normalStiffness);
+  put("kt_N_per_m", o.specimen.material.tangentialStiffness);
+  put("restitution", o.specimen.material.restitution);
+  put("mu", o.specimen.material.friction);
+  put("density_kg_per_m3", o.specimen.material.density);
+  put("bn_Pa", o.bondNormalModulus);
+  put("bt_Pa", o.bondTangentialModulus);
+  put("eps_th", o.strainThreshold);
+  scene.info["criterion"] = o.criterion == FailureCriterion::Linear ? "linear" : "quadratic";
+  scene.info["compression_breaks"] = o.compressionCountsTowardFailure ? "yes" : "no";
+  put("strain_rate_per_s", o.strainRate);
+  scene.info["seed"] = std::to_string(o.specimen.mesh.seed);
+  scene.info["target_cells"] = std::to_string(o.specimen.mesh.targetCells);
 
   t.loader = &loader;
   t.failure = &failure;

@@ -3,7 +3,7 @@
 // two rigid platens touching it at +-y, and the engine list that loads it:
 //
 //   ForceResetter, Collider, ContactLaw, BondStrainUpdater, FailureChecker,
-//   PlatenLoader, CmodRecorder, NewtonIntegrator (planar)
+//   PlatenLoader, CmodRecorder, HistoryRecorder, NewtonIntegrator (planar)
 //
 // Only the engines the test needs; planar motion because the specimen is an
 // extrusion loaded in its plane (x, y and the rotation about z move).
@@ -28,6 +28,7 @@ class PlatenLoader;
 class CmodRecorder;
 class NewtonIntegrator;
 class BondStrainUpdater;
+class HistoryRecorder;
 
 struct CcnbdTestOptions {
   SpecimenOptions specimen;                  // geometry, mesh, sweep radius, contact material
@@ -54,10 +55,12 @@ struct CcnbdTest {
   CmodRecorder* cmod = nullptr;
   FailureChecker* failure = nullptr;
   BondStrainUpdater* bonds = nullptr;
+  HistoryRecorder* history = nullptr;
   NewtonIntegrator* integrator = nullptr;
 };
 
-// Builds everything into an empty scene (it throws std::invalid_argument, naming
+// Builds everything into an empty scene, and records its inputs in scene.info
+// (beta_deg, diameter_m, ...: what a run from a saved copy reports) (it throws std::invalid_argument, naming
 // the input, for anything out of range: the specimen's checks plus the moduli,
 // threshold, rate and platen factor here). The scene is not prepared.
 CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& options);

@@ -51,6 +51,7 @@ void Scene::prepare() {
     if (e->period < 1) throw std::invalid_argument("engine " + e->name() + ": period must be >= 1");
     e->prepare(*this);
   }
+  for (auto& e : engines) e->restored = false;
   if (!(clock.dt > 0)) throw std::invalid_argument("no time step: add a NewtonIntegrator or set clock.dt");
   prepared_ = true;
 }

@@ -9,6 +9,7 @@
 #include "scene/WorldGeometry.hpp"
 
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -41,6 +42,10 @@ class Scene {
   BondList bonds;
   WorldGeometry geometry;
   Clock clock;
+  // What built the scene and from which inputs (`dsem ccnbd` writes its flags
+  // here: beta_deg, diameter_m, ...), so a run from a scene file reports them.
+  // Values are text; numbers in %.17g.
+  std::map<std::string, std::string> info;
   std::vector<std::unique_ptr<Engine>> engines;
   std::ostream* log = nullptr;  // progress and reports; nullptr keeps quiet
 

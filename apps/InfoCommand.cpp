@@ -1,0 +1,56 @@
+// `dsem info FILE`: what a scene file holds, without running it.
+#include "apps/Commands.hpp"
+#include "engines/PlatenLoader.hpp"
+#include "io/SceneArchive.hpp"
+#include "scene/Scene.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace dsem::cli {
+
+int infoCommand(const Args& args) {
+  if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
+    std::puts("usage: dsem info FILE\nPrints what a scene file (.xml, .xml.gz, .bin) holds: bodies, bonds intact and "
+              "broken,\nengines in order with their periods, time step, step and time.");
+    return 0;
+  }
+  if (args.size() != 1 || args[0].empty() || args[0][0] == '-') throw UsageError("usage: dsem info FILE");
+  const std::string& file = args[0];
+  try {
+    sceneFormatOf(file);
+  } catch (const SceneFileError& e) {
+    throw UsageError(e.what());
+  }
+  const std::unique_ptr<Scene> scene = loadScene(file);
+  const Scene& s = *scene;
+  long fixed = 0;
+  for (const Body& b : s.bodies) fixed += b.isFixed(kDofAll) ? 1 : 0;
+  const long bonds = static_cast<long>(s.bonds.bonds.size()), intact = s.bonds.intactCount();
+  long mode1 = 0;
+  for (const auto& b : s.bonds.breaks) mode1 += b.mode == BreakMode::ModeI ? 1 : 0;
+  std::printf("file        %s (%s, %ju bytes)\n", file.c_str(), sceneFormatName(sceneFormatOf(file)),
+              static_cast<std::uintmax_t>(std::filesystem::file_size(file)));
+  std::printf("bodies      %zu (%ld moving, %ld fully fixed), %zu shapes, %zu materials\n", s.bodies.size(),
+              static_cast<long>(s.bodies.size()) - fixed, fixed, s.shapes.size(), s.materials.size());
+  std::printf("bonds       %ld: %ld intact, %ld broken (%ld mode I, %ld mode II)\n", bonds, intact, bonds - intact, mode1,
+              static_cast<long>(s.bonds.breaks.size()) - mode1);
+  std::printf("contacts    %zu body pairs, %zu feature pairs listed\n", s.contacts.contacts.size(), s.contacts.pairs.size());
+  if (s.clock.dt > 0) std::printf("time step   %.6g s\n", s.clock.dt);
+  else std::printf("time step   automatic (chosen from the stability limit at the first step)\n");
+  std::printf("clock       step %ld, time %.9g s\n", s.clock.step, s.clock.time);
+  if (const auto* p = s.findEngine<PlatenLoader>())
+    std::printf("platens     closure %.6g m, load %.6g N, peak %.6g N%s%s\n", p->platenDisplacement(), p->load(),
+                p->peakLoad(), p->finished() ? ", finished: " : "", p->finished() ? p->stopReason().c_str() : "");
+  std::printf("engines     %zu, in order:\n", s.engines.size());
+  for (std::size_t k = 0; k < s.engines.size(); ++k)
+    std::printf("  %2zu  %-20s every %ld step%s\n", k + 1, s.engines[k]->name().c_str(), s.engines[k]->period,
+                s.engines[k]->period == 1 ? "" : "s");
+  if (!s.info.empty()) {
+    std::printf("built from\n");
+    for (const auto& [key, value] : s.info) std::printf("  %-22s %s\n", key.c_str(), value.c_str());
+  }
+  return 0;
+}
+
+}  // namespace dsem::cli

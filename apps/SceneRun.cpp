@@ -1,0 +1,323 @@
+#include "apps/SceneRun.hpp"
+
+#include "engines/CheckpointWriter.hpp"
+#include "engines/CmodRecorder.hpp"
+#include "engines/FailureChecker.hpp"
+#include "engines/HistoryRecorder.hpp"
+#include "engines/NewtonIntegrator.hpp"
+#include "engines/PlatenLoader.hpp"
+#include "io/Plots.hpp"
+#include "io/RunOutput.hpp"
+#include "io/SceneArchive.hpp"
+#include "scene/DiscMesh.hpp"
+#include "scene/Scene.hpp"
+
+#include <omp.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace dsem::cli {
+
+namespace {
+
+using WallClock = std::chrono::steady_clock;
+
+// Ctrl-C (SIGINT) or SIGTERM ends the run after the current step, and the run
+// still writes all its files, marked as interrupted: hours of loading are not
+// lost to a stop. A second signal kills at once (the default action).
+volatile std::sig_atomic_t stopRequested = 0;
+extern "C" void requestStop(int sig) {
+  stopRequested = sig;
+  std::signal(sig, SIG_DFL);
+}
+
+double seconds(WallClock::time_point a, WallClock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+std::string shortNumber(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+// A build input from Scene::info as a number, NaN when absent.
+double infoNumber(const Scene& scene, const std::string& key) {
+  const auto it = scene.info.find(key);
+  if (it == scene.info.end()) return NAN;
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);
+  return end && *end == '\0' && !it->second.empty() ? v : NAN;
+}
+
+// Scene::info as summary fields: integers, numbers or text as they read.
+JsonValue infoValue(const std::string& text) {
+  char* end = nullptr;
+  const long i = std::strtol(text.c_str(), &end, 10);
+  if (!text.empty() && *end == '\0') return i;
+  const double d = std::strtod(text.c_str(), &end);
+  if (!text.empty() && *end == '\0' && std::isfinite(d)) return d;
+  return text;
+}
+
+// The distance from a break to the nearer notch tip (the ends of the notch's
+// long axis), m: where the first crack appears.
+double distanceToNotchTip(const DiscGeometry& g, const Vec3& p) {
+  const Eigen::Vector2d axis = notchFrame(g).axis;
+  const Eigen::Vector2d q(p.x(), p.y());
+  return std::min((q - g.notchHalfLength * axis).norm(), (q + g.notchHalfLength * axis).norm());
+}
+
+template <class E>
+E& frontEngine(Scene& scene) {
+  if (E* e = scene.findEngine<E>()) return *e;
+  scene.engines.insert(scene.engines.begin(), std::make_unique<E>());
+  scene.invalidate();
+  return static_cast<E&>(*scene.engines.front());
+}
+
+}  // namespace
+
+int runScene(Scene& scene, const SceneRunOptions& o) {
+  PlatenLoader* loader = scene.findEngine<PlatenLoader>();
+  HistoryRecorder* recorder = scene.findEngine<HistoryRecorder>();
+  const CmodRecorder* gauge = scene.findEngine<CmodRecorder>();
+  const FailureChecker* failure = scene.findEngine<FailureChecker>();
+  const NewtonIntegrator* integrator = scene.findEngine<NewtonIntegrator>();
+  if (!loader && o.untilStep <= 0)
+    throw std::runtime_error(o.source + ": the scene has no PlatenLoader to stop it: give --until-step N");
+  if (loader && o.targetLoad >= 0) loader->targetLoad = o.targetLoad;
+  if (recorder && o.historyEvery > 0) recorder->rowEvery = o.historyEvery;
+  const std::string checkpointPath = (std::filesystem::path(o.out) / "checkpoint.bin").string();
+  if (o.checkpointEvery > 0) frontEngine<CheckpointWriter>(scene).period = o.checkpointEvery;
+  if (auto* writer = scene.findEngine<CheckpointWriter>()) writer->path = checkpointPath;
+
+  const long startStep = scene.clock.step;
+  const bool resumed = startStep > 0;
+  try {
+    scene.prepare();
+  } catch (const StabilityError& e) {
+    throw StabilityError(o.source + ": " + e.what());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(o.source + ": " + e.what());
+  }
+  const double dt = scene.clock.dt;
+  long particles = 0;
+  for (const Body& b : scene.bodies) particles += b.isFixed(kDofAll) ? 0 : 1;
+
+  // The platen test's own cap, counted from step 0 like --until-step, so a
+  // resumed run stops where the uninterrupted one would.
+  long stepCap = o.untilStep > 0 ? o.untilStep : std::numeric_limits<long>::max();
+  if (loader) {
+    const double D = loader->specimenHeight;
+    const long strainCap =
+        static_cast<long>(std::min(4e9, std::ceil(o.maxStrain * D / (loader->closingSpeed() * dt))));
+    stepCap = std::min(stepCap, strainCap);
+    // A fresh run whose row spacing was left automatic: about 5,000 rows to the cap.
+    if (recorder && recorder->rowEvery <= 0 && recorder->rows().empty()) recorder->rowEvery = std::max(1L, strainCap / 5000);
+  }
+  if (recorder && recorder->rowEvery <= 0) recorder->rowEvery = 100;
+
+  std::filesystem::create_directories(o.out);
+  std::printf("run: %s, %ld moving bodies, %zu bonds (%ld intact), dt %.6g s, %d thread(s), %s step %ld, output in %s\n",
+              o.source.c_str(), particles, scene.bonds.bonds.size(), scene.bonds.intactCount(), dt,
+              omp_get_max_threads(), resumed ? "resuming at" : "from", startStep, o.out.c_str());
+  std::fflush(stdout);
+
+  std::unique_ptr<HistoryWriter> history;
+  std::size_t rowsWritten = 0;
+  auto streamRows = [&] {
+    if (!history) return;
+    for (; rowsWritten < recorder->rows().size(); ++rowsWritten) history->append(recorder->rows()[rowsWritten]);
+  };
+  if (recorder) {
+    history = std::make_unique<HistoryWriter>(o.out);
+    streamRows();  // a resumed run's history so far, from the checkpoint
+  }
+  auto countBreaks = [&](long& m1, long& m2) {
+    m1 = m2 = 0;
+    for (const auto& b : scene.bonds.breaks) (b.mode == BreakMode::ModeI ? m1 : m2)++;
+  };
+
+  const auto t0 = WallClock::now();
+  auto lastPrint = t0;
+  stopRequested = 0;
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+  while ((!loader || !loader->finished()) && scene.clock.step < stepCap && !stopRequested) {
+    scene.step();
+    streamRows();
+    if (!o.quiet && (scene.clock.step & 255) == 0) {
+      const auto now = WallClock::now();
+      if (seconds(lastPrint, now) >= 2.0) {
+        lastPrint = now;
+        const double wall = seconds(t0, now);
+        const double rate = static_cast<double>(scene.clock.step - startStep) / wall;
+        long m1, m2;
+        countBreaks(m1, m2);
+        std::printf("  step %ld  t %.4g s", scene.clock.step, scene.clock.time);
+        if (loader)
+          std::printf("  closure %.4g um  load %.1f N (top %.1f, bottom %.1f, peak %.1f)", loader->platenDisplacement() * 1e6,
+                      loader->load(), loader->loadTop(), loader->loadBottom(), loader->peakLoad());
+        if (gauge) std::printf("  CMOD %+.4g um", gauge->cmod() * 1e6);
+        std::printf("  broken %ld I / %ld II", m1, m2);
+        if (failure) std::printf(" (nearest intact bond at %.2f of its criterion)", failure->worstRatio(scene));
+        std::printf("  %.0f steps/s  %.0f s elapsed", rate, wall);
+        if (stepCap < std::numeric_limits<long>::max())
+          std::printf(", at most %.0f s left", static_cast<double>(stepCap - scene.clock.step) / rate);
+        std::printf("\n");
+        std::fflush(stdout);
+      }
+    }
+  }
+  const double wall = seconds(t0, WallClock::now());
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  if (recorder) {
+    recorder->appendLatestRow();  // the history ends where the run ended
+    streamRows();
+    history->close();
+  }
+  writeCracksCsv((std::filesystem::path(o.out) / "cracks.csv").string(), scene.bonds.breaks);
+  // The exact state the run ended in: `dsem run DIR/final.bin` goes on from it.
+  saveScene(scene, (std::filesystem::path(o.out) / "final.bin").string());
+
+  long m1, m2;
+  countBreaks(m1, m2);
+  const bool finished = loader ? loader->finished() : scene.clock.step >= stepCap;
+  const bool untilStepReached = o.untilStep > 0 && scene.clock.step >= o.untilStep && !(loader && loader->finished());
+  const bool interrupted = !finished && !untilStepReached && stopRequested != 0;
+  const std::string goal = loader ? (loader->targetLoad > 0 ? "the target load" : "failure") : "the last step";
+  std::string reason;
+  if (loader && loader->finished()) reason = loader->stopReason();
+  else if (untilStepReached) reason = "reached --until-step " + std::to_string(o.untilStep);
+  else if (interrupted) reason = std::string("interrupted by ") + (stopRequested == SIGINT ? "SIGINT" : "SIGTERM") + " before " + goal;
+  else reason = "stopped at --max-strain " + shortNumber(o.maxStrain) + " before " + goal;
+
+  // Proportionality before damage: CMOD = k load through the origin, fitted by
+  // least squares over the rows before the first break above 20 % of their
+  // largest load (the first contact settles below that); the residual is the
+  // largest misfit over those rows relative to the largest CMOD among them.
+  double cmodPerLoad = NAN, linearityResidual = NAN;
+  if (recorder && gauge) {
+    std::vector<std::array<double, 2>> elastic;
+    for (const HistoryRow& r : recorder->rows())
+      if (r.broken_mode1 + r.broken_mode2 == 0) elastic.push_back({r.load_N, r.cmod_m});
+    double top = 0;
+    for (const auto& e : elastic) top = std::max(top, e[0]);
+    double sll = 0, slc = 0, cmax = 0;
+    for (const auto& e : elastic)
+      if (e[0] >= 0.2 * top) sll += e[0] * e[0], slc += e[0] * e[1], cmax = std::max(cmax, std::abs(e[1]));
+    if (sll > 0 && cmax > 0) {
+      cmodPerLoad = slc / sll;
+      linearityResidual = 0;
+      for (const auto& e : elastic)
+        if (e[0] >= 0.2 * top) linearityResidual = std::max(linearityResidual, std::abs(e[1] - cmodPerLoad * e[0]) / cmax);
+    }
+  }
+  DiscGeometry g;
+  const bool ccnbd = std::isfinite(infoNumber(scene, "diameter_m"));
+  if (ccnbd) {
+    g.diameter = infoNumber(scene, "diameter_m");
+    g.notchWidth = infoNumber(scene, "notch_width_m");
+    g.notchHalfLength = infoNumber(scene, "notch_half_length_m");
+    g.notchAngleDeg = infoNumber(scene, "beta_deg");
+  }
+  double firstBreakTip = NAN;
+  long firstBreakStep = -1;
+  if (!scene.bonds.breaks.empty()) {
+    if (ccnbd && gauge) firstBreakTip = distanceToNotchTip(g, scene.bonds.breaks.front().position);
+    firstBreakStep = scene.bonds.breaks.front().step;
+  }
+  auto orNull = [](double v) -> JsonValue { return std::isfinite(v) ? JsonValue(v) : JsonValue(nullptr); };
+  auto mark = [&](std::size_t k) { return recorder ? recorder->cmodAtMark(k) : NAN; };
+  const long stepsRun = scene.clock.step - startStep;
+  const double particleSteps = static_cast<double>(particles) * static_cast<double>(stepsRun);
+  std::vector<std::pair<std::string, JsonValue>> summary = {
+      {"particles", particles},
+      {"bonds", static_cast<long>(scene.bonds.bonds.size())},
+      {"dt_s", dt},
+      {"dt_critical_s", orNull(integrator ? integrator->critical().dt : NAN)},
+      {"steps", scene.clock.step},
+      {"time_s", scene.clock.time},
+      {"peak_load_N", loader ? loader->peakLoad() : 0.0},
+      {"cmod_at_2000N_m", orNull(mark(3))},
+      {"cmod_at_500N_m", orNull(mark(0))},
+      {"cmod_at_1000N_m", orNull(mark(1))},
+      {"cmod_at_1500N_m", orNull(mark(2))},
+      {"cmod_at_peak_m", recorder ? recorder->cmodAtPeak() : 0.0},
+      {"cmod_per_load_before_damage_m_per_N", orNull(cmodPerLoad)},
+      {"cmod_linearity_residual_before_damage", orNull(linearityResidual)},
+      {"platen_disp_at_peak_m", recorder ? recorder->closureAtPeak() : 0.0},
+      {"step_at_peak", recorder ? recorder->stepAtPeak() : 0L},
+      {"broken_mode1", m1},
+      {"broken_mode2", m2},
+      {"first_break_step", firstBreakStep},
+      {"first_break_distance_to_notch_tip_m", orNull(firstBreakTip)},
+      {"finished", finished},
+      {"stop_reason", reason},
+      {"resumed_from_step", startStep},
+      {"steps_this_run", stepsRun},
+      {"wall_s", wall},
+      {"build_wall_s", o.buildWall},
+      {"particle_steps_per_s", wall > 0 ? particleSteps / wall : 0.0},
+      {"threads", static_cast<long>(omp_get_max_threads())},
+      {"target_load_N", loader ? loader->targetLoad : 0.0},
+      {"scene", o.source}};
+  for (const auto& [key, value] : scene.info) {
+    bool taken = false;
+    for (const auto& f : summary) taken = taken || f.first == key;
+    if (!taken) summary.emplace_back(key, infoValue(value));
+  }
+  writeSummaryJson((std::filesystem::path(o.out) / "summary.json").string(), summary);
+
+  std::printf("run: %s after %ld steps (%.4g s simulated", reason.c_str(), scene.clock.step, scene.clock.time);
+  if (loader) std::printf(", closure %.4g um", loader->platenDisplacement() * 1e6);
+  std::printf(")\n");
+  if (loader)
+    std::printf("  peak load %.1f N at closure %.4g um, CMOD at peak %+.4g um\n", loader->peakLoad(),
+                recorder ? recorder->closureAtPeak() * 1e6 : 0.0, recorder ? recorder->cmodAtPeak() * 1e6 : 0.0);
+  if (recorder && gauge) {
+    std::printf("  CMOD at");
+    const auto& marks = HistoryRecorder::markLoads;
+    for (std::size_t k = 0; k < marks.size(); ++k) {
+      const char* sep = k + 1 < marks.size() ? "," : "";
+      if (std::isfinite(mark(k))) std::printf(" %g N: %+.4g um%s", marks[k], mark(k) * 1e6, sep);
+      else std::printf(" %g N: not reached%s", marks[k], sep);
+    }
+    std::printf("\n");
+  }
+  if (std::isfinite(cmodPerLoad))
+    std::printf("  before the first break CMOD = %.4g um/kN x load, largest misfit %.2g of the CMOD\n", cmodPerLoad * 1e9,
+                linearityResidual);
+  std::printf("  broken bonds %ld mode I, %ld mode II", m1, m2);
+  if (std::isfinite(firstBreakTip)) std::printf("; first break %.3g mm from a notch tip", firstBreakTip * 1e3);
+  std::printf("\n  wall %.1f s for %ld steps, %.3e particle-steps/s\n", wall, stepsRun, wall > 0 ? particleSteps / wall : 0.0);
+
+  if (ccnbd && recorder) {
+    PlotGeometry pg;
+    pg.diameter = g.diameter;
+    pg.notchWidth = g.notchWidth;
+    pg.notchHalfLength = g.notchHalfLength;
+    pg.notchAngleDeg = g.notchAngleDeg;
+    pg.notch = gauge != nullptr;
+    pg.markLoad = HistoryRecorder::markLoads.back();
+    std::ostringstream title;
+    title << "CCNBD beta = " << g.notchAngleDeg << " deg, " << particles << " particles";
+    if (failure) title << ", " << (failure->criterion == FailureCriterion::Linear ? "linear" : "quadratic") << " criterion";
+    if (loader) title << ", strain rate " << loader->strainRate << "/s";
+    const std::string plotError = drawRunPlots(o.out, pg, title.str());
+    if (plotError.empty()) std::printf("  pictures: %s/load_cmod.png, %s/cracks.png\n", o.out.c_str(), o.out.c_str());
+    else std::fprintf(stderr, "dsem: warning: no pictures: %s\n", plotError.c_str());
+  }
+  return finished || untilStepReached ? 0 : (interrupted ? 130 : 4);
+}
+
+}  // namespace dsem::cli

@@ -1,0 +1,38 @@
+#pragma once
+// Runs a scene the way `dsem ccnbd --out` and `dsem run FILE` both do: the
+// loop with its stop conditions, the progress line, Ctrl-C handling, and what
+// lands in the output directory (history.csv, cracks.csv, summary.json,
+// final.bin, the pictures; vtk/ and checkpoint.bin when asked for).
+//
+// Everything a run measures lives in the scene's engines (the HistoryRecorder
+// keeps the rows and the CMOD marks, the PlatenLoader the peak), so a run
+// resumed from a checkpoint reports exactly what an uninterrupted one would:
+// its history.csv is rewritten from the recorded rows and goes on from there.
+#include <string>
+
+namespace dsem {
+class Scene;
+}
+
+namespace dsem::cli {
+
+struct SceneRunOptions {
+  std::string out;            // output directory (created after the scene has been checked)
+  std::string source;         // what the scene came from, for messages ("runs/s.xml", "dsem ccnbd")
+  long untilStep = 0;         // stop when clock.step reaches this (from the scene's step 0); 0 = no such limit
+  double targetLoad = -1;     // N: > 0 stop at this load, 0 run to failure, < 0 keep the scene's setting
+  double maxStrain = 0.003;   // platen closure / D at which an unfinished platen test stops
+  long historyEvery = 0;      // steps between history rows; 0 = the scene's, or ~5,000 rows on a fresh run
+  long vtkEvery = 0;          // steps between VTK frames; 0 = the scene's VtkRecorder if any, else none
+  long checkpointEvery = 0;   // steps between checkpoints; 0 = the scene's CheckpointWriter if any, else none
+  bool quiet = false;
+  double buildWall = 0;       // s spent building the scene, for the summary
+};
+
+// Returns the exit status: 0 finished (failure, target load or --until-step),
+// 4 stopped at --max-strain, 130 interrupted (SIGINT/SIGTERM: every file is
+// still written, final.bin holds the exact state to resume from).
+// Throws std::runtime_error naming `source` when the scene cannot run.
+int runScene(Scene& scene, const SceneRunOptions& options);
+
+}  // namespace dsem::cli

@@ -1,0 +1,36 @@
+#pragma once
+// Writes the whole scene to `path` every `period` steps, so that a run killed
+// at any moment resumes from its last checkpoint (`dsem run path`) and ends
+// bit-identical to a run that was never interrupted.
+//
+// It must see the scene between two steps: it goes first in the engine list
+// (only VtkRecorders, which change nothing, may precede it; checked at
+// prepare()). At step k it then saves the state that step k starts from, with
+// clock.step = k, and the resumed run starts by running step k.
+//
+// The write is atomic (io/SceneArchive.hpp: a temporary file renamed over the
+// old one), so a crash while writing leaves the previous checkpoint intact.
+// The format follows the name; .bin is fast and carries a checksum.
+#include "engines/Engine.hpp"
+
+#include <string>
+
+namespace dsem {
+
+class CheckpointWriter : public Engine {
+ public:
+  std::string name() const override { return "CheckpointWriter"; }
+  void prepare(Scene& scene) override;
+  void run(Scene& scene) override;
+
+  std::string path = "checkpoint.bin";
+  long lastStep() const { return lastStep_; }  // clock.step of the last checkpoint, -1 before
+  long written() const { return written_; }    // checkpoints written by this process
+
+ private:
+  friend struct EngineSerializer;
+  long lastStep_ = -1;
+  long written_ = 0;  // not saved: a count for progress reports
+};
+
+}  // namespace dsem

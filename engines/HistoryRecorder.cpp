@@ -1,0 +1,76 @@
+#include "engines/HistoryRecorder.hpp"
+
+#include "engines/CmodRecorder.hpp"
+#include "engines/NewtonIntegrator.hpp"
+#include "engines/PlatenLoader.hpp"
+#include "scene/Scene.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace dsem {
+
+void HistoryRecorder::prepare(Scene& scene) {
+  if (rowEvery < 0) throw std::invalid_argument("HistoryRecorder: rowEvery must be >= 1 (0: automatic)");
+  if (period != 1) throw std::invalid_argument("HistoryRecorder: period must be 1 (it reads every step)");
+  int self = -1, loaderAt = -1, cmodAt = -1, integratorAt = -1;
+  loader_ = nullptr;
+  cmod_ = nullptr;
+  for (int k = 0; k < static_cast<int>(scene.engines.size()); ++k) {
+    Engine* e = scene.engines[k].get();
+    if (e == this) self = k;
+    if (auto* p = dynamic_cast<PlatenLoader*>(e); p && !loader_) loader_ = p, loaderAt = k;
+    if (auto* c = dynamic_cast<CmodRecorder*>(e); c && !cmod_) cmod_ = c, cmodAt = k;
+    if (dynamic_cast<NewtonIntegrator*>(e) && integratorAt < 0) integratorAt = k;
+  }
+  if (!loader_) throw std::invalid_argument("HistoryRecorder records a platen test: the scene has no PlatenLoader");
+  if (self >= 0) {
+    if (loaderAt > self || (cmod_ && cmodAt > self))
+      throw std::invalid_argument("HistoryRecorder reads this step's load and CMOD: put the PlatenLoader and the "
+                                  "CmodRecorder before it");
+    if (integratorAt >= 0 && integratorAt < self)
+      throw std::invalid_argument("HistoryRecorder must run before the NewtonIntegrator, or a row would mix two "
+                                  "configurations");
+  }
+}
+
+void HistoryRecorder::run(Scene& scene) {
+  const auto& breaks = scene.bonds.breaks;
+  for (; breaksCounted_ < breaks.size(); ++breaksCounted_) (breaks[breaksCounted_].mode == BreakMode::ModeI ? mode1_ : mode2_)++;
+  const double load = loader_->load();
+  const double cmod = cmod_ ? cmod_->cmod() : 0.0;
+  // Every step, so that the marks do not depend on the row spacing.
+  for (std::size_t k = 0; k < markLoads.size(); ++k)
+    if (std::isnan(cmodAtMark_[k]) && load >= markLoads[k] && previousLoad_ < markLoads[k])
+      cmodAtMark_[k] = previousCmod_ + (markLoads[k] - previousLoad_) / (load - previousLoad_) * (cmod - previousCmod_);
+  if (load >= loader_->peakLoad() && load > 0) {
+    peakCmod_ = cmod;
+    peakClosure_ = loader_->platenDisplacement();
+    peakStep_ = scene.clock.step;
+  }
+  previousLoad_ = load;
+  previousCmod_ = cmod;
+
+  HistoryRow& row = latest_;
+  row.step = scene.clock.step;
+  row.time_s = scene.clock.time;
+  row.platen_disp_m = loader_->platenDisplacement();
+  row.load_N = load;
+  row.load_top_N = loader_->loadTop();
+  row.load_bottom_N = loader_->loadBottom();
+  row.cmod_m = cmod;
+  row.broken_mode1 = mode1_;
+  row.broken_mode2 = mode2_;
+  // The specimen's (the platens move as prescribed). Every step, at about 0.3 %
+  // of the step's cost: the last step's row may be kept when a run stops.
+  row.kinetic_J = scene.kineticEnergyOfFreeBodies();
+  hasLatest_ = true;
+  if (scene.clock.step % (rowEvery > 0 ? rowEvery : kDefaultRowEvery) == 0) rows_.push_back(row);
+}
+
+void HistoryRecorder::appendLatestRow() {
+  if (!hasLatest_ || (!rows_.empty() && rows_.back().step == latest_.step)) return;
+  rows_.push_back(latest_);
+}
+
+}  // namespace dsem

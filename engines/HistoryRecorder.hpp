@@ -1,0 +1,72 @@
+#pragma once
+// The loading history of a platen test, kept in the scene (so a checkpoint
+// carries it and a resumed run continues it exactly):
+//  - a HistoryRow (io/RunOutput.hpp: step, time, closure, loads, CMOD, breaks by
+//    mode, kinetic energy of the specimen) every `rowEvery` steps;
+//  - read every step, so that nothing depends on the row spacing: the CMOD where
+//    the load first reaches each of `markLoads` (interpolated between steps)
+//    and the state at the peak load.
+//
+// It reads what the PlatenLoader and the CmodRecorder measured this step, so it
+// comes after both and before the NewtonIntegrator (checked at prepare()): a
+// row then describes one configuration, the one at the start of the step it is
+// labelled with. Without a CmodRecorder (a plain Brazilian disc) the CMOD reads 0.
+#include "engines/Engine.hpp"
+#include "io/RunOutput.hpp"
+
+#include <array>
+#include <limits>
+#include <vector>
+
+namespace dsem {
+
+class PlatenLoader;
+class CmodRecorder;
+
+class HistoryRecorder : public Engine {
+ public:
+  std::string name() const override { return "HistoryRecorder"; }
+  void prepare(Scene& scene) override;
+  void run(Scene& scene) override;
+
+  // Steps between rows. 0: automatic, chosen by the run driver before the first
+  // step (about 5,000 rows to its closure cap); kDefaultRowEvery if nobody does.
+  long rowEvery = 0;
+  static constexpr long kDefaultRowEvery = 100;
+  // 2 kN is the paper's calibration load; the lower ones read the elastic part
+  // of specimens that fail before it.
+  static constexpr std::array<double, 4> markLoads = {500, 1000, 1500, 2000};
+
+  const std::vector<HistoryRow>& rows() const { return rows_; }
+  // The row of the last step run, whether or not it was due: a run that stops
+  // between rows appends it so that its history ends where the run ended.
+  const HistoryRow& latest() const { return latest_; }
+  void appendLatestRow();
+
+  // CMOD (m) where the load first reached markLoads[k]; NaN while it has not.
+  double cmodAtMark(std::size_t k) const { return cmodAtMark_[k]; }
+  double cmodAtPeak() const { return peakCmod_; }
+  double closureAtPeak() const { return peakClosure_; }
+  long stepAtPeak() const { return peakStep_; }
+  bool hasCmodGauge() const { return cmod_ != nullptr; }
+
+ private:
+  friend struct EngineSerializer;
+  // Found at prepare(), not stored: they are engines of the same scene.
+  const PlatenLoader* loader_ = nullptr;
+  const CmodRecorder* cmod_ = nullptr;
+
+  std::vector<HistoryRow> rows_;
+  HistoryRow latest_;
+  bool hasLatest_ = false;
+  static constexpr double kNotReached = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, 4> cmodAtMark_ = {kNotReached, kNotReached, kNotReached, kNotReached};
+  double previousLoad_ = 0, previousCmod_ = 0;
+  double peakCmod_ = 0, peakClosure_ = 0;
+  long peakStep_ = 0;
+  // Breaks counted so far, by mode, and how many of scene.bonds.breaks that covers.
+  long mode1_ = 0, mode2_ = 0;
+  std::size_t breaksCounted_ = 0;
+};
+
+}  // namespace dsem

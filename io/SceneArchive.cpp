@@ -1,0 +1,559 @@
+#include "io/SceneArchive.hpp"
+
+#include "io/EngineSerialization.hpp"
+#include "io/RunOutput.hpp"
+
+#include <boost/archive/archive_exception.hpp>
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/archive/xml_archive_exception.hpp>
+#include <boost/archive/xml_iarchive.hpp>
+#include <boost/archive/xml_oarchive.hpp>
+#include <boost/crc.hpp>
+#include <boost/iostreams/device/array.hpp>
+#include <boost/iostreams/device/back_inserter.hpp>
+#include <boost/iostreams/filter/gzip.hpp>
+#include <boost/iostreams/filtering_stream.hpp>
+#include <boost/iostreams/stream.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+BOOST_CLASS_VERSION(dsem::Scene, dsem::kSceneFileVersion)
+BOOST_CLASS_TRACKING(dsem::Scene, boost::serialization::track_never)
+BOOST_SERIALIZATION_SPLIT_FREE(dsem::Scene)
+
+namespace {
+// What the root of every scene archive says first: another Boost archive that
+// happens to parse is still not a scene.
+const std::string kSceneSignature = "dsem-scene";
+// An engine list longer than this is a corrupt count, not a scene.
+constexpr std::size_t kMaxEngines = 1000;
+}  // namespace
+
+namespace boost::serialization {
+
+template <class Ar>
+void save(Ar& ar, const dsem::Scene& s, unsigned) {
+  std::string signature = kSceneSignature;
+  ar << make_nvp("format", signature);
+  ar << make_nvp("info", s.info);
+  ar << make_nvp("clock", s.clock);
+  ar << make_nvp("shapes", s.shapes) << make_nvp("materials", s.materials) << make_nvp("bodies", s.bodies);
+  ar << make_nvp("bonds", s.bonds) << make_nvp("contacts", s.contacts);
+  std::size_t count = s.engines.size();
+  ar << make_nvp("engine_count", count);
+  for (const auto& e : s.engines) {
+    std::string type = e->name();
+    ar << make_nvp("engine_type", type);
+    if (!dsem::EngineSerializer::dispatch(ar, *e))
+      throw std::logic_error("engine " + type + " has no scene-file serialization (io/EngineSerialization.hpp)");
+  }
+}
+
+template <class Ar>
+void load(Ar& ar, dsem::Scene& s, unsigned) {
+  std::string signature;
+  ar >> make_nvp("format", signature);
+  if (signature != kSceneSignature)
+    throw std::invalid_argument("not a dsem scene: its root says '" + signature.substr(0, 40) + "', not '" +
+                                kSceneSignature + "'");
+  ar >> make_nvp("info", s.info);
+  ar >> make_nvp("clock", s.clock);
+  ar >> make_nvp("shapes", s.shapes) >> make_nvp("materials", s.materials) >> make_nvp("bodies", s.bodies);
+  ar >> make_nvp("bonds", s.bonds) >> make_nvp("contacts", s.contacts);
+  std::size_t count = 0;
+  ar >> make_nvp("engine_count", count);
+  if (count > kMaxEngines) throw std::invalid_argument("engine_count " + std::to_string(count) + " is not plausible");
+  for (std::size_t k = 0; k < count; ++k) {
+    std::string type;
+    ar >> make_nvp("engine_type", type);
+    std::unique_ptr<dsem::Engine> e = dsem::EngineSerializer::make(type);
+    if (!e) throw std::invalid_argument("engine " + std::to_string(k) + ": unknown engine class '" + type.substr(0, 60) + "'");
+    dsem::EngineSerializer::dispatch(ar, *e);
+    s.engines.push_back(std::move(e));
+  }
+  s.force.assign(s.bodies.size(), dsem::Vec3::Zero());
+  s.torque.assign(s.bodies.size(), dsem::Vec3::Zero());
+  s.stiffness.assign(s.bodies.size(), 0.0);
+  s.invalidate();
+}
+
+}  // namespace boost::serialization
+
+namespace dsem {
+
+std::unique_ptr<Engine> EngineSerializer::make(const std::string& type) {
+  if (type == "ForceResetter") return std::make_unique<ForceResetter>();
+  if (type == "Collider") return std::make_unique<Collider>();
+  if (type == "ContactLaw") return std::make_unique<ContactLaw>();
+  if (type == "BondStrainUpdater") return std::make_unique<BondStrainUpdater>();
+  if (type == "FailureChecker") return std::make_unique<FailureChecker>();
+  if (type == "PlatenLoader") return std::make_unique<PlatenLoader>();
+  if (type == "CmodRecorder") return std::make_unique<CmodRecorder>();
+  if (type == "NewtonIntegrator") return std::make_unique<NewtonIntegrator>();
+  if (type == "ProgressReporter") return std::make_unique<ProgressReporter>();
+  if (type == "HistoryRecorder") return std::make_unique<HistoryRecorder>();
+  if (type == "CheckpointWriter") return std::make_unique<CheckpointWriter>();
+  return nullptr;
+}
+
+namespace {
+
+// ---- structural checks -------------------------------------------------------
+
+[[noreturn]] void wrong(const std::string& where, const std::string& what) {
+  throw std::invalid_argument(where + ": " + what);
+}
+
+std::string number(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+void finite(const std::string& where, const char* field, double v) {
+  if (!std::isfinite(v)) wrong(where, std::string(field) + " is " + number(v) + ", not a finite number");
+}
+void finite(const std::string& where, const char* field, const Vec3& v) {
+  if (!v.allFinite()) wrong(where, std::string(field) + " has a component that is not a finite number");
+}
+void positive(const std::string& where, const char* field, double v) {
+  if (!(v > 0) || !std::isfinite(v)) wrong(where, std::string(field) + " = " + number(v) + " must be > 0");
+}
+void inRange(const std::string& where, const char* field, long v, long size, const char* of) {
+  if (v < 0 || v >= size)
+    wrong(where, std::string(field) + " = " + std::to_string(v) + " is not one of the " + std::to_string(size) + " " + of);
+}
+
+}  // namespace
+
+void EngineSerializer::check(const Scene& scene, const Engine& engine) {
+  const std::string where = "engine " + engine.name();
+  const long bodies = static_cast<long>(scene.bodies.size());
+  if (engine.period < 1) wrong(where, "period = " + std::to_string(engine.period) + " must be >= 1");
+  if (auto* c = dynamic_cast<const Collider*>(&engine)) {
+    if (!(c->skin_ >= 0) || !std::isfinite(c->skin_)) wrong(where, "skin = " + number(c->skin_) + " must be >= 0");
+    if (!c->refPosition_.empty() && (static_cast<long>(c->refPosition_.size()) != bodies ||
+                                     c->refOrientation_.size() != c->refPosition_.size()))
+      wrong(where, "its reference positions do not match the " + std::to_string(bodies) + " bodies");
+    for (const Vec3& p : c->refPosition_) finite(where, "a reference position", p);
+    for (const Quat& q : c->refOrientation_)
+      if (!q.coeffs().allFinite()) wrong(where, "a reference orientation is not finite");
+  } else if (auto* law = dynamic_cast<const ContactLaw*>(&engine)) {
+    if (law->minimumPairsPerBody < 0) wrong(where, "minimum_pairs_per_body must be >= 0");
+  } else if (auto* b = dynamic_cast<const BondStrainUpdater*>(&engine)) {
+    positive(where, "bn", b->normalModulus);
+    positive(where, "bt", b->tangentialModulus);
+  } else if (auto* f = dynamic_cast<const FailureChecker*>(&engine)) {
+    if (!(f->strainThreshold > 0 && f->strainThreshold < 1))
+      wrong(where, "eps_th = " + number(f->strainThreshold) + " must be in (0, 1)");
+  } else if (auto* p = dynamic_cast<const PlatenLoader*>(&engine)) {
+    inRange(where, "top_platen", p->topPlaten, bodies, "bodies");
+    inRange(where, "bottom_platen", p->bottomPlaten, bodies, "bodies");
+    if (p->topPlaten == p->bottomPlaten) wrong(where, "top_platen and bottom_platen are the same body");
+    positive(where, "strain_rate", p->strainRate);
+    positive(where, "specimen_height", p->specimenHeight);
+    if (!(p->failureDropFraction > 0 && p->failureDropFraction < 1))
+      wrong(where, "failure_drop_fraction = " + number(p->failureDropFraction) + " must be in (0, 1)");
+    if (!(p->minimumPeak >= 0) || !std::isfinite(p->minimumPeak)) wrong(where, "minimum_peak must be >= 0");
+    if (!(p->targetLoad >= 0) || !std::isfinite(p->targetLoad)) wrong(where, "target_load must be >= 0");
+    for (double v : {p->topY0_, p->bottomY0_, p->loadTop_, p->loadBottom_, p->load_, p->displacement_, p->peak_})
+      finite(where, "a recorded load or position", v);
+  } else if (auto* m = dynamic_cast<const CmodRecorder*>(&engine)) {
+    inRange(where, "body_a", m->bodyA_, bodies, "bodies");
+    inRange(where, "body_b", m->bodyB_, bodies, "bodies");
+    if (m->bodyA_ == m->bodyB_) wrong(where, "body_a and body_b are the same body");
+    finite(where, "anchor_a", m->anchorA_);
+    finite(where, "anchor_b", m->anchorB_);
+    if (!m->normal_.allFinite() || std::abs(m->normal_.norm() - 1) > 1e-9) wrong(where, "normal must be a unit vector");
+    positive(where, "initial_separation", m->separation0_);
+    finite(where, "cmod", m->cmod_);
+  } else if (auto* n = dynamic_cast<const NewtonIntegrator*>(&engine)) {
+    finite(where, "gravity", n->gravity);
+    if (!(n->damping >= 0 && n->damping < 1)) wrong(where, "damping = " + number(n->damping) + " must be in [0, 1)");
+    if (!(n->safetyFactor > 0 && n->safetyFactor <= 1))
+      wrong(where, "safety_factor = " + number(n->safetyFactor) + " must be in (0, 1]");
+    positive(where, "max_step_fraction", n->maxStepFraction);
+    for (const auto* v : {&n->inverseMass_, &n->planarInertia_})
+      if (!v->empty() && static_cast<long>(v->size()) != bodies)
+        wrong(where, "its per-body arrays do not match the " + std::to_string(bodies) + " bodies");
+    for (double w : n->inverseMass_)
+      if (!(w >= 0) || !std::isfinite(w)) wrong(where, "an inverse mass is negative or not finite");
+    for (double i : n->planarInertia_) positive(where, "a planar inertia", i);
+    if (!n->inverseMass_.empty() && !(n->critical_.dt > 0)) wrong(where, "the critical time step must be > 0");
+  } else if (auto* r = dynamic_cast<const ProgressReporter*>(&engine)) {
+    if (r->targetStep < 0) wrong(where, "target_step must be >= 0");
+  } else if (auto* h = dynamic_cast<const HistoryRecorder*>(&engine)) {
+    if (h->rowEvery < 0) wrong(where, "row_every = " + std::to_string(h->rowEvery) + " must be >= 1 (0: automatic)");
+    if (h->breaksCounted_ > scene.bonds.breaks.size()) wrong(where, "it has counted more breaks than the scene has");
+    long previous = -1;
+    for (const HistoryRow& row : h->rows_) {
+      if (row.step <= previous) wrong(where, "its rows are not in increasing step order");
+      previous = row.step;
+      for (double v : {row.time_s, row.platen_disp_m, row.load_N, row.load_top_N, row.load_bottom_N, row.cmod_m,
+                       row.kinetic_J})
+        finite(where, "a history value", v);
+    }
+  } else if (auto* w = dynamic_cast<const CheckpointWriter*>(&engine)) {
+    if (w->path.empty()) wrong(where, "path is empty");
+    if (w->lastStep_ < -1) wrong(where, "last_step must be >= -1");
+  }
+}
+
+void checkSceneStructure(const Scene& s) {
+  const long nShapes = static_cast<long>(s.shapes.size());
+  const long nMaterials = static_cast<long>(s.materials.size());
+  const long nBodies = static_cast<long>(s.bodies.size());
+  if (!(s.clock.step >= 0)) wrong("clock", "step must be >= 0");
+  finite("clock", "time", s.clock.time);
+  if (!(s.clock.dt >= 0) || !std::isfinite(s.clock.dt)) wrong("clock", "dt = " + number(s.clock.dt) + " must be >= 0 (0: automatic)");
+
+  for (long i = 0; i < nShapes; ++i) {
+    const Shape& sh = s.shapes[i];
+    const std::string where = "shape " + std::to_string(i);
+    const long nv = static_cast<long>(sh.vertices.size());
+    if (nv == 0) wrong(where, "has no vertices");
+    for (const Vec3& v : sh.vertices) finite(where, "a vertex", v);
+    for (const auto& e : sh.edges)
+      for (int v : e) inRange(where, "an edge's vertex", v, nv, "vertices of the shape");
+    for (const Face& f : sh.faces) {
+      if (f.vertices.size() < 3) wrong(where, "has a face with fewer than 3 vertices");
+      for (int v : f.vertices) inRange(where, "a face's vertex", v, nv, "vertices of the shape");
+      if (!f.normal.allFinite() || std::abs(f.normal.norm() - 1) > 1e-6) wrong(where, "has a face normal that is not a unit vector");
+    }
+    if (!(sh.sweepRadius >= 0) || !std::isfinite(sh.sweepRadius)) wrong(where, "sweep_radius must be >= 0");
+    positive(where, "volume", sh.volume);
+    for (int k = 0; k < 3; ++k) positive(where, "unit_inertia", sh.unitInertia[k]);
+    if (!(sh.coreRadius >= 0) || !std::isfinite(sh.coreRadius)) wrong(where, "core_radius must be >= 0");
+  }
+  for (long i = 0; i < nMaterials; ++i) {
+    const Material& m = s.materials[i];
+    const std::string where = "material " + std::to_string(i);
+    positive(where, "density", m.density);
+    positive(where, "kn", m.normalStiffness);
+    if (!(m.tangentialStiffness >= 0) || !std::isfinite(m.tangentialStiffness)) wrong(where, "kt must be >= 0");
+    if (!(m.restitution > 0 && m.restitution <= 1)) wrong(where, "restitution = " + number(m.restitution) + " must be in (0, 1]");
+    if (!(m.friction >= 0) || !std::isfinite(m.friction)) wrong(where, "friction must be >= 0");
+  }
+  std::vector<long> vertexBegin(nBodies + 1, 0), faceBegin(nBodies + 1, 0), edgeBegin(nBodies + 1, 0);
+  for (long i = 0; i < nBodies; ++i) {
+    const Body& b = s.bodies[i];
+    const std::string where = "body " + std::to_string(i);
+    inRange(where, "shape", b.shape, nShapes, "shapes");
+    inRange(where, "material", b.material, nMaterials, "materials");
+    finite(where, "position", b.position);
+    finite(where, "velocity", b.velocity);
+    finite(where, "angular_velocity", b.angularVelocity);
+    finite(where, "prescribed_velocity", b.prescribedVelocity);
+    finite(where, "prescribed_angular_velocity", b.prescribedAngularVelocity);
+    if (!b.orientation.coeffs().allFinite() || std::abs(b.orientation.norm() - 1) > 1e-6)
+      wrong(where, "orientation is not a unit quaternion");
+    positive(where, "mass", b.mass);
+    for (int k = 0; k < 3; ++k) positive(where, "inertia", b.inertia[k]);
+    if (b.fixedDofs > kDofAll) wrong(where, "fixed_dofs = " + std::to_string(b.fixedDofs) + " is not a set of the 6 DOF bits");
+    const Shape& sh = s.shapes[b.shape];
+    vertexBegin[i + 1] = vertexBegin[i] + static_cast<long>(sh.vertices.size());
+    faceBegin[i + 1] = faceBegin[i] + static_cast<long>(sh.faces.size());
+    edgeBegin[i + 1] = edgeBegin[i] + static_cast<long>(sh.edges.size());
+  }
+  const long nBonds = static_cast<long>(s.bonds.bonds.size());
+  for (long k = 0; k < nBonds; ++k) {
+    const Bond& b = s.bonds.bonds[k];
+    const std::string where = "bond " + std::to_string(k);
+    inRange(where, "body1", b.body1, nBodies, "bodies");
+    inRange(where, "body2", b.body2, nBodies, "bodies");
+    if (b.body1 == b.body2) wrong(where, "joins a body to itself");
+    inRange(where, "face1", b.face1, static_cast<long>(s.shapes[s.bodies[b.body1].shape].faces.size()), "faces of body1");
+    inRange(where, "face2", b.face2, static_cast<long>(s.shapes[s.bodies[b.body2].shape].faces.size()), "faces of body2");
+    finite(where, "anchor1", b.anchor1);
+    finite(where, "anchor2", b.anchor2);
+    finite(where, "normal1", b.normal1);
+    finite(where, "normal2", b.normal2);
+    positive(where, "area", b.area);
+    positive(where, "length", b.length);
+    finite(where, "eps_n", b.strainNormal);
+    finite(where, "eps_t", b.strainTangential);
+  }
+  long previousStep = 0;
+  for (std::size_t k = 0; k < s.bonds.breaks.size(); ++k) {
+    const BondBreak& br = s.bonds.breaks[k];
+    const std::string where = "break " + std::to_string(k);
+    inRange(where, "bond", br.bond, nBonds, "bonds");
+    if (!s.bonds.bonds[br.bond].broken) wrong(where, "names bond " + std::to_string(br.bond) + ", which is intact");
+    if (br.step < previousStep || br.step > s.clock.step) wrong(where, "is out of step order");
+    previousStep = br.step;
+    finite(where, "time", br.time);
+    finite(where, "position", br.position);
+    finite(where, "eps_n", br.strainNormal);
+    finite(where, "eps_t", br.strainTangential);
+    if (br.mode != BreakMode::ModeI && br.mode != BreakMode::ModeII) wrong(where, "mode must be 1 (I) or 2 (II)");
+  }
+  const auto& pairs = s.contacts.pairs;
+  const long nPairs = static_cast<long>(pairs.size());
+  long nextPair = 0;
+  std::pair<int, int> previous(-1, -1);
+  for (std::size_t c = 0; c < s.contacts.contacts.size(); ++c) {
+    const Contact& ct = s.contacts.contacts[c];
+    const std::string where = "contact " + std::to_string(c);
+    inRange(where, "body1", ct.body1, nBodies, "bodies");
+    inRange(where, "body2", ct.body2, nBodies, "bodies");
+    if (!(ct.body1 < ct.body2)) wrong(where, "needs body1 < body2");
+    if (!(std::pair(ct.body1, ct.body2) > previous)) wrong(where, "is out of (body1, body2) order");
+    previous = {ct.body1, ct.body2};
+    if (ct.firstPair != nextPair || ct.pairCount < 1 || ct.pairCount > nPairs - ct.firstPair)
+      wrong(where, "its feature pairs are not the next slice of the pair list");
+    nextPair += ct.pairCount;
+    for (long p = ct.firstPair; p < ct.firstPair + ct.pairCount; ++p) {
+      const FeaturePair& fp = pairs[p];
+      const std::string pw = "feature pair " + std::to_string(p);
+      auto feature = [&](int index, const std::vector<long>& begin, int body, const char* kind) {
+        if (index < begin[body] || index >= begin[body + 1])
+          wrong(pw, std::string("its ") + kind + " " + std::to_string(index) + " is not a " + kind + " of body " +
+                        std::to_string(body));
+      };
+      switch (fp.kind) {
+        case FeatureKind::VertexFace:
+          feature(fp.first, vertexBegin, ct.body1, "vertex");
+          feature(fp.second, faceBegin, ct.body2, "face");
+          break;
+        case FeatureKind::FaceVertex:
+          feature(fp.first, faceBegin, ct.body1, "face");
+          feature(fp.second, vertexBegin, ct.body2, "vertex");
+          break;
+        case FeatureKind::EdgeEdge:
+          feature(fp.first, edgeBegin, ct.body1, "edge");
+          feature(fp.second, edgeBegin, ct.body2, "edge");
+          break;
+        default: wrong(pw, "kind must be 0 (vertex-face), 1 (face-vertex) or 2 (edge-edge)");
+      }
+      if (fp.weight != 1 && fp.weight != 2) wrong(pw, "weight must be 1 or 2");
+      if (!(fp.gap >= 0) || !std::isfinite(fp.gap)) wrong(pw, "gap must be >= 0");
+      finite(pw, "shear", fp.shear);
+    }
+  }
+  if (nextPair != nPairs) wrong("contacts", "the pair list has pairs that belong to no contact");
+  for (const auto& e : s.engines) EngineSerializer::check(s, *e);
+}
+
+namespace {
+
+// ---- formats -----------------------------------------------------------------
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+constexpr unsigned kContainerVersion = 1;
+
+std::string xmlText(const Scene& scene) {
+  std::ostringstream os;
+  {
+    boost::archive::xml_oarchive ar(os);
+    ar << boost::serialization::make_nvp("scene", scene);
+  }  // the archive writes its closing tags when destroyed
+  return os.str();
+}
+
+std::string gzip(const std::string& text) {
+  std::string out;
+  {
+    boost::iostreams::filtering_ostream os;
+    boost::iostreams::gzip_params params(boost::iostreams::gzip::default_compression);
+    params.mtime = 0;  // no time stamp: the same scene gives the same bytes
+    os.push(boost::iostreams::gzip_compressor(params));
+    os.push(boost::iostreams::back_inserter(out));
+    os.write(text.data(), static_cast<std::streamsize>(text.size()));
+  }
+  return out;
+}
+
+std::string gunzip(const std::string& bytes) {
+  boost::iostreams::filtering_istream is;
+  is.push(boost::iostreams::gzip_decompressor());
+  is.push(boost::iostreams::array_source(bytes.data(), bytes.size()));
+  std::string out((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  return out;
+}
+
+std::uint32_t crc32(const char* data, std::size_t size) {
+  boost::crc_32_type crc;
+  crc.process_bytes(data, size);
+  return crc.checksum();
+}
+
+std::string binaryBytes(const Scene& scene) {
+  std::ostringstream os(std::ios::binary);
+  {
+    boost::archive::binary_oarchive ar(os);
+    ar << boost::serialization::make_nvp("scene", scene);
+  }
+  const std::string payload = os.str();
+  char header[96];
+  std::snprintf(header, sizeof header, "%s %u bin %zu %08x\n", kSceneSignature.c_str(), kContainerVersion,
+                payload.size(), crc32(payload.data(), payload.size()));
+  return header + payload;
+}
+
+// The explanation of a Boost archive exception for a person.
+std::string explain(const boost::archive::archive_exception& e) {
+  using boost::archive::archive_exception;
+  switch (e.code) {
+    case archive_exception::invalid_signature: return "not a Boost.Serialization archive (bad signature)";
+    case archive_exception::unsupported_version:
+      return "written by a newer Boost.Serialization than this build reads; use the dsem that wrote it, or a newer one";
+    case archive_exception::unsupported_class_version:
+      return "written by a newer dsem: a class version in it is past this build's (scene format " +
+             std::to_string(kSceneFileVersion) + ") [" + e.what() + "]";
+    case archive_exception::input_stream_error: return "truncated or unreadable (the archive ended early)";
+    case archive_exception::array_size_too_short:
+    case archive_exception::invalid_class_name:
+    case archive_exception::unregistered_class: return std::string("corrupt: ") + e.what();
+    default: return std::string("corrupt or not a scene: ") + e.what();
+  }
+}
+
+std::unique_ptr<Scene> readXml(const std::string& text) {
+  auto scene = std::make_unique<Scene>();
+  std::istringstream is(text);
+  boost::archive::xml_iarchive ar(is);
+  ar >> boost::serialization::make_nvp("scene", *scene);
+  return scene;
+}
+
+std::unique_ptr<Scene> readBinary(const std::string& bytes) {
+  const std::size_t eol = bytes.find('\n');
+  if (eol == std::string::npos || eol > 200) throw std::invalid_argument("its header line is missing or damaged");
+  const std::string header = bytes.substr(0, eol);
+  char signature[32] = {0}, kind[8] = {0};
+  unsigned version = 0, crc = 0;
+  unsigned long long size = 0;
+  if (std::sscanf(header.c_str(), "%31s %u %7s %llu %x", signature, &version, kind, &size, &crc) != 5 ||
+      signature != kSceneSignature || std::string(kind) != "bin")
+    throw std::invalid_argument("its header line '" + header.substr(0, 60) + "' is not a dsem binary scene header");
+  if (version > kContainerVersion)
+    throw std::invalid_argument("written by a newer dsem (binary container version " + std::to_string(version) +
+                                ", this build reads " + std::to_string(kContainerVersion) + ")");
+  const std::size_t have = bytes.size() - eol - 1;
+  if (have != size)
+    throw std::invalid_argument("truncated or padded: the header promises " + std::to_string(size) +
+                                " bytes of scene, the file holds " + std::to_string(have));
+  const std::uint32_t actual = crc32(bytes.data() + eol + 1, have);
+  if (actual != crc) {
+    char msg[128];
+    std::snprintf(msg, sizeof msg, "checksum mismatch (header %08x, content %08x): the file is corrupt", crc, actual);
+    throw std::invalid_argument(msg);
+  }
+  auto scene = std::make_unique<Scene>();
+  boost::iostreams::stream<boost::iostreams::array_source> is(bytes.data() + eol + 1, have);
+  boost::archive::binary_iarchive ar(is);
+  ar >> boost::serialization::make_nvp("scene", *scene);
+  return scene;
+}
+
+}  // namespace
+
+SceneFormat sceneFormatOf(const std::string& path) {
+  if (endsWith(path, ".xml.gz")) return SceneFormat::XmlGz;
+  if (endsWith(path, ".xml")) return SceneFormat::Xml;
+  if (endsWith(path, ".bin")) return SceneFormat::Binary;
+  throw SceneFileError(path + ": unknown scene file type: the name must end in .xml, .xml.gz or .bin");
+}
+
+const char* sceneFormatName(SceneFormat f) {
+  switch (f) {
+    case SceneFormat::Xml: return "xml";
+    case SceneFormat::XmlGz: return "xml.gz";
+    case SceneFormat::Binary: return "bin";
+  }
+  return "?";
+}
+
+std::string sceneToBytes(const Scene& scene, SceneFormat format) {
+  switch (format) {
+    case SceneFormat::Xml: return xmlText(scene);
+    case SceneFormat::XmlGz: return gzip(xmlText(scene));
+    case SceneFormat::Binary: return binaryBytes(scene);
+  }
+  throw std::logic_error("sceneToBytes: unknown format");
+}
+
+std::unique_ptr<Scene> sceneFromBytes(const std::string& bytes, SceneFormat format, const std::string& name) {
+  auto fail = [&](const std::string& why) -> SceneFileError { return SceneFileError(name + ": " + why); };
+  if (bytes.empty()) throw fail("the file is empty");
+  const bool looksBinary = bytes.compare(0, kSceneSignature.size() + 1, kSceneSignature + " ") == 0;
+  const bool looksGzip = bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
+                         static_cast<unsigned char>(bytes[1]) == 0x8b;
+  const bool looksXml = bytes.compare(0, 5, "<?xml") == 0;
+  const char* holds = looksBinary ? "a binary (.bin) scene" : looksGzip ? "gzip data (.xml.gz)" : looksXml ? "XML" : nullptr;
+  const bool matches = (format == SceneFormat::Binary && looksBinary) || (format == SceneFormat::XmlGz && looksGzip) ||
+                       (format == SceneFormat::Xml && looksXml);
+  if (!matches) {
+    if (holds)
+      throw fail(std::string("the name says .") + sceneFormatName(format) + " but the file holds " + holds +
+                 "; rename it or convert it");
+    throw fail(std::string("not a dsem scene file: a .") + sceneFormatName(format) + " file starts with " +
+               (format == SceneFormat::Binary ? "'dsem-scene'" : format == SceneFormat::Xml ? "'<?xml'" : "the gzip magic bytes"));
+  }
+  std::unique_ptr<Scene> scene;
+  try {
+    if (format == SceneFormat::Binary) {
+      scene = readBinary(bytes);
+    } else {
+      std::string text;
+      if (format == SceneFormat::XmlGz) {
+        try {
+          text = gunzip(bytes);
+        } catch (const std::exception& e) {
+          throw std::invalid_argument(std::string("corrupt gzip data (") + e.what() + ")");
+        }
+        if (text.compare(0, 5, "<?xml") != 0) throw std::invalid_argument("the gzip data is not XML");
+      }
+      scene = readXml(format == SceneFormat::XmlGz ? text : bytes);
+    }
+    checkSceneStructure(*scene);
+  } catch (const boost::archive::xml_archive_exception& e) {
+    throw fail(std::string("malformed scene XML: ") + e.what());
+  } catch (const boost::archive::archive_exception& e) {
+    throw fail(explain(e));
+  } catch (const std::bad_alloc&) {
+    throw fail("corrupt: a count in it asks for more memory than there is");
+  } catch (const std::length_error&) {
+    throw fail("corrupt: a count in it is impossibly large");
+  } catch (const std::exception& e) {
+    throw fail(e.what());
+  }
+  return scene;
+}
+
+void saveScene(const Scene& scene, const std::string& path) {
+  const SceneFormat format = sceneFormatOf(path);
+  std::string bytes;
+  try {
+    bytes = sceneToBytes(scene, format);
+  } catch (const boost::archive::archive_exception& e) {
+    throw SceneFileError(path + ": cannot serialize the scene: " + e.what());
+  }
+  try {
+    writeFileAtomically(path, bytes);
+  } catch (const std::exception& e) {
+    throw SceneFileError(path + ": " + e.what());
+  }
+}
+
+std::unique_ptr<Scene> loadScene(const std::string& path) {
+  const SceneFormat format = sceneFormatOf(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneFileError(path + ": cannot open: " + std::strerror(errno));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw SceneFileError(path + ": cannot read: " + std::strerror(errno));
+  return sceneFromBytes(bytes, format, path);
+}
+
+}  // namespace dsem

@@ -1,0 +1,197 @@
+#pragma once
+// Boost.Serialization of the scene's data types (shapes, materials, bodies,
+// bonds, breaks, contacts, the clock, history rows). Included only by
+// io/SceneArchive.cpp: the rest of dsem never sees Boost.
+//
+// Every dsem class has a BOOST_CLASS_VERSION; Boost stores it once per class
+// in the file and refuses a file whose version is newer than this build's
+// (archive_exception::unsupported_class_version), which SceneArchive turns into
+// "written by a newer dsem". A change to a class's fields bumps its version and
+// keeps reading the old one (`if (version >= 2) ar & newField;`).
+//
+// Eigen's vectors and quaternions are mathematical values, not dsem classes:
+// they are written without class information (object_serializable) as named
+// components, so an XML file reads <x>, <y>, <z>.
+//
+// Doubles go to XML with 17 significant digits and read back bit-identical;
+// non-finite values are never written (they cannot be read back from text),
+// which is why a few fields that may be infinite or NaN have their own wrapper.
+#include "engines/FailureChecker.hpp"
+#include "io/RunOutput.hpp"
+#include "scene/Scene.hpp"
+
+#include <boost/serialization/array.hpp>
+#include <boost/serialization/level.hpp>
+#include <boost/serialization/map.hpp>
+#include <boost/serialization/nvp.hpp>
+#include <boost/serialization/split_free.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/tracking.hpp>
+#include <boost/serialization/utility.hpp>
+#include <boost/serialization/vector.hpp>
+#include <boost/serialization/version.hpp>
+
+#include <cmath>
+#include <cstdint>
+
+// The current version of each class's layout in scene files.
+BOOST_CLASS_VERSION(dsem::Shape, 1)
+BOOST_CLASS_VERSION(dsem::Face, 1)
+BOOST_CLASS_VERSION(dsem::Material, 1)
+BOOST_CLASS_VERSION(dsem::Body, 1)
+BOOST_CLASS_VERSION(dsem::Bond, 1)
+BOOST_CLASS_VERSION(dsem::BondBreak, 1)
+BOOST_CLASS_VERSION(dsem::BondList, 1)
+BOOST_CLASS_VERSION(dsem::Contact, 1)
+BOOST_CLASS_VERSION(dsem::FeaturePair, 1)
+BOOST_CLASS_VERSION(dsem::ContactList, 1)
+BOOST_CLASS_VERSION(dsem::Clock, 1)
+BOOST_CLASS_VERSION(dsem::HistoryRow, 1)
+
+BOOST_CLASS_IMPLEMENTATION(dsem::Vec3, boost::serialization::object_serializable)
+BOOST_CLASS_TRACKING(dsem::Vec3, boost::serialization::track_never)
+BOOST_CLASS_IMPLEMENTATION(dsem::Quat, boost::serialization::object_serializable)
+BOOST_CLASS_TRACKING(dsem::Quat, boost::serialization::track_never)
+// Value types are stored by value, never through pointers: no address tracking.
+BOOST_CLASS_TRACKING(dsem::Face, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::Shape, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::Body, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::Bond, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::BondBreak, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::Contact, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::FeaturePair, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::HistoryRow, boost::serialization::track_never)
+
+namespace dsem::archive {
+
+// An integer-valued stand-in for a small enum or byte field, so XML shows a
+// number and the loader checks the range itself.
+template <class Ar, class T>
+void smallInteger(Ar& ar, const char* name, T& value) {
+  int v = static_cast<int>(value);
+  ar& boost::serialization::make_nvp(name, v);
+  if constexpr (Ar::is_loading::value) value = static_cast<T>(v);
+}
+
+// A double that may be +infinity or NaN (a limit not computed, a mark not
+// reached): a flag and a finite value, since text archives cannot read inf/nan.
+template <class Ar>
+void maybeNonFinite(Ar& ar, const char* name, double& value) {
+  // 0 finite, 1 +inf, 2 -inf, 3 NaN
+  int kind = std::isnan(value) ? 3 : (std::isinf(value) ? (value > 0 ? 1 : 2) : 0);
+  double finite = kind == 0 ? value : 0.0;
+  const std::string kindName = std::string(name) + "_kind";
+  ar& boost::serialization::make_nvp(kindName.c_str(), kind);
+  ar& boost::serialization::make_nvp(name, finite);
+  if constexpr (Ar::is_loading::value) {
+    switch (kind) {
+      case 0: value = finite; break;
+      case 1: value = INFINITY; break;
+      case 2: value = -INFINITY; break;
+      case 3: value = NAN; break;
+      default: throw std::invalid_argument(std::string(name) + "_kind must be 0 (finite), 1 (inf), 2 (-inf) or 3 (nan)");
+    }
+  }
+}
+
+}  // namespace dsem::archive
+
+namespace boost::serialization {
+
+using boost::serialization::make_nvp;
+
+template <class Ar>
+void serialize(Ar& ar, dsem::Vec3& v, unsigned) {
+  ar& make_nvp("x", v[0]) & make_nvp("y", v[1]) & make_nvp("z", v[2]);
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::Quat& q, unsigned) {
+  ar& make_nvp("w", q.w()) & make_nvp("x", q.x()) & make_nvp("y", q.y()) & make_nvp("z", q.z());
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::Face& f, unsigned) {
+  ar& make_nvp("vertices", f.vertices) & make_nvp("normal", f.normal);
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::Shape& s, unsigned) {
+  ar& make_nvp("vertices", s.vertices) & make_nvp("edges", s.edges) & make_nvp("faces", s.faces);
+  ar& make_nvp("sweep_radius", s.sweepRadius) & make_nvp("volume", s.volume) & make_nvp("unit_inertia", s.unitInertia);
+  ar& make_nvp("core_radius", s.coreRadius);
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::Material& m, unsigned) {
+  ar& make_nvp("density", m.density) & make_nvp("kn", m.normalStiffness) & make_nvp("kt", m.tangentialStiffness);
+  ar& make_nvp("restitution", m.restitution) & make_nvp("friction", m.friction);
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::Body& b, unsigned) {
+  ar& make_nvp("position", b.position) & make_nvp("orientation", b.orientation);
+  ar& make_nvp("velocity", b.velocity) & make_nvp("angular_velocity", b.angularVelocity);
+  ar& make_nvp("mass", b.mass) & make_nvp("inertia", b.inertia);
+  ar& make_nvp("shape", b.shape) & make_nvp("material", b.material);
+  dsem::archive::smallInteger(ar, "fixed_dofs", b.fixedDofs);
+  ar& make_nvp("prescribed_velocity", b.prescribedVelocity);
+  ar& make_nvp("prescribed_angular_velocity", b.prescribedAngularVelocity);
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::Bond& b, unsigned) {
+  ar& make_nvp("body1", b.body1) & make_nvp("body2", b.body2) & make_nvp("face1", b.face1) & make_nvp("face2", b.face2);
+  ar& make_nvp("anchor1", b.anchor1) & make_nvp("anchor2", b.anchor2);
+  ar& make_nvp("normal1", b.normal1) & make_nvp("normal2", b.normal2);
+  ar& make_nvp("area", b.area) & make_nvp("length", b.length);
+  ar& make_nvp("eps_n", b.strainNormal) & make_nvp("eps_t", b.strainTangential) & make_nvp("broken", b.broken);
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::BondBreak& b, unsigned) {
+  ar& make_nvp("step", b.step) & make_nvp("time", b.time) & make_nvp("bond", b.bond) & make_nvp("position", b.position);
+  ar& make_nvp("eps_n", b.strainNormal) & make_nvp("eps_t", b.strainTangential);
+  dsem::archive::smallInteger(ar, "mode", b.mode);
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::BondList& l, unsigned) {
+  ar& make_nvp("bonds", l.bonds) & make_nvp("breaks", l.breaks);
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::Contact& c, unsigned) {
+  ar& make_nvp("body1", c.body1) & make_nvp("body2", c.body2) & make_nvp("first_pair", c.firstPair);
+  ar& make_nvp("pair_count", c.pairCount);
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::FeaturePair& p, unsigned) {
+  dsem::archive::smallInteger(ar, "kind", p.kind);
+  dsem::archive::smallInteger(ar, "weight", p.weight);
+  ar& make_nvp("gap", p.gap) & make_nvp("first", p.first) & make_nvp("second", p.second) & make_nvp("shear", p.shear);
+}
+
+// The per-contact slack is not stored: the Collider recomputes it from its
+// reference positions before the contact law reads it, every step.
+template <class Ar>
+void serialize(Ar& ar, dsem::ContactList& l, unsigned) {
+  ar& make_nvp("contacts", l.contacts) & make_nvp("pairs", l.pairs);
+  if constexpr (Ar::is_loading::value) l.slack.clear();
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::Clock& c, unsigned) {
+  ar& make_nvp("step", c.step) & make_nvp("time", c.time) & make_nvp("dt", c.dt);
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::HistoryRow& r, unsigned) {
+  ar& make_nvp("step", r.step) & make_nvp("time_s", r.time_s) & make_nvp("platen_disp_m", r.platen_disp_m);
+  ar& make_nvp("load_N", r.load_N) & make_nvp("load_top_N", r.load_top_N) & make_nvp("load_bottom_N", r.load_bottom_N);
+  ar& make_nvp("cmod_m", r.cmod_m) & make_nvp("broken_mode1", r.broken_mode1) & make_nvp("broken_mode2", r.broken_mode2);
+  ar& make_nvp("kinetic_J", r.kinetic_J);
+}
+
+}  // namespace boost::serialization
