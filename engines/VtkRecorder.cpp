@@ -1,0 +1,464 @@
+#include "engines/VtkRecorder.hpp"
+
+#include "scene/Scene.hpp"
+
+#include <Eigen/Dense>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkLongLongArray.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace dsem {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kParts = 4;
+constexpr std::array<const char*, kParts> kPartNames = {"particles", "bonds", "cracks", "walls"};
+
+// ------------------------------------------------------------------ geometry
+
+// Core vertices moved so that every face plane moves out by r: the sharp-edged
+// envelope of the sphero-polyhedron. Where exactly three faces meet the offset
+// d solves n_i . d = r exactly; where more meet the moved planes need not share
+// a point, and the least-squares d is the closest compromise.
+std::vector<Vec3> sharpDilatedVertices(const Shape& shape) {
+  const double r = shape.sweepRadius;
+  std::vector<Vec3> out = shape.vertices;
+  if (r == 0) return out;
+  std::vector<std::vector<int>> facesAt(shape.vertices.size());
+  for (std::size_t f = 0; f < shape.faces.size(); ++f)
+    for (int v : shape.faces[f].vertices) facesAt[v].push_back(static_cast<int>(f));
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    const auto& incident = facesAt[v];
+    if (incident.empty()) continue;
+    Eigen::MatrixXd normals(incident.size(), 3);
+    Vec3 normalSum = Vec3::Zero();
+    for (std::size_t i = 0; i < incident.size(); ++i) {
+      normals.row(i) = shape.faces[incident[i]].normal.transpose();
+      normalSum += shape.faces[incident[i]].normal;
+    }
+    const auto qr = normals.colPivHouseholderQr();
+    if (incident.size() >= 3 && qr.rank() == 3) {
+      out[v] += qr.solve(Eigen::VectorXd::Constant(incident.size(), r));
+    } else if (normalSum.norm() > 0) {
+      // A vertex whose faces do not span space (a degenerate core) has no
+      // corner to sharpen; moving it along the mean normal still shows it.
+      out[v] += r * normalSum.normalized();
+    }
+  }
+  return out;
+}
+
+// How one shape becomes one VTK cell: which shape vertex each cell point is.
+struct CellLayout {
+  int type = VTK_POLYHEDRON;
+  std::vector<int> pointVertex;  // cell point i is shape vertex pointVertex[i]
+  std::vector<Vec3> dilated;     // sharp-dilated shape vertices, body frame
+};
+
+std::vector<std::vector<int>> vertexNeighbours(const Shape& shape) {
+  std::vector<std::vector<int>> nb(shape.vertices.size());
+  auto link = [&](int a, int b) {
+    if (std::find(nb[a].begin(), nb[a].end(), b) == nb[a].end()) nb[a].push_back(b);
+  };
+  for (const Face& f : shape.faces) {
+    const std::size_t n = f.vertices.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      link(f.vertices[k], f.vertices[(k + 1) % n]);
+      link(f.vertices[(k + 1) % n], f.vertices[k]);
+    }
+  }
+  return nb;
+}
+
+// The one neighbour of v outside `face`, or -1 when there is not exactly one.
+int partnerOutside(const std::vector<std::vector<int>>& nb, int v, const std::vector<int>& face) {
+  int partner = -1;
+  for (int w : nb[v]) {
+    if (std::find(face.begin(), face.end(), w) != face.end()) continue;
+    if (partner >= 0) return -1;
+    partner = w;
+  }
+  return partner;
+}
+
+bool adjacent(const std::vector<std::vector<int>>& nb, int a, int b) {
+  return std::find(nb[a].begin(), nb[a].end(), b) != nb[a].end();
+}
+
+// Extrudes `base` (a face) across the cell: point i + n is the partner of base
+// point i. Fails unless the partners are distinct and form a face of the same
+// cycle, i.e. the shape really is a prism (wedge or hexahedron) on that base.
+bool extrude(const std::vector<std::vector<int>>& nb, const std::vector<int>& base, std::vector<int>& points) {
+  const std::size_t n = base.size();
+  points = base;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int p = partnerOutside(nb, base[i], base);
+    if (p < 0 || std::find(points.begin(), points.end(), p) != points.end()) return false;
+    points.push_back(p);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!adjacent(nb, points[n + i], points[n + (i + 1) % n])) return false;
+  return true;
+}
+
+CellLayout layoutOf(const Shape& shape) {
+  CellLayout layout;
+  layout.dilated = sharpDilatedVertices(shape);
+  const auto nb = vertexNeighbours(shape);
+  auto countFaces = [&](std::size_t corners) {
+    return std::count_if(shape.faces.begin(), shape.faces.end(),
+                         [&](const Face& f) { return f.vertices.size() == corners; });
+  };
+  if (shape.vertices.size() == 6 && shape.faces.size() == 5 && countFaces(3) == 2 && countFaces(4) == 3) {
+    // vtkWedge: the right-hand normal of triangle (0, 1, 2) points away from
+    // (3, 4, 5) (its documented convention; its face list is then outward and
+    // the cell's volume, by its own tetrahedra, positive). A face listed
+    // counter-clockwise from outside is exactly that.
+    const auto tri = std::find_if(shape.faces.begin(), shape.faces.end(),
+                                  [](const Face& f) { return f.vertices.size() == 3; });
+    if (extrude(nb, tri->vertices, layout.pointVertex)) {
+      layout.type = VTK_WEDGE;
+      return layout;
+    }
+  }
+  if (shape.vertices.size() == 8 && shape.faces.size() == 6 && countFaces(4) == 6) {
+    // vtkHexahedron: quad (0, 1, 2, 3)'s right-hand normal points into the
+    // cell, towards (4, 5, 6, 7); an outward counter-clockwise face reversed.
+    const std::vector<int>& f = shape.faces[0].vertices;
+    if (extrude(nb, {f[0], f[3], f[2], f[1]}, layout.pointVertex)) {
+      layout.type = VTK_HEXAHEDRON;
+      return layout;
+    }
+  }
+  layout.type = VTK_POLYHEDRON;
+  layout.pointVertex.resize(shape.vertices.size());
+  for (std::size_t i = 0; i < shape.vertices.size(); ++i) layout.pointVertex[i] = static_cast<int>(i);
+  return layout;
+}
+
+// Layouts are made once per shape per frame, only for the shapes drawn.
+class CellLayouts {
+ public:
+  explicit CellLayouts(const Scene& scene) : scene_(scene), layouts_(scene.shapes.size()), made_(scene.shapes.size()) {}
+  const CellLayout& of(int shape) {
+    if (!made_[shape]) {
+      layouts_[shape] = layoutOf(scene_.shapes[shape]);
+      made_[shape] = true;
+    }
+    return layouts_[shape];
+  }
+
+ private:
+  const Scene& scene_;
+  std::vector<CellLayout> layouts_;
+  std::vector<bool> made_;
+};
+
+void addBodyCell(vtkUnstructuredGrid& grid, vtkPoints& points, const Body& body, const Shape& shape,
+                 const CellLayout& layout, std::vector<vtkIdType>& ids, std::vector<vtkIdType>& faceStream) {
+  const vtkIdType first = points.GetNumberOfPoints();
+  ids.clear();
+  for (int v : layout.pointVertex) {
+    const Vec3 world = body.position + body.orientation * layout.dilated[v];
+    ids.push_back(points.InsertNextPoint(world.data()));
+  }
+  if (layout.type != VTK_POLYHEDRON) {
+    grid.InsertNextCell(layout.type, static_cast<vtkIdType>(ids.size()), ids.data());
+    return;
+  }
+  // Polyhedron points are the shape's vertices in order; its faces, listed
+  // counter-clockwise from outside, are the outward faces VTK expects.
+  faceStream.clear();
+  for (const Face& f : shape.faces) {
+    faceStream.push_back(static_cast<vtkIdType>(f.vertices.size()));
+    for (int v : f.vertices) faceStream.push_back(first + v);
+  }
+  grid.InsertNextCell(VTK_POLYHEDRON, static_cast<vtkIdType>(ids.size()), ids.data(),
+                      static_cast<vtkIdType>(shape.faces.size()), faceStream.data());
+}
+
+// --------------------------------------------------------------------- arrays
+
+template <class Array>
+vtkSmartPointer<Array> addCellArray(vtkUnstructuredGrid& grid, const char* name, int components, vtkIdType cells) {
+  auto a = vtkSmartPointer<Array>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(cells);
+  grid.GetCellData()->AddArray(a);
+  return a;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> emptyGrid(vtkIdType cells, vtkIdType pointsPerCell) {
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();  // um-scale displacements on a cm-scale disc need double
+  points->Allocate(cells * pointsPerCell);
+  grid->SetPoints(points);
+  grid->AllocateEstimate(cells, pointsPerCell);
+  return grid;
+}
+
+// ---------------------------------------------------------------------- files
+
+void renameInto(const fs::path& tmp, const fs::path& path) {
+  std::error_code ec;
+  fs::rename(tmp, path, ec);  // atomic on POSIX: readers see the old file or the new one
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("VtkRecorder: cannot rename '" + tmp.string() + "' to '" + path.string() +
+                             "': " + ec.message());
+  }
+}
+
+fs::path tmpPathOf(const fs::path& path) { return path.string() + ".tmp"; }
+
+void writeGrid(vtkUnstructuredGrid& grid, const fs::path& path) {
+  const fs::path tmp = tmpPathOf(path);
+  auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+  writer->SetInputData(&grid);
+  writer->SetFileName(tmp.c_str());
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();  // raw bytes: a third smaller and faster than base64
+  writer->SetCompressorTypeToZLib();
+  writer->SetHeaderTypeToUInt64();  // block sizes past 4 GiB stay representable
+  const int ok = writer->Write();
+  if (ok != 1 || writer->GetErrorCode() != 0) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw std::runtime_error("VtkRecorder: cannot write '" + tmp.string() + "' (VTK error code " +
+                             std::to_string(writer->GetErrorCode()) + ")");
+  }
+  renameInto(tmp, path);
+}
+
+void writeText(const std::string& text, const fs::path& path) {
+  const fs::path tmp = tmpPathOf(path);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("VtkRecorder: cannot open '" + tmp.string() + "' for writing");
+    out << text;
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error("VtkRecorder: cannot write '" + tmp.string() + "'");
+    }
+  }
+  renameInto(tmp, path);
+}
+
+// %.17g: the times read back bit-identical.
+std::string exact(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string VtkRecorder::partFileName(int part, long step) {
+  if (part < 0 || part >= kParts) throw std::out_of_range("VtkRecorder: part must be 0-3");
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%s_%09ld.vtu", kPartNames[part], step);
+  return buf;
+}
+
+void VtkRecorder::prepare(Scene&) {
+  if (period < 1) throw std::invalid_argument("VtkRecorder: period must be >= 1 (got " + std::to_string(period) + ")");
+  if (directory.empty()) throw std::invalid_argument("VtkRecorder: the output directory must not be empty");
+  if (baseName.empty()) throw std::invalid_argument("VtkRecorder: baseName must not be empty");
+}
+
+void VtkRecorder::writeFrame(const Scene& scene) {
+  const long step = scene.clock.step;
+  if (!frames_.empty() && frames_.back().step == step) return;
+
+  const fs::path dir(directory);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw std::runtime_error("VtkRecorder: cannot create the output directory '" + directory +
+                             "': " + (ec ? ec.message() : std::string("not a directory")));
+
+  // Frames at this step or later belong to a timeline this one replaces (a
+  // restart from a checkpoint taken before them).
+  const auto kept = static_cast<std::size_t>(
+      std::lower_bound(frames_.begin(), frames_.end(), step, [](const Frame& f, long s) { return f.step < s; }) -
+      frames_.begin());
+
+  // State is committed only once the frame's files are written, so a failed
+  // write leaves the recorder as it was.
+  const std::vector<Body>& bodies = scene.bodies;
+  const std::vector<Vec3>* reference = &referencePositions_;
+  std::vector<Vec3> newReference;
+  if (kept == 0 || referencePositions_.size() < bodies.size()) {
+    // Bodies added after the first frame are measured from where they first appear.
+    newReference = kept == 0 ? std::vector<Vec3>() : referencePositions_;
+    for (std::size_t i = newReference.size(); i < bodies.size(); ++i) newReference.push_back(bodies[i].position);
+    reference = &newReference;
+  }
+
+  const std::vector<Bond>& bonds = scene.bonds.bonds;
+  std::vector<int> brokenAt(bodies.size(), 0);
+  long brokenCount = 0;
+  for (const Bond& b : bonds)
+    if (b.broken) {
+      ++brokenCount;
+      if (b.body1 >= 0 && b.body1 < static_cast<int>(bodies.size())) ++brokenAt[b.body1];
+      if (b.body2 >= 0 && b.body2 < static_cast<int>(bodies.size())) ++brokenAt[b.body2];
+    }
+  // The first record of each bond: the break that broke it.
+  std::vector<int> breakOf(bonds.size(), -1);
+  const std::vector<BondBreak>& breaks = scene.bonds.breaks;
+  for (std::size_t k = 0; k < breaks.size(); ++k) {
+    const int b = breaks[k].bond;
+    if (b >= 0 && b < static_cast<int>(bonds.size()) && breakOf[b] < 0) breakOf[b] = static_cast<int>(k);
+  }
+
+  CellLayouts layouts(scene);
+  std::vector<vtkIdType> ids, faceStream;
+
+  // Particles and walls: the same cells, walls with fewer fields.
+  for (const bool walls : {false, true}) {
+    std::vector<int> drawn;
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+      if (bodies[i].isFixed(kDofAll) == walls) drawn.push_back(static_cast<int>(i));
+    const auto n = static_cast<vtkIdType>(drawn.size());
+    auto grid = emptyGrid(n, 8);
+    auto id = addCellArray<vtkIntArray>(*grid, "id", 1, n);
+    auto velocity = addCellArray<vtkDoubleArray>(*grid, "velocity", 3, n);
+    vtkSmartPointer<vtkDoubleArray> displacement, angularVelocity;
+    vtkSmartPointer<vtkIntArray> broken;
+    if (!walls) {
+      displacement = addCellArray<vtkDoubleArray>(*grid, "displacement", 3, n);
+      angularVelocity = addCellArray<vtkDoubleArray>(*grid, "angular_velocity", 3, n);
+      broken = addCellArray<vtkIntArray>(*grid, "broken_bonds", 1, n);
+    }
+    for (vtkIdType c = 0; c < n; ++c) {
+      const int i = drawn[c];
+      const Body& b = bodies[i];
+      addBodyCell(*grid, *grid->GetPoints(), b, scene.shapes[b.shape], layouts.of(b.shape), ids, faceStream);
+      id->SetValue(c, i);
+      velocity->SetTypedTuple(c, b.velocity.data());
+      if (walls) continue;
+      const Vec3 u = b.position - (*reference)[i];
+      displacement->SetTypedTuple(c, u.data());
+      angularVelocity->SetTypedTuple(c, b.angularVelocity.data());
+      broken->SetValue(c, brokenAt[i]);
+    }
+    writeGrid(*grid, dir / partFileName(walls ? 3 : 0, step));
+  }
+
+  {  // Bonds: a line between the two bodies' centres, two points per bond.
+    const auto n = static_cast<vtkIdType>(bonds.size());
+    auto grid = emptyGrid(n, 2);
+    auto bondId = addCellArray<vtkIntArray>(*grid, "bond", 1, n);
+    auto epsN = addCellArray<vtkDoubleArray>(*grid, "eps_n", 1, n);
+    auto epsT = addCellArray<vtkDoubleArray>(*grid, "eps_t", 1, n);
+    auto intact = addCellArray<vtkIntArray>(*grid, "intact", 1, n);
+    auto mode = addCellArray<vtkIntArray>(*grid, "mode", 1, n);
+    vtkPoints& points = *grid->GetPoints();
+    for (vtkIdType k = 0; k < n; ++k) {
+      const Bond& b = bonds[k];
+      const std::array<vtkIdType, 2> line = {points.InsertNextPoint(bodies[b.body1].position.data()),
+                                             points.InsertNextPoint(bodies[b.body2].position.data())};
+      grid->InsertNextCell(VTK_LINE, 2, line.data());
+      bondId->SetValue(k, static_cast<int>(k));
+      epsN->SetValue(k, b.strainNormal);
+      epsT->SetValue(k, b.strainTangential);
+      intact->SetValue(k, b.broken ? 0 : 1);
+      // 0 also for a broken bond without a break record ("intact" tells them apart).
+      mode->SetValue(k, b.broken && breakOf[k] >= 0 ? static_cast<int>(breaks[breakOf[k]].mode) : 0);
+    }
+    writeGrid(*grid, dir / partFileName(1, step));
+  }
+
+  {  // Cracks: face1 of body1 moved out by r, onto the mid-plane of the bond.
+    const auto n = static_cast<vtkIdType>(brokenCount);
+    auto grid = emptyGrid(n, 4);
+    auto bondId = addCellArray<vtkIntArray>(*grid, "bond", 1, n);
+    auto breakTime = addCellArray<vtkDoubleArray>(*grid, "break_time", 1, n);
+    auto breakStep = addCellArray<vtkLongLongArray>(*grid, "break_step", 1, n);
+    auto mode = addCellArray<vtkIntArray>(*grid, "mode", 1, n);
+    auto epsN = addCellArray<vtkDoubleArray>(*grid, "eps_n", 1, n);
+    auto epsT = addCellArray<vtkDoubleArray>(*grid, "eps_t", 1, n);
+    vtkPoints& points = *grid->GetPoints();
+    constexpr double unknown = std::numeric_limits<double>::quiet_NaN();
+    vtkIdType c = 0;
+    for (std::size_t k = 0; k < bonds.size(); ++k) {
+      const Bond& b = bonds[k];
+      if (!b.broken) continue;
+      const Body& body = bodies[b.body1];
+      const Shape& shape = scene.shapes[body.shape];
+      const Face& face = shape.faces[b.face1];
+      const Vec3 lift = shape.sweepRadius * (body.orientation * face.normal);
+      ids.clear();
+      for (int v : face.vertices) {
+        const Vec3 p = body.position + body.orientation * shape.vertices[v] + lift;
+        ids.push_back(points.InsertNextPoint(p.data()));
+      }
+      grid->InsertNextCell(VTK_POLYGON, static_cast<vtkIdType>(ids.size()), ids.data());
+      bondId->SetValue(c, static_cast<int>(k));
+      const BondBreak* record = breakOf[k] >= 0 ? &breaks[breakOf[k]] : nullptr;
+      // A bond broken without a record (set by hand) shows as step -1, mode 0, NaN.
+      breakTime->SetValue(c, record ? record->time : unknown);
+      breakStep->SetValue(c, record ? record->step : -1);
+      mode->SetValue(c, record ? static_cast<int>(record->mode) : 0);
+      epsN->SetValue(c, record ? record->strainNormal : unknown);
+      epsT->SetValue(c, record ? record->strainTangential : unknown);
+      ++c;
+    }
+    writeGrid(*grid, dir / partFileName(2, step));
+  }
+
+  frames_.resize(kept);
+  frames_.push_back({step, scene.clock.time});
+  if (reference == &newReference) referencePositions_ = std::move(newReference);
+  writeCollections();
+}
+
+void VtkRecorder::writeCollections() const {
+  const fs::path dir(directory);
+  std::ostringstream pvd;
+  pvd << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <Collection>\n";
+  for (const Frame& f : frames_)
+    for (int part = 0; part < kParts; ++part)
+      pvd << "    <DataSet timestep=\"" << exact(f.time) << "\" group=\"\" part=\"" << part << "\" name=\""
+          << kPartNames[part] << "\" file=\"" << partFileName(part, f.step) << "\"/>\n";
+  pvd << "  </Collection>\n"
+      << "</VTKFile>\n";
+  writeText(pvd.str(), dir / (baseName + ".pvd"));
+
+  // VisIt's list of files: !NBLOCKS first, then per time step its !TIME and
+  // its block files (VisIt user manual, "Creating .visit Files").
+  std::ostringstream visit;
+  visit << "!NBLOCKS " << kParts << "\n";
+  for (const Frame& f : frames_) {
+    visit << "!TIME " << exact(f.time) << "\n";
+    for (int part = 0; part < kParts; ++part) visit << partFileName(part, f.step) << "\n";
+  }
+  writeText(visit.str(), dir / (baseName + ".visit"));
+}
+
+}  // namespace dsem

@@ -1,0 +1,76 @@
+#pragma once
+// Writes the scene as VTK XML unstructured grids for ParaView and VisIt, one
+// frame every `period` steps. Each frame is four files in `directory`:
+//
+//   particles_<step>.vtu  the bodies that are not fully fixed, one cell each
+//   bonds_<step>.vtu      every bond as a line between its bodies' centres
+//   cracks_<step>.vtu     one polygon per broken bond, on the bond's mid-plane
+//   walls_<step>.vtu      the fully fixed bodies (platens)
+//
+// <step> is the clock step padded to 9 digits. After each frame the collection
+// files <baseName>.pvd (ParaView) and <baseName>.visit (VisIt) are rewritten to
+// list every frame so far, the four files of a frame as parts (blocks) 0-3.
+//
+// A body is drawn as its core polyhedron dilated by the sweep radius with sharp
+// edges (every face plane moved out by r), which for the CCNBD prisms is exactly
+// the meshed cell: wedges for prisms, hexahedra for boxes, VTK polyhedra for the
+// rest. Every file goes to a temporary name first and is renamed into place, so
+// a viewer never reads a half-written file and a killed run leaves whole frames.
+//
+// Place the engine FIRST in the engine list: it then records the state at a
+// step boundary (after the previous step's integration, before this step's
+// forces), labelled with the clock's step and time.
+//
+// Restarts: the frame list and the reference positions of the displacements are
+// internal state that a checkpoint saves (EngineSerializer). A restored scene
+// continues its series; frames the lost run wrote after the checkpoint are
+// dropped from the list when the series reaches their steps again.
+#include "engines/Engine.hpp"
+#include "scene/Body.hpp"
+
+#include <string>
+#include <vector>
+
+namespace dsem {
+
+class VtkRecorder : public Engine {
+ public:
+  struct Frame {
+    long step = 0;
+    double time = 0;  // s
+  };
+
+  std::string directory = "vtk";  // created on demand
+  std::string baseName = "dsem";  // DIR/<baseName>.pvd and DIR/<baseName>.visit
+
+  std::string name() const override { return "VtkRecorder"; }
+  // Checks the parameters (std::invalid_argument). Keeps the frames recorded so
+  // far: a scene restored from a checkpoint is prepared again and must go on.
+  void prepare(Scene& scene) override;
+  void run(Scene& scene) override { writeFrame(scene); }
+
+  // Writes the scene as it is now as the frame of scene.clock.step, then the
+  // collection files. Nothing happens when the last frame already has this step
+  // (the run driver may call this at the end of a run that just recorded it).
+  // A frame at a step at or before listed frames replaces them: the list stays
+  // in step order without repeats. Throws std::runtime_error naming the path
+  // when the directory cannot be created or a file cannot be written.
+  void writeFrame(const Scene& scene);
+
+  const std::vector<Frame>& frames() const { return frames_; }
+
+  // File name (no directory) of part 0-3 of the frame at `step`.
+  static std::string partFileName(int part, long step);
+
+ private:
+  friend struct EngineSerializer;
+
+  void writeCollections() const;
+
+  std::vector<Frame> frames_;  // in increasing step order
+  // World positions of the bodies at the first listed frame; displacements are
+  // measured from them.
+  std::vector<Vec3> referencePositions_;
+};
+
+}  // namespace dsem
