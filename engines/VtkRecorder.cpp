@@ -237,7 +237,7 @@ void writeGrid(vtkUnstructuredGrid& grid, const fs::path& path) {
   writer->SetInputData(&grid);
   writer->SetFileName(tmp.c_str());
   writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();  // raw bytes: a third smaller and faster than base64
+  writer->EncodeAppendedDataOff();  // raw bytes: base64 would add a third to every file
   writer->SetCompressorTypeToZLib();
   writer->SetHeaderTypeToUInt64();  // block sizes past 4 GiB stay representable
   const int ok = writer->Write();
@@ -451,7 +451,8 @@ void VtkRecorder::writeCollections() const {
   writeText(pvd.str(), dir / (baseName + ".pvd"));
 
   // VisIt's list of files: !NBLOCKS first, then per time step its !TIME and
-  // its block files (VisIt user manual, "Creating .visit Files").
+  // its block files (VisIt user manual, "Creating .visit Files"). VisIt before
+  // 3.1.2 took interleaved !TIME lines for file names (visit-dav/visit#4672).
   std::ostringstream visit;
   visit << "!NBLOCKS " << kParts << "\n";
   for (const Frame& f : frames_) {

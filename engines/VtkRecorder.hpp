@@ -23,8 +23,10 @@
 //
 // Restarts: the frame list and the reference positions of the displacements are
 // internal state that a checkpoint saves (EngineSerializer). A restored scene
-// continues its series; frames the lost run wrote after the checkpoint are
-// dropped from the list when the series reaches their steps again.
+// continues its series: its list ends at the checkpoint, so the files the lost
+// run wrote after it are not listed, and those at the steps the series reaches
+// again are overwritten. A frame written at or before a listed step replaces
+// the listed frames from that step on.
 #include "engines/Engine.hpp"
 #include "scene/Body.hpp"
 
