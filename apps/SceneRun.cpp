@@ -6,6 +6,7 @@
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
+#include "engines/VtkRecorder.hpp"
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
 #include "io/SceneArchive.hpp"
@@ -96,6 +97,10 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   if (loader && o.targetLoad >= 0) loader->targetLoad = o.targetLoad;
   if (recorder && o.historyEvery > 0) recorder->rowEvery = o.historyEvery;
   const std::string checkpointPath = (std::filesystem::path(o.out) / "checkpoint.bin").string();
+  // Both go first in the list: they see the state between two steps.
+  if (o.vtkEvery > 0) frontEngine<VtkRecorder>(scene).period = o.vtkEvery;
+  VtkRecorder* vtk = scene.findEngine<VtkRecorder>();
+  if (vtk) vtk->directory = (std::filesystem::path(o.out) / "vtk").string();
   if (o.checkpointEvery > 0) frontEngine<CheckpointWriter>(scene).period = o.checkpointEvery;
   if (auto* writer = scene.findEngine<CheckpointWriter>()) writer->path = checkpointPath;
 
@@ -151,7 +156,12 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   stopRequested = 0;
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
+  // For the restart tests: the process kills itself with SIGKILL (no cleanup,
+  // as a crash or `kill -9` would) when it is about to run this step.
+  const char* killAt = std::getenv("DSEM_TEST_KILL_AT_STEP");
+  const long killAtStep = killAt ? std::atol(killAt) : -1;
   while ((!loader || !loader->finished()) && scene.clock.step < stepCap && !stopRequested) {
+    if (scene.clock.step == killAtStep) std::raise(SIGKILL);
     scene.step();
     streamRows();
     if (!o.quiet && (scene.clock.step & 255) == 0) {
@@ -186,6 +196,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     history->close();
   }
   writeCracksCsv((std::filesystem::path(o.out) / "cracks.csv").string(), scene.bonds.breaks);
+  if (vtk) vtk->writeFrame(scene);  // the last frame is the state the run ended in
   // The exact state the run ended in: `dsem run DIR/final.bin` goes on from it.
   saveScene(scene, (std::filesystem::path(o.out) / "final.bin").string());
 

@@ -21,6 +21,7 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/ProgressReporter.hpp"
+#include "engines/VtkRecorder.hpp"
 #include "io/SceneSerialization.hpp"
 
 #include <memory>
@@ -38,6 +39,8 @@ BOOST_CLASS_VERSION(dsem::NewtonIntegrator, 1)
 BOOST_CLASS_VERSION(dsem::ProgressReporter, 1)
 BOOST_CLASS_VERSION(dsem::HistoryRecorder, 1)
 BOOST_CLASS_VERSION(dsem::CheckpointWriter, 1)
+BOOST_CLASS_VERSION(dsem::VtkRecorder, 1)
+BOOST_CLASS_VERSION(dsem::VtkRecorder::Frame, 1)
 BOOST_CLASS_VERSION(dsem::CriticalTimeStep, 1)
 // Engines are stored by value under their names, never through pointers.
 BOOST_CLASS_TRACKING(dsem::ForceResetter, boost::serialization::track_never)
@@ -51,6 +54,8 @@ BOOST_CLASS_TRACKING(dsem::NewtonIntegrator, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::ProgressReporter, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::HistoryRecorder, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::CheckpointWriter, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::VtkRecorder, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::VtkRecorder::Frame, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::CriticalTimeStep, boost::serialization::track_never)
 
 namespace dsem {
@@ -63,12 +68,14 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, ForceResetter& e, unsigned) {
+  static void serialize(Ar& ar, ForceResetter& e, unsigned version) {
+    archive::knownVersion<ForceResetter>(ar, version, "ForceResetter");
     common(ar, e);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, Collider& e, unsigned) {
+  static void serialize(Ar& ar, Collider& e, unsigned version) {
+    archive::knownVersion<Collider>(ar, version, "Collider");
     using boost::serialization::make_nvp;
     common(ar, e);
     ar& make_nvp("skin", e.skin_) & make_nvp("automatic_skin", e.autoSkin_);
@@ -78,20 +85,23 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, ContactLaw& e, unsigned) {
+  static void serialize(Ar& ar, ContactLaw& e, unsigned version) {
+    archive::knownVersion<ContactLaw>(ar, version, "ContactLaw");
     common(ar, e);
     ar& boost::serialization::make_nvp("minimum_pairs_per_body", e.minimumPairsPerBody);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, BondStrainUpdater& e, unsigned) {
+  static void serialize(Ar& ar, BondStrainUpdater& e, unsigned version) {
+    archive::knownVersion<BondStrainUpdater>(ar, version, "BondStrainUpdater");
     using boost::serialization::make_nvp;
     common(ar, e);
     ar& make_nvp("bn", e.normalModulus) & make_nvp("bt", e.tangentialModulus);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, FailureChecker& e, unsigned) {
+  static void serialize(Ar& ar, FailureChecker& e, unsigned version) {
+    archive::knownVersion<FailureChecker>(ar, version, "FailureChecker");
     using boost::serialization::make_nvp;
     common(ar, e);
     // By name, so that an XML file says what it means.
@@ -106,7 +116,8 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, PlatenLoader& e, unsigned) {
+  static void serialize(Ar& ar, PlatenLoader& e, unsigned version) {
+    archive::knownVersion<PlatenLoader>(ar, version, "PlatenLoader");
     using boost::serialization::make_nvp;
     common(ar, e);
     ar& make_nvp("top_platen", e.topPlaten) & make_nvp("bottom_platen", e.bottomPlaten);
@@ -120,7 +131,8 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, CmodRecorder& e, unsigned) {
+  static void serialize(Ar& ar, CmodRecorder& e, unsigned version) {
+    archive::knownVersion<CmodRecorder>(ar, version, "CmodRecorder");
     using boost::serialization::make_nvp;
     common(ar, e);
     ar& make_nvp("body_a", e.bodyA_) & make_nvp("body_b", e.bodyB_);
@@ -129,7 +141,8 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, NewtonIntegrator& e, unsigned) {
+  static void serialize(Ar& ar, NewtonIntegrator& e, unsigned version) {
+    archive::knownVersion<NewtonIntegrator>(ar, version, "NewtonIntegrator");
     using boost::serialization::make_nvp;
     common(ar, e);
     ar& make_nvp("gravity", e.gravity) & make_nvp("damping", e.damping) & make_nvp("planar", e.planar);
@@ -140,13 +153,15 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, ProgressReporter& e, unsigned) {
+  static void serialize(Ar& ar, ProgressReporter& e, unsigned version) {
+    archive::knownVersion<ProgressReporter>(ar, version, "ProgressReporter");
     common(ar, e);
     ar& boost::serialization::make_nvp("target_step", e.targetStep);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, HistoryRecorder& e, unsigned) {
+  static void serialize(Ar& ar, HistoryRecorder& e, unsigned version) {
+    archive::knownVersion<HistoryRecorder>(ar, version, "HistoryRecorder");
     using boost::serialization::make_nvp;
     common(ar, e);
     ar& make_nvp("row_every", e.rowEvery) & make_nvp("rows", e.rows_);
@@ -159,10 +174,20 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, CheckpointWriter& e, unsigned) {
+  static void serialize(Ar& ar, CheckpointWriter& e, unsigned version) {
+    archive::knownVersion<CheckpointWriter>(ar, version, "CheckpointWriter");
     using boost::serialization::make_nvp;
     common(ar, e);
     ar& make_nvp("path", e.path) & make_nvp("last_step", e.lastStep_);
+  }
+
+  template <class Ar>
+  static void serialize(Ar& ar, VtkRecorder& e, unsigned version) {
+    archive::knownVersion<VtkRecorder>(ar, version, "VtkRecorder");
+    using boost::serialization::make_nvp;
+    common(ar, e);
+    ar& make_nvp("directory", e.directory) & make_nvp("base_name", e.baseName);
+    ar& make_nvp("frames", e.frames_) & make_nvp("reference_positions", e.referencePositions_);
   }
 
   // Saves or loads `e` under its type name. Returns false for a type this
@@ -194,6 +219,7 @@ bool EngineSerializer::dispatch(Ar& ar, Engine& e) {
   if (auto* p = dynamic_cast<ProgressReporter*>(&e)) return ar & make_nvp("ProgressReporter", *p), true;
   if (auto* p = dynamic_cast<HistoryRecorder*>(&e)) return ar & make_nvp("HistoryRecorder", *p), true;
   if (auto* p = dynamic_cast<CheckpointWriter*>(&e)) return ar & make_nvp("CheckpointWriter", *p), true;
+  if (auto* p = dynamic_cast<VtkRecorder*>(&e)) return ar & make_nvp("VtkRecorder", *p), true;
   return false;
 }
 
@@ -202,7 +228,8 @@ bool EngineSerializer::dispatch(Ar& ar, Engine& e) {
 namespace boost::serialization {
 
 template <class Ar>
-void serialize(Ar& ar, dsem::CriticalTimeStep& c, unsigned) {
+void serialize(Ar& ar, dsem::CriticalTimeStep& c, unsigned version) {
+  dsem::archive::knownVersion<dsem::CriticalTimeStep>(ar, version, "CriticalTimeStep");
   dsem::archive::maybeNonFinite(ar, "dt", c.dt);
   ar& make_nvp("stiffness", c.stiffness) & make_nvp("body", c.body);
 }
@@ -221,6 +248,13 @@ DSEM_ENGINE_SERIALIZE(NewtonIntegrator)
 DSEM_ENGINE_SERIALIZE(ProgressReporter)
 DSEM_ENGINE_SERIALIZE(HistoryRecorder)
 DSEM_ENGINE_SERIALIZE(CheckpointWriter)
+DSEM_ENGINE_SERIALIZE(VtkRecorder)
+
+template <class Ar>
+void serialize(Ar& ar, dsem::VtkRecorder::Frame& f, unsigned version) {
+  dsem::archive::knownVersion<dsem::VtkRecorder::Frame>(ar, version, "VtkRecorder::Frame");
+  ar& make_nvp("step", f.step) & make_nvp("time", f.time);
+}
 #undef DSEM_ENGINE_SERIALIZE
 
 }  // namespace boost::serialization

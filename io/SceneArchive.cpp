@@ -57,7 +57,8 @@ void save(Ar& ar, const dsem::Scene& s, unsigned) {
 }
 
 template <class Ar>
-void load(Ar& ar, dsem::Scene& s, unsigned) {
+void load(Ar& ar, dsem::Scene& s, unsigned version) {
+  dsem::archive::knownVersion<dsem::Scene>(ar, version, "Scene");
   std::string signature;
   ar >> make_nvp("format", signature);
   if (signature != kSceneSignature)
@@ -100,6 +101,7 @@ std::unique_ptr<Engine> EngineSerializer::make(const std::string& type) {
   if (type == "ProgressReporter") return std::make_unique<ProgressReporter>();
   if (type == "HistoryRecorder") return std::make_unique<HistoryRecorder>();
   if (type == "CheckpointWriter") return std::make_unique<CheckpointWriter>();
+  if (type == "VtkRecorder") return std::make_unique<VtkRecorder>();
   return nullptr;
 }
 
@@ -201,6 +203,17 @@ void EngineSerializer::check(const Scene& scene, const Engine& engine) {
                        row.kinetic_J})
         finite(where, "a history value", v);
     }
+  } else if (auto* v = dynamic_cast<const VtkRecorder*>(&engine)) {
+    if (v->directory.empty() || v->baseName.empty()) wrong(where, "directory and base_name must not be empty");
+    long previous = -1;
+    for (const auto& f : v->frames_) {
+      if (f.step <= previous) wrong(where, "its frames are not in increasing step order");
+      previous = f.step;
+      finite(where, "a frame time", f.time);
+    }
+    if (!v->referencePositions_.empty() && static_cast<long>(v->referencePositions_.size()) != bodies)
+      wrong(where, "its reference positions do not match the " + std::to_string(bodies) + " bodies");
+    for (const Vec3& p : v->referencePositions_) finite(where, "a reference position", p);
   } else if (auto* w = dynamic_cast<const CheckpointWriter*>(&engine)) {
     if (w->path.empty()) wrong(where, "path is empty");
     if (w->lastStep_ < -1) wrong(where, "last_step must be >= -1");
@@ -409,8 +422,7 @@ std::string explain(const boost::archive::archive_exception& e) {
     case archive_exception::unsupported_version:
       return "written by a newer Boost.Serialization than this build reads; use the dsem that wrote it, or a newer one";
     case archive_exception::unsupported_class_version:
-      return "written by a newer dsem: a class version in it is past this build's (scene format " +
-             std::to_string(kSceneFileVersion) + ") [" + e.what() + "]";
+      return std::string("written by a newer dsem (") + e.what() + ")";
     case archive_exception::input_stream_error: return "truncated or unreadable (the archive ended early)";
     case archive_exception::array_size_too_short:
     case archive_exception::invalid_class_name:
@@ -518,6 +530,8 @@ std::unique_ptr<Scene> sceneFromBytes(const std::string& bytes, SceneFormat form
       scene = readXml(format == SceneFormat::XmlGz ? text : bytes);
     }
     checkSceneStructure(*scene);
+  } catch (const archive::NewerClassVersion& e) {
+    throw fail(std::string("written by a newer dsem (") + e.what() + "); use a newer dsem to read it");
   } catch (const boost::archive::xml_archive_exception& e) {
     throw fail(std::string("malformed scene XML: ") + e.what());
   } catch (const boost::archive::archive_exception& e) {

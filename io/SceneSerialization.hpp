@@ -3,11 +3,13 @@
 // bonds, breaks, contacts, the clock, history rows). Included only by
 // io/SceneArchive.cpp: the rest of dsem never sees Boost.
 //
-// Every dsem class has a BOOST_CLASS_VERSION; Boost stores it once per class
-// in the file and refuses a file whose version is newer than this build's
-// (archive_exception::unsupported_class_version), which SceneArchive turns into
-// "written by a newer dsem". A change to a class's fields bumps its version and
-// keeps reading the old one (`if (version >= 2) ar & newField;`).
+// Every dsem class has a BOOST_CLASS_VERSION, which Boost stores once per class
+// in the file and hands to serialize() on load. Boost itself no longer refuses
+// a version newer than the build's (that check is compiled out in
+// iserializer.hpp), so every serialize() here calls knownVersion() first: a
+// file from a newer dsem is refused by class name instead of being misread.
+// A change to a class's fields bumps its version and keeps reading the old one
+// (`if (version >= 2) ar & newField;`).
 //
 // Eigen's vectors and quaternions are mathematical values, not dsem classes:
 // they are written without class information (object_serializable) as named
@@ -33,6 +35,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 // The current version of each class's layout in scene files.
 BOOST_CLASS_VERSION(dsem::Shape, 1)
@@ -63,6 +67,21 @@ BOOST_CLASS_TRACKING(dsem::FeaturePair, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::HistoryRow, boost::serialization::track_never)
 
 namespace dsem::archive {
+
+// Thrown on load when the file holds a class version past this build's.
+struct NewerClassVersion : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+template <class T, class Ar>
+void knownVersion(const Ar&, unsigned version, const char* className) {
+  if constexpr (Ar::is_loading::value) {
+    constexpr unsigned current = boost::serialization::version<T>::value;
+    if (version > current)
+      throw NewerClassVersion(std::string("class ") + className + " has version " + std::to_string(version) +
+                              " in the file, this build reads up to " + std::to_string(current));
+  }
+}
 
 // An integer-valued stand-in for a small enum or byte field, so XML shows a
 // number and the loader checks the range itself.
@@ -111,25 +130,29 @@ void serialize(Ar& ar, dsem::Quat& q, unsigned) {
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::Face& f, unsigned) {
+void serialize(Ar& ar, dsem::Face& f, unsigned version) {
+  dsem::archive::knownVersion<dsem::Face>(ar, version, "Face");
   ar& make_nvp("vertices", f.vertices) & make_nvp("normal", f.normal);
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::Shape& s, unsigned) {
+void serialize(Ar& ar, dsem::Shape& s, unsigned version) {
+  dsem::archive::knownVersion<dsem::Shape>(ar, version, "Shape");
   ar& make_nvp("vertices", s.vertices) & make_nvp("edges", s.edges) & make_nvp("faces", s.faces);
   ar& make_nvp("sweep_radius", s.sweepRadius) & make_nvp("volume", s.volume) & make_nvp("unit_inertia", s.unitInertia);
   ar& make_nvp("core_radius", s.coreRadius);
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::Material& m, unsigned) {
+void serialize(Ar& ar, dsem::Material& m, unsigned version) {
+  dsem::archive::knownVersion<dsem::Material>(ar, version, "Material");
   ar& make_nvp("density", m.density) & make_nvp("kn", m.normalStiffness) & make_nvp("kt", m.tangentialStiffness);
   ar& make_nvp("restitution", m.restitution) & make_nvp("friction", m.friction);
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::Body& b, unsigned) {
+void serialize(Ar& ar, dsem::Body& b, unsigned version) {
+  dsem::archive::knownVersion<dsem::Body>(ar, version, "Body");
   ar& make_nvp("position", b.position) & make_nvp("orientation", b.orientation);
   ar& make_nvp("velocity", b.velocity) & make_nvp("angular_velocity", b.angularVelocity);
   ar& make_nvp("mass", b.mass) & make_nvp("inertia", b.inertia);
@@ -140,7 +163,8 @@ void serialize(Ar& ar, dsem::Body& b, unsigned) {
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::Bond& b, unsigned) {
+void serialize(Ar& ar, dsem::Bond& b, unsigned version) {
+  dsem::archive::knownVersion<dsem::Bond>(ar, version, "Bond");
   ar& make_nvp("body1", b.body1) & make_nvp("body2", b.body2) & make_nvp("face1", b.face1) & make_nvp("face2", b.face2);
   ar& make_nvp("anchor1", b.anchor1) & make_nvp("anchor2", b.anchor2);
   ar& make_nvp("normal1", b.normal1) & make_nvp("normal2", b.normal2);
@@ -149,25 +173,29 @@ void serialize(Ar& ar, dsem::Bond& b, unsigned) {
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::BondBreak& b, unsigned) {
+void serialize(Ar& ar, dsem::BondBreak& b, unsigned version) {
+  dsem::archive::knownVersion<dsem::BondBreak>(ar, version, "BondBreak");
   ar& make_nvp("step", b.step) & make_nvp("time", b.time) & make_nvp("bond", b.bond) & make_nvp("position", b.position);
   ar& make_nvp("eps_n", b.strainNormal) & make_nvp("eps_t", b.strainTangential);
   dsem::archive::smallInteger(ar, "mode", b.mode);
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::BondList& l, unsigned) {
+void serialize(Ar& ar, dsem::BondList& l, unsigned version) {
+  dsem::archive::knownVersion<dsem::BondList>(ar, version, "BondList");
   ar& make_nvp("bonds", l.bonds) & make_nvp("breaks", l.breaks);
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::Contact& c, unsigned) {
+void serialize(Ar& ar, dsem::Contact& c, unsigned version) {
+  dsem::archive::knownVersion<dsem::Contact>(ar, version, "Contact");
   ar& make_nvp("body1", c.body1) & make_nvp("body2", c.body2) & make_nvp("first_pair", c.firstPair);
   ar& make_nvp("pair_count", c.pairCount);
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::FeaturePair& p, unsigned) {
+void serialize(Ar& ar, dsem::FeaturePair& p, unsigned version) {
+  dsem::archive::knownVersion<dsem::FeaturePair>(ar, version, "FeaturePair");
   dsem::archive::smallInteger(ar, "kind", p.kind);
   dsem::archive::smallInteger(ar, "weight", p.weight);
   ar& make_nvp("gap", p.gap) & make_nvp("first", p.first) & make_nvp("second", p.second) & make_nvp("shear", p.shear);
@@ -176,18 +204,21 @@ void serialize(Ar& ar, dsem::FeaturePair& p, unsigned) {
 // The per-contact slack is not stored: the Collider recomputes it from its
 // reference positions before the contact law reads it, every step.
 template <class Ar>
-void serialize(Ar& ar, dsem::ContactList& l, unsigned) {
+void serialize(Ar& ar, dsem::ContactList& l, unsigned version) {
+  dsem::archive::knownVersion<dsem::ContactList>(ar, version, "ContactList");
   ar& make_nvp("contacts", l.contacts) & make_nvp("pairs", l.pairs);
   if constexpr (Ar::is_loading::value) l.slack.clear();
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::Clock& c, unsigned) {
+void serialize(Ar& ar, dsem::Clock& c, unsigned version) {
+  dsem::archive::knownVersion<dsem::Clock>(ar, version, "Clock");
   ar& make_nvp("step", c.step) & make_nvp("time", c.time) & make_nvp("dt", c.dt);
 }
 
 template <class Ar>
-void serialize(Ar& ar, dsem::HistoryRow& r, unsigned) {
+void serialize(Ar& ar, dsem::HistoryRow& r, unsigned version) {
+  dsem::archive::knownVersion<dsem::HistoryRow>(ar, version, "HistoryRow");
   ar& make_nvp("step", r.step) & make_nvp("time_s", r.time_s) & make_nvp("platen_disp_m", r.platen_disp_m);
   ar& make_nvp("load_N", r.load_N) & make_nvp("load_top_N", r.load_top_N) & make_nvp("load_bottom_N", r.load_bottom_N);
   ar& make_nvp("cmod_m", r.cmod_m) & make_nvp("broken_mode1", r.broken_mode1) & make_nvp("broken_mode2", r.broken_mode2);

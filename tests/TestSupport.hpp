@@ -17,9 +17,10 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs `dsem ARGS` through the shell (ARGS may hold shell syntax).
-inline CommandResult runDsem(const std::string& args) {
-  const std::string cmd = std::string(DSEM_BINARY) + " " + args + " 2>&1";
+// Runs `dsem ARGS` through the shell (ARGS may hold shell syntax), with the
+// environment assignments `env` ("NAME=value ...") in front.
+inline CommandResult runDsem(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + " " + std::string(DSEM_BINARY) + " " + args + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   CommandResult r{-1, ""};
   if (!pipe) return r;
@@ -27,6 +28,9 @@ inline CommandResult runDsem(const std::string& args) {
   while (std::fgets(buf.data(), buf.size(), pipe)) r.output += buf.data();
   const int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  // A shell reports its child's death by SIGABRT, SIGKILL or SIGSEGV as 128 +
+  // the signal (dsem's own 130 after Ctrl-C is a normal exit).
+  if (r.status == 134 || r.status == 137 || r.status == 139) r.status = -1;
   return r;
 }
 

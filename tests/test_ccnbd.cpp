@@ -55,8 +55,9 @@ TEST(CcnbdTest, PlatensStartTouchingAtZeroOverlapAndEnginesAreInOrder) {
   EXPECT_LT(t.loader->load(), 1.0);
   std::vector<std::string> names;
   for (const auto& e : scene.engines) names.push_back(e->name());
-  const std::vector<std::string> expected = {"ForceResetter", "Collider",     "ContactLaw",   "BondStrainUpdater",
-                                             "FailureChecker", "PlatenLoader", "CmodRecorder", "NewtonIntegrator"};
+  const std::vector<std::string> expected = {"ForceResetter",  "Collider",     "ContactLaw",
+                                             "BondStrainUpdater", "FailureChecker", "PlatenLoader",
+                                             "CmodRecorder",   "HistoryRecorder", "NewtonIntegrator"};
   EXPECT_EQ(names, expected);
   ASSERT_NE(t.cmod, nullptr);
   EXPECT_GT(t.specimen.bondCount, 150);
@@ -233,7 +234,8 @@ TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
   for (const char* key : {"\"particles\"", "\"bonds\"", "\"dt_s\"", "\"steps\"", "\"peak_load_N\"", "\"cmod_at_2000N_m\"",
                           "\"wall_s\"", "\"particle_steps_per_s\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
-  EXPECT_NE(summary.find("\"steps\": " + last[0]), std::string::npos) << summary;
+  // The last row describes the configuration the last step started from.
+  EXPECT_NE(summary.find("\"steps\": " + std::to_string(std::stol(last[0]) + 1) + ","), std::string::npos) << summary;
   EXPECT_EQ(summary.find("nan"), std::string::npos);
   // The pictures, when matplotlib is there (the README installs it).
   if (std::filesystem::exists("/usr/bin/python3")) {
