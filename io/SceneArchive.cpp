@@ -16,6 +16,7 @@
 #include <boost/iostreams/filtering_stream.hpp>
 #include <boost/iostreams/stream.hpp>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -415,7 +416,7 @@ std::string binaryBytes(const Scene& scene) {
 }
 
 // The explanation of a Boost archive exception for a person.
-std::string explain(const boost::archive::archive_exception& e) {
+std::string explain(const boost::archive::archive_exception& e, SceneFormat format) {
   using boost::archive::archive_exception;
   switch (e.code) {
     case archive_exception::invalid_signature: return "not a Boost.Serialization archive (bad signature)";
@@ -423,7 +424,9 @@ std::string explain(const boost::archive::archive_exception& e) {
       return "written by a newer Boost.Serialization than this build reads; use the dsem that wrote it, or a newer one";
     case archive_exception::unsupported_class_version:
       return std::string("written by a newer dsem (") + e.what() + ")";
-    case archive_exception::input_stream_error: return "truncated or unreadable (the archive ended early)";
+    case archive_exception::input_stream_error:
+      return format == SceneFormat::Binary ? "truncated or unreadable (the archive ended early)"
+                                           : "unreadable XML: a value is not a number of its kind, or the file ends early";
     case archive_exception::array_size_too_short:
     case archive_exception::invalid_class_name:
     case archive_exception::unregistered_class: return std::string("corrupt: ") + e.what();
@@ -431,11 +434,41 @@ std::string explain(const boost::archive::archive_exception& e) {
   }
 }
 
+// The element names of an XML text in document order, with the line each
+// starts on.
+std::vector<std::pair<std::string, int>> elementNames(const std::string& text) {
+  std::vector<std::pair<std::string, int>> names;
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\n') ++line;
+    if (text[i] != '<' || i + 1 >= text.size()) continue;
+    const char c = text[i + 1];
+    if (c == '/' || c == '?' || c == '!') continue;
+    std::size_t j = i + 1;
+    while (j < text.size() && text[j] != '>' && text[j] != '/' && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
+    names.emplace_back(text.substr(i + 1, j - i - 1), line);
+  }
+  return names;
+}
+
 std::unique_ptr<Scene> readXml(const std::string& text) {
   auto scene = std::make_unique<Scene>();
-  std::istringstream is(text);
-  boost::archive::xml_iarchive ar(is);
-  ar >> boost::serialization::make_nvp("scene", *scene);
+  {
+    std::istringstream is(text);
+    boost::archive::xml_iarchive ar(is);
+    ar >> boost::serialization::make_nvp("scene", *scene);
+  }
+  // Boost checks the names of end tags only: a renamed or unknown field in a
+  // start tag would pass unnoticed. The scene just read, written again, must
+  // name the same elements in the same order.
+  const auto read = elementNames(text), expected = elementNames(xmlText(*scene));
+  for (std::size_t k = 0; k < std::max(read.size(), expected.size()); ++k) {
+    if (k < read.size() && k < expected.size() && read[k].first == expected[k].first) continue;
+    if (k >= read.size()) throw std::invalid_argument("malformed scene XML: it ends before <" + expected[k].first + ">");
+    throw std::invalid_argument("malformed scene XML: unknown field <" + read[k].first.substr(0, 60) + "> on line " +
+                                std::to_string(read[k].second) +
+                                (k < expected.size() ? ", where <" + expected[k].first + "> belongs" : std::string()));
+  }
   return scene;
 }
 
@@ -535,7 +568,7 @@ std::unique_ptr<Scene> sceneFromBytes(const std::string& bytes, SceneFormat form
   } catch (const boost::archive::xml_archive_exception& e) {
     throw fail(std::string("malformed scene XML: ") + e.what());
   } catch (const boost::archive::archive_exception& e) {
-    throw fail(explain(e));
+    throw fail(explain(e, format));
   } catch (const std::bad_alloc&) {
     throw fail("corrupt: a count in it asks for more memory than there is");
   } catch (const std::length_error&) {
