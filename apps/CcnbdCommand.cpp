@@ -43,7 +43,7 @@ struct RunSettings {
   // Platen closure / D at which an unfinished run stops: 0.3 % is 225 um on the
   // default disc, half again past the furthest any run here got without failing.
   double maxStrain = 0.003;
-  long vtkEvery = 0, checkpointEvery = 0;
+  long vtkEvery = SceneRunOptions::kVtkAutomatic, checkpointEvery = 0;
   std::string sceneFile;   // -o: write the scene there instead of running it
   bool quiet = false;
   int threads = 0;
@@ -81,7 +81,8 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
   os << "  --until-load N            stop when the load reaches N newtons instead\n";
   os << "  --max-strain -            stop unfinished at this platen closure / D (default " << s.maxStrain << ")\n";
   os << "  --history-every N         steps between history rows (default: 5,000 rows at the --max-strain cap)\n";
-  os << "  --vtk-every N             write ParaView/VisIt files to DIR/vtk every N steps\n";
+  os << "  --vtk-every N             VTK frames every N steps (default: about 50 to the stop, and the last)\n";
+  os << "  --no-vtk                  no VTK frames (else DIR/vtk/*.vtu, listed by DIR/scene.pvd and scene.visit)\n";
   os << "  --checkpoint-every N      write DIR/checkpoint.bin every N steps (resume: dsem run DIR/checkpoint.bin)\n";
   os << "  -o FILE                   write the scene to FILE (.xml, .xml.gz or .bin) instead of running it\n";
   os << "  --threads N               OpenMP threads (default: all cores)\n";
@@ -209,6 +210,8 @@ int ccnbdCommand(const Args& args) {
     } else if (a == "--vtk-every") {
       s.vtkEvery = parseInteger(a, value());
       if (s.vtkEvery < 1) throw UsageError("--vtk-every must be >= 1");
+    } else if (a == "--no-vtk") {
+      s.vtkEvery = SceneRunOptions::kVtkOff;
     } else if (a == "--checkpoint-every") {
       s.checkpointEvery = parseInteger(a, value());
       if (s.checkpointEvery < 1) throw UsageError("--checkpoint-every must be >= 1");

@@ -30,7 +30,8 @@ const char* kRunHelp =
     "  --until-load N         stop when the load reaches N newtons (accepts kN)\n"
     "  --max-strain -         stop unfinished at this platen closure / D (default 0.003)\n"
     "  --history-every N      steps between history rows (default: the scene's)\n"
-    "  --vtk-every N          write ParaView/VisIt files to DIR/vtk every N steps\n"
+    "  --vtk-every N          VTK frames every N steps (default: the scene's; a fresh run about 50)\n"
+    "  --no-vtk               no VTK frames (they go to DIR/vtk, DIR/scene.pvd and DIR/scene.visit list them)\n"
     "  --checkpoint-every N   write DIR/checkpoint.bin every N steps\n"
     "  --threads N            OpenMP threads (default: all cores)\n"
     "  --quiet                no progress lines\n\n"
@@ -91,6 +92,8 @@ int runCommand(const Args& args) {
       o.historyEvery = count(1);
     } else if (a == "--vtk-every") {
       o.vtkEvery = count(1);
+    } else if (a == "--no-vtk") {
+      o.vtkEvery = SceneRunOptions::kVtkOff;
     } else if (a == "--checkpoint-every") {
       o.checkpointEvery = count(1);
     } else if (a == "--threads") {

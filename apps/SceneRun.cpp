@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace dsem::cli {
@@ -98,9 +99,22 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   if (recorder && o.historyEvery > 0) recorder->rowEvery = o.historyEvery;
   const std::string checkpointPath = (std::filesystem::path(o.out) / "checkpoint.bin").string();
   // Both go first in the list: they see the state between two steps.
-  if (o.vtkEvery > 0) frontEngine<VtkRecorder>(scene).period = o.vtkEvery;
+  bool vtkAutomatic = false;
+  if (o.vtkEvery > 0) {
+    frontEngine<VtkRecorder>(scene).period = o.vtkEvery;
+  } else if (o.vtkEvery == SceneRunOptions::kVtkOff) {
+    std::erase_if(scene.engines, [](const auto& e) { return dynamic_cast<const VtkRecorder*>(e.get()) != nullptr; });
+    scene.invalidate();
+  } else if (scene.clock.step == 0 && !scene.findEngine<VtkRecorder>()) {
+    frontEngine<VtkRecorder>(scene);  // its period is set below, once the time step is known
+    vtkAutomatic = true;
+  }
   VtkRecorder* vtk = scene.findEngine<VtkRecorder>();
-  if (vtk) vtk->directory = (std::filesystem::path(o.out) / "vtk").string();
+  if (vtk) {
+    vtk->directory = (std::filesystem::path(o.out) / "vtk").string();
+    vtk->collectionDirectory = o.out;
+    vtk->baseName = "scene";
+  }
   if (o.checkpointEvery > 0) frontEngine<CheckpointWriter>(scene).period = o.checkpointEvery;
   if (auto* writer = scene.findEngine<CheckpointWriter>()) writer->path = checkpointPath;
 
@@ -128,7 +142,9 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     // A fresh run whose row spacing was left automatic: about 5,000 rows to the cap.
     if (recorder && recorder->rowEvery <= 0 && recorder->rows().empty()) recorder->rowEvery = std::max(1L, strainCap / 5000);
   }
-  if (recorder && recorder->rowEvery <= 0) recorder->rowEvery = 100;
+  if (recorder && recorder->rowEvery <= 0) recorder->rowEvery = HistoryRecorder::kDefaultRowEvery;
+  // About 50 frames to the stop (a frame of the full disc is ~0.5 MB), and one at the end.
+  if (vtkAutomatic && stepCap < std::numeric_limits<long>::max()) vtk->period = std::max(1L, stepCap / 50);
 
   std::filesystem::create_directories(o.out);
   std::printf("run: %s, %ld moving bodies, %zu bonds (%ld intact), dt %.6g s, %d thread(s), %s step %ld, output in %s\n",

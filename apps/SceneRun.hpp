@@ -23,7 +23,11 @@ struct SceneRunOptions {
   double targetLoad = -1;     // N: > 0 stop at this load, 0 run to failure, < 0 keep the scene's setting
   double maxStrain = 0.003;   // platen closure / D at which an unfinished platen test stops
   long historyEvery = 0;      // steps between history rows; 0 = the scene's, or ~5,000 rows on a fresh run
-  long vtkEvery = 0;          // steps between VTK frames; 0 = the scene's VtkRecorder if any, else none
+  // Steps between VTK frames (DIR/vtk/, collections DIR/scene.pvd and .visit):
+  // > 0 this; kVtkAutomatic: the scene's own VtkRecorder, or on a fresh run
+  // about 50 frames to the stop; kVtkOff: none.
+  long vtkEvery = kVtkAutomatic;
+  static constexpr long kVtkAutomatic = -1, kVtkOff = 0;
   long checkpointEvery = 0;   // steps between checkpoints; 0 = the scene's CheckpointWriter if any, else none
   bool quiet = false;
   double buildWall = 0;       // s spent building the scene, for the summary

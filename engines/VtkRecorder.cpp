@@ -437,7 +437,16 @@ void VtkRecorder::writeFrame(const Scene& scene) {
 }
 
 void VtkRecorder::writeCollections() const {
-  const fs::path dir(directory);
+  // The collections may live above the frames (a run's DIR/scene.pvd over
+  // DIR/vtk/): they name the frames relative to where they are.
+  const fs::path dir = collectionDirectory.empty() ? fs::path(directory) : fs::path(collectionDirectory);
+  if (!collectionDirectory.empty()) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw std::runtime_error("VtkRecorder: cannot create '" + collectionDirectory + "': " + ec.message());
+  }
+  const fs::path prefix = collectionDirectory.empty() ? fs::path() : fs::path(directory).lexically_relative(dir);
+  auto fileOf = [&](int part, long step) { return (prefix / partFileName(part, step)).generic_string(); };
   std::ostringstream pvd;
   pvd << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
@@ -445,7 +454,7 @@ void VtkRecorder::writeCollections() const {
   for (const Frame& f : frames_)
     for (int part = 0; part < kParts; ++part)
       pvd << "    <DataSet timestep=\"" << exact(f.time) << "\" group=\"\" part=\"" << part << "\" name=\""
-          << kPartNames[part] << "\" file=\"" << partFileName(part, f.step) << "\"/>\n";
+          << kPartNames[part] << "\" file=\"" << fileOf(part, f.step) << "\"/>\n";
   pvd << "  </Collection>\n"
       << "</VTKFile>\n";
   writeText(pvd.str(), dir / (baseName + ".pvd"));
@@ -457,7 +466,7 @@ void VtkRecorder::writeCollections() const {
   visit << "!NBLOCKS " << kParts << "\n";
   for (const Frame& f : frames_) {
     visit << "!TIME " << exact(f.time) << "\n";
-    for (int part = 0; part < kParts; ++part) visit << partFileName(part, f.step) << "\n";
+    for (int part = 0; part < kParts; ++part) visit << fileOf(part, f.step) << "\n";
   }
   writeText(visit.str(), dir / (baseName + ".visit"));
 }

@@ -44,6 +44,10 @@ class VtkRecorder : public Engine {
 
   std::string directory = "vtk";  // created on demand
   std::string baseName = "dsem";  // DIR/<baseName>.pvd and DIR/<baseName>.visit
+  // Where the .pvd and .visit go; empty: `directory`. They list the frames by
+  // paths relative to it (`dsem run` puts them in its output folder, the
+  // frames in vtk/ below it).
+  std::string collectionDirectory;
 
   std::string name() const override { return "VtkRecorder"; }
   // Checks the parameters (std::invalid_argument). Keeps the frames recorded so

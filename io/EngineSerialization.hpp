@@ -187,6 +187,7 @@ struct EngineSerializer {
     using boost::serialization::make_nvp;
     common(ar, e);
     ar& make_nvp("directory", e.directory) & make_nvp("base_name", e.baseName);
+    ar& make_nvp("collection_directory", e.collectionDirectory);
     ar& make_nvp("frames", e.frames_) & make_nvp("reference_positions", e.referencePositions_);
   }
 
