@@ -42,7 +42,7 @@ struct RunSettings {
   long historyEvery = 0;   // steps between history rows; 0 = automatic
   // Platen closure / D at which an unfinished run stops: 0.3 % is 225 um on the
   // default disc, half again past the furthest any run here got without failing.
-  double maxStrain = 0.003;
+  double maxStrain = NAN;  // not given: SceneRunOptions::kDefaultMaxStrain
   long vtkEvery = SceneRunOptions::kVtkAutomatic, checkpointEvery = 0;
   std::string sceneFile;   // -o: write the scene there instead of running it
   bool quiet = false;
@@ -79,7 +79,7 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
         "                            (default yes: |eps_n|, paper Eq. 2 as written; no: tension only)\n";
   os << "  --until-failure           stop when the load falls below half its peak (the default)\n";
   os << "  --until-load N            stop when the load reaches N newtons instead\n";
-  os << "  --max-strain -            stop unfinished at this platen closure / D (default " << s.maxStrain << ")\n";
+  os << "  --max-strain -            stop unfinished at this platen closure / D (default " << SceneRunOptions::kDefaultMaxStrain << ")\n";
   os << "  --history-every N         steps between history rows (default: 5,000 rows at the --max-strain cap)\n";
   os << "  --vtk-every N             VTK frames every N steps (default: about 50 to the stop, and the last)\n";
   os << "  --no-vtk                  no VTK frames (else DIR/vtk/*.vtu, listed by DIR/scene.pvd and scene.visit)\n";
@@ -251,6 +251,10 @@ int ccnbdCommand(const Args& args) {
               m.normalStiffness, m.tangentialStiffness, m.restitution, m.friction, t.bondNormalModulus,
               t.bondTangentialModulus, t.strainThreshold, criterionName.c_str(), t.specimen.sweepRadius);
   if (!s.sceneFile.empty()) {
+    if (s.vtkEvery != SceneRunOptions::kVtkAutomatic || s.checkpointEvery > 0)
+      throw UsageError("-o writes the scene only: give --vtk-every, --no-vtk and --checkpoint-every to dsem run");
+    // The cap goes with the scene, for `dsem run` to use.
+    if (std::isfinite(s.maxStrain)) scene.info["run_max_strain"] = shortNumber(s.maxStrain);
     // The scene as built, before its first step: `dsem run FILE` runs it.
     saveScene(scene, s.sceneFile);
     std::printf("ccnbd: scene written to %s (%s); run it with: dsem run %s --out DIR\n", s.sceneFile.c_str(),

@@ -22,13 +22,14 @@ const char* kRunHelp =
     "usage: dsem run FILE [flags]\n"
     "Runs a scene file (.xml, .xml.gz or .bin: a scene from dsem ccnbd -o, a checkpoint or a\n"
     "final.bin) and writes DIR/history.csv, cracks.csv, summary.json, final.bin and the pictures.\n"
-    "A checkpoint or final.bin goes on from its step and keeps its history.\n\n"
+    "A checkpoint or final.bin goes on from its step and keeps its history; a scene at step 0\n"
+    "run into a folder with earlier results moves them to DIR/earlier-N first.\n\n"
     "  --out DIR              output directory (default: the folder of a checkpoint.bin or\n"
-    "                         final.bin, else FILE without its extension)\n"
+    "                         final.bin, else FILE's name without its extension, here)\n"
     "  --until-step N         stop at step N, counted from the scene's step 0\n"
     "  --until-failure        stop when the load falls below half its peak (platen tests)\n"
     "  --until-load N         stop when the load reaches N newtons (accepts kN)\n"
-    "  --max-strain -         stop unfinished at this platen closure / D (default 0.003)\n"
+    "  --max-strain -         stop unfinished at this platen closure / D (default: the scene's, else 0.003)\n"
     "  --history-every N      steps between history rows (default: the scene's)\n"
     "  --vtk-every N          VTK frames every N steps (default: the scene's; a fresh run about 50)\n"
     "  --no-vtk               no VTK frames (they go to DIR/vtk, DIR/scene.pvd and DIR/scene.visit list them)\n"
@@ -44,7 +45,7 @@ std::string defaultOut(const std::string& file) {
   const std::filesystem::path p(file);
   const std::string name = p.filename().string();
   if (name == "checkpoint.bin" || name == "final.bin") return p.parent_path().empty() ? "." : p.parent_path().string();
-  std::string stem = p.string();
+  std::string stem = p.filename().string();
   for (const char* ext : {".xml.gz", ".xml", ".bin"}) {
     const std::string e = ext;
     if (stem.size() > e.size() && stem.compare(stem.size() - e.size(), e.size(), e) == 0) {

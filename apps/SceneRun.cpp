@@ -77,6 +77,25 @@ double distanceToNotchTip(const DiscGeometry& g, const Vec3& p) {
   return std::min((q - g.notchHalfLength * axis).norm(), (q + g.notchHalfLength * axis).norm());
 }
 
+// Moves what an earlier run left in `dir` into dir/earlier-N (the first free
+// N); returns that folder, or "" when there was nothing to move.
+std::string moveEarlierResults(const std::string& dir) {
+  namespace fs = std::filesystem;
+  static const char* kResults[] = {"history.csv", "history.csv.tmp", "cracks.csv", "summary.json", "final.bin",
+                                   "checkpoint.bin", "scene.pvd", "scene.visit", "vtk", "load_cmod.png",
+                                   "cracks.png", "plot_run.py"};
+  std::vector<fs::path> found;
+  for (const char* name : kResults)
+    if (fs::exists(fs::path(dir) / name)) found.push_back(fs::path(dir) / name);
+  if (found.empty()) return "";
+  fs::path target;
+  for (int n = 1;; ++n)
+    if (!fs::exists(target = fs::path(dir) / ("earlier-" + std::to_string(n)))) break;
+  fs::create_directories(target);
+  for (const auto& f : found) fs::rename(f, target / f.filename());
+  return target.string();
+}
+
 template <class E>
 E& frontEngine(Scene& scene) {
   if (E* e = scene.findEngine<E>()) return *e;
@@ -95,7 +114,15 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   const NewtonIntegrator* integrator = scene.findEngine<NewtonIntegrator>();
   if (!loader && o.untilStep <= 0)
     throw std::runtime_error(o.source + ": the scene has no PlatenLoader to stop it: give --until-step N");
-  if (loader && o.targetLoad >= 0) loader->targetLoad = o.targetLoad;
+  if (loader && o.targetLoad >= 0) {
+    loader->targetLoad = o.targetLoad;
+    // A new stop condition for a test that had stopped (loaded to 2 kN, now on to failure).
+    if (loader->finished()) loader->reopen();
+  }
+  const double maxStrain = std::isfinite(o.maxStrain)              ? o.maxStrain
+                           : std::isfinite(infoNumber(scene, "run_max_strain")) ? infoNumber(scene, "run_max_strain")
+                                                                               : SceneRunOptions::kDefaultMaxStrain;
+  if (loader) scene.info["run_max_strain"] = shortNumber(maxStrain);
   if (recorder && o.historyEvery > 0) recorder->rowEvery = o.historyEvery;
   const std::string checkpointPath = (std::filesystem::path(o.out) / "checkpoint.bin").string();
   // Both go first in the list: they see the state between two steps.
@@ -111,7 +138,9 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   }
   VtkRecorder* vtk = scene.findEngine<VtkRecorder>();
   if (vtk) {
-    vtk->directory = (std::filesystem::path(o.out) / "vtk").string();
+    const std::string frames = (std::filesystem::path(o.out) / "vtk").string();
+    if (vtk->directory != frames) vtk->clearFrames();  // the listed frames are not in the new folder
+    vtk->directory = frames;
     vtk->collectionDirectory = o.out;
     vtk->baseName = "scene";
   }
@@ -134,19 +163,27 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   // The platen test's own cap, counted from step 0 like --until-step, so a
   // resumed run stops where the uninterrupted one would.
   long stepCap = o.untilStep > 0 ? o.untilStep : std::numeric_limits<long>::max();
+  long strainCapSteps = stepCap;
   if (loader) {
     const double D = loader->specimenHeight;
     const long strainCap =
-        static_cast<long>(std::min(4e9, std::ceil(o.maxStrain * D / (loader->closingSpeed() * dt))));
+        static_cast<long>(std::min(4e9, std::ceil(maxStrain * D / (loader->closingSpeed() * dt))));
     stepCap = std::min(stepCap, strainCap);
+    strainCapSteps = strainCap;
     // A fresh run whose row spacing was left automatic: about 5,000 rows to the cap.
     if (recorder && recorder->rowEvery <= 0 && recorder->rows().empty()) recorder->rowEvery = std::max(1L, strainCap / 5000);
   }
   if (recorder && recorder->rowEvery <= 0) recorder->rowEvery = HistoryRecorder::kDefaultRowEvery;
   // About 50 frames to the stop (a frame of the full disc is ~0.5 MB), and one at the end.
-  if (vtkAutomatic && stepCap < std::numeric_limits<long>::max()) vtk->period = std::max(1L, stepCap / 50);
+  // From the closure cap, not --until-step, so that a run made of segments has
+  // the frames of a run made at once.
+  if (vtkAutomatic) vtk->period = std::max(1L, (loader ? strainCapSteps : stepCap) / 50);
 
   std::filesystem::create_directories(o.out);
+  if (!resumed) {
+    const std::string moved = moveEarlierResults(o.out);
+    if (!moved.empty()) std::printf("run: the earlier results in %s moved to %s\n", o.out.c_str(), moved.c_str());
+  }
   std::printf("run: %s, %ld moving bodies, %zu bonds (%ld intact), dt %.6g s, %d thread(s), %s step %ld, output in %s\n",
               o.source.c_str(), particles, scene.bonds.bonds.size(), scene.bonds.intactCount(), dt,
               omp_get_max_threads(), resumed ? "resuming at" : "from", startStep, o.out.c_str());
@@ -178,7 +215,11 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   const long killAtStep = killAt ? std::atol(killAt) : -1;
   while ((!loader || !loader->finished()) && scene.clock.step < stepCap && !stopRequested) {
     if (scene.clock.step == killAtStep) std::raise(SIGKILL);
-    scene.step();
+    try {
+      scene.step();
+    } catch (const StabilityError& e) {
+      throw StabilityError(o.source + ": " + e.what());
+    }
     streamRows();
     if (!o.quiet && (scene.clock.step & 255) == 0) {
       const auto now = WallClock::now();
@@ -206,6 +247,10 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   const double wall = seconds(t0, WallClock::now());
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  // The exact state the run ended in: `dsem run DIR/final.bin` goes on from it.
+  // Saved before the end-of-run row and frame below, which an uninterrupted
+  // run would not have at this step: a resumed run then matches it exactly.
+  saveScene(scene, (std::filesystem::path(o.out) / "final.bin").string());
   if (recorder) {
     recorder->appendLatestRow();  // the history ends where the run ended
     streamRows();
@@ -213,8 +258,6 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   }
   writeCracksCsv((std::filesystem::path(o.out) / "cracks.csv").string(), scene.bonds.breaks);
   if (vtk) vtk->writeFrame(scene);  // the last frame is the state the run ended in
-  // The exact state the run ended in: `dsem run DIR/final.bin` goes on from it.
-  saveScene(scene, (std::filesystem::path(o.out) / "final.bin").string());
 
   long m1, m2;
   countBreaks(m1, m2);
@@ -226,7 +269,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   if (loader && loader->finished()) reason = loader->stopReason();
   else if (untilStepReached) reason = "reached --until-step " + std::to_string(o.untilStep);
   else if (interrupted) reason = std::string("interrupted by ") + (stopRequested == SIGINT ? "SIGINT" : "SIGTERM") + " before " + goal;
-  else reason = "stopped at --max-strain " + shortNumber(o.maxStrain) + " before " + goal;
+  else reason = "stopped at --max-strain " + shortNumber(maxStrain) + " before " + goal;
 
   // Proportionality before damage: CMOD = k load through the origin, fitted by
   // least squares over the rows before the first break above 20 % of their

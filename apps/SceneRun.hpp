@@ -8,6 +8,7 @@
 // keeps the rows and the CMOD marks, the PlatenLoader the peak), so a run
 // resumed from a checkpoint reports exactly what an uninterrupted one would:
 // its history.csv is rewritten from the recorded rows and goes on from there.
+#include <limits>
 #include <string>
 
 namespace dsem {
@@ -21,7 +22,10 @@ struct SceneRunOptions {
   std::string source;         // what the scene came from, for messages ("runs/s.xml", "dsem ccnbd")
   long untilStep = 0;         // stop when clock.step reaches this (from the scene's step 0); 0 = no such limit
   double targetLoad = -1;     // N: > 0 stop at this load, 0 run to failure, < 0 keep the scene's setting
-  double maxStrain = 0.003;   // platen closure / D at which an unfinished platen test stops
+  // Platen closure / D at which an unfinished platen test stops. NaN: the
+  // scene's own (Scene::info "run_max_strain", kept for resumed runs), else 0.003.
+  double maxStrain = std::numeric_limits<double>::quiet_NaN();
+  static constexpr double kDefaultMaxStrain = 0.003;
   long historyEvery = 0;      // steps between history rows; 0 = the scene's, or ~5,000 rows on a fresh run
   // Steps between VTK frames (DIR/vtk/, collections DIR/scene.pvd and .visit):
   // > 0 this; kVtkAutomatic: the scene's own VtkRecorder, or on a fresh run
@@ -33,6 +37,10 @@ struct SceneRunOptions {
   double buildWall = 0;       // s spent building the scene, for the summary
 };
 
+// A fresh run (the scene at step 0) into a folder that holds an earlier run's
+// results first moves them into DIR/earlier-N/, so that no run, failed or
+// not, overwrites earlier good output. A resumed run continues its own files.
+//
 // Returns the exit status: 0 finished (failure, target load or --until-step),
 // 4 stopped at --max-strain, 130 interrupted (SIGINT/SIGTERM: every file is
 // still written, final.bin holds the exact state to resume from).

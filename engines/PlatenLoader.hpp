@@ -59,7 +59,15 @@ class PlatenLoader : public Engine {
   double peakLoad() const { return peak_; }          // N
   bool finished() const { return finished_; }
   const std::string& stopReason() const { return reason_; }
-  long finishStep() const { return finishStep_; }  // clock.step of the run that finished, -1 before
+  long finishStep() const { return finishStep_; }
+  // Takes back a stop (a run resumed with a new target: loaded to 2 kN, now on
+  // to failure); the next prepare() sets the platens moving again. The peak
+  // and the reference stay.
+  void reopen() {
+    finished_ = false;
+    reason_.clear();
+    finishStep_ = -1;
+  }  // clock.step of the run that finished, -1 before
 
  private:
   friend struct EngineSerializer;

@@ -64,6 +64,9 @@ class VtkRecorder : public Engine {
   void writeFrame(const Scene& scene);
 
   const std::vector<Frame>& frames() const { return frames_; }
+  // Starts a new series (a run resumed into another folder, where the listed
+  // frames are not): the next frame is the first, and displacements count from it.
+  void clearFrames() { frames_.clear(); }
 
   // File name (no directory) of part 0-3 of the frame at `step`.
   static std::string partFileName(int part, long step);

@@ -245,7 +245,12 @@ void checkSceneStructure(const Scene& s) {
     if (!(sh.sweepRadius >= 0) || !std::isfinite(sh.sweepRadius)) wrong(where, "sweep_radius must be >= 0");
     positive(where, "volume", sh.volume);
     for (int k = 0; k < 3; ++k) positive(where, "unit_inertia", sh.unitInertia[k]);
-    if (!(sh.coreRadius >= 0) || !std::isfinite(sh.coreRadius)) wrong(where, "core_radius must be >= 0");
+    // The broad phase and the Verlet bounds trust it: it must be the farthest vertex.
+    double farthest = 0;
+    for (const Vec3& v : sh.vertices) farthest = std::max(farthest, v.norm());
+    if (!(std::abs(sh.coreRadius - farthest) <= 1e-9 * farthest + 1e-300))
+      wrong(where, "core_radius = " + number(sh.coreRadius) + " is not the distance of its farthest vertex, " +
+                       number(farthest));
   }
   for (long i = 0; i < nMaterials; ++i) {
     const Material& m = s.materials[i];
@@ -547,6 +552,8 @@ std::unique_ptr<Scene> sceneFromBytes(const std::string& bytes, SceneFormat form
                (format == SceneFormat::Binary ? "'dsem-scene'" : format == SceneFormat::Xml ? "'<?xml'" : "the gzip magic bytes"));
   }
   std::unique_ptr<Scene> scene;
+  // Every list item takes at least 4 bytes of a binary payload and more of XML.
+  archive::itemBudget = bytes.size() / 4 + 16;
   try {
     if (format == SceneFormat::Binary) {
       scene = readBinary(bytes);
@@ -559,6 +566,7 @@ std::unique_ptr<Scene> sceneFromBytes(const std::string& bytes, SceneFormat form
           throw std::invalid_argument(std::string("corrupt gzip data (") + e.what() + ")");
         }
         if (text.compare(0, 5, "<?xml") != 0) throw std::invalid_argument("the gzip data is not XML");
+        archive::itemBudget = text.size() / 4 + 16;
       }
       scene = readXml(format == SceneFormat::XmlGz ? text : bytes);
     }

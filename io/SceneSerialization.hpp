@@ -30,7 +30,7 @@
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/tracking.hpp>
 #include <boost/serialization/utility.hpp>
-#include <boost/serialization/vector.hpp>
+#include <boost/serialization/collection_size_type.hpp>
 #include <boost/serialization/version.hpp>
 
 #include <cmath>
@@ -89,8 +89,18 @@ template <class Ar, class T>
 void smallInteger(Ar& ar, const char* name, T& value) {
   int v = static_cast<int>(value);
   ar& boost::serialization::make_nvp(name, v);
-  if constexpr (Ar::is_loading::value) value = static_cast<T>(v);
+  if constexpr (Ar::is_loading::value) {
+    // A byte field: a larger number would wrap into a valid-looking one.
+    if (v < 0 || v > 255) throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) + " is out of range");
+    value = static_cast<T>(v);
+  }
 }
+
+// The most items any one list of the file being read can hold: every item
+// takes at least a few bytes of the file, so a count past this is corrupt.
+// Checked before the list is allocated, so an edited count cannot ask for
+// gigabytes. Set by the reader for the file at hand.
+inline thread_local std::size_t itemBudget = 0;
 
 // A double that may be +infinity or NaN (a limit not computed, a mark not
 // reached): a flag and a finite value, since text archives cannot read inf/nan.
@@ -118,6 +128,33 @@ void maybeNonFinite(Ar& ar, const char* name, double& value) {
 namespace boost::serialization {
 
 using boost::serialization::make_nvp;
+
+// std::vector as <count> and its <item>s. Boost's own vector.hpp allocates
+// the whole count before reading one item; this one checks the count against
+// the file's size first (dsem::archive::itemBudget).
+template <class Ar, class T, class A>
+void save(Ar& ar, const std::vector<T, A>& v, unsigned) {
+  const collection_size_type count(v.size());
+  ar << make_nvp("count", count);
+  for (const T& item : v) ar << make_nvp("item", item);
+}
+
+template <class Ar, class T, class A>
+void load(Ar& ar, std::vector<T, A>& v, unsigned) {
+  collection_size_type count;
+  ar >> make_nvp("count", count);
+  if (static_cast<std::size_t>(count) > dsem::archive::itemBudget)
+    throw std::invalid_argument("a list says it holds " + std::to_string(static_cast<std::size_t>(count)) +
+                                " items, more than the file can hold");
+  v.clear();
+  v.resize(count);
+  for (T& item : v) ar >> make_nvp("item", item);
+}
+
+template <class Ar, class T, class A>
+void serialize(Ar& ar, std::vector<T, A>& v, unsigned version) {
+  split_free(ar, v, version);
+}
 
 template <class Ar>
 void serialize(Ar& ar, dsem::Vec3& v, unsigned) {

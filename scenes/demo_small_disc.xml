@@ -98,11 +98,9 @@
 	</clock>
 	<shapes class_id="4" tracking_level="0" version="0">
 		<count>61</count>
-		<item_version>1</item_version>
 		<item class_id="5" tracking_level="0" version="1">
 			<vertices class_id="6" tracking_level="0" version="0">
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999963e-02</x>
 					<y>1.20732883770490809e-02</y>
@@ -136,7 +134,6 @@
 			</vertices>
 			<edges class_id="7" tracking_level="0" version="0">
 				<count>9</count>
-				<item_version>0</item_version>
 				<item class_id="8" tracking_level="0" version="0">
 					<elems>
 						<count>2</count>
@@ -203,11 +200,9 @@
 			</edges>
 			<faces class_id="9" tracking_level="0" version="0">
 				<count>5</count>
-				<item_version>1</item_version>
 				<item class_id="10" tracking_level="0" version="1">
-					<vertices>
+					<vertices class_id="11" tracking_level="0" version="0">
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -221,7 +216,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -236,7 +230,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -251,7 +244,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -266,7 +258,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -290,7 +281,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>3.52780559479673006e-04</y>
@@ -324,7 +314,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -391,11 +380,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -409,7 +396,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -424,7 +410,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -439,7 +424,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -454,7 +438,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -478,7 +461,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999980e-02</x>
 					<y>-1.09701868002002830e-03</y>
@@ -512,7 +494,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -579,11 +560,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -597,7 +576,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -612,7 +590,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -627,7 +604,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -642,7 +618,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -666,7 +641,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>8.62012894272347514e-03</y>
@@ -700,7 +674,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -767,11 +740,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -785,7 +756,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -800,7 +770,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -815,7 +784,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -830,7 +798,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -854,7 +821,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999980e-02</x>
 					<y>-4.36314739153745648e-03</y>
@@ -888,7 +854,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -955,11 +920,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -973,7 +936,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -988,7 +950,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -1003,7 +964,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -1018,7 +978,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -1042,7 +1001,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>4.36314739153748250e-03</y>
@@ -1076,7 +1034,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -1143,11 +1100,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -1161,7 +1116,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -1176,7 +1130,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -1191,7 +1144,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -1206,7 +1158,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -1230,7 +1181,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>6.68595375101918316e-03</y>
@@ -1264,7 +1214,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -1331,11 +1280,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -1349,7 +1296,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -1364,7 +1310,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -1379,7 +1324,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -1394,7 +1338,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -1418,7 +1361,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>3.46335906961311177e-03</y>
@@ -1452,7 +1394,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -1519,11 +1460,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -1537,7 +1476,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -1552,7 +1490,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -1567,7 +1504,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -1582,7 +1518,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -1606,7 +1541,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999980e-02</x>
 					<y>-1.28891374459654800e-02</y>
@@ -1640,7 +1574,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -1707,11 +1640,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -1725,7 +1656,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -1740,7 +1670,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -1755,7 +1684,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -1770,7 +1698,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -1794,7 +1721,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>-9.20302062234994514e-03</y>
@@ -1828,7 +1754,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -1895,11 +1820,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -1913,7 +1836,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -1928,7 +1850,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -1943,7 +1864,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>3</item>
 						<item>1</item>
@@ -1958,7 +1878,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -1982,7 +1901,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999980e-02</x>
 					<y>-8.25847246239841404e-03</y>
@@ -2016,7 +1934,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -2083,11 +2000,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -2101,7 +2016,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -2116,7 +2030,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -2131,7 +2044,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -2146,7 +2058,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -2170,7 +2081,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999980e-02</x>
 					<y>2.75042735401577953e-03</y>
@@ -2204,7 +2114,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -2271,11 +2180,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -2289,7 +2196,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -2304,7 +2210,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -2319,7 +2224,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -2334,7 +2238,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -2358,7 +2261,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>-6.06082344762258213e-03</y>
@@ -2392,7 +2294,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -2459,11 +2360,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -2477,7 +2376,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -2492,7 +2390,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -2507,7 +2404,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -2522,7 +2418,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -2546,7 +2441,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>8.05715740493605920e-03</y>
@@ -2580,7 +2474,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -2647,11 +2540,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -2665,7 +2556,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -2680,7 +2570,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -2695,7 +2584,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -2710,7 +2598,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -2734,7 +2621,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>-8.39611587498452494e-03</y>
@@ -2768,7 +2654,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -2835,11 +2720,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -2853,7 +2736,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -2868,7 +2750,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -2883,7 +2764,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -2898,7 +2778,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -2922,7 +2801,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>-9.08818836653979036e-03</y>
@@ -2956,7 +2834,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -3023,11 +2900,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -3041,7 +2916,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -3056,7 +2930,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -3071,7 +2944,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>3</item>
 						<item>1</item>
@@ -3086,7 +2958,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -3110,7 +2981,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49500000000000015e-02</x>
 					<y>7.34614351806396788e-03</y>
@@ -3144,7 +3014,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -3211,11 +3080,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -3229,7 +3096,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -3244,7 +3110,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -3259,7 +3124,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>3</item>
 						<item>1</item>
@@ -3274,7 +3138,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -3298,7 +3161,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999980e-02</x>
 					<y>-1.03829034214757247e-02</y>
@@ -3332,7 +3194,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -3399,11 +3260,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -3417,7 +3276,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -3432,7 +3290,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -3447,7 +3304,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -3462,7 +3318,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -3486,7 +3341,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>1.15476754082300039e-02</y>
@@ -3520,7 +3374,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -3587,11 +3440,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -3605,7 +3456,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -3620,7 +3470,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -3635,7 +3484,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -3650,7 +3498,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -3674,7 +3521,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>6.51966271754324690e-03</y>
@@ -3708,7 +3554,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -3775,11 +3620,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -3793,7 +3636,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -3808,7 +3650,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -3823,7 +3664,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -3838,7 +3678,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -3862,7 +3701,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>5.25561327094118368e-03</y>
@@ -3896,7 +3734,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -3963,11 +3800,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -3981,7 +3816,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -3996,7 +3830,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -4011,7 +3844,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -4026,7 +3858,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -4050,7 +3881,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49500000000000015e-02</x>
 					<y>-1.05213691910094557e-02</y>
@@ -4084,7 +3914,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -4151,11 +3980,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -4169,7 +3996,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -4184,7 +4010,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -4199,7 +4024,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -4214,7 +4038,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -4238,7 +4061,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999980e-02</x>
 					<y>4.36314739153743480e-03</y>
@@ -4272,7 +4094,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -4339,11 +4160,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -4357,7 +4176,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -4372,7 +4190,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -4387,7 +4204,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -4402,7 +4218,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -4426,7 +4241,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>1.82717711185844951e-03</y>
@@ -4460,7 +4274,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -4527,11 +4340,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -4545,7 +4356,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -4560,7 +4370,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -4575,7 +4384,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -4590,7 +4398,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -4614,7 +4421,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>-3.52780559479783811e-04</y>
@@ -4648,7 +4454,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -4715,11 +4520,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -4733,7 +4536,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -4748,7 +4550,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -4763,7 +4564,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>3</item>
 						<item>1</item>
@@ -4778,7 +4578,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -4802,7 +4601,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>5.56024435963994347e-03</y>
@@ -4836,7 +4634,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -4903,11 +4700,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -4921,7 +4716,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -4936,7 +4730,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -4951,7 +4744,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -4966,7 +4758,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -4990,7 +4781,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49500000000000015e-02</x>
 					<y>-5.56024435963997036e-03</y>
@@ -5024,7 +4814,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -5091,11 +4880,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -5109,7 +4896,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -5124,7 +4910,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -5139,7 +4924,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>3</item>
 						<item>1</item>
@@ -5154,7 +4938,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -5178,7 +4961,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>-5.23069948619721801e-03</y>
@@ -5212,7 +4994,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -5279,11 +5060,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -5297,7 +5076,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -5312,7 +5090,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -5327,7 +5104,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -5342,7 +5118,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -5366,7 +5141,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49500000000000015e-02</x>
 					<y>-8.12810168927879939e-03</y>
@@ -5400,7 +5174,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -5467,11 +5240,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -5485,7 +5256,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -5500,7 +5270,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -5515,7 +5284,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -5530,7 +5298,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -5554,7 +5321,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>4.61751090044221050e-17</y>
@@ -5588,7 +5354,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -5655,11 +5420,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -5673,7 +5436,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -5688,7 +5450,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -5703,7 +5464,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -5718,7 +5478,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -5742,7 +5501,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999980e-02</x>
 					<y>-4.87438611325233598e-03</y>
@@ -5776,7 +5534,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -5843,11 +5600,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -5861,7 +5616,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -5876,7 +5630,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -5891,7 +5644,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -5906,7 +5658,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -5930,7 +5681,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49500000000000015e-02</x>
 					<y>-4.19982917683059138e-03</y>
@@ -5964,7 +5714,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -6031,11 +5780,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -6049,7 +5796,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -6064,7 +5810,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -6079,7 +5824,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -6094,7 +5838,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -6118,7 +5861,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>4.13364076452107324e-03</y>
@@ -6152,7 +5894,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -6219,11 +5960,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -6237,7 +5976,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -6252,7 +5990,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -6267,7 +6004,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -6282,7 +6018,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -6306,7 +6041,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49500000000000032e-02</x>
 					<y>1.28376365488383042e-02</y>
@@ -6340,7 +6074,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -6407,11 +6140,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -6425,7 +6156,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -6440,7 +6170,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -6455,7 +6184,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -6470,7 +6198,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -6494,7 +6221,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999963e-02</x>
 					<y>-7.18648241824742465e-03</y>
@@ -6528,7 +6254,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -6595,11 +6320,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -6613,7 +6336,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -6628,7 +6350,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -6643,7 +6364,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -6658,7 +6378,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -6682,7 +6401,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999963e-02</x>
 					<y>9.77188423293945223e-03</y>
@@ -6716,7 +6434,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -6783,11 +6500,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -6801,7 +6516,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -6816,7 +6530,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -6831,7 +6544,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -6846,7 +6558,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -6870,7 +6581,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999963e-02</x>
 					<y>7.32292948136617234e-03</y>
@@ -6904,7 +6614,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -6971,11 +6680,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -6989,7 +6696,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -7004,7 +6710,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -7019,7 +6724,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -7034,7 +6738,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -7058,7 +6761,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>-1.16801630368672839e-02</y>
@@ -7092,7 +6794,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -7159,11 +6860,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -7177,7 +6876,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -7192,7 +6890,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -7207,7 +6904,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -7222,7 +6918,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -7246,7 +6941,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>3.43404512153054143e-03</y>
@@ -7280,7 +6974,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -7347,11 +7040,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -7365,7 +7056,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -7380,7 +7070,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -7395,7 +7084,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -7410,7 +7098,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -7434,7 +7121,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>2.46956851363035624e-03</y>
@@ -7468,7 +7154,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -7535,11 +7220,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -7553,7 +7236,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -7568,7 +7250,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -7583,7 +7264,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -7598,7 +7278,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -7622,7 +7301,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49500000000000032e-02</x>
 					<y>1.18853143471650945e-02</y>
@@ -7656,7 +7334,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -7723,11 +7400,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -7741,7 +7416,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -7756,7 +7430,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -7771,7 +7444,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -7786,7 +7458,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -7810,7 +7481,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49500000000000015e-02</x>
 					<y>9.15826204350516856e-03</y>
@@ -7844,7 +7514,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -7911,11 +7580,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -7929,7 +7596,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -7944,7 +7610,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -7959,7 +7624,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -7974,7 +7638,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -7998,7 +7661,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>-2.59449453969600764e-03</y>
@@ -8032,7 +7694,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -8099,11 +7760,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -8117,7 +7776,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -8132,7 +7790,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -8147,7 +7804,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -8162,7 +7818,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -8186,7 +7841,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49500000000000015e-02</x>
 					<y>-9.11452861689924891e-03</y>
@@ -8220,7 +7874,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -8287,11 +7940,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -8305,7 +7956,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -8320,7 +7970,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -8335,7 +7984,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -8350,7 +7998,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -8374,7 +8021,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>-5.42758913108394754e-03</y>
@@ -8408,7 +8054,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -8475,11 +8120,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -8493,7 +8136,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -8508,7 +8150,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -8523,7 +8164,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -8538,7 +8178,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -8562,7 +8201,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49500000000000015e-02</x>
 					<y>-5.56024435963989577e-03</y>
@@ -8596,7 +8234,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -8663,11 +8300,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -8681,7 +8316,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -8696,7 +8330,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -8711,7 +8344,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -8726,7 +8358,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -8750,7 +8381,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999980e-02</x>
 					<y>-4.36314739153742526e-03</y>
@@ -8784,7 +8414,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -8851,11 +8480,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -8869,7 +8496,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -8884,7 +8510,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -8899,7 +8524,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>3</item>
 						<item>1</item>
@@ -8914,7 +8538,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -8938,7 +8561,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>3.52780559479642214e-04</y>
@@ -8972,7 +8594,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -9039,11 +8660,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -9057,7 +8676,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -9072,7 +8690,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -9087,7 +8704,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>3</item>
 						<item>1</item>
@@ -9102,7 +8718,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -9126,7 +8741,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>-5.25561327094118715e-03</y>
@@ -9160,7 +8774,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -9227,11 +8840,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -9245,7 +8856,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -9260,7 +8870,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -9275,7 +8884,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -9290,7 +8898,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -9314,7 +8921,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>9.04431113035641702e-19</x>
 					<y>-1.93625845214823178e-03</y>
@@ -9348,7 +8954,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -9415,11 +9020,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -9433,7 +9036,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -9448,7 +9050,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -9463,7 +9064,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -9478,7 +9078,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -9502,7 +9101,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>-3.52780559479888057e-04</y>
@@ -9536,7 +9134,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -9603,11 +9200,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -9621,7 +9216,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -9636,7 +9230,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -9651,7 +9244,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -9666,7 +9258,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -9690,7 +9281,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>5.56024435963992699e-03</y>
@@ -9724,7 +9314,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -9791,11 +9380,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -9809,7 +9396,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -9824,7 +9410,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -9839,7 +9424,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -9854,7 +9438,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -9878,7 +9461,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>5.42758913108395795e-03</y>
@@ -9912,7 +9494,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -9979,11 +9560,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -9997,7 +9576,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -10012,7 +9590,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -10027,7 +9604,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -10042,7 +9618,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -10066,7 +9641,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>5.25561327094117414e-03</y>
@@ -10100,7 +9674,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -10167,11 +9740,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -10185,7 +9756,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -10200,7 +9770,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -10215,7 +9784,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -10230,7 +9798,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -10254,7 +9821,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>5.42758913108395361e-03</y>
@@ -10288,7 +9854,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -10355,11 +9920,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -10373,7 +9936,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -10388,7 +9950,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -10403,7 +9964,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>3</item>
 						<item>1</item>
@@ -10418,7 +9978,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -10442,7 +10001,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-5.58375304902416053e-21</x>
 					<y>1.93625845214822484e-03</y>
@@ -10476,7 +10034,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -10543,11 +10100,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -10561,7 +10116,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -10576,7 +10130,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -10591,7 +10144,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -10606,7 +10158,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -10630,7 +10181,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>-6.57467547087340481e-03</y>
@@ -10664,7 +10214,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -10731,11 +10280,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -10749,7 +10296,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>1</item>
 						<item>3</item>
@@ -10764,7 +10310,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>4</item>
@@ -10779,7 +10324,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>1</item>
 						<item>0</item>
@@ -10794,7 +10338,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>3</item>
 						<item>5</item>
@@ -10818,7 +10361,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>7.18648241824741338e-03</y>
@@ -10852,7 +10394,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -10919,11 +10460,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -10937,7 +10476,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -10952,7 +10490,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -10967,7 +10504,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -10982,7 +10518,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -11006,7 +10541,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>1.49499999999999997e-02</x>
 					<y>-5.42758913108395361e-03</y>
@@ -11040,7 +10574,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -11107,11 +10640,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -11125,7 +10656,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -11140,7 +10670,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>0</item>
 						<item>2</item>
@@ -11155,7 +10684,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>1</item>
 						<item>0</item>
@@ -11170,7 +10698,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -11194,7 +10721,6 @@
 		<item>
 			<vertices>
 				<count>6</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-1.49499999999999997e-02</x>
 					<y>-5.25561327094118107e-03</y>
@@ -11228,7 +10754,6 @@
 			</vertices>
 			<edges>
 				<count>9</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -11295,11 +10820,9 @@
 			</edges>
 			<faces>
 				<count>5</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>2</item>
@@ -11313,7 +10836,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>2</item>
 						<item>1</item>
@@ -11328,7 +10850,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -11343,7 +10864,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>5</item>
 						<item>4</item>
 						<item>1</item>
@@ -11358,7 +10878,6 @@
 				<item>
 					<vertices>
 						<count>3</count>
-						<item_version>0</item_version>
 						<item>3</item>
 						<item>4</item>
 						<item>5</item>
@@ -11382,7 +10901,6 @@
 		<item>
 			<vertices>
 				<count>8</count>
-				<item_version>0</item_version>
 				<item>
 					<x>-2.24999999999999992e-02</x>
 					<y>-3.74999999999999986e-03</y>
@@ -11426,7 +10944,6 @@
 			</vertices>
 			<edges>
 				<count>12</count>
-				<item_version>0</item_version>
 				<item>
 					<elems>
 						<count>2</count>
@@ -11514,11 +11031,9 @@
 			</edges>
 			<faces>
 				<count>6</count>
-				<item_version>1</item_version>
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>4</item>
 						<item>6</item>
@@ -11533,7 +11048,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>1</item>
 						<item>3</item>
 						<item>7</item>
@@ -11548,7 +11062,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>1</item>
 						<item>5</item>
@@ -11563,7 +11076,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>2</item>
 						<item>6</item>
 						<item>7</item>
@@ -11578,7 +11090,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>0</item>
 						<item>2</item>
 						<item>3</item>
@@ -11593,7 +11104,6 @@
 				<item>
 					<vertices>
 						<count>4</count>
-						<item_version>0</item_version>
 						<item>4</item>
 						<item>5</item>
 						<item>7</item>
@@ -11618,7 +11128,6 @@
 	</shapes>
 	<materials class_id="12" tracking_level="0" version="0">
 		<count>1</count>
-		<item_version>1</item_version>
 		<item class_id="13" tracking_level="0" version="1">
 			<density>2.65000000000000000e+03</density>
 			<kn>1.00000000000000000e+07</kn>
@@ -11629,7 +11138,6 @@
 	</materials>
 	<bodies class_id="14" tracking_level="0" version="0">
 		<count>62</count>
-		<item_version>1</item_version>
 		<item class_id="15" tracking_level="0" version="1">
 			<position>
 				<x>-2.50050216756350328e-02</x>
@@ -14238,7 +13746,6 @@
 	<bonds class_id="16" tracking_level="0" version="1">
 		<bonds class_id="17" tracking_level="0" version="0">
 			<count>74</count>
-			<item_version>1</item_version>
 			<item class_id="18" tracking_level="0" version="1">
 				<body1>0</body1>
 				<body2>11</body2>
@@ -16536,17 +16043,14 @@
 		</bonds>
 		<breaks class_id="19" tracking_level="0" version="0">
 			<count>0</count>
-			<item_version>1</item_version>
 		</breaks>
 	</bonds>
 	<contacts class_id="20" tracking_level="0" version="1">
 		<contacts class_id="21" tracking_level="0" version="0">
 			<count>0</count>
-			<item_version>1</item_version>
 		</contacts>
 		<pairs class_id="22" tracking_level="0" version="0">
 			<count>0</count>
-			<item_version>1</item_version>
 		</pairs>
 	</contacts>
 	<engine_count>9</engine_count>
@@ -16564,11 +16068,9 @@
 		<rebuilds>0</rebuilds>
 		<reference_positions>
 			<count>0</count>
-			<item_version>0</item_version>
 		</reference_positions>
 		<reference_orientations class_id="25" tracking_level="0" version="0">
 			<count>0</count>
-			<item_version>0</item_version>
 		</reference_orientations>
 	</Collider>
 	<engine_type>ContactLaw</engine_type>
@@ -16640,7 +16142,6 @@
 		<row_every>0</row_every>
 		<rows class_id="32" tracking_level="0" version="0">
 			<count>0</count>
-			<item_version>1</item_version>
 		</rows>
 		<has_latest>0</has_latest>
 		<latest class_id="33" tracking_level="0" version="1">
@@ -16691,13 +16192,11 @@
 			<stiffness>0.00000000000000000e+00</stiffness>
 			<body>-1</body>
 		</critical>
-		<inverse_mass>
+		<inverse_mass class_id="36" tracking_level="0" version="0">
 			<count>0</count>
-			<item_version>0</item_version>
 		</inverse_mass>
 		<planar_inertia>
 			<count>0</count>
-			<item_version>0</item_version>
 		</planar_inertia>
 	</NewtonIntegrator>
 </scene>

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -116,18 +117,31 @@ TEST(SceneFileErrors, AFlippedByteInAGzipFileIsCaughtOrHarmless) {
   EXPECT_LT(harmless, 10);
 }
 
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream is(text);
+  for (std::string line; std::getline(is, line);) out.push_back(line);
+  return out;
+}
+
 // A flipped byte in XML text may turn one valid number into another (then the
 // file is a different, valid scene: XML is meant to be edited). Whatever it
-// does, it must not crash, and a scene that loads must pass every check.
-TEST(SceneFileErrors, AFlippedByteInXmlNeverCrashes) {
+// does, it must not crash, and a scene that loads must differ from the
+// original in at most the one value the flip touched.
+TEST(SceneFileErrors, AFlippedByteInXmlIsRefusedOrChangesOneValue) {
   const std::string& good = referenceBytes(SceneFormat::Xml);
+  const auto goodLines = lines(good);
   int caught = 0;
   for (std::size_t at : offsets(good.size(), 300)) {
     std::string bad = good;
     bad[at] = static_cast<char>(bad[at] ^ 0x04);
     try {
       const auto scene = sceneFromBytes(bad, SceneFormat::Xml, "flip.xml");
-      EXPECT_NO_THROW(checkSceneStructure(*scene));
+      const auto again = lines(sceneToBytes(*scene, SceneFormat::Xml));
+      ASSERT_EQ(again.size(), goodLines.size()) << "byte " << at;
+      int changed = 0;
+      for (std::size_t k = 0; k < again.size(); ++k) changed += again[k] != goodLines[k] ? 1 : 0;
+      EXPECT_LE(changed, 1) << "byte " << at << " changed " << changed << " values";
     } catch (const SceneFileError& e) {
       ASSERT_EQ(std::string(e.what()).rfind("flip.xml: ", 0), 0u) << e.what();
       ++caught;
@@ -159,8 +173,11 @@ std::vector<Edit> edits() {
       {"unknown engine", "engine_type", "Gravity", "unknown engine class 'Gravity'"},
       {"implausible engine count", "engine_count", "99999999", "engine_count 99999999 is not plausible"},
       {"another archive's root", "format", "yade-scene", "not a dsem scene"},
-      {"huge body count", nullptr, "<bodies class_id=\"14\" tracking_level=\"0\" version=\"0\">\n\t\t<count>999999999999</count>",
-       "XML", "<bodies class_id=\"14\" tracking_level=\"0\" version=\"0\">\n\t\t<count>"},
+      {"huge body count", nullptr, "<bodies class_id=\"14\" tracking_level=\"0\" version=\"0\">\n\t\t<count>30000000</count>",
+       "a list says it holds 30000000 items, more than the file can hold",
+       "<bodies class_id=\"14\" tracking_level=\"0\" version=\"0\">\n\t\t<count>"},
+      {"a byte field past 255", "fixed_dofs", "256", "fixed_dofs = 256 is out of range"},
+      {"core radius edited", "core_radius", "1e-9", "is not the distance of its farthest vertex"},
       {"renamed field", nullptr, "<sweep_radiuz>", "unknown field <sweep_radiuz> on line", "<sweep_radius>"},
       {"renamed field, both tags", nullptr, "<sweep_radiuz>5e-05</sweep_radiuz>", "malformed scene XML",
        "<sweep_radius>5.00000000000000024e-05</sweep_radius>"},

@@ -275,6 +275,59 @@ TEST(SceneCli, ARunKilledAndResumedFromItsCheckpointEndsBitIdentical) {
     EXPECT_TRUE(slurp(out + "/cracks.csv") == cracks) << threads << " thread(s): cracks differ";
     std::filesystem::remove_all(out);
   }
+  // Stopped cleanly at step 900 (as --until-step or Ctrl-C stop a run) and
+  // resumed from final.bin without the limit: the same end again.
+  r = runDsem("run " + dir.file("s.xml") + flags + " --until-step 900");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = runDsem("run " + out + "/final.bin" + flags);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming at step 900"), std::string::npos) << r.output;
+  EXPECT_TRUE(slurp(out + "/history.csv") == history) << "from final.bin: history differs";
+  EXPECT_TRUE(slurp(out + "/final.bin") == final) << "from final.bin: final scene differs";
+}
+
+// Loaded to a target, then on to failure: the stop is taken back. (Not
+// bit-identical to a run straight to failure: reaching the target halts the
+// platens for the step it is reached in.)
+TEST(SceneCli, ARunStoppedAtATargetLoadGoesOnToFailureWhenResumed) {
+  TempDir dir;
+  ASSERT_EQ(runDsem(std::string("ccnbd ") + kBreakingDiscFlags + " -o " + dir.file("s.xml")).status, 0);
+  const std::string out = dir.file("run");
+  auto r = runDsem("run " + dir.file("s.xml") + " --out " + out + " --until-load 200 --no-vtk --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_NE(slurp(out + "/summary.json").find("\"stop_reason\": \"target load reached\""), std::string::npos);
+  r = runDsem("run " + out + "/final.bin --until-failure --no-vtk --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string summary = slurp(out + "/summary.json");
+  EXPECT_NE(summary.find("\"stop_reason\": \"failure: load fell below 50% of peak"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"target_load_N\": 0,"), std::string::npos) << summary;
+}
+
+// A fresh run into a folder with earlier results moves them aside first, so a
+// run that fails at its first step (here: a body flung at 1e6 m/s) leaves the
+// earlier results whole.
+TEST(SceneCli, AFreshRunKeepsTheEarlierResultsOfItsFolder) {
+  TempDir dir;
+  const std::string scene = dir.file("s.xml"), out = dir.file("run");
+  ASSERT_EQ(runDsem(std::string("ccnbd ") + kBreakingDiscFlags + " -o " + scene).status, 0);
+  auto r = runDsem("run " + scene + " --out " + out + " --until-step 300 --vtk-every 100 --checkpoint-every 100 --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::vector<std::string> files = {"history.csv", "summary.json", "final.bin", "checkpoint.bin", "scene.pvd",
+                                          "vtk/particles_000000000.vtu"};
+  std::vector<std::string> before;
+  for (const auto& f : files) before.push_back(slurp(out + "/" + f));
+  std::string xml = slurp(scene);
+  const auto at = xml.find("<velocity>");
+  ASSERT_NE(at, std::string::npos);
+  const auto x = xml.find("<x>", at);
+  xml.replace(x, xml.find("</x>", x) - x, "<x>1e6");
+  { std::ofstream(dir.file("flung.xml"), std::ios::binary) << xml; }
+  r = runDsem("run " + dir.file("flung.xml") + " --out " + out + " --vtk-every 100 --checkpoint-every 100 --quiet");
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find(dir.file("flung.xml") + ": unstable at step 0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("moved to " + out + "/earlier-1"), std::string::npos) << r.output;
+  for (std::size_t k = 0; k < files.size(); ++k)
+    EXPECT_TRUE(slurp(out + "/earlier-1/" + files[k]) == before[k]) << files[k];
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "io/SceneArchive.hpp"
 #include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "TestSupport.hpp"
 
 #include <gtest/gtest.h>
 
@@ -45,6 +46,15 @@ TEST_P(ShippedCcnbd, IsTheDefaultDiscAtItsNotchAngle) {
 
 INSTANTIATE_TEST_SUITE_P(PaperAngles, ShippedCcnbd, ::testing::Values(0, 28, 30, 33, 45, 70),
                          [](const auto& info) { return "beta" + std::to_string(info.param); });
+
+// make_scenes.sh's own route for the demo: `dsem ccnbd ... -o`, byte for byte.
+TEST(ShippedScenes, TheDemoDiscIsWhatMakeScenesWrites) {
+  dsem::testing::TempDir dir;
+  const auto r = dsem::testing::runDsem("ccnbd --particles 60 --eps-th 0.004 --strain-rate 10 -o " + dir.file("demo.xml"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(dsem::testing::slurp(dir.file("demo.xml")) == dsem::testing::slurp(shipped("demo_small_disc.xml")))
+      << "scenes/demo_small_disc.xml is not what scenes/make_scenes.sh writes: run it";
+}
 
 TEST(ShippedScenes, TheDemoDiscIsWhatItsRecipeBuilds) {
   const auto scene = loadScene(shipped("demo_small_disc.xml"));
