@@ -136,6 +136,8 @@ int ccnbdCommand(const Args& args) {
       {"density", Quantity::Density, "particle density", &m.density, [](double v) { positive("density", v); }},
       {"strain-rate", Quantity::Rate, "platen closing speed / D", &t.strainRate,
        [](double v) { positive("strain-rate", v); }},
+      {"damping", Quantity::Dimensionless, "Cundall numerical damping in the integrator (0: none, the paper's model)",
+       &t.numericalDamping, [](double v) { if (!(v >= 0 && v < 1)) throw UsageError("--damping must be in [0, 1)"); }},
       {"dt", Quantity::Time, "time step, 0 = automatic (--dt-safety x stability limit)", &t.timeStep,
        [](double v) { nonNegative("dt", v); }},
       {"dt-safety", Quantity::Dimensionless, "automatic time step / stability limit", &t.timeStepSafety,

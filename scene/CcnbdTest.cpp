@@ -45,6 +45,7 @@ void validateCcnbdTestOptions(const CcnbdTestOptions& o) {
   require(std::isfinite(o.platenSweepRadiusFactor) && o.platenSweepRadiusFactor >= 1 && o.platenSweepRadiusFactor <= 100,
           "platen sweep radius factor", o.platenSweepRadiusFactor, "must be in [1, 100]");
   require(o.timeStepSafety > 0 && o.timeStepSafety <= 1, "time step safety factor", o.timeStepSafety, "must be in (0, 1]");
+  require(o.numericalDamping >= 0 && o.numericalDamping < 1, "numerical damping", o.numericalDamping, "must be in [0, 1)");
   require(std::isfinite(o.timeStep) && o.timeStep >= 0, "time step", o.timeStep, "must be >= 0 s (0: automatic)");
 }
 
@@ -107,6 +108,7 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   auto& integrator = scene.addEngine<NewtonIntegrator>();
   integrator.planar = o.planar;
   integrator.safetyFactor = o.timeStepSafety;
+  integrator.damping = o.numericalDamping;
   scene.clock.dt = o.timeStep;
 
   // The inputs, for the reports of runs made from a saved copy of this scene.
@@ -138,6 +140,7 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   scene.info["criterion"] = o.criterion == FailureCriterion::Linear ? "linear" : "quadratic";
   scene.info["compression_breaks"] = o.compressionCountsTowardFailure ? "yes" : "no";
   put("strain_rate_per_s", o.strainRate);
+  put("numerical_damping", o.numericalDamping);
   scene.info["seed"] = std::to_string(o.specimen.mesh.seed);
   scene.info["target_cells"] = std::to_string(o.specimen.mesh.targetCells);
 

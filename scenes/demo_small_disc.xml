@@ -4,7 +4,7 @@
 <scene class_id="0" tracking_level="0" version="1">
 	<format>dsem-scene</format>
 	<info class_id="1" tracking_level="0" version="0">
-		<count>21</count>
+		<count>22</count>
 		<item_version>0</item_version>
 		<item class_id="2" tracking_level="0" version="0">
 			<first>beta_deg</first>
@@ -65,6 +65,10 @@
 		<item>
 			<first>notch_width_m</first>
 			<second>0.0015</second>
+		</item>
+		<item>
+			<first>numerical_damping</first>
+			<second>0</second>
 		</item>
 		<item>
 			<first>restitution</first>
