@@ -300,6 +300,9 @@ TEST(CcnbdCli, BadInputIsRefusedBeforeAnythingIsWritten) {
       {"--frobnicate 3", "unknown flag '--frobnicate'"},
       {"--sweep-radius 2mm", "sweep"},
       {"--dt 1e-3", "time step"},
+      {"--damping 1", "--damping must be in [0, 1)"},
+      {"-o scene.txt", "must end in .xml, .xml.gz or .bin"},
+      {"-o s.xml --checkpoint-every 10", "-o writes the scene only"},
   };
   for (const auto& c : cases) {
     TempDir dir;
