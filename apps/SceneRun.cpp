@@ -252,7 +252,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   // run would not have at this step: a resumed run then matches it exactly.
   saveScene(scene, (std::filesystem::path(o.out) / "final.bin").string());
   if (recorder) {
-    recorder->appendLatestRow();  // the history ends where the run ended
+    recorder->appendLatestRow(scene);  // the history ends where the run ended
     streamRows();
     history->close();
   }

@@ -25,7 +25,6 @@ void CheckpointWriter::run(Scene& scene) {
   if (scene.clock.step == lastStep_) return;
   lastStep_ = scene.clock.step;
   saveScene(scene, path);
-  ++written_;
 }
 
 }  // namespace dsem

@@ -25,12 +25,10 @@ class CheckpointWriter : public Engine {
 
   std::string path = "checkpoint.bin";
   long lastStep() const { return lastStep_; }  // clock.step of the last checkpoint, -1 before
-  long written() const { return written_; }    // checkpoints written by this process
 
  private:
   friend struct EngineSerializer;
   long lastStep_ = -1;
-  long written_ = 0;  // not saved: a count for progress reports
 };
 
 }  // namespace dsem

@@ -76,16 +76,20 @@ void Collider::prepare(Scene& scene) {
   if (restored && refPosition_.size() == scene.bodies.size()) {
     // The lists and reference positions came from a checkpoint: rebuilding now
     // would change when the next rebuild comes, and with it the listing.
-    bodiesInContact_.clear();
-    for (const Contact& c : scene.contacts.contacts) {
-      bodiesInContact_.push_back(c.body1);
-      bodiesInContact_.push_back(c.body2);
-    }
-    std::sort(bodiesInContact_.begin(), bodiesInContact_.end());
-    bodiesInContact_.erase(std::unique(bodiesInContact_.begin(), bodiesInContact_.end()), bodiesInContact_.end());
+    collectBodiesInContact(scene);
     return;
   }
   rebuild(scene);
+}
+
+void Collider::collectBodiesInContact(const Scene& scene) {
+  bodiesInContact_.clear();
+  for (const Contact& c : scene.contacts.contacts) {
+    bodiesInContact_.push_back(c.body1);
+    bodiesInContact_.push_back(c.body2);
+  }
+  std::sort(bodiesInContact_.begin(), bodiesInContact_.end());
+  bodiesInContact_.erase(std::unique(bodiesInContact_.begin(), bodiesInContact_.end()), bodiesInContact_.end());
 }
 
 void Collider::classifyMirrorSides(const Scene& scene) {
@@ -339,13 +343,7 @@ void Collider::rebuild(Scene& scene) {
   }
   std::swap(scene.contacts, fresh);  // fresh_ keeps the old lists' capacity for next time
   scene.contacts.slack.clear();  // the bounds belonged to the old list; run() sets new ones
-  bodiesInContact_.clear();
-  for (const Contact& c : scene.contacts.contacts) {
-    bodiesInContact_.push_back(c.body1);
-    bodiesInContact_.push_back(c.body2);
-  }
-  std::sort(bodiesInContact_.begin(), bodiesInContact_.end());
-  bodiesInContact_.erase(std::unique(bodiesInContact_.begin(), bodiesInContact_.end()), bodiesInContact_.end());
+  collectBodiesInContact(scene);
 
   refPosition_.resize(scene.bodies.size());
   refOrientation_.resize(scene.bodies.size());

@@ -59,6 +59,8 @@ class Collider : public Engine {
   friend struct EngineSerializer;
   void broadPhase(const Scene& scene);
   void updateSlack(Scene& scene) const;
+  // The bodies of the listed contacts, sorted: those whose geometry the steps read.
+  void collectBodiesInContact(const Scene& scene);
 
   double skin_;
   bool autoSkin_ = false;

@@ -61,15 +61,18 @@ void HistoryRecorder::run(Scene& scene) {
   row.cmod_m = cmod;
   row.broken_mode1 = mode1_;
   row.broken_mode2 = mode2_;
-  // The specimen's (the platens move as prescribed). Every step, at about 0.3 %
-  // of the step's cost: the last step's row may be kept when a run stops.
-  row.kinetic_J = scene.kineticEnergyOfFreeBodies();
   hasLatest_ = true;
-  if (scene.clock.step % (rowEvery > 0 ? rowEvery : kDefaultRowEvery) == 0) rows_.push_back(row);
+  if (scene.clock.step % (rowEvery > 0 ? rowEvery : kDefaultRowEvery) == 0) {
+    // The specimen's (the platens move as prescribed); O(bodies), so only for
+    // the rows that are kept.
+    row.kinetic_J = scene.kineticEnergyOfFreeBodies();
+    rows_.push_back(row);
+  }
 }
 
-void HistoryRecorder::appendLatestRow() {
+void HistoryRecorder::appendLatestRow(const Scene& scene) {
   if (!hasLatest_ || (!rows_.empty() && rows_.back().step == latest_.step)) return;
+  latest_.kinetic_J = scene.kineticEnergyOfFreeBodies();
   rows_.push_back(latest_);
 }
 

@@ -39,9 +39,11 @@ class HistoryRecorder : public Engine {
 
   const std::vector<HistoryRow>& rows() const { return rows_; }
   // The row of the last step run, whether or not it was due: a run that stops
-  // between rows appends it so that its history ends where the run ended.
-  const HistoryRow& latest() const { return latest_; }
-  void appendLatestRow();
+  // between rows appends it so that its history ends where the run ended. Its
+  // kinetic energy is taken then, from the velocities after that step (half a
+  // step later than in the other rows; computing it every step would cost an
+  // O(bodies) loop in every step for one row).
+  void appendLatestRow(const Scene& scene);
 
   // CMOD (m) where the load first reached markLoads[k]; NaN while it has not.
   double cmodAtMark(std::size_t k) const { return cmodAtMark_[k]; }
