@@ -341,6 +341,7 @@ void Collider::rebuild(Scene& scene) {
         fresh.pairs[p].shear = old.pairs[k].shear;
     }
   }
+  fresh.revision = scene.contacts.revision + 1;
   std::swap(scene.contacts, fresh);  // fresh_ keeps the old lists' capacity for next time
   scene.contacts.slack.clear();  // the bounds belonged to the old list; run() sets new ones
   collectBodiesInContact(scene);

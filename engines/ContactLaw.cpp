@@ -1,6 +1,8 @@
 #include "engines/ContactLaw.hpp"
 
+#include "engines/NewtonIntegrator.hpp"
 #include "scene/FeatureDistance.hpp"
+#include "scene/PlanarDistance.hpp"
 #include "scene/Parallel.hpp"
 #include "scene/Scene.hpp"
 
@@ -62,6 +64,32 @@ void ContactLaw::prepare(Scene& scene) {
     for (int j = 0; j < materialCount_; ++j) table_[i * materialCount_ + j] = combine(scene.materials[i], scene.materials[j]);
   stiffest_.resize(table_.size());
   for (std::size_t k = 0; k < table_.size(); ++k) stiffest_[k] = stabilityStiffness(table_[k]);
+  planarCurrent_ = false;
+  planarPairs_.clear();
+  planarPairCount_ = 0;
+  if (planar) {
+    const auto* integrator = scene.findEngine<NewtonIntegrator>();
+    if (!integrator || !integrator->planar)
+      throw std::invalid_argument("ContactLaw.planar needs a planar NewtonIntegrator (motion in x, y and about z only)");
+    // Levels and sides are invariant under planar motion: classify once, from
+    // every body's current pose (harmless for the Collider, which refreshes
+    // the bodies it reads before every use).
+    scene.geometry.updatePositions(scene);
+    planarFeatures_.classify(scene);
+  }
+}
+
+void ContactLaw::reducePairs(const Scene& scene) {
+  const ContactList& list = scene.contacts;
+  planarPairs_.resize(list.pairs.size());
+  long reduced = 0;
+  for (std::size_t k = 0; k < list.pairs.size(); ++k) {
+    planarPairs_[k] = planarFeatures_.reduce(scene.geometry, list.pairs[k]);
+    reduced += planarPairs_[k].kind != PlanarKind::General ? 1 : 0;
+  }
+  planarPairCount_ = reduced;
+  planarRevision_ = list.revision;
+  planarCurrent_ = true;
 }
 
 int faceToFaceTouchingPairs(const Shape& s) {
@@ -137,6 +165,193 @@ double ContactLaw::stiffnessBound(const Scene& scene) const {
   return k;
 }
 
+namespace {
+
+struct ContactLoads {
+  Vec3 force2 = Vec3::Zero(), torque1 = Vec3::Zero(), torque2 = Vec3::Zero();
+  double deepest = 0;  // overlap / (r1 + r2) of a pair whose cores are too close, else 0
+  int touching = 0;    // feature pairs in contact, mirror images counted
+};
+
+struct PairSetting {
+  const Body& b1;
+  const Body& b2;
+  double r1, r2;
+  const PairParameters& pp;
+  double damping, dt;
+};
+
+// One touching feature pair from its 3D closest points.
+[[gnu::always_inline]] inline void loadPair(const PairSetting& s, const ClosestPoints& cp, FeaturePair& fp, ContactLoads& out) {
+  const Body& b1 = s.b1;
+  const Body& b2 = s.b2;
+  const double delta = s.r1 + s.r2 - cp.distance;
+  // Past this the cores almost touch and the normal, taken between the closest
+  // core points, is about to flip: the contact would pull.
+  if (cp.distance < 0.5 * std::min(s.r1, s.r2)) out.deepest = std::max(out.deepest, delta / (s.r1 + s.r2));
+  const Vec3 n = (cp.onSecond - cp.onFirst) / cp.distance;  // from body1 to body2
+  // Contact point: middle of the overlap of the two swept spheres.
+  const Vec3 point = cp.onFirst + (s.r1 - 0.5 * delta) * n;
+  const Vec3 vRel = (b2.velocity + b2.angularVelocity.cross(point - b2.position)) -
+                    (b1.velocity + b1.angularVelocity.cross(point - b1.position));
+  const double vn = vRel.dot(n);
+  // Tangential spring: keep it in the current tangent plane, then add the slip.
+  fp.shear -= fp.shear.dot(n) * n;
+  fp.shear += (vRel - vn * n) * s.dt;
+  const double elastic = s.pp.kn * delta;
+  const double cap = s.pp.friction * elastic;
+  const double shearForce = s.pp.kt * fp.shear.norm();
+  if (shearForce > cap) fp.shear *= cap / shearForce;
+  const double fn = std::max(0.0, elastic - s.damping * vn);
+  const Vec3 f = fn * n - s.pp.kt * fp.shear;  // on body2
+  if (fp.weight == 1) {
+    out.force2 += f;
+    out.torque1 -= (point - b1.position).cross(f);
+    out.torque2 += (point - b2.position).cross(f);
+  } else {
+    // This pair and its mirror image (Collider::planarMirror): twice the
+    // in-plane force and torque about z; the z force and x, y torques cancel.
+    const Vec3 fw(2 * f.x(), 2 * f.y(), 0);
+    out.force2 += fw;
+    out.torque1.z() -= (point - b1.position).cross(fw).z();
+    out.torque2.z() += (point - b2.position).cross(fw).z();
+  }
+}
+
+// The same for a pair measured in the plane (planar mode: velocities in x, y,
+// spins about z): loadPair with the z components, all zero, left out.
+[[gnu::always_inline]] inline void loadPlanarPair(const PairSetting& s, const ClosestPoints2& cp, double distance, FeaturePair& fp,
+                           ContactLoads& out) {
+  const double delta = s.r1 + s.r2 - distance;
+  if (distance < 0.5 * std::min(s.r1, s.r2)) out.deepest = std::max(out.deepest, delta / (s.r1 + s.r2));
+  const Vec2 n = (cp.onSecond - cp.onFirst) / distance;
+  const Vec2 point = cp.onFirst + (s.r1 - 0.5 * delta) * n;
+  const Vec2 arm1 = point - s.b1.position.head<2>(), arm2 = point - s.b2.position.head<2>();
+  const double w1 = s.b1.angularVelocity.z(), w2 = s.b2.angularVelocity.z();
+  const Vec2 vRel = (s.b2.velocity.head<2>() + w2 * Vec2(-arm2.y(), arm2.x())) -
+                    (s.b1.velocity.head<2>() + w1 * Vec2(-arm1.y(), arm1.x()));
+  const double vn = vRel.dot(n);
+  Vec2 shear = fp.shear.head<2>();
+  shear -= shear.dot(n) * n;
+  shear += (vRel - vn * n) * s.dt;
+  const double elastic = s.pp.kn * delta;
+  const double cap = s.pp.friction * elastic;
+  const double shearForce = s.pp.kt * shear.norm();
+  if (shearForce > cap) shear *= cap / shearForce;
+  fp.shear = Vec3(shear.x(), shear.y(), 0.0);
+  const double fn = std::max(0.0, elastic - s.damping * vn);
+  const Vec2 f = static_cast<double>(fp.weight) * (fn * n - s.pp.kt * shear);  // on body2, with its mirror
+  out.force2.x() += f.x();
+  out.force2.y() += f.y();
+  out.torque1.z() -= cross2(arm1, f);
+  out.torque2.z() += cross2(arm2, f);
+}
+
+inline void releaseSpring(FeaturePair& fp) {
+  // A pair apart has no spring. Zeroing it only when it is not zero already
+  // leaves the cache lines of the many pairs apart clean.
+  if (fp.shear.x() != 0 || fp.shear.y() != 0 || fp.shear.z() != 0) fp.shear.setZero();
+}
+
+double dampingCoefficient(const Body& b1, const Body& b2, const PairParameters& pp, int touching) {
+  const double invMassSum = b1.inverseMass() + b2.inverseMass();
+  const double mEff = invMassSum > 0 ? 1.0 / invMassSum : 0.0;
+  return 2.0 * pp.dampingRatio * std::sqrt(pp.kn * mEff / touching);
+}
+
+// Pass 1 finds the pairs that touch and how many (the damping share), pass 2
+// loads them. Scratch buffers only grow, so steady state allocates nothing.
+struct Touching3 {
+  int pair;
+  ClosestPoints cp;
+};
+struct Touching2 {
+  int pair;
+  ClosestPoints2 cp;
+};
+
+ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, double slack,
+                          const PairSetting& base) {
+  static thread_local std::vector<ClosestPoints> closest;
+  static thread_local std::vector<int> touchingPair;
+  if (closest.size() < static_cast<std::size_t>(ct.pairCount)) {
+    closest.resize(ct.pairCount);
+    touchingPair.resize(ct.pairCount);
+  }
+  int touching = 0, count = 0;
+  const double reach = base.r1 + base.r2;
+  for (int k = 0; k < ct.pairCount; ++k) {
+    FeaturePair& fp = pairs[k];
+    if (static_cast<double>(fp.gap) <= slack && featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) {
+      const ClosestPoints cp = featureClosestPoints(g, fp.kind, fp.first, fp.second);
+      if (cp.distance < reach && cp.distance > 0) {
+        closest[count] = cp;
+        touchingPair[count++] = k;
+        touching += fp.weight;
+        continue;
+      }
+    }
+    releaseSpring(fp);
+  }
+  ContactLoads out;
+  out.touching = touching;
+  if (touching == 0) return out;
+  const Body& b1 = base.b1;
+  const Body& b2 = base.b2;
+  const PairSetting s{b1, b2, base.r1, base.r2, base.pp, dampingCoefficient(b1, b2, base.pp, touching), base.dt};
+  for (int i = 0; i < count; ++i) loadPair(s, closest[i], pairs[touchingPair[i]], out);
+  return out;
+}
+
+ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, const PlanarPair* planar,
+                                double slack, const PairSetting& base) {
+  static thread_local std::vector<Touching2> touch2;
+  static thread_local std::vector<Touching3> touch3;
+  if (touch2.size() < static_cast<std::size_t>(ct.pairCount)) {
+    touch2.resize(ct.pairCount);
+    touch3.resize(ct.pairCount);
+  }
+  int touching = 0, count2 = 0, count3 = 0;
+  const double reach = base.r1 + base.r2, reach2 = reach * reach;
+  for (int k = 0; k < ct.pairCount; ++k) {
+    FeaturePair& fp = pairs[k];
+    if (static_cast<double>(fp.gap) <= slack) {
+      const PlanarPair& pl = planar[k];
+      if (pl.kind == PlanarKind::General) {
+        if (featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) {
+          const ClosestPoints c3 = featureClosestPoints(g, fp.kind, fp.first, fp.second);
+          if (c3.distance < reach && c3.distance > 0) {
+            touch3[count3++] = {k, c3};
+            touching += fp.weight;
+            continue;
+          }
+        }
+        releaseSpring(fp);
+        continue;
+      }
+      const ClosestPoints2 cp = planarClosestPoints(g, pl);
+      if (cp.squaredDistance < reach2 && cp.squaredDistance > 0) {
+        touch2[count2++] = {k, cp};
+        touching += fp.weight;
+        continue;
+      }
+    }
+    releaseSpring(fp);
+  }
+  ContactLoads out;
+  out.touching = touching;
+  if (touching == 0) return out;
+  const Body& b1 = base.b1;
+  const Body& b2 = base.b2;
+  const PairSetting s{b1, b2, base.r1, base.r2, base.pp, dampingCoefficient(b1, b2, base.pp, touching), base.dt};
+  for (int i = 0; i < count2; ++i)
+    loadPlanarPair(s, touch2[i].cp, std::sqrt(touch2[i].cp.squaredDistance), pairs[touch2[i].pair], out);
+  for (int i = 0; i < count3; ++i) loadPair(s, touch3[i].cp, pairs[touch3[i].pair], out);
+  return out;
+}
+
+}  // namespace
+
 void ContactLaw::run(Scene& scene) {
   const WorldGeometry& g = scene.geometry;
   ContactList& list = scene.contacts;
@@ -147,6 +362,9 @@ void ContactLaw::run(Scene& scene) {
   active_.resize(nc);
   tooDeep_.resize(nc);
   const double dt = scene.clock.dt;
+  if (planar && (!planarCurrent_ || planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size()))
+    reducePairs(scene);
+  const PlanarPair* planarPairs = planar ? planarPairs_.data() : nullptr;
 
   const bool haveSlack = list.slack.size() == list.contacts.size();  // else evaluate every pair
 #pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
@@ -154,84 +372,18 @@ void ContactLaw::run(Scene& scene) {
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];
     const Body& b2 = scene.bodies[ct.body2];
-    const double r1 = scene.shapes[b1.shape].sweepRadius, r2 = scene.shapes[b2.shape].sweepRadius;
-    const PairParameters& pp = table_[b1.material * materialCount_ + b2.material];
+    const PairSetting base{b1, b2, scene.shapes[b1.shape].sweepRadius, scene.shapes[b2.shape].sweepRadius,
+                           table_[b1.material * materialCount_ + b2.material], 0.0, dt};
     FeaturePair* pairs = list.pairs.data() + ct.firstPair;
-
-    // Pass 1: closest points of the pairs that may touch, and how many touch
-    // (for the damping share). A pair apart has no spring: zeroing it here, only
-    // when it is not zero already, keeps pass 2 to the touching pairs and leaves
-    // the cache lines of the many pairs apart clean. The scratch buffers only
-    // grow, so steady state allocates nothing.
-    static thread_local std::vector<ClosestPoints> closest;
-    static thread_local std::vector<int> touchingPair;
-    if (closest.size() < static_cast<std::size_t>(ct.pairCount)) {
-      closest.resize(ct.pairCount);
-      touchingPair.resize(ct.pairCount);
-    }
-    int touching = 0, touchingCount = 0;
-    const double reach = r1 + r2;
     const double slack = haveSlack ? list.slack[c] : INFINITY;
-    for (int k = 0; k < ct.pairCount; ++k) {
-      FeaturePair& fp = pairs[k];
-      if (static_cast<double>(fp.gap) <= slack && featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) {
-        const ClosestPoints cp = featureClosestPoints(g, fp.kind, fp.first, fp.second);
-        if (cp.distance < reach && cp.distance > 0) {
-          closest[touchingCount] = cp;
-          touchingPair[touchingCount++] = k;
-          touching += fp.weight;
-          continue;
-        }
-      }
-      if (fp.shear.x() != 0 || fp.shear.y() != 0 || fp.shear.z() != 0) fp.shear.setZero();
-    }
-    Vec3 f2 = Vec3::Zero(), t1 = Vec3::Zero(), t2 = Vec3::Zero();
-    double deepest = 0;
-    if (touching > 0) {
-      const double invMassSum = b1.inverseMass() + b2.inverseMass();
-      const double mEff = invMassSum > 0 ? 1.0 / invMassSum : 0.0;
-      const double damping = 2.0 * pp.dampingRatio * std::sqrt(pp.kn * mEff / touching);
-      for (int i = 0; i < touchingCount; ++i) {
-        FeaturePair& fp = pairs[touchingPair[i]];
-        const ClosestPoints& cp = closest[i];
-        const double delta = r1 + r2 - cp.distance;
-        // Past this the cores almost touch and the normal, taken between the
-        // closest core points, is about to flip: the contact would pull.
-        if (cp.distance < 0.5 * std::min(r1, r2)) deepest = std::max(deepest, delta / (r1 + r2));
-        const Vec3 n = (cp.onSecond - cp.onFirst) / cp.distance;  // from body1 to body2
-        // Contact point: middle of the overlap of the two swept spheres.
-        const Vec3 point = cp.onFirst + (r1 - 0.5 * delta) * n;
-        const Vec3 vRel = (b2.velocity + b2.angularVelocity.cross(point - b2.position)) -
-                          (b1.velocity + b1.angularVelocity.cross(point - b1.position));
-        const double vn = vRel.dot(n);
-        // Tangential spring: keep it in the current tangent plane, then add the slip.
-        fp.shear -= fp.shear.dot(n) * n;
-        fp.shear += (vRel - vn * n) * dt;
-        const double elastic = pp.kn * delta;
-        const double cap = pp.friction * elastic;
-        const double shearForce = pp.kt * fp.shear.norm();
-        if (shearForce > cap) fp.shear *= cap / shearForce;
-        const double fn = std::max(0.0, elastic - damping * vn);
-        const Vec3 f = fn * n - pp.kt * fp.shear;  // on body2
-        if (fp.weight == 1) {
-          f2 += f;
-          t1 -= (point - b1.position).cross(f);
-          t2 += (point - b2.position).cross(f);
-        } else {
-          // This pair and its mirror image (Collider::planarMirror): twice the
-          // in-plane force and torque about z; the z force and x, y torques cancel.
-          const Vec3 fw(2 * f.x(), 2 * f.y(), 0);
-          f2 += fw;
-          t1.z() -= (point - b1.position).cross(fw).z();
-          t2.z() += (point - b2.position).cross(fw).z();
-        }
-      }
-    }
-    force2_[c] = f2;
-    torque1_[c] = t1;
-    torque2_[c] = t2;
-    active_[c] = touching;
-    tooDeep_[c] = deepest;
+    const ContactLoads loads = planarPairs
+                                   ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base)
+                                   : contactLoads(g, ct, pairs, slack, base);
+    force2_[c] = loads.force2;
+    torque1_[c] = loads.torque1;
+    torque2_[c] = loads.torque2;
+    tooDeep_[c] = loads.deepest;
+    active_[c] = loads.touching;
   }
 
   // Fixed-order reduction.

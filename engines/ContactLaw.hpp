@@ -20,12 +20,21 @@
 // stops the run with a StabilityError: beyond that the contact normal is about
 // to flip and the force would pull.
 //
+// Planar mode (`planar`, for planar runs of extruded bodies such as the CCNBD
+// prisms): feature pairs that reduce to two dimensions (scene/PlanarFeatures.hpp)
+// are measured and loaded in the plane, the rest with the 3D kernels. The same
+// springs, the same forces up to rounding, at a fraction of the arithmetic.
+// prepare() refuses it without a planar NewtonIntegrator.
+//
 // Forces are computed per contact in parallel into per-contact slots, then added
 // to the bodies in contact order by one thread: the sum, and so the trajectory,
 // is bit-identical for any number of threads.
 #include "engines/Engine.hpp"
 #include "scene/Body.hpp"
+#include "scene/PlanarFeatures.hpp"
 #include "scene/Shape.hpp"
+
+#include <cstdint>
 
 #include <vector>
 
@@ -58,6 +67,9 @@ class ContactLaw : public Engine {
   static PairParameters combine(const Material& a, const Material& b);
   // Smallest floor of the time-step stiffness bound, in springs (see stiffnessBound).
   int minimumPairsPerBody = 4;
+  bool planar = false;
+  // Listed feature pairs measured in the plane at the last run (planar mode).
+  long planarPairs() const { return planarPairCount_; }
   // Feature pairs in contact (delta > 0) at the last run.
   long activePairs() const { return activePairs_; }
 
@@ -69,6 +81,12 @@ class ContactLaw : public Engine {
   std::vector<int> active_;                       // per contact
   std::vector<double> tooDeep_;                   // per contact: overlap ratio when too deep, else 0
   long activePairs_ = 0;
+  PlanarFeatures planarFeatures_;
+  std::vector<PlanarPair> planarPairs_;  // per listed feature pair
+  std::uint64_t planarRevision_ = 0;
+  bool planarCurrent_ = false;
+  long planarPairCount_ = 0;
+  void reducePairs(const Scene& scene);
 };
 
 }  // namespace dsem

@@ -30,7 +30,7 @@
 
 BOOST_CLASS_VERSION(dsem::ForceResetter, 1)
 BOOST_CLASS_VERSION(dsem::Collider, 1)
-BOOST_CLASS_VERSION(dsem::ContactLaw, 1)
+BOOST_CLASS_VERSION(dsem::ContactLaw, 2)
 BOOST_CLASS_VERSION(dsem::BondStrainUpdater, 1)
 BOOST_CLASS_VERSION(dsem::FailureChecker, 1)
 BOOST_CLASS_VERSION(dsem::PlatenLoader, 1)
@@ -89,6 +89,7 @@ struct EngineSerializer {
     archive::knownVersion<ContactLaw>(ar, version, "ContactLaw");
     common(ar, e);
     ar& boost::serialization::make_nvp("minimum_pairs_per_body", e.minimumPairsPerBody);
+    if (version >= 2) ar& boost::serialization::make_nvp("planar", e.planar);  // version 1: 3D kernels only
   }
 
   template <class Ar>

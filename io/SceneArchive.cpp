@@ -3,6 +3,7 @@
 #include "io/EngineSerialization.hpp"
 #include "io/RunOutput.hpp"
 
+#include <algorithm>
 #include <boost/archive/archive_exception.hpp>
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
@@ -466,13 +467,31 @@ std::unique_ptr<Scene> readXml(const std::string& text) {
   // Boost checks the names of end tags only: a renamed or unknown field in a
   // start tag would pass unnoticed. The scene just read, written again, must
   // name the same elements in the same order.
+  // Written again, the scene has the fields of the current class versions; a
+  // field a later version added is absent from an older file, right after the
+  // field it follows (the serialize() functions read it only from new files).
+  struct AddedField {
+    const char* after;
+    const char* name;
+  };
+  static constexpr AddedField addedLater[] = {
+      {"minimum_pairs_per_body", "planar"},  // ContactLaw version 2
+  };
   const auto read = elementNames(text), expected = elementNames(xmlText(*scene));
-  for (std::size_t k = 0; k < std::max(read.size(), expected.size()); ++k) {
-    if (k < read.size() && k < expected.size() && read[k].first == expected[k].first) continue;
-    if (k >= read.size()) throw std::invalid_argument("malformed scene XML: it ends before <" + expected[k].first + ">");
+  std::size_t k = 0, e = 0;
+  for (; k < read.size() || e < expected.size(); ++k, ++e) {
+    if (k < read.size() && e < expected.size() && read[k].first == expected[e].first) continue;
+    const bool skippable = e > 0 && e < expected.size() && std::any_of(std::begin(addedLater), std::end(addedLater), [&](const AddedField& f) {
+      return expected[e].first == f.name && expected[e - 1].first == f.after;
+    });
+    if (skippable && k < read.size() && e + 1 < expected.size() && read[k].first == expected[e + 1].first) {
+      --k;  // read[k] is matched against the field after the skipped one
+      continue;
+    }
+    if (k >= read.size()) throw std::invalid_argument("malformed scene XML: it ends before <" + expected[e].first + ">");
     throw std::invalid_argument("malformed scene XML: unknown field <" + read[k].first.substr(0, 60) + "> on line " +
                                 std::to_string(read[k].second) +
-                                (k < expected.size() ? ", where <" + expected[k].first + "> belongs" : std::string()));
+                                (e < expected.size() ? ", where <" + expected[e].first + "> belongs" : std::string()));
   }
   return scene;
 }

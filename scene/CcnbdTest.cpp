@@ -81,7 +81,7 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   scene.addEngine<ForceResetter>();
   // Planar runs of the extruded specimen keep its mirror symmetry about z = 0.
   scene.addEngine<Collider>().planarMirror = o.planar;
-  scene.addEngine<ContactLaw>();
+  scene.addEngine<ContactLaw>().planar = o.planar && o.planarContactKernels;
   auto& bonds = scene.addEngine<BondStrainUpdater>();
   bonds.normalModulus = o.bondNormalModulus;
   bonds.tangentialModulus = o.bondTangentialModulus;

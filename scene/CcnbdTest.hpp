@@ -46,6 +46,9 @@ struct CcnbdTestOptions {
   // peak load against 0.35 (docs/ccnbd.md), and twice as fast.
   double timeStepSafety = 0.7;
   bool planar = true;
+  // In planar runs, measure the feature pairs in the plane (ContactLaw::planar);
+  // off: the 3D kernels, for comparison.
+  bool planarContactKernels = true;
   // Cundall's non-viscous damping in the integrator (NewtonIntegrator::damping):
   // 0, the default, is the paper's model; quasi-static DEM tests often use
   // 0.1-0.4 to calm the ringing of the bond network after a burst of breaks

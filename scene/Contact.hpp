@@ -46,6 +46,9 @@ struct ContactList {
   // much any of its feature-pair distances can have shrunk since the list was
   // built. The Collider sets it every step; a pair with gap > slack cannot touch.
   std::vector<double> slack;
+  // Counts the lists' rebuilds in this run (not saved): whoever derives data from
+  // `pairs` (the contact law's planar reduction) knows when to derive it again.
+  std::uint64_t revision = 0;
 };
 
 }  // namespace dsem

@@ -83,9 +83,11 @@ inline ClosestPoints vertexFace(const Vec3& p, const VertexAt& vertexAt, int cou
                                 bool* projectionInside = nullptr) {
   const Vec3 v0 = vertexAt(0);
   const Vec3 proj = p - (p - v0).dot(n) * n;
+  // Edges k -> k + 1, wrapping without an integer division (this runs for every
+  // vertex-face pair each step).
   bool inside = true;
   for (int k = 0; k < count && inside; ++k) {
-    const Vec3 a = vertexAt(k), b = vertexAt((k + 1) % count);
+    const Vec3 a = vertexAt(k), b = vertexAt(k + 1 == count ? 0 : k + 1);
     inside = (b - a).cross(proj - a).dot(n) >= 0;
   }
   ClosestPoints r;
@@ -95,7 +97,7 @@ inline ClosestPoints vertexFace(const Vec3& p, const VertexAt& vertexAt, int cou
   } else {
     double best = INFINITY;
     for (int k = 0; k < count; ++k) {
-      const Vec3 a = vertexAt(k), b = vertexAt((k + 1) % count);
+      const Vec3 a = vertexAt(k), b = vertexAt(k + 1 == count ? 0 : k + 1);
       const Vec3 q = a + closestParameterOnSegment(p, a, b) * (b - a);
       const double d2 = (q - p).squaredNorm();
       if (d2 < best) best = d2, r.onSecond = q;

@@ -8,6 +8,7 @@
 //  - a file from a newer dsem, or naming an unknown engine, is refused by name.
 #include "engines/CheckpointWriter.hpp"
 #include "engines/Collider.hpp"
+#include "engines/ContactLaw.hpp"
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
@@ -221,6 +222,31 @@ TEST(SceneFiles, ANewerClassVersionOrAnUnknownEngineIsRefusedByName) {
   ASSERT_NE(t, std::string::npos);
   unknown.replace(t, 37, "<engine_type>FancyLaw</engine_type>");
   EXPECT_NE(error(unknown).find("unknown engine class 'FancyLaw'"), std::string::npos) << error(unknown);
+}
+
+TEST(SceneFiles, AnOlderContactLawVersionLoadsWithItsOwnDefaults) {
+  // ContactLaw version 1 had no `planar` field: such files (the scenes of
+  // issue 4) still load, with the 3D kernels they were written for, and an
+  // edit that drops the field from a version 2 file is still refused.
+  Scene scene;
+  buildCcnbdTest(scene, breakingDisc());
+  ASSERT_TRUE(scene.findEngine<ContactLaw>()->planar);
+  const std::string xml = sceneToBytes(scene, SceneFormat::Xml);
+  const auto c = xml.find("<ContactLaw class_id=");
+  ASSERT_NE(c, std::string::npos);
+  const auto v = xml.find("version=\"2\"", c);
+  const std::string field = "\n\t\t<planar>1</planar>";
+  const auto f = xml.find(field, c);
+  ASSERT_NE(v, std::string::npos);
+  ASSERT_NE(f, std::string::npos);
+  std::string older = xml;
+  older.erase(f, field.size());
+  std::string dropped = older;
+  older.replace(v, 11, "version=\"1\"");
+  const auto loaded = sceneFromBytes(older, SceneFormat::Xml, "older.xml");
+  EXPECT_FALSE(loaded->findEngine<ContactLaw>()->planar);
+  EXPECT_EQ(loaded->bodies.size(), scene.bodies.size());
+  EXPECT_THROW(sceneFromBytes(dropped, SceneFormat::Xml, "dropped.xml"), SceneFileError);
 }
 
 // ---- the command line ---------------------------------------------------------

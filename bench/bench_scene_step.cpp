@@ -1,0 +1,114 @@
+// Times the steps of any scene file from where it stands (a checkpoint of a loaded
+// disc is the representative case; bench_ccnbd_run starts from first touch) and
+// prints the feature-pair funnel of the contact law: listed pairs, those the
+// per-pair Verlet test lets through, those the cheap bound lets through, and those
+// that touch, by kind.
+//
+//   bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1]
+//
+// --planar-kernels overrides the scene's ContactLaw::planar (A/B of the kernels).
+#include "engines/ContactLaw.hpp"
+#include "io/SceneArchive.hpp"
+#include "scene/FeatureDistance.hpp"
+#include "scene/Scene.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+void printFunnel(const dsem::Scene& scene) {
+  const dsem::ContactList& list = scene.contacts;
+  const dsem::WorldGeometry& g = scene.geometry;
+  const bool haveSlack = list.slack.size() == list.contacts.size();
+  long counts[3][4] = {};
+  for (std::size_t c = 0; c < list.contacts.size(); ++c) {
+    const dsem::Contact& ct = list.contacts[c];
+    const double reach = scene.shapes[scene.bodies[ct.body1].shape].sweepRadius +
+                         scene.shapes[scene.bodies[ct.body2].shape].sweepRadius;
+    const double slack = haveSlack ? list.slack[c] : INFINITY;
+    for (int k = ct.firstPair; k < ct.firstPair + ct.pairCount; ++k) {
+      const dsem::FeaturePair& fp = list.pairs[k];
+      long* row = counts[static_cast<int>(fp.kind)];
+      ++row[0];
+      if (!(static_cast<double>(fp.gap) <= slack)) continue;
+      ++row[1];
+      if (!dsem::featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) continue;
+      ++row[2];
+      const double d = dsem::featureClosestPoints(g, fp.kind, fp.first, fp.second).distance;
+      if (d < reach && d > 0) ++row[3];
+    }
+  }
+  const char* names[3] = {"vertex-face", "face-vertex", "edge-edge"};
+  std::printf("  %zu contacts; feature pairs: listed, past the Verlet test, past the cheap bound, touching\n",
+              list.contacts.size());
+  for (int k = 0; k < 3; ++k)
+    std::printf("    %-12s %8ld %8ld %8ld %8ld\n", names[k], counts[k][0], counts[k][1], counts[k][2], counts[k][3]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || argc % 2 != 0 || argv[1][0] == '-') {
+    std::fprintf(stderr, "usage: bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1]\n");
+    return 2;
+  }
+  long steps = 2000;
+  int repeat = 1;
+  int planarKernels = -1;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--steps")) steps = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads")) omp_set_num_threads(std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--planar-kernels")) planarKernels = std::atoi(argv[i + 1]);
+    else {
+      std::fprintf(stderr, "bench_scene_step: unknown option %s\n", argv[i]);
+      return 2;
+    }
+  }
+  using Clock = std::chrono::steady_clock;
+  for (int r = 0; r < repeat; ++r) {
+    std::unique_ptr<dsem::Scene> scene;
+    try {
+      scene = dsem::loadScene(argv[1]);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_scene_step: %s\n", e.what());
+      return 1;
+    }
+    if (auto* law = scene->findEngine<dsem::ContactLaw>(); law && planarKernels >= 0) law->planar = planarKernels != 0;
+    scene->prepare();
+    long moving = 0;
+    for (const auto& b : scene->bodies) moving += b.isFixed(dsem::kDofAll) ? 0 : 1;
+    std::vector<double> perEngine(scene->engines.size(), 0.0);
+    const long start = scene->clock.step;
+    const auto t0 = Clock::now();
+    for (long s = 0; s < steps; ++s) {
+      for (std::size_t k = 0; k < scene->engines.size(); ++k) {
+        const auto a = Clock::now();
+        scene->engines[k]->run(*scene);
+        perEngine[k] += std::chrono::duration<double>(Clock::now() - a).count();
+      }
+      ++scene->clock.step;
+      scene->clock.time += scene->clock.dt;
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::printf("bench_scene_step: %s from step %ld, %ld moving bodies, %d thread(s): %ld steps in %.2f s, "
+                "%.1f steps/s, %.4g particle-steps/s\n",
+                argv[1], start, moving, omp_get_max_threads(), steps, wall, steps / wall, moving * steps / wall);
+    for (std::size_t k = 0; k < scene->engines.size(); ++k)
+      std::printf("    %-18s %6.1f %%  %8.1f us/step\n", scene->engines[k]->name().c_str(), 100 * perEngine[k] / wall,
+                  1e6 * perEngine[k] / steps);
+    if (r == 0) printFunnel(*scene);
+    if (const auto* law = scene->findEngine<dsem::ContactLaw>(); law && law->planar)
+      std::printf("  planar kernels: %ld of %zu listed pairs measured in the plane\n", law->planarPairs(),
+                  scene->contacts.pairs.size());
+  }
+  return 0;
+}

@@ -1,0 +1,104 @@
+#pragma once
+// Closest points of features seen from above, for planar runs of extruded bodies
+// (scene/PlanarFeatures.hpp says when a feature pair reduces to one of these).
+// They follow the three-dimensional kernels of scene/Distance.hpp step for step,
+// branch for branch, with the z components dropped, so a reduced pair gives the
+// same closest points and distance as its 3D kernel up to rounding; the tests
+// compare the two.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+namespace dsem {
+
+using Vec2 = Eigen::Vector2d;
+
+inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+struct ClosestPoints2 {
+  Vec2 onFirst, onSecond;
+  double squaredDistance;
+};
+
+// Point p against segment [a, b] (closestParameterOnSegment in 2D).
+inline Vec2 closestOnSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double dd = d.squaredNorm();
+  if (dd <= 0) return a;
+  return a + std::clamp((p - a).dot(d) / dd, 0.0, 1.0) * d;
+}
+
+// segmentSegment of scene/Distance.hpp for two segments in one plane.
+inline ClosestPoints2 segmentSegment2(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1) {
+  const Vec2 d1 = p1 - p0, d2 = q1 - q0, w = p0 - q0;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(w);
+  double s, t;
+  if (a <= 0 && e <= 0) {
+    s = t = 0;
+  } else if (a <= 0) {
+    s = 0;
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(w);
+    if (e <= 0) {
+      t = 0;
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2);
+      const double denom = a * e - b * b;
+      if (denom <= 1e-15 * a * e) {
+        const double s0 = -c / a, s1 = (b - c) / a;
+        const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(1.0, std::max(s0, s1));
+        const bool overlap = lo <= hi;
+        s = overlap ? 0.5 * (lo + hi) : (std::min(s0, s1) > 1.0 ? 1.0 : 0.0);
+        t = std::clamp((b * s + f) / e, 0.0, 1.0);
+        if (!overlap) s = std::clamp((b * t - c) / a, 0.0, 1.0);
+      } else {
+        s = std::clamp((b * f - c * e) / denom, 0.0, 1.0);
+        t = (b * s + f) / e;
+        if (t < 0) {
+          t = 0;
+          s = std::clamp(-c / a, 0.0, 1.0);
+        } else if (t > 1) {
+          t = 1;
+          s = std::clamp((b - c) / a, 0.0, 1.0);
+        }
+      }
+    }
+  }
+  ClosestPoints2 r;
+  r.onFirst = p0 + s * d1;
+  r.onSecond = q0 + t * d2;
+  r.squaredDistance = (r.onSecond - r.onFirst).squaredNorm();
+  return r;
+}
+
+// A point against the boundary of a level face (vertexFace of scene/Distance.hpp
+// when the point lies in the face's plane). `orientation` is the sign of the face
+// normal's z: +1 when the corners run counter-clockwise seen from +z. A point
+// inside the face is at distance zero (the 3D kernel gives the out-of-plane
+// distance, zero for a point in the plane).
+template <class CornerAt>
+inline ClosestPoints2 pointOnLevelFace2(const Vec2& p, const CornerAt& cornerAt, int count, double orientation) {
+  bool inside = true;
+  for (int k = 0; k < count && inside; ++k) {
+    const Vec2 a = cornerAt(k), b = cornerAt(k + 1 == count ? 0 : k + 1);
+    inside = orientation * cross2(b - a, p - a) >= 0;
+  }
+  ClosestPoints2 r;
+  r.onFirst = p;
+  r.onSecond = p;
+  r.squaredDistance = 0;
+  if (inside) return r;
+  double best = INFINITY;
+  for (int k = 0; k < count; ++k) {
+    const Vec2 a = cornerAt(k), b = cornerAt(k + 1 == count ? 0 : k + 1);
+    const Vec2 q = closestOnSegment2(p, a, b);
+    const double d2 = (q - p).squaredNorm();
+    if (d2 < best) best = d2, r.onSecond = q;
+  }
+  r.squaredDistance = best;
+  return r;
+}
+
+}  // namespace dsem

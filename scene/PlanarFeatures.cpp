@@ -1,0 +1,137 @@
+#include "scene/PlanarFeatures.hpp"
+
+#include "scene/Scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dsem {
+
+void PlanarFeatures::classify(const Scene& scene) {
+  const WorldGeometry& g = scene.geometry;
+  const int n = static_cast<int>(g.bodyCount());
+  bodyExtruded_.assign(n, 0);
+  tolerance_.assign(n, 0.0);
+  vertexZ_.assign(g.vertex.size(), 0.0);
+  edgeZ_.assign(g.edge.size(), {0, 0});
+  edgeVertical_.assign(g.edge.size(), 0);
+  faceZ_.assign(g.normal.size(), {0, 0});
+  sideCorners_.assign(g.normal.size(), {0, 0});
+  extrudedBodies_ = 0;
+  for (int b = 0; b < n; ++b) {
+    // The same tolerance as the Collider's mirror check: far below any feature
+    // size, far above the rounding of a world vertex.
+    const double tol = 1e-9 * scene.shapes[scene.bodies[b].shape].boundingRadius();
+    tolerance_[b] = tol;
+    double zLow = INFINITY, zHigh = -INFINITY;
+    for (int v = g.vertexBegin[b]; v < g.vertexBegin[b + 1]; ++v) {
+      zLow = std::min(zLow, g.vertex[v].z());
+      zHigh = std::max(zHigh, g.vertex[v].z());
+    }
+    bool extruded = zHigh - zLow > tol;
+    auto onLevel = [&](double z) { return std::abs(z - zHigh) <= tol || std::abs(z - zLow) <= tol; };
+    for (int v = g.vertexBegin[b]; v < g.vertexBegin[b + 1] && extruded; ++v) {
+      extruded = onLevel(g.vertex[v].z());
+      vertexZ_[v] = g.vertex[v].z();
+    }
+    for (int e = g.edgeBegin[b]; e < g.edgeBegin[b + 1] && extruded; ++e) {
+      const Vec3& p = g.vertex[g.edge[e][0]];
+      const Vec3& q = g.vertex[g.edge[e][1]];
+      edgeZ_[e] = {std::min(p.z(), q.z()), std::max(p.z(), q.z())};
+      if (std::abs(p.z() - q.z()) > tol) {
+        edgeVertical_[e] = 1;
+        extruded = std::hypot(p.x() - q.x(), p.y() - q.y()) <= tol;
+      }
+    }
+    for (int f = g.faceBegin[b]; f < g.faceBegin[b + 1] && extruded; ++f) {
+      const int c0 = g.faceCornerBegin[f], c1 = g.faceCornerBegin[f + 1];
+      double lo = INFINITY, hi = -INFINITY;
+      for (int k = c0; k < c1; ++k) {
+        lo = std::min(lo, g.vertex[g.faceCorner[k]].z());
+        hi = std::max(hi, g.vertex[g.faceCorner[k]].z());
+      }
+      faceZ_[f] = {lo, hi};
+      const double nz = g.normal[f].z();
+      if (hi - lo <= tol) {
+        extruded = std::abs(std::abs(nz) - 1.0) <= 1e-9;  // a cap
+        continue;
+      }
+      // A side: a vertical quad, two corners on each level over the same two points.
+      extruded = std::abs(nz) <= 1e-9 && c1 - c0 == 4;
+      if (!extruded) break;
+      int top[2], bottom[2], nt = 0, nb = 0;
+      for (int k = c0; k < c1; ++k) {
+        const int v = g.faceCorner[k];
+        if (std::abs(g.vertex[v].z() - hi) <= tol) {
+          if (nt < 2) top[nt] = v;
+          ++nt;
+        } else {
+          if (nb < 2) bottom[nb] = v;
+          ++nb;
+        }
+      }
+      extruded = nt == 2 && nb == 2;
+      if (!extruded) break;
+      auto over = [&](int a, int c) {
+        return std::hypot(g.vertex[a].x() - g.vertex[c].x(), g.vertex[a].y() - g.vertex[c].y()) <= tol;
+      };
+      extruded = (over(top[0], bottom[0]) && over(top[1], bottom[1])) || (over(top[0], bottom[1]) && over(top[1], bottom[0]));
+      sideCorners_[f] = {top[0], top[1]};
+    }
+    bodyExtruded_[b] = extruded ? 1 : 0;
+    extrudedBodies_ += extruded ? 1 : 0;
+  }
+}
+
+PlanarPair PlanarFeatures::reduce(const WorldGeometry& g, const FeaturePair& pair) const {
+  PlanarPair r;
+  int b1 = 0, b2 = 0;
+  switch (pair.kind) {
+    case FeatureKind::VertexFace: b1 = g.bodyOfVertex[pair.first], b2 = g.bodyOfFace[pair.second]; break;
+    case FeatureKind::FaceVertex: b1 = g.bodyOfFace[pair.first], b2 = g.bodyOfVertex[pair.second]; break;
+    case FeatureKind::EdgeEdge: b1 = g.bodyOfEdge[pair.first], b2 = g.bodyOfEdge[pair.second]; break;
+  }
+  if (!bodyExtruded_[b1] || !bodyExtruded_[b2]) return r;
+  const double tol = std::max(tolerance_[b1], tolerance_[b2]);
+  auto within = [&](double z, const Range& range) { return z >= range.low - tol && z <= range.high + tol; };
+  auto isCap = [&](int face) { return faceZ_[face].high - faceZ_[face].low <= tol; };
+  auto set = [&](PlanarKind kind, int a, int b, int c = 0, int d = 0) {
+    r.kind = kind;
+    r.v[0] = a, r.v[1] = b, r.v[2] = c, r.v[3] = d;
+  };
+  switch (pair.kind) {
+    case FeatureKind::VertexFace: {
+      const int v = pair.first, f = pair.second;
+      if (!within(vertexZ_[v], faceZ_[f])) break;
+      if (isCap(f)) set(PlanarKind::PointCap, v, f);
+      else set(PlanarKind::PointSegment, v, sideCorners_[f][0], sideCorners_[f][1]);
+      break;
+    }
+    case FeatureKind::FaceVertex: {
+      const int f = pair.first, v = pair.second;
+      if (!within(vertexZ_[v], faceZ_[f])) break;
+      if (isCap(f)) set(PlanarKind::CapPoint, f, v);
+      else set(PlanarKind::SegmentPoint, sideCorners_[f][0], sideCorners_[f][1], v);
+      break;
+    }
+    case FeatureKind::EdgeEdge: {
+      const int e1 = pair.first, e2 = pair.second;
+      const Range& z1 = edgeZ_[e1];
+      const Range& z2 = edgeZ_[e2];
+      const bool vertical1 = edgeVertical_[e1], vertical2 = edgeVertical_[e2];
+      if (vertical1 && vertical2) {
+        if (z1.low <= z2.high + tol && z2.low <= z1.high + tol) set(PlanarKind::PointPoint, g.edge[e1][0], g.edge[e2][0]);
+      } else if (vertical2) {
+        if (within(z1.low, z2)) set(PlanarKind::SegmentPoint, g.edge[e1][0], g.edge[e1][1], g.edge[e2][0]);
+      } else if (vertical1) {
+        if (within(z2.low, z1)) set(PlanarKind::PointSegment, g.edge[e1][0], g.edge[e2][0], g.edge[e2][1]);
+      } else if (std::abs(z1.low - z2.low) <= tol) {
+        set(PlanarKind::SegmentSegment, g.edge[e1][0], g.edge[e1][1], g.edge[e2][0], g.edge[e2][1]);
+      }
+      break;
+    }
+  }
+  return r;
+}
+
+}  // namespace dsem

@@ -1,0 +1,110 @@
+#pragma once
+// Feature pairs of extruded bodies in planar motion, reduced to two dimensions.
+//
+// An extruded body (a CCNBD prism, a platen) has every core vertex on one of two
+// z levels; its edges are vertical (both ends over one point of the plane) or
+// level, its faces vertical sides or level caps. Motion in x, y and about z keeps
+// all of that, so a feature pair whose features share a z (a vertex and a side
+// face it faces, a vertex on a cap's level, two level edges on one level, a
+// vertical edge and anything it spans) has its closest points over the same
+// points of the plane at every step: the distance is that of the features seen
+// from above. In order of how often a CCNBD disc lists them:
+//
+//   level edge - level edge on one level      segment - segment
+//   vertex - side face, vertical - level edge point - segment (either way round)
+//   vertex - cap on its level                 point - boundary of the cap
+//   vertical edge - vertical edge             point - point
+//
+// Anything else (bodies that are not extruded, features on different levels) is
+// `General` and keeps its 3D kernel. The classification is made once per
+// contact list; the contact law's planar mode (ContactLaw::planar) uses it.
+#include "scene/Contact.hpp"
+#include "scene/PlanarDistance.hpp"
+#include "scene/WorldGeometry.hpp"
+
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace dsem {
+
+class Scene;
+
+enum class PlanarKind : std::uint8_t {
+  General = 0,     // the 3D kernel
+  PointSegment,    // vertex v[0] of body1, segment v[1]-v[2] of body2
+  SegmentPoint,    // segment v[0]-v[1] of body1, vertex v[2] of body2
+  PointPoint,      // v[0] of body1, v[1] of body2
+  SegmentSegment,  // v[0]-v[1] of body1, v[2]-v[3] of body2
+  PointCap,        // vertex v[0] of body1, the boundary of level face v[1] of body2
+  CapPoint,        // the boundary of level face v[0] of body1, vertex v[1] of body2
+};
+
+struct PlanarPair {
+  PlanarKind kind = PlanarKind::General;
+  int v[4] = {0, 0, 0, 0};  // global vertex indices (a face index where said above)
+};
+
+// Which features of which bodies are extruded, from the world geometry.
+class PlanarFeatures {
+ public:
+  // Classifies every body from scene.geometry as it stands (current positions).
+  void classify(const Scene& scene);
+  // The reduction of one listed feature pair (General when there is none).
+  PlanarPair reduce(const WorldGeometry& g, const FeaturePair& pair) const;
+  // How many bodies are extruded; the rest keep the 3D kernels.
+  int extrudedBodies() const { return extrudedBodies_; }
+
+ private:
+  struct Range {
+    double low, high;
+  };
+  std::vector<char> bodyExtruded_;
+  std::vector<double> vertexZ_;                 // per vertex: its level
+  std::vector<Range> edgeZ_;                    // per edge: z range
+  std::vector<char> edgeVertical_;              // per edge
+  std::vector<Range> faceZ_;                    // per face: z range
+  std::vector<std::array<int, 2>> sideCorners_; // per side face: its two top corners, in face order
+  std::vector<double> tolerance_;               // per body
+  int extrudedBodies_ = 0;
+};
+
+// Closest points (in the plane) of a reduced pair; not for General pairs.
+inline ClosestPoints2 planarClosestPoints(const WorldGeometry& g, const PlanarPair& pl) {
+  auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
+  ClosestPoints2 cp;
+  switch (pl.kind) {
+    case PlanarKind::PointSegment: {
+      const Vec2 p = xy(pl.v[0]);
+      cp = {p, closestOnSegment2(p, xy(pl.v[1]), xy(pl.v[2])), 0};
+      break;
+    }
+    case PlanarKind::SegmentPoint: {
+      const Vec2 p = xy(pl.v[2]);
+      cp = {closestOnSegment2(p, xy(pl.v[0]), xy(pl.v[1])), p, 0};
+      break;
+    }
+    case PlanarKind::PointPoint:
+      cp = {xy(pl.v[0]), xy(pl.v[1]), 0};
+      break;
+    case PlanarKind::SegmentSegment:
+      return segmentSegment2(xy(pl.v[0]), xy(pl.v[1]), xy(pl.v[2]), xy(pl.v[3]));
+    case PlanarKind::PointCap:
+    case PlanarKind::CapPoint:
+    default: {
+      const bool capFirst = pl.kind == PlanarKind::CapPoint;
+      const int face = capFirst ? pl.v[0] : pl.v[1];
+      const int* corner = g.faceCorner.data() + g.faceCornerBegin[face];
+      const int corners = g.faceCornerBegin[face + 1] - g.faceCornerBegin[face];
+      cp = pointOnLevelFace2(xy(capFirst ? pl.v[1] : pl.v[0]), [&](int c) -> Vec2 { return xy(corner[c]); }, corners,
+                             g.normal[face].z() > 0 ? 1.0 : -1.0);
+      if (capFirst) std::swap(cp.onFirst, cp.onSecond);
+      return cp;
+    }
+  }
+  cp.squaredDistance = (cp.onSecond - cp.onFirst).squaredNorm();
+  return cp;
+}
+
+}  // namespace dsem

@@ -1,0 +1,250 @@
+// The contact law's planar mode (scene/PlanarFeatures, ContactLaw::planar): feature
+// pairs of extruded bodies measured in the plane must be the 3D kernels' answer.
+//  - every listed pair of a disc shaken out of its lattice reduces, and gives the
+//    3D kernel's distance and closest points;
+//  - bodies that are not extruded, and features on different levels, keep the
+//    3D kernel;
+//  - the forces on a squeezed disc equal those of the 3D kernels; a loaded run
+//    follows the 3D run; 1 and 2 threads give the same bits;
+//  - planar mode without planar motion is refused.
+#include "engines/Collider.hpp"
+#include "engines/CmodRecorder.hpp"
+#include "engines/ContactLaw.hpp"
+#include "engines/NewtonIntegrator.hpp"
+#include "engines/PlatenLoader.hpp"
+#include "io/SceneArchive.hpp"
+#include "scene/CcnbdTest.hpp"
+#include "scene/FeatureDistance.hpp"
+#include "scene/PlanarFeatures.hpp"
+#include "scene/Scene.hpp"
+#include "scene/ShapeBuilder.hpp"
+#include "TestThreads.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace {
+
+using namespace dsem;
+
+CcnbdTestOptions smallDisc(int cells = 150) {
+  CcnbdTestOptions o;
+  o.specimen.mesh.targetCells = cells;
+  o.strainRate = 4;
+  return o;
+}
+
+// Compares the planar answer of every reduced listed pair with its 3D kernel;
+// returns how many pairs reduced.
+long compareReducedPairs(const Scene& scene, const PlanarFeatures& planar, double tolerance, long* general = nullptr) {
+  const WorldGeometry& g = scene.geometry;
+  long reduced = 0, kept = 0;
+  for (const FeaturePair& fp : scene.contacts.pairs) {
+    const PlanarPair pl = planar.reduce(g, fp);
+    if (pl.kind == PlanarKind::General) {
+      ++kept;
+      continue;
+    }
+    ++reduced;
+    const ClosestPoints c3 = featureClosestPoints(g, fp.kind, fp.first, fp.second);
+    const ClosestPoints2 c2 = planarClosestPoints(g, pl);
+    const double d2 = std::sqrt(c2.squaredDistance);
+    EXPECT_NEAR(d2, c3.distance, tolerance) << "kind " << static_cast<int>(pl.kind) << " pair " << fp.first << "-"
+                                             << fp.second;
+    if (c3.distance > 1e3 * tolerance) {  // closest points are unique away from zero distance
+      EXPECT_NEAR(c2.onFirst.x(), c3.onFirst.x(), tolerance);
+      EXPECT_NEAR(c2.onFirst.y(), c3.onFirst.y(), tolerance);
+      EXPECT_NEAR(c2.onSecond.x(), c3.onSecond.x(), tolerance);
+      EXPECT_NEAR(c2.onSecond.y(), c3.onSecond.y(), tolerance);
+    }
+  }
+  if (general) *general = kept;
+  return reduced;
+}
+
+TEST(PlanarFeatures, EveryPairOfAShakenDiscReducesToThe3DAnswer) {
+  Scene scene;
+  CcnbdTestOptions o = smallDisc();
+  const CcnbdTest t = buildCcnbdTest(scene, o);
+  scene.prepare();
+  const double r = o.specimen.sweepRadius;
+  // Shake every particle in the plane by up to 0.4 r and turn it by up to 0.3 r
+  // over its size, so pairs overlap, part, and slide past corners; then list again.
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int b : t.specimen.particleBodies) {
+    Body& body = scene.bodies[b];
+    body.position += Vec3(0.4 * r * u(rng), 0.4 * r * u(rng), 0);
+    const double turn = 0.3 * r / scene.shapes[body.shape].coreRadius * u(rng);
+    body.orientation = (Quat(Eigen::AngleAxisd(turn, Vec3::UnitZ())) * body.orientation).normalized();
+  }
+  scene.findEngine<Collider>()->rebuild(scene);
+  PlanarFeatures planar;
+  planar.classify(scene);
+  EXPECT_EQ(planar.extrudedBodies(), static_cast<int>(scene.bodies.size()));  // prisms and both platens
+  long general = 0;
+  const long reduced = compareReducedPairs(scene, planar, 1e-9 * r, &general);
+  long touching = 0;
+  for (const FeaturePair& fp : scene.contacts.pairs)
+    touching += featureClosestPoints(scene.geometry, fp.kind, fp.first, fp.second).distance < 2 * r;
+  std::printf("[ figures ] %ld listed pairs, %ld reduced, %ld kept 3D, %ld touching\n",
+              static_cast<long>(scene.contacts.pairs.size()), reduced, general, touching);
+  EXPECT_EQ(general, 0);
+  EXPECT_EQ(reduced, static_cast<long>(scene.contacts.pairs.size()));
+  EXPECT_GT(touching, reduced / 10);  // the comparison covers overlapping pairs
+}
+
+TEST(PlanarFeatures, OtherShapesAndOtherLevelsKeepThe3DKernel) {
+  // A prism of core thickness 2 h - 2 r, one thinner by r beside it (its levels
+  // half a sweep radius inside the first one's), and a box
+  // tilted about x beside the other side: the tilted box is not extruded along
+  // z; the thick prism's vertices lie outside the thin one's levels.
+  Scene scene;
+  const double r = 1e-4, h = 0.01;
+  Material m;
+  const int mat = scene.addMaterial(m);
+  PrincipalFrame f1, f2;
+  const int thick = scene.addShape(triangularPrismShape(Vec3(0, 0, -h), Vec3(0.01, 0, -h), Vec3(0, 0.01, -h), 2 * h - 2 * r, r, &f1));
+  const int thin =
+      scene.addShape(triangularPrismShape(Vec3(0.0102, 0, -h + 0.5 * r), Vec3(0.0002, 0.0102, -h + 0.5 * r),
+                                          Vec3(0.0102, 0.0102, -h + 0.5 * r), 2 * h - 3 * r, r, &f2));
+  const int box = scene.addShape(boxShape(Vec3(0.003, 0.003, 0.003), r));
+  scene.addBody(thick, mat, f1.centroid, Quat(f1.rotation));
+  scene.addBody(thin, mat, f2.centroid, Quat(f2.rotation));
+  scene.addBody(box, mat, Vec3(-0.003 - 1.5 * r, 0.005, 0), Quat(Eigen::AngleAxisd(0.2, Vec3::UnitX())));
+  scene.addEngine<Collider>(2 * r);
+  scene.addEngine<ContactLaw>();
+  scene.addEngine<NewtonIntegrator>().planar = true;
+  scene.prepare();
+  ASSERT_GE(scene.contacts.contacts.size(), 2u);
+  PlanarFeatures planar;
+  planar.classify(scene);
+  EXPECT_EQ(planar.extrudedBodies(), 2);  // the prisms, not the tilted box
+  long general = 0;
+  const long reduced = compareReducedPairs(scene, planar, 1e-12, &general);
+  // Pairs with the box are all 3D; between the prisms, those across levels too.
+  long boxPairs = 0, crossLevel = 0;
+  const WorldGeometry& g = scene.geometry;
+  for (const Contact& c : scene.contacts.contacts)
+    for (int k = c.firstPair; k < c.firstPair + c.pairCount; ++k) {
+      const FeaturePair& fp = scene.contacts.pairs[k];
+      const bool withBox = c.body1 == 2 || c.body2 == 2;
+      const PlanarPair pl = planar.reduce(g, fp);
+      if (withBox) {
+        ++boxPairs;
+        EXPECT_EQ(pl.kind, PlanarKind::General);
+      } else if (fp.kind == FeatureKind::VertexFace && c.body1 == 0) {
+        // A vertex of the thick prism lies outside the thin prism's levels.
+        EXPECT_EQ(pl.kind, PlanarKind::General);
+        ++crossLevel;
+      }
+    }
+  std::printf("[ figures ] %ld reduced, %ld kept 3D (%ld with the tilted box, %ld across levels)\n", reduced, general,
+              boxPairs, crossLevel);
+  EXPECT_GT(boxPairs, 0);
+  EXPECT_GT(crossLevel, 0);
+  EXPECT_GT(reduced, 0);  // the thin prism's vertices against the thick prism's side face
+}
+
+// The engines of `scene` up to and including the contact law, once.
+void contactForcesOnly(Scene& scene) {
+  for (auto& e : scene.engines) {
+    e->run(scene);
+    if (e->name() == "ContactLaw") break;
+  }
+}
+
+TEST(PlanarContactLaw, ForcesOnASqueezedDiscEqualThe3DKernels) {
+  Scene loaded;
+  CcnbdTestOptions o = smallDisc();
+  o.strainRate = 40;
+  buildCcnbdTest(loaded, o);
+  loaded.run(1500);
+  const std::string bytes = sceneToBytes(loaded, SceneFormat::Binary);
+  std::vector<Vec3> force[2], torque[2];
+  long active[2] = {0, 0};
+  for (int planar : {0, 1}) {
+    auto scene = sceneFromBytes(bytes, SceneFormat::Binary, "loaded");
+    scene->findEngine<ContactLaw>()->planar = planar == 1;
+    scene->prepare();
+    contactForcesOnly(*scene);
+    force[planar] = scene->force;
+    torque[planar] = scene->torque;
+    active[planar] = scene->findEngine<ContactLaw>()->activePairs();
+    if (planar) {
+      EXPECT_EQ(scene->findEngine<ContactLaw>()->planarPairs(), static_cast<long>(scene->contacts.pairs.size()));
+    }
+  }
+  double scaleF = 0, scaleT = 0, worstF = 0, worstT = 0;
+  for (std::size_t i = 0; i < force[0].size(); ++i) {
+    scaleF = std::max(scaleF, force[0][i].head<2>().norm());
+    scaleT = std::max(scaleT, std::abs(torque[0][i].z()));
+    worstF = std::max(worstF, (force[1][i] - force[0][i]).head<2>().norm());
+    worstT = std::max(worstT, std::abs(torque[1][i].z() - torque[0][i].z()));
+  }
+  std::printf("[ figures ] %ld vs %ld touching pairs; largest in-plane force %.4g N, worst difference %.3g of it; "
+              "torque about z %.3g of the largest\n",
+              active[1], active[0], scaleF, worstF / scaleF, worstT / scaleT);
+  EXPECT_GT(scaleF, 1.0);  // really squeezed
+  EXPECT_EQ(active[1], active[0]);
+  EXPECT_LT(worstF, 1e-9 * scaleF);
+  EXPECT_LT(worstT, 1e-9 * scaleT);
+}
+
+TEST(PlanarContactLaw, ALoadedRunFollowsThe3DRunAndIsThreadCountIndependent) {
+  double load[2] = {0, 0}, cmod[2] = {0, 0};
+  std::vector<double> state[2];
+  for (int planar : {0, 1}) {
+    dsem::testing::ScopedThreads one(1);
+    Scene scene;
+    CcnbdTestOptions o = smallDisc();
+    o.compressionCountsTowardFailure = false;  // no breaks: a smooth comparison
+    o.planarContactKernels = planar == 1;
+    const CcnbdTest t = buildCcnbdTest(scene, o);
+    scene.run(3000);
+    load[planar] = t.loader->load();
+    cmod[planar] = t.cmod->cmod();
+  }
+  std::printf("[ figures ] after 3,000 steps: load %.9g (planar) vs %.9g N (3D), CMOD %.9g vs %.9g m\n", load[1], load[0],
+              cmod[1], cmod[0]);
+  EXPECT_GT(load[0], 20.0);
+  EXPECT_NEAR(load[1], load[0], 1e-4 * load[0]);
+  EXPECT_NEAR(cmod[1], cmod[0], 1e-4 * std::abs(cmod[0]));
+
+  // 1 and 2 threads, every parallel loop split: the same bits.
+  dsem::testing::ScopedForceParallel split;
+  for (int threads : {1, 2}) {
+    dsem::testing::ScopedThreads n(threads);
+    Scene scene;
+    CcnbdTestOptions o = smallDisc();
+    o.strainRate = 60;  // breaks and rebuilds within the steps
+    buildCcnbdTest(scene, o);
+    scene.run(1500);
+    EXPECT_GT(scene.findEngine<ContactLaw>()->planarPairs(), 0);
+    for (const Body& b : scene.bodies)
+      for (int k = 0; k < 3; ++k) state[threads - 1].push_back(b.position[k]), state[threads - 1].push_back(b.velocity[k]);
+  }
+  ASSERT_EQ(state[0].size(), state[1].size());
+  EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
+}
+
+TEST(PlanarContactLaw, PlanarModeWithoutPlanarMotionIsRefused) {
+  Scene scene;
+  CcnbdTestOptions o = smallDisc(60);
+  buildCcnbdTest(scene, o);
+  scene.findEngine<NewtonIntegrator>()->planar = false;
+  scene.findEngine<Collider>()->planarMirror = false;
+  try {
+    scene.prepare();
+    FAIL() << "prepared";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("ContactLaw.planar needs a planar NewtonIntegrator"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
