@@ -21,6 +21,10 @@ int main(int argc, char** argv) {
   double beta = 0;
   long maxSteps = 0;
   int cells = 3164;
+  if (argc % 2 == 0) {  // flags come in pairs: a lone --help (or a typo) gets the usage, not a run
+    std::fprintf(stderr, "usage: bench_ccnbd_run [--beta DEG] [--threads N] [--steps N] [--particles N]\n");
+    return 2;
+  }
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--beta")) beta = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) omp_set_num_threads(std::atoi(argv[i + 1]));
@@ -48,7 +52,7 @@ int main(int argc, char** argv) {
   while (!test.loader->finished() && scene.clock.step < cap) {
     for (std::size_t k = 0; k < scene.engines.size(); ++k) {
       const auto a = Clock::now();
-      scene.engines[k]->run(scene);
+      if (scene.clock.step % scene.engines[k]->period == 0) scene.engines[k]->run(scene);
       perEngine[k] += std::chrono::duration<double>(Clock::now() - a).count();
     }
     ++scene.clock.step;

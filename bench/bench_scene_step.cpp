@@ -7,6 +7,7 @@
 //   bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1]
 //
 // --planar-kernels overrides the scene's ContactLaw::planar (A/B of the kernels).
+#include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/FeatureDistance.hpp"
@@ -86,13 +87,20 @@ int main(int argc, char** argv) {
     scene->prepare();
     long moving = 0;
     for (const auto& b : scene->bodies) moving += b.isFixed(dsem::kDofAll) ? 0 : 1;
+    double fastest = 0, fastestSpin = 0;
+    for (const auto& b : scene->bodies) {
+      fastest = std::max(fastest, b.velocity.norm());
+      fastestSpin = std::max(fastestSpin, b.angularVelocity.norm() * scene->shapes[b.shape].coreRadius);
+    }
+    const auto* collider = scene->findEngine<dsem::Collider>();
+    const long rebuildsBefore = collider ? collider->rebuildCount() : 0;
     std::vector<double> perEngine(scene->engines.size(), 0.0);
     const long start = scene->clock.step;
     const auto t0 = Clock::now();
     for (long s = 0; s < steps; ++s) {
       for (std::size_t k = 0; k < scene->engines.size(); ++k) {
         const auto a = Clock::now();
-        scene->engines[k]->run(*scene);
+        if (scene->clock.step % scene->engines[k]->period == 0) scene->engines[k]->run(*scene);
         perEngine[k] += std::chrono::duration<double>(Clock::now() - a).count();
       }
       ++scene->clock.step;
@@ -102,6 +110,11 @@ int main(int argc, char** argv) {
     std::printf("bench_scene_step: %s from step %ld, %ld moving bodies, %d thread(s): %ld steps in %.2f s, "
                 "%.1f steps/s, %.4g particle-steps/s\n",
                 argv[1], start, moving, omp_get_max_threads(), steps, wall, steps / wall, moving * steps / wall);
+    if (collider)
+      std::printf("  collider: %ld rebuilds in the timed steps, skin %.3g m; at the start the fastest body moved at %.3g m/s"
+                  " (%.3g m per step), the fastest spin %.3g m/s at its core radius; %zu candidate body pairs at the last rebuild\n",
+                  collider->rebuildCount() - rebuildsBefore, collider->skin(), fastest, fastest * scene->clock.dt, fastestSpin,
+                  collider->candidates().size());
     for (std::size_t k = 0; k < scene->engines.size(); ++k)
       std::printf("    %-18s %6.1f %%  %8.1f us/step\n", scene->engines[k]->name().c_str(), 100 * perEngine[k] / wall,
                   1e6 * perEngine[k] / steps);

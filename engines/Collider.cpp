@@ -26,8 +26,10 @@ int mirrorWeight(int a, int b) {
   return (a > -a || (a == -a && b > -b)) ? 2 : 0;
 }
 
-void listFeaturePairs(const WorldGeometry& g, int b1, int b2, double reach, double cutoff, const signed char* vertexSide,
-                      const signed char* edgeSide, const signed char* faceSide, std::vector<FeaturePair>& out) {
+// Bodies b1 and b2 have centres c1, c2 and core radii R1, R2.
+void listFeaturePairs(const WorldGeometry& g, int b1, int b2, const Vec3& c1, double R1, const Vec3& c2, double R2,
+                      double reach, double cutoff, const signed char* vertexSide, const signed char* edgeSide,
+                      const signed char* faceSide, std::vector<FeaturePair>& out) {
   // The same cheap bounds and kernels as the contact law, with the listing cutoff.
   auto consider = [&](FeatureKind kind, int first, int second) {
     int weight = 1;
@@ -47,13 +49,27 @@ void listFeaturePairs(const WorldGeometry& g, int b1, int b2, double reach, doub
     if (static_cast<double>(gap) > distance - reach) gap = std::nextafter(gap, 0.0f);
     out.push_back({kind, static_cast<std::uint8_t>(weight), gap, first, second});
   };
+  // A feature farther from the other body's centre than that body's core radius
+  // plus the cutoff cannot come within the cutoff of its core: it is skipped
+  // whole (in a disc most features of a neighbour face the other way).
+  const double reach1 = R1 + cutoff, reach2 = R2 + cutoff;
+  auto vertexNear = [&](int v, const Vec3& c, double within) { return (g.vertex[v] - c).squaredNorm() <= within * within; };
+  auto edgeNear = [&](int e, const Vec3& c, double within) {
+    const Vec3 middle = 0.5 * (g.vertex[g.edge[e][0]] + g.vertex[g.edge[e][1]]);
+    const double bound = within + g.edgeHalfLength[e];
+    return (middle - c).squaredNorm() <= bound * bound;
+  };
   // Each kind in (kind, first, second) order, as the spring carry-over merge needs.
   for (int v = g.vertexBegin[b1]; v < g.vertexBegin[b1 + 1]; ++v)
-    for (int f = g.faceBegin[b2]; f < g.faceBegin[b2 + 1]; ++f) consider(FeatureKind::VertexFace, v, f);
+    if (vertexNear(v, c2, reach2))
+      for (int f = g.faceBegin[b2]; f < g.faceBegin[b2 + 1]; ++f) consider(FeatureKind::VertexFace, v, f);
   for (int f = g.faceBegin[b1]; f < g.faceBegin[b1 + 1]; ++f)
-    for (int v = g.vertexBegin[b2]; v < g.vertexBegin[b2 + 1]; ++v) consider(FeatureKind::FaceVertex, f, v);
+    for (int v = g.vertexBegin[b2]; v < g.vertexBegin[b2 + 1]; ++v)
+      if (vertexNear(v, c1, reach1)) consider(FeatureKind::FaceVertex, f, v);
   for (int e1 = g.edgeBegin[b1]; e1 < g.edgeBegin[b1 + 1]; ++e1)
-    for (int e2 = g.edgeBegin[b2]; e2 < g.edgeBegin[b2 + 1]; ++e2) consider(FeatureKind::EdgeEdge, e1, e2);
+    if (edgeNear(e1, c2, reach2))
+      for (int e2 = g.edgeBegin[b2]; e2 < g.edgeBegin[b2 + 1]; ++e2)
+        if (edgeNear(e2, c1, reach1)) consider(FeatureKind::EdgeEdge, e1, e2);
 }
 
 }  // namespace
@@ -190,74 +206,97 @@ void Collider::broadPhase(const Scene& scene) {
   smallBodies_.clear();
   largeBodies_.clear();
   if (n < 2) return;
-  std::vector<double>& radii = radii_;
-  radii.resize(n);
-  for (int i = 0; i < n; ++i) radii[i] = scene.shapes[scene.bodies[i].shape].boundingRadius();
-  std::vector<double>& sorted = sorted_;
-  sorted = radii;
-  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
-  const double median = sorted[n / 2];
-  for (int i = 0; i < n; ++i) (radii[i] > 8.0 * median ? largeBodies_ : smallBodies_).push_back(i);
-
-  // Cell list over the small bodies.
-  double rmax = 0;
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (int i : smallBodies_) {
-    rmax = std::max(rmax, radii[i]);
-    lo = lo.cwiseMin(scene.bodies[i].position);
-    hi = hi.cwiseMax(scene.bodies[i].position);
+  // World bounding boxes of the cores, grown by the sweep radius and half the
+  // skin: two bodies whose boxes are apart along some axis are farther apart
+  // than r1 + r2 + skin. Boxes, not spheres: a CCNBD prism is 30 mm long in z and
+  // 1.5 mm across, and its bounding sphere would meet those of most of the disc.
+  const WorldGeometry& g = scene.geometry;
+  boxLow_.resize(n);
+  boxHigh_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    Vec3 lo = g.vertex[g.vertexBegin[i]], hi = lo;
+    for (int v = g.vertexBegin[i] + 1; v < g.vertexBegin[i + 1]; ++v) {
+      lo = lo.cwiseMin(g.vertex[v]);
+      hi = hi.cwiseMax(g.vertex[v]);
+    }
+    const double grow = scene.shapes[scene.bodies[i].shape].sweepRadius + 0.5 * skin_;
+    boxLow_[i] = lo.array() - grow;
+    boxHigh_[i] = hi.array() + grow;
   }
+  auto boxesMeet = [&](int i, int j) {
+    return (boxLow_[i].array() <= boxHigh_[j].array()).all() && (boxLow_[j].array() <= boxHigh_[i].array()).all();
+  };
+  // Bodies much larger than the rest along some axis (plates, walls, platens)
+  // would set the cell size: they are tested against every body instead.
+  Vec3 median;
+  sorted_.resize(n);
+  for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < n; ++i) sorted_[i] = boxHigh_[i][k] - boxLow_[i][k];
+    std::nth_element(sorted_.begin(), sorted_.begin() + n / 2, sorted_.end());
+    median[k] = sorted_[n / 2];
+  }
+  for (int i = 0; i < n; ++i)
+    (((boxHigh_[i] - boxLow_[i]).array() > 8.0 * median.array()).any() ? largeBodies_ : smallBodies_).push_back(i);
+
+  // Cell list over the small bodies: per axis, cells as long as the longest box,
+  // so two boxes that meet have their centres in neighbouring cells. Cells are
+  // keyed by their integer coordinates and found by binary search among the
+  // occupied ones, so a body thrown far from the rest (a fragment after
+  // failure) costs nothing: a dense grid over the bounding box would have to
+  // coarsen until each cell held much of the specimen.
   if (!smallBodies_.empty()) {
-    double cell = 2.0 * rmax + skin_;
-    Eigen::Array3i dims;
-    // Cap the grid at ~8 cells per body; larger cells stay correct, just slower.
-    for (;;) {
-      for (int k = 0; k < 3; ++k) dims[k] = std::max(1, static_cast<int>((hi[k] - lo[k]) / cell) + 1);
-      if (static_cast<double>(dims.prod()) <= 8.0 * static_cast<double>(smallBodies_.size()) + 27) break;
-      cell *= 1.5;
-    }
-    const int cells = dims.prod();
-    auto cellIndex = [&](const Vec3& p, int k) {
-      return std::clamp(static_cast<int>((p[k] - lo[k]) / cell), 0, dims[k] - 1);
-    };
-    cellOfBody_.assign(n, -1);
-    cellStart_.assign(cells + 1, 0);
+    Vec3 cell = Vec3::Zero(), lo = Vec3::Constant(std::numeric_limits<double>::infinity());
     for (int i : smallBodies_) {
-      const Vec3& p = scene.bodies[i].position;
-      cellOfBody_[i] = (cellIndex(p, 2) * dims[1] + cellIndex(p, 1)) * dims[0] + cellIndex(p, 0);
-      ++cellStart_[cellOfBody_[i] + 1];
+      cell = cell.cwiseMax(boxHigh_[i] - boxLow_[i]);
+      lo = lo.cwiseMin(0.5 * (boxLow_[i] + boxHigh_[i]));
     }
-    for (int c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
-    cellBodies_.assign(smallBodies_.size(), 0);
-    std::vector<int>& fill = fill_;
-    fill.assign(cellStart_.begin(), cellStart_.end() - 1);
-    for (int i : smallBodies_) cellBodies_[fill[cellOfBody_[i]]++] = i;
+    // 21 bits per axis; a body beyond 2^21 cells shares the last cell (slower, still right).
+    constexpr std::int64_t axisCells = std::int64_t{1} << 21;
+    auto coordinate = [&](int i, int k) {
+      const double c = std::floor((0.5 * (boxLow_[i][k] + boxHigh_[i][k]) - lo[k]) / cell[k]);
+      return static_cast<std::int64_t>(std::clamp(c, 0.0, static_cast<double>(axisCells - 1)));
+    };
+    auto key = [&](std::int64_t x, std::int64_t y, std::int64_t z) { return (z * axisCells + y) * axisCells + x; };
+    cellOfBody_.clear();
+    for (int i : smallBodies_) cellOfBody_.push_back({key(coordinate(i, 0), coordinate(i, 1), coordinate(i, 2)), i});
+    std::sort(cellOfBody_.begin(), cellOfBody_.end());
+    cellKeys_.clear();
+    cellStart_.clear();
+    for (std::size_t k = 0; k < cellOfBody_.size(); ++k)
+      if (k == 0 || cellOfBody_[k].first != cellOfBody_[k - 1].first) {
+        cellKeys_.push_back(cellOfBody_[k].first);
+        cellStart_.push_back(static_cast<int>(k));
+      }
+    cellStart_.push_back(static_cast<int>(cellOfBody_.size()));
 
     for (int i : smallBodies_) {
-      const Vec3& p = scene.bodies[i].position;
-      const int cx = cellIndex(p, 0), cy = cellIndex(p, 1), cz = cellIndex(p, 2);
-      for (int z = std::max(0, cz - 1); z <= std::min(dims[2] - 1, cz + 1); ++z)
-        for (int y = std::max(0, cy - 1); y <= std::min(dims[1] - 1, cy + 1); ++y)
-          for (int x = std::max(0, cx - 1); x <= std::min(dims[0] - 1, cx + 1); ++x) {
-            const int c = (z * dims[1] + y) * dims[0] + x;
+      const std::int64_t cx = coordinate(i, 0), cy = coordinate(i, 1), cz = coordinate(i, 2);
+      for (std::int64_t z = std::max<std::int64_t>(0, cz - 1); z <= std::min(axisCells - 1, cz + 1); ++z)
+        for (std::int64_t y = std::max<std::int64_t>(0, cy - 1); y <= std::min(axisCells - 1, cy + 1); ++y) {
+          // The three cells x - 1 .. x + 1 are consecutive keys.
+          const std::int64_t first = key(std::max<std::int64_t>(0, cx - 1), y, z);
+          const std::int64_t last = key(std::min(axisCells - 1, cx + 1), y, z);
+          for (auto it = std::lower_bound(cellKeys_.begin(), cellKeys_.end(), first); it != cellKeys_.end() && *it <= last;
+               ++it) {
+            const std::size_t c = static_cast<std::size_t>(it - cellKeys_.begin());
             for (int k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
-              const int j = cellBodies_[k];
+              const int j = cellOfBody_[k].second;
               if (j <= i || (scene.bodies[i].isFixed(kDofAll) && scene.bodies[j].isFixed(kDofAll))) continue;
-              const double reach = radii[i] + radii[j] + skin_;
-              if ((scene.bodies[j].position - p).squaredNorm() <= reach * reach) candidates_.emplace_back(i, j);
+              if (boxesMeet(i, j)) candidates_.emplace_back(i, j);
             }
           }
+        }
     }
   }
-  // Large bodies: the largest signed distance to the core's face planes is a lower
-  // bound of the distance to the core.
-  const WorldGeometry& g = scene.geometry;
+  // Large bodies: their boxes must meet, and the largest signed distance to the
+  // core's face planes (a lower bound of the distance to the core) must be small.
   for (int L : largeBodies_) {
     const Shape& sl = scene.shapes[scene.bodies[L].shape];
     for (int j = 0; j < n; ++j) {
       // Two bodies that both move only as prescribed exert forces nobody integrates.
       if (j == L || (scene.bodies[L].isFixed(kDofAll) && scene.bodies[j].isFixed(kDofAll))) continue;
-      if (radii[j] > 8.0 * median && j < L) continue;  // large–large pair seen from j
+      if (j < L && std::find(largeBodies_.begin(), largeBodies_.end(), j) != largeBodies_.end()) continue;  // seen from j
+      if (!boxesMeet(L, j)) continue;
       const Vec3& p = scene.bodies[j].position;
       double planeDistance = -std::numeric_limits<double>::infinity();
       for (int f = g.faceBegin[L]; f < g.faceBegin[L + 1]; ++f)
@@ -300,10 +339,14 @@ void Collider::rebuild(Scene& scene) {
                            scene.shapes[scene.bodies[j].shape].sweepRadius;
       const double cutoff = reach + skin_;
       const int before = static_cast<int>(pairs.size());
+      const Body& bi = scene.bodies[i];
+      const Body& bj = scene.bodies[j];
+      const double ri = scene.shapes[bi.shape].coreRadius, rj = scene.shapes[bj.shape].coreRadius;
       if (planarMirror)
-        listFeaturePairs(g, i, j, reach, cutoff, vertexSide_.data(), edgeSide_.data(), faceSide_.data(), pairs);
+        listFeaturePairs(g, i, j, bi.position, ri, bj.position, rj, reach, cutoff, vertexSide_.data(), edgeSide_.data(),
+                         faceSide_.data(), pairs);
       else
-        listFeaturePairs(g, i, j, reach, cutoff, nullptr, nullptr, nullptr, pairs);
+        listFeaturePairs(g, i, j, bi.position, ri, bj.position, rj, reach, cutoff, nullptr, nullptr, nullptr, pairs);
       const int count = static_cast<int>(pairs.size()) - before;
       if (count > 0) cs.push_back({i, j, before, count});
     }

@@ -1,9 +1,9 @@
 #pragma once
 // Contact detection in two phases, rebuilt only when some body has moved far
 // enough to matter (a Verlet skin):
-//  - broad phase: a cell list over bounding spheres, O(N); bodies much larger
-//    than the rest (plates, platens) are tested against every body by the planes
-//    of their faces, still O(N) per large body;
+//  - broad phase: a cell list over world bounding boxes, O(N log N); bodies much
+//    larger than the rest along some axis (plates, platens) are tested against
+//    every body by their boxes and the planes of their faces, O(N) per large body;
 //  - narrow phase: for each candidate body pair, the feature pairs (vertex–face
 //    both ways, edge–edge) whose cores are within r1 + r2 + skin.
 // Between rebuilds a feature pair's distance changes by at most the sum of the two
@@ -23,6 +23,7 @@
 #include "scene/Body.hpp"
 #include "scene/Contact.hpp"
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -70,12 +71,14 @@ class Collider : public Engine {
   std::vector<std::pair<int, int>> candidates_;
   // Cell list buffers, kept between rebuilds to avoid reallocation.
   std::vector<int> bodiesInContact_;
-  std::vector<double> radii_, sorted_;
-  std::vector<int> fill_;
+  std::vector<Vec3> boxLow_, boxHigh_;  // per body, at the last rebuild
+  std::vector<double> sorted_;
   std::vector<std::vector<FeaturePair>> pairsOf_;
   std::vector<std::vector<Contact>> contactsOf_;
   ContactList fresh_;  // geometry refreshed every step for these only
-  std::vector<int> cellOfBody_, cellStart_, cellBodies_, smallBodies_, largeBodies_;
+  std::vector<std::pair<std::int64_t, int>> cellOfBody_;  // (cell key, body), sorted
+  std::vector<std::int64_t> cellKeys_;                     // occupied cells, sorted
+  std::vector<int> cellStart_, smallBodies_, largeBodies_;
   // Planar mirror mode: side of the mid-plane of each vertex, edge and face
   // (+1 above, -1 below, 0 across it).
   std::vector<signed char> vertexSide_, edgeSide_, faceSide_;
