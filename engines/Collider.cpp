@@ -66,10 +66,14 @@ void listFeaturePairs(const WorldGeometry& g, int b1, int b2, const Vec3& c1, do
   for (int f = g.faceBegin[b1]; f < g.faceBegin[b1 + 1]; ++f)
     for (int v = g.vertexBegin[b2]; v < g.vertexBegin[b2 + 1]; ++v)
       if (vertexNear(v, c1, reach1)) consider(FeatureKind::FaceVertex, f, v);
+  static thread_local std::vector<char> near2;
+  const int e2Begin = g.edgeBegin[b2], e2Count = g.edgeBegin[b2 + 1] - e2Begin;
+  near2.resize(std::max<std::size_t>(near2.size(), static_cast<std::size_t>(e2Count)));
+  for (int k = 0; k < e2Count; ++k) near2[k] = edgeNear(e2Begin + k, c1, reach1) ? 1 : 0;
   for (int e1 = g.edgeBegin[b1]; e1 < g.edgeBegin[b1 + 1]; ++e1)
     if (edgeNear(e1, c2, reach2))
-      for (int e2 = g.edgeBegin[b2]; e2 < g.edgeBegin[b2 + 1]; ++e2)
-        if (edgeNear(e2, c1, reach1)) consider(FeatureKind::EdgeEdge, e1, e2);
+      for (int k = 0; k < e2Count; ++k)
+        if (near2[k]) consider(FeatureKind::EdgeEdge, e1, e2Begin + k);
 }
 
 }  // namespace
@@ -235,8 +239,11 @@ void Collider::broadPhase(const Scene& scene) {
     std::nth_element(sorted_.begin(), sorted_.begin() + n / 2, sorted_.end());
     median[k] = sorted_[n / 2];
   }
-  for (int i = 0; i < n; ++i)
-    (((boxHigh_[i] - boxLow_[i]).array() > 8.0 * median.array()).any() ? largeBodies_ : smallBodies_).push_back(i);
+  isLarge_.assign(n, 0);
+  for (int i = 0; i < n; ++i) {
+    isLarge_[i] = ((boxHigh_[i] - boxLow_[i]).array() > 8.0 * median.array()).any() ? 1 : 0;
+    (isLarge_[i] ? largeBodies_ : smallBodies_).push_back(i);
+  }
 
   // Cell list over the small bodies: per axis, cells as long as the longest box,
   // so two boxes that meet have their centres in neighbouring cells. Cells are
@@ -250,6 +257,7 @@ void Collider::broadPhase(const Scene& scene) {
       cell = cell.cwiseMax(boxHigh_[i] - boxLow_[i]);
       lo = lo.cwiseMin(0.5 * (boxLow_[i] + boxHigh_[i]));
     }
+    cell *= 1.0 + 1e-12;  // so that rounding cannot put two touching widest boxes two cells apart
     // 21 bits per axis; a body beyond 2^21 cells shares the last cell (slower, still right).
     constexpr std::int64_t axisCells = std::int64_t{1} << 21;
     auto coordinate = [&](int i, int k) {
@@ -295,7 +303,7 @@ void Collider::broadPhase(const Scene& scene) {
     for (int j = 0; j < n; ++j) {
       // Two bodies that both move only as prescribed exert forces nobody integrates.
       if (j == L || (scene.bodies[L].isFixed(kDofAll) && scene.bodies[j].isFixed(kDofAll))) continue;
-      if (j < L && std::find(largeBodies_.begin(), largeBodies_.end(), j) != largeBodies_.end()) continue;  // seen from j
+      if (j < L && isLarge_[j]) continue;  // a large-large pair, seen from j
       if (!boxesMeet(L, j)) continue;
       const Vec3& p = scene.bodies[j].position;
       double planeDistance = -std::numeric_limits<double>::infinity();

@@ -72,6 +72,7 @@ class Collider : public Engine {
   // Cell list buffers, kept between rebuilds to avoid reallocation.
   std::vector<int> bodiesInContact_;
   std::vector<Vec3> boxLow_, boxHigh_;  // per body, at the last rebuild
+  std::vector<char> isLarge_;           // per body: tested against every body
   std::vector<double> sorted_;
   std::vector<std::vector<FeaturePair>> pairsOf_;
   std::vector<std::vector<Contact>> contactsOf_;

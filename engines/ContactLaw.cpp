@@ -10,6 +10,8 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace dsem {
 
@@ -71,6 +73,15 @@ void ContactLaw::prepare(Scene& scene) {
     const auto* integrator = scene.findEngine<NewtonIntegrator>();
     if (!integrator || !integrator->planar)
       throw std::invalid_argument("ContactLaw.planar needs a planar NewtonIntegrator (motion in x, y and about z only)");
+    // A prescribed motion out of the plane would move the levels classified here.
+    for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+      const Body& body = scene.bodies[b];
+      if (((body.fixedDofs & kDofZ) && body.prescribedVelocity.z() != 0) ||
+          ((body.fixedDofs & kDofRotX) && body.prescribedAngularVelocity.x() != 0) ||
+          ((body.fixedDofs & kDofRotY) && body.prescribedAngularVelocity.y() != 0))
+        throw std::invalid_argument("ContactLaw.planar: body " + std::to_string(b) +
+                                    " has a prescribed motion out of the plane (z velocity or spin about x or y)");
+    }
     // Levels and sides are invariant under planar motion: classify once, from
     // every body's current pose (harmless for the Collider, which refreshes
     // the bodies it reads before every use).
@@ -362,6 +373,8 @@ void ContactLaw::run(Scene& scene) {
   active_.resize(nc);
   tooDeep_.resize(nc);
   const double dt = scene.clock.dt;
+  if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
+    throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
   if (planar && (!planarCurrent_ || planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size()))
     reducePairs(scene);
   const PlanarPair* planarPairs = planar ? planarPairs_.data() : nullptr;

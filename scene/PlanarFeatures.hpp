@@ -16,7 +16,11 @@
 //   vertical edge - vertical edge             point - point
 //
 // Anything else (bodies that are not extruded, features on different levels) is
-// `General` and keeps its 3D kernel. The classification is made once per
+// `General` and keeps its 3D kernel. One difference is left on purpose: a vertex
+// inside a cap on its own level (two bodies interpenetrating through their
+// caps) is at distance zero here and does not touch, where the 3D kernel finds
+// a few ulps and counts it; side-face pairs of such bodies are deep enough to
+// stop the run by then (ContactLaw's interpenetration guard). The classification is made once per
 // contact list; the contact law's planar mode (ContactLaw::planar) uses it.
 #include "scene/Contact.hpp"
 #include "scene/PlanarDistance.hpp"
@@ -55,6 +59,7 @@ class PlanarFeatures {
   PlanarPair reduce(const WorldGeometry& g, const FeaturePair& pair) const;
   // How many bodies are extruded; the rest keep the 3D kernels.
   int extrudedBodies() const { return extrudedBodies_; }
+  std::size_t classifiedBodies() const { return bodyExtruded_.size(); }
 
  private:
   struct Range {

@@ -152,5 +152,60 @@ TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
             << scene.clock.dt << ", max touching feature pairs " << maxContacts << ", rebuilds " << collider.rebuildCount() << "\n";
 }
 
+// The broad phase's other paths: a large plate (tested against every body by its
+// box and face planes), a body thrown far beyond 2^21 cells (clamped into the
+// last cell), bodies at negative coordinates, and hulls raining onto the plate.
+TEST(Collider, LargeFarAndNegativeBodiesAreFoundLikeBruteForce) {
+  Scene scene;
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int mat = scene.addMaterial(Material{2650, 1e6, 1e6, 0.5, 0.3});
+  const double size = 0.01, r = 0.001;
+  const int plate = scene.addBody(scene.addShape(boxShape(Vec3(0.2, 0.2, 0.005), r)), mat, Vec3(-0.05, -0.05, -0.01));
+  scene.bodies[plate].fixedDofs = kDofAll;
+  auto hull = [&](const Vec3& at, const Vec3& velocity) {
+    std::vector<Vec3> pts;
+    while (pts.size() < 8) {
+      const Vec3 p(u(rng), u(rng), u(rng));
+      if (p.norm() < 1 && p.norm() > 0.6) pts.push_back((0.5 * size - r) * p);
+    }
+    const int b = scene.addBody(scene.addShape(convexHullShape(pts, r)), mat, at, Quat(u(rng), u(rng), u(rng), u(rng)).normalized());
+    scene.bodies[b].velocity = velocity;
+    scene.bodies[b].angularVelocity = 30 * Vec3(u(rng), u(rng), u(rng));
+  };
+  for (int ix = -4; ix < 4; ++ix)
+    for (int iy = -4; iy < 4; ++iy)
+      hull(Vec3(ix * 1.1 * size, iy * 1.1 * size, 0.002 + 0.004 * (u(rng) + 1)), Vec3(0.2 * u(rng), 0.2 * u(rng), -1.0 - u(rng)));
+  hull(Vec3(1e5, 0, 0), Vec3(-1, 0, 0));       // past the last cell along x
+  hull(Vec3(1e5 + 0.5 * size, 0.3 * size, 0), Vec3(-1.5, 0, 0));  // and a neighbour there, to meet it
+  scene.addEngine<ForceResetter>();
+  auto& collider = scene.addEngine<Collider>();
+  scene.addEngine<ContactLaw>();
+  scene.addEngine<NewtonIntegrator>();
+  scene.prepare();
+  std::size_t withPlate = 0, farAway = 0, compared = 0;
+  const int steps = static_cast<int>(6e-3 / scene.clock.dt), every = std::max(1, steps / 400);
+  for (int s = 0; s <= steps; ++s) {
+    scene.engines[0]->run(scene);
+    collider.run(scene);
+    if (s % every == 0) {
+      const auto expected = bruteForceContacts(scene);
+      ASSERT_EQ(colliderContacts(scene), expected) << "at step " << s;
+      for (const auto& k : expected) {
+        withPlate += std::get<0>(k) == plate;
+        farAway += std::get<0>(k) == static_cast<int>(scene.bodies.size()) - 2;
+      }
+      ++compared;
+    }
+    for (std::size_t e = 2; e < scene.engines.size(); ++e) scene.engines[e]->run(scene);
+    ++scene.clock.step;
+    scene.clock.time += scene.clock.dt;
+  }
+  std::cout << "[ figures  ] " << compared << " comparisons, touching feature pairs with the plate " << withPlate
+            << ", between the two far bodies " << farAway << ", rebuilds " << collider.rebuildCount() << "\n";
+  EXPECT_GT(withPlate, 20u);  // the hulls reached the plate
+  EXPECT_GT(farAway, 0u);     // the far pair met, beyond the last cell
+}
+
 }  // namespace
 }  // namespace dsem

@@ -41,11 +41,13 @@ CcnbdTestOptions smallDisc(int cells = 150) {
 
 // Compares the planar answer of every reduced listed pair with its 3D kernel;
 // returns how many pairs reduced.
-long compareReducedPairs(const Scene& scene, const PlanarFeatures& planar, double tolerance, long* general = nullptr) {
+long compareReducedPairs(const Scene& scene, const PlanarFeatures& planar, double tolerance, long* general = nullptr,
+                         long* perKind = nullptr) {
   const WorldGeometry& g = scene.geometry;
   long reduced = 0, kept = 0;
   for (const FeaturePair& fp : scene.contacts.pairs) {
     const PlanarPair pl = planar.reduce(g, fp);
+    if (perKind) ++perKind[static_cast<int>(pl.kind)];
     if (pl.kind == PlanarKind::General) {
       ++kept;
       continue;
@@ -87,8 +89,13 @@ TEST(PlanarFeatures, EveryPairOfAShakenDiscReducesToThe3DAnswer) {
   PlanarFeatures planar;
   planar.classify(scene);
   EXPECT_EQ(planar.extrudedBodies(), static_cast<int>(scene.bodies.size()));  // prisms and both platens
-  long general = 0;
-  const long reduced = compareReducedPairs(scene, planar, 1e-9 * r, &general);
+  long general = 0, perKind[7] = {};
+  const long reduced = compareReducedPairs(scene, planar, 1e-9 * r, &general, perKind);
+  // Every reduction occurs, so each kernel was compared.
+  for (int k = 1; k < 7; ++k) EXPECT_GT(perKind[k], 0) << "planar kind " << k;
+  std::printf("[ figures ] point-segment %ld, segment-point %ld, point-point %ld, segment-segment %ld, "
+              "point-cap %ld, cap-point %ld\n",
+              perKind[1], perKind[2], perKind[3], perKind[4], perKind[5], perKind[6]);
   long touching = 0;
   for (const FeaturePair& fp : scene.contacts.pairs)
     touching += featureClosestPoints(scene.geometry, fp.kind, fp.first, fp.second).distance < 2 * r;
@@ -142,6 +149,14 @@ TEST(PlanarFeatures, OtherShapesAndOtherLevelsKeepThe3DKernel) {
         // A vertex of the thick prism lies outside the thin prism's levels.
         EXPECT_EQ(pl.kind, PlanarKind::General);
         ++crossLevel;
+      } else if (fp.kind == FeatureKind::EdgeEdge && c.body1 == 0) {
+        // A level edge of the thick prism is outside the thin one's levels too,
+        // against its level edges and its vertical ones alike.
+        const bool level1 = g.vertex[g.edge[fp.first][0]].z() == g.vertex[g.edge[fp.first][1]].z();
+        if (level1) {
+          EXPECT_EQ(pl.kind, PlanarKind::General);
+          ++crossLevel;
+        }
       }
     }
   std::printf("[ figures ] %ld reduced, %ld kept 3D (%ld with the tilted box, %ld across levels)\n", reduced, general,
@@ -213,8 +228,8 @@ TEST(PlanarContactLaw, ALoadedRunFollowsThe3DRunAndIsThreadCountIndependent) {
   std::printf("[ figures ] after 3,000 steps: load %.9g (planar) vs %.9g N (3D), CMOD %.9g vs %.9g m\n", load[1], load[0],
               cmod[1], cmod[0]);
   EXPECT_GT(load[0], 20.0);
-  EXPECT_NEAR(load[1], load[0], 1e-4 * load[0]);
-  EXPECT_NEAR(cmod[1], cmod[0], 1e-4 * std::abs(cmod[0]));
+  EXPECT_NEAR(load[1], load[0], 2e-5 * load[0]);
+  EXPECT_NEAR(cmod[1], cmod[0], 2e-5 * std::abs(cmod[0]));
 
   // 1 and 2 threads, every parallel loop split: the same bits.
   dsem::testing::ScopedForceParallel split;
@@ -244,6 +259,16 @@ TEST(PlanarContactLaw, PlanarModeWithoutPlanarMotionIsRefused) {
     FAIL() << "prepared";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("ContactLaw.planar needs a planar NewtonIntegrator"), std::string::npos) << e.what();
+  }
+  // A platen driven out of the plane would carry its levels away.
+  Scene driven;
+  const CcnbdTest t = buildCcnbdTest(driven, o);
+  driven.bodies[t.topPlaten].prescribedVelocity.z() = 1e-3;
+  try {
+    driven.prepare();
+    FAIL() << "prepared";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("prescribed motion out of the plane"), std::string::npos) << e.what();
   }
 }
 

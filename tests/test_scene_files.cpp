@@ -247,6 +247,15 @@ TEST(SceneFiles, AnOlderContactLawVersionLoadsWithItsOwnDefaults) {
   EXPECT_FALSE(loaded->findEngine<ContactLaw>()->planar);
   EXPECT_EQ(loaded->bodies.size(), scene.bodies.size());
   EXPECT_THROW(sceneFromBytes(dropped, SceneFormat::Xml, "dropped.xml"), SceneFileError);
+  // A misspelt start tag where the new field belongs is the structure check's to refuse.
+  std::string misspelt = xml;
+  misspelt.replace(f, field.size(), "\n\t\t<plnar>1</planar>");
+  try {
+    sceneFromBytes(misspelt, SceneFormat::Xml, "misspelt.xml");
+    ADD_FAILURE() << "a misspelt field was accepted";
+  } catch (const SceneFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown field <plnar>"), std::string::npos) << e.what();
+  }
 }
 
 // ---- the command line ---------------------------------------------------------
