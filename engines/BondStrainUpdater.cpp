@@ -57,6 +57,12 @@ void BondStrainUpdater::run(Scene& scene) {
   torque1_.resize(nb);
   torque2_.resize(nb);
   const double bn = normalModulus, bt = tangentialModulus;
+  // Each body's rotation matrix once per step: a body carries several bonds,
+  // and a matrix turns a vector in half the work of a quaternion.
+  const long bodies = static_cast<long>(scene.bodies.size());
+  rotation_.resize(bodies);
+#pragma omp parallel for schedule(static) if (bodies >= parallelThresholds.bodies)
+  for (long i = 0; i < bodies; ++i) rotation_[i] = scene.bodies[i].orientation.toRotationMatrix();
 
   // Bonds are interactions like contacts: the same fork threshold applies.
 #pragma omp parallel for schedule(static) if (nb >= parallelThresholds.contacts)
@@ -65,9 +71,11 @@ void BondStrainUpdater::run(Scene& scene) {
     if (bd.broken) continue;
     const Body& b1 = scene.bodies[bd.body1];
     const Body& b2 = scene.bodies[bd.body2];
-    const Vec3 n = (b1.orientation * bd.normal1 - b2.orientation * bd.normal2).normalized();
-    const Vec3 p1 = b1.position + b1.orientation * bd.anchor1;
-    const Vec3 p2 = b2.position + b2.orientation * bd.anchor2;
+    const Eigen::Matrix3d& R1 = rotation_[bd.body1];
+    const Eigen::Matrix3d& R2 = rotation_[bd.body2];
+    const Vec3 n = (R1 * bd.normal1 - R2 * bd.normal2).normalized();
+    const Vec3 p1 = b1.position + R1 * bd.anchor1;
+    const Vec3 p2 = b2.position + R2 * bd.anchor2;
     const Vec3 D = p2 - p1;
     const double L0 = bd.length, A = bd.area;
     const double dn = D.dot(n);

@@ -43,6 +43,7 @@ class BondStrainUpdater : public Engine {
  private:
   void validate() const;
   std::vector<Vec3> force1_, torque1_, torque2_;  // per bond; force on body1
+  std::vector<Eigen::Matrix3d> rotation_;         // per body, this step
 };
 
 }  // namespace dsem

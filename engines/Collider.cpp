@@ -150,19 +150,25 @@ void Collider::classifyMirrorSides(const Scene& scene) {
   }
 }
 
-double Collider::maxDisplacementSinceRebuild(const Scene& scene) const {
+double Collider::measureMotion(const Scene& scene, std::vector<double>& turn) const {
   const long n = static_cast<long>(scene.bodies.size());
+  turn.resize(n);
   double worst = 0;
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
     // A core point at distance rho from the centre moves by at most
     // |dx| + 2 sin(theta/2) rho, and 2 sin(theta/2) = 2 |vec(q q0^-1)|.
-    const Quat rel = b.orientation * refOrientation_[i].conjugate();
-    const double d = (b.position - refPosition_[i]).norm() + 2.0 * rel.vec().norm() * scene.shapes[b.shape].coreRadius;
+    turn[i] = (b.orientation * refOrientation_[i].conjugate()).vec().norm();
+    const double d = (b.position - refPosition_[i]).norm() + 2.0 * turn[i] * scene.shapes[b.shape].coreRadius;
     worst = std::max(worst, d);
   }
   return worst;
+}
+
+double Collider::maxDisplacementSinceRebuild(const Scene& scene) const {
+  std::vector<double> turn;
+  return measureMotion(scene, turn);
 }
 
 bool Collider::needsRebuild(const Scene& scene) const {
@@ -170,8 +176,11 @@ bool Collider::needsRebuild(const Scene& scene) const {
 }
 
 void Collider::run(Scene& scene) {
-  if (needsRebuild(scene)) {
+  // One pass over the bodies gives the rebuild test and, per body, the turn the
+  // slack bounds need (computed once per body, not once per contact).
+  if (2.0 * measureMotion(scene, turn_) > skin_) {
     rebuild(scene);
+    measureMotion(scene, turn_);  // against the new reference
   } else {
     // Only bodies with listed feature pairs are read before the next rebuild.
     scene.geometry.updatePositions(scene, bodiesInContact_);
@@ -197,10 +206,8 @@ void Collider::updateSlack(Scene& scene) const {
     const Body& bi = scene.bodies[i];
     const Body& bj = scene.bodies[j];
     const Vec3 relative = (bi.position - refPosition_[i]) - (bj.position - refPosition_[j]);
-    const double turnI = (bi.orientation * refOrientation_[i].conjugate()).vec().norm();
-    const double turnJ = (bj.orientation * refOrientation_[j].conjugate()).vec().norm();
-    list.slack[c] = relative.norm() + 2.0 * turnI * scene.shapes[bi.shape].coreRadius +
-                    2.0 * turnJ * scene.shapes[bj.shape].coreRadius + margin;
+    list.slack[c] = relative.norm() + 2.0 * turn_[i] * scene.shapes[bi.shape].coreRadius +
+                    2.0 * turn_[j] * scene.shapes[bj.shape].coreRadius + margin;
   }
 }
 

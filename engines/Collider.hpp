@@ -60,6 +60,10 @@ class Collider : public Engine {
   friend struct EngineSerializer;
   void broadPhase(const Scene& scene);
   void updateSlack(Scene& scene) const;
+  // Largest core-point displacement since the rebuild; fills each body's turn
+  // |vec(q q0^-1)|.
+  double measureMotion(const Scene& scene, std::vector<double>& turn) const;
+  std::vector<double> turn_;  // per body, this step
   // The bodies of the listed contacts, sorted: those whose geometry the steps read.
   void collectBodiesInContact(const Scene& scene);
 
