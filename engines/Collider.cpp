@@ -171,10 +171,6 @@ double Collider::maxDisplacementSinceRebuild(const Scene& scene) const {
   return measureMotion(scene, turn);
 }
 
-bool Collider::needsRebuild(const Scene& scene) const {
-  return 2.0 * maxDisplacementSinceRebuild(scene) > skin_;
-}
-
 void Collider::run(Scene& scene) {
   // One pass over the bodies gives the rebuild test and, per body, the turn the
   // slack bounds need (computed once per body, not once per contact).

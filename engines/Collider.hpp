@@ -51,8 +51,6 @@ class Collider : public Engine {
   // Body pairs that passed the broad phase at the last rebuild.
   const std::vector<std::pair<int, int>>& candidates() const { return candidates_; }
   void rebuild(Scene& scene);
-  // True when some body has moved far enough that the next run() rebuilds.
-  bool needsRebuild(const Scene& scene) const;
   // Largest core-point displacement of any body since the last rebuild.
   double maxDisplacementSinceRebuild(const Scene& scene) const;
 

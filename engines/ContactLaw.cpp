@@ -66,7 +66,7 @@ void ContactLaw::prepare(Scene& scene) {
     for (int j = 0; j < materialCount_; ++j) table_[i * materialCount_ + j] = combine(scene.materials[i], scene.materials[j]);
   stiffest_.resize(table_.size());
   for (std::size_t k = 0; k < table_.size(); ++k) stiffest_[k] = stabilityStiffness(table_[k]);
-  planarCurrent_ = false;
+  planarRevision_ = kNoRevision;  // reduce at the first run
   planarPairs_.clear();
   planarPairCount_ = 0;
   if (planar) {
@@ -100,7 +100,6 @@ void ContactLaw::reducePairs(const Scene& scene) {
   }
   planarPairCount_ = reduced;
   planarRevision_ = list.revision;
-  planarCurrent_ = true;
 }
 
 int faceToFaceTouchingPairs(const Shape& s) {
@@ -281,36 +280,40 @@ struct Touching2 {
   ClosestPoints2 cp;
 };
 
+// The 3D kernel of one pair: true, with its closest points, when it touches.
+inline bool touches(const WorldGeometry& g, const FeaturePair& fp, double reach, ClosestPoints& cp) {
+  if (!featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) return false;
+  cp = featureClosestPoints(g, fp.kind, fp.first, fp.second);
+  return cp.distance < reach && cp.distance > 0;
+}
+
+// The setting of pass 2: the damping coefficient shared by the touching pairs.
+PairSetting withDamping(const PairSetting& base, int touching) {
+  PairSetting s = base;
+  s.damping = dampingCoefficient(base.b1, base.b2, base.pp, touching);
+  return s;
+}
+
 ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, double slack,
                           const PairSetting& base) {
-  static thread_local std::vector<ClosestPoints> closest;
-  static thread_local std::vector<int> touchingPair;
-  if (closest.size() < static_cast<std::size_t>(ct.pairCount)) {
-    closest.resize(ct.pairCount);
-    touchingPair.resize(ct.pairCount);
-  }
+  static thread_local std::vector<Touching3> touch;
+  if (touch.size() < static_cast<std::size_t>(ct.pairCount)) touch.resize(ct.pairCount);
   int touching = 0, count = 0;
   const double reach = base.r1 + base.r2;
   for (int k = 0; k < ct.pairCount; ++k) {
     FeaturePair& fp = pairs[k];
-    if (static_cast<double>(fp.gap) <= slack && featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) {
-      const ClosestPoints cp = featureClosestPoints(g, fp.kind, fp.first, fp.second);
-      if (cp.distance < reach && cp.distance > 0) {
-        closest[count] = cp;
-        touchingPair[count++] = k;
-        touching += fp.weight;
-        continue;
-      }
+    if (static_cast<double>(fp.gap) <= slack && touches(g, fp, reach, touch[count].cp)) {
+      touch[count++].pair = k;
+      touching += fp.weight;
+    } else {
+      releaseSpring(fp);
     }
-    releaseSpring(fp);
   }
   ContactLoads out;
   out.touching = touching;
   if (touching == 0) return out;
-  const Body& b1 = base.b1;
-  const Body& b2 = base.b2;
-  const PairSetting s{b1, b2, base.r1, base.r2, base.pp, dampingCoefficient(b1, b2, base.pp, touching), base.dt};
-  for (int i = 0; i < count; ++i) loadPair(s, closest[i], pairs[touchingPair[i]], out);
+  const PairSetting s = withDamping(base, touching);
+  for (int i = 0; i < count; ++i) loadPair(s, touch[i].cp, pairs[touch[i].pair], out);
   return out;
 }
 
@@ -326,35 +329,24 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
   const double reach = base.r1 + base.r2, reach2 = reach * reach;
   for (int k = 0; k < ct.pairCount; ++k) {
     FeaturePair& fp = pairs[k];
+    bool touched = false;
     if (static_cast<double>(fp.gap) <= slack) {
-      const PlanarPair& pl = planar[k];
-      if (pl.kind == PlanarKind::General) {
-        if (featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) {
-          const ClosestPoints c3 = featureClosestPoints(g, fp.kind, fp.first, fp.second);
-          if (c3.distance < reach && c3.distance > 0) {
-            touch3[count3++] = {k, c3};
-            touching += fp.weight;
-            continue;
-          }
-        }
-        releaseSpring(fp);
-        continue;
-      }
-      const ClosestPoints2 cp = planarClosestPoints(g, pl);
-      if (cp.squaredDistance < reach2 && cp.squaredDistance > 0) {
-        touch2[count2++] = {k, cp};
-        touching += fp.weight;
-        continue;
+      if (planar[k].kind == PlanarKind::General) {
+        touched = touches(g, fp, reach, touch3[count3].cp);
+        if (touched) touch3[count3++].pair = k;
+      } else {
+        const ClosestPoints2 cp = planarClosestPoints(g, planar[k]);
+        touched = cp.squaredDistance < reach2 && cp.squaredDistance > 0;
+        if (touched) touch2[count2++] = {k, cp};
       }
     }
-    releaseSpring(fp);
+    if (touched) touching += fp.weight;
+    else releaseSpring(fp);
   }
   ContactLoads out;
   out.touching = touching;
   if (touching == 0) return out;
-  const Body& b1 = base.b1;
-  const Body& b2 = base.b2;
-  const PairSetting s{b1, b2, base.r1, base.r2, base.pp, dampingCoefficient(b1, b2, base.pp, touching), base.dt};
+  const PairSetting s = withDamping(base, touching);
   for (int i = 0; i < count2; ++i)
     loadPlanarPair(s, touch2[i].cp, std::sqrt(touch2[i].cp.squaredDistance), pairs[touch2[i].pair], out);
   for (int i = 0; i < count3; ++i) loadPair(s, touch3[i].cp, pairs[touch3[i].pair], out);
@@ -375,7 +367,7 @@ void ContactLaw::run(Scene& scene) {
   const double dt = scene.clock.dt;
   if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
     throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
-  if (planar && (!planarCurrent_ || planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size()))
+  if (planar && (planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size()))
     reducePairs(scene);
   const PlanarPair* planarPairs = planar ? planarPairs_.data() : nullptr;
 

@@ -83,8 +83,8 @@ class ContactLaw : public Engine {
   long activePairs_ = 0;
   PlanarFeatures planarFeatures_;
   std::vector<PlanarPair> planarPairs_;  // per listed feature pair
-  std::uint64_t planarRevision_ = 0;
-  bool planarCurrent_ = false;
+  static constexpr std::uint64_t kNoRevision = ~std::uint64_t{0};
+  std::uint64_t planarRevision_ = kNoRevision;  // the contact list revision planarPairs_ reduces
   long planarPairCount_ = 0;
   void reducePairs(const Scene& scene);
 };

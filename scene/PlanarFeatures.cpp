@@ -12,7 +12,6 @@ void PlanarFeatures::classify(const Scene& scene) {
   const int n = static_cast<int>(g.bodyCount());
   bodyExtruded_.assign(n, 0);
   tolerance_.assign(n, 0.0);
-  vertexZ_.assign(g.vertex.size(), 0.0);
   edgeZ_.assign(g.edge.size(), {0, 0});
   edgeVertical_.assign(g.edge.size(), 0);
   faceZ_.assign(g.normal.size(), {0, 0});
@@ -30,10 +29,7 @@ void PlanarFeatures::classify(const Scene& scene) {
     }
     bool extruded = zHigh - zLow > tol;
     auto onLevel = [&](double z) { return std::abs(z - zHigh) <= tol || std::abs(z - zLow) <= tol; };
-    for (int v = g.vertexBegin[b]; v < g.vertexBegin[b + 1] && extruded; ++v) {
-      extruded = onLevel(g.vertex[v].z());
-      vertexZ_[v] = g.vertex[v].z();
-    }
+    for (int v = g.vertexBegin[b]; v < g.vertexBegin[b + 1] && extruded; ++v) extruded = onLevel(g.vertex[v].z());
     for (int e = g.edgeBegin[b]; e < g.edgeBegin[b + 1] && extruded; ++e) {
       const Vec3& p = g.vertex[g.edge[e][0]];
       const Vec3& q = g.vertex[g.edge[e][1]];
@@ -102,14 +98,14 @@ PlanarPair PlanarFeatures::reduce(const WorldGeometry& g, const FeaturePair& pai
   switch (pair.kind) {
     case FeatureKind::VertexFace: {
       const int v = pair.first, f = pair.second;
-      if (!within(vertexZ_[v], faceZ_[f])) break;
+      if (!within(g.vertex[v].z(), faceZ_[f])) break;
       if (isCap(f)) set(PlanarKind::PointCap, v, f);
       else set(PlanarKind::PointSegment, v, sideCorners_[f][0], sideCorners_[f][1]);
       break;
     }
     case FeatureKind::FaceVertex: {
       const int f = pair.first, v = pair.second;
-      if (!within(vertexZ_[v], faceZ_[f])) break;
+      if (!within(g.vertex[v].z(), faceZ_[f])) break;
       if (isCap(f)) set(PlanarKind::CapPoint, f, v);
       else set(PlanarKind::SegmentPoint, sideCorners_[f][0], sideCorners_[f][1], v);
       break;

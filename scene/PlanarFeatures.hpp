@@ -66,7 +66,6 @@ class PlanarFeatures {
     double low, high;
   };
   std::vector<char> bodyExtruded_;
-  std::vector<double> vertexZ_;                 // per vertex: its level
   std::vector<Range> edgeZ_;                    // per edge: z range
   std::vector<char> edgeVertical_;              // per edge
   std::vector<Range> faceZ_;                    // per face: z range
