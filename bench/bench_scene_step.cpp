@@ -118,6 +118,10 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < scene->engines.size(); ++k)
       std::printf("    %-18s %6.1f %%  %8.1f us/step\n", scene->engines[k]->name().c_str(), 100 * perEngine[k] / wall,
                   1e6 * perEngine[k] / steps);
+    if (const auto* law = scene->findEngine<dsem::ContactLaw>())
+      std::printf("  contact law at the last step: %ld feature pairs touching, %ld past the Verlet test left out as quiet "
+                  "(measured apart, their bodies not moved enough since)\n",
+                  law->activePairs(), law->quietPairs());
     if (r == 0) printFunnel(*scene);
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); law && law->planar)
       std::printf("  planar kernels: %ld of %zu listed pairs measured in the plane\n", law->planarPairs(),

@@ -67,6 +67,7 @@ void ContactLaw::prepare(Scene& scene) {
   stiffest_.resize(table_.size());
   for (std::size_t k = 0; k < table_.size(); ++k) stiffest_[k] = stabilityStiffness(table_[k]);
   planarRevision_ = kNoRevision;  // reduce at the first run
+  travelRevision_ = kNoRevision;  // nothing is known quiet yet
   planarPairs_.clear();
   planarPairCount_ = 0;
   if (planar) {
@@ -280,11 +281,51 @@ struct Touching2 {
   ClosestPoints2 cp;
 };
 
+// A float at or below x, so that a threshold rounds towards "measure sooner".
+inline float floatAtOrBelow(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, -INFINITY);
+  return f;
+}
+
+// The quiet pairs of one contact (ContactLaw.hpp): `until` is null when the
+// Collider does not skip distant pairs, and then every pair is measured.
+struct QuietPairs {
+  float* until = nullptr;  // per pair of the contact
+  double travel = 0;       // the contact's summed relative motion
+  double margin = 0;       // covers the rounding of the distance kernels
+  int skipped = 0;
+  bool skip(int k) {
+    if (!until || !(travel < static_cast<double>(until[k]))) return false;
+    ++skipped;
+    return true;
+  }
+  // Pair k was measured `distance` apart (beyond reach): it cannot touch before
+  // the contact's travel has grown by distance - reach.
+  void apart(int k, double distance, double reach) {
+    if (until && distance >= reach) until[k] = floatAtOrBelow(travel + (distance - reach) - margin);
+  }
+};
+
 // The 3D kernel of one pair: true, with its closest points, when it touches.
-inline bool touches(const WorldGeometry& g, const FeaturePair& fp, double reach, ClosestPoints& cp) {
+// Only vertex-face pairs set a quiet threshold: an edge-edge distance of
+// nearly parallel edges can be too long by more than rounding (see
+// segmentSegmentLowerBound2), and the threshold must never be.
+inline bool touches(const WorldGeometry& g, const FeaturePair& fp, int k, double reach, ClosestPoints& cp, QuietPairs& quiet) {
   if (!featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) return false;
   cp = featureClosestPoints(g, fp.kind, fp.first, fp.second);
-  return cp.distance < reach && cp.distance > 0;
+  if (cp.distance < reach && cp.distance > 0) return true;
+  if (fp.kind != FeatureKind::EdgeEdge) quiet.apart(k, cp.distance, reach);
+  return false;
+}
+
+// The distance a planar pair found apart may be trusted to, for its quiet
+// threshold: the kernel's own for a point against anything (accurate to
+// rounding), the lower bound for two segments.
+inline double quietDistance(const WorldGeometry& g, const PlanarPair& pl, const ClosestPoints2& cp) {
+  if (pl.kind != PlanarKind::SegmentSegment) return std::sqrt(cp.squaredDistance);
+  auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
+  return segmentSegmentLowerBound2(xy(pl.v[0]), xy(pl.v[1]), xy(pl.v[2]), xy(pl.v[3]));
 }
 
 // The setting of pass 2: the damping coefficient shared by the touching pairs.
@@ -295,14 +336,14 @@ PairSetting withDamping(const PairSetting& base, int touching) {
 }
 
 ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, double slack,
-                          const PairSetting& base) {
+                          const PairSetting& base, QuietPairs& quiet) {
   static thread_local std::vector<Touching3> touch;
   if (touch.size() < static_cast<std::size_t>(ct.pairCount)) touch.resize(ct.pairCount);
   int touching = 0, count = 0;
   const double reach = base.r1 + base.r2;
   for (int k = 0; k < ct.pairCount; ++k) {
     FeaturePair& fp = pairs[k];
-    if (static_cast<double>(fp.gap) <= slack && touches(g, fp, reach, touch[count].cp)) {
+    if (static_cast<double>(fp.gap) <= slack && !quiet.skip(k) && touches(g, fp, k, reach, touch[count].cp, quiet)) {
       touch[count++].pair = k;
       touching += fp.weight;
     } else {
@@ -318,7 +359,7 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
 }
 
 ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, const PlanarPair* planar,
-                                double slack, const PairSetting& base) {
+                                double slack, const PairSetting& base, QuietPairs& quiet) {
   static thread_local std::vector<Touching2> touch2;
   static thread_local std::vector<Touching3> touch3;
   if (touch2.size() < static_cast<std::size_t>(ct.pairCount)) {
@@ -330,14 +371,15 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
   for (int k = 0; k < ct.pairCount; ++k) {
     FeaturePair& fp = pairs[k];
     bool touched = false;
-    if (static_cast<double>(fp.gap) <= slack) {
+    if (static_cast<double>(fp.gap) <= slack && !quiet.skip(k)) {
       if (planar[k].kind == PlanarKind::General) {
-        touched = touches(g, fp, reach, touch3[count3].cp);
+        touched = touches(g, fp, k, reach, touch3[count3].cp, quiet);
         if (touched) touch3[count3++].pair = k;
       } else {
         const ClosestPoints2 cp = planarClosestPoints(g, planar[k]);
         touched = cp.squaredDistance < reach2 && cp.squaredDistance > 0;
         if (touched) touch2[count2++] = {k, cp};
+        else if (cp.squaredDistance >= reach2) quiet.apart(k, quietDistance(g, planar[k], cp), reach);
       }
     }
     if (touched) touching += fp.weight;
@@ -354,6 +396,38 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
 }
 
 }  // namespace
+
+void ContactLaw::updateTravel(const Scene& scene) {
+  const ContactList& list = scene.contacts;
+  const long n = static_cast<long>(scene.bodies.size());
+  if (travelRevision_ != list.revision || travel_.size() != list.contacts.size() ||
+      quietUntil_.size() != list.pairs.size() || lastPosition_.size() != static_cast<std::size_t>(n)) {
+    // A new list: nothing is known quiet, travel counts from here.
+    travel_.assign(list.contacts.size(), 0.0);
+    quietUntil_.assign(list.pairs.size(), 0.0f);
+    quietCount_.assign(list.contacts.size(), 0);
+    lastPosition_.resize(n);
+    lastOrientation_.resize(n);
+    stepMove_.assign(n, Vec3::Zero());
+    stepTurn_.assign(n, 0.0);
+    for (long i = 0; i < n; ++i) {
+      lastPosition_[i] = scene.bodies[i].position;
+      lastOrientation_[i] = scene.bodies[i].orientation;
+    }
+    travelRevision_ = list.revision;
+    return;
+  }
+  // The Collider's bound on a core point's motion, from pose to pose:
+  // |dx| + 2 |vec(q q_last^-1)| rho (the chord of the turn at the core radius).
+#pragma omp parallel for schedule(static) if (n >= parallelThresholds.bodies)
+  for (long i = 0; i < n; ++i) {
+    const Body& b = scene.bodies[i];
+    stepMove_[i] = b.position - lastPosition_[i];
+    stepTurn_[i] = 2.0 * (b.orientation * lastOrientation_[i].conjugate()).vec().norm() * scene.shapes[b.shape].coreRadius;
+    lastPosition_[i] = b.position;
+    lastOrientation_[i] = b.orientation;
+  }
+}
 
 void ContactLaw::run(Scene& scene) {
   const WorldGeometry& g = scene.geometry;
@@ -372,6 +446,8 @@ void ContactLaw::run(Scene& scene) {
   const PlanarPair* planarPairs = planar ? planarPairs_.data() : nullptr;
 
   const bool haveSlack = list.slack.size() == list.contacts.size();  // else evaluate every pair
+  if (haveSlack) updateTravel(scene);
+  else travelRevision_ = kNoRevision;
 #pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
@@ -381,9 +457,17 @@ void ContactLaw::run(Scene& scene) {
                            table_[b1.material * materialCount_ + b2.material], 0.0, dt};
     FeaturePair* pairs = list.pairs.data() + ct.firstPair;
     const double slack = haveSlack ? list.slack[c] : INFINITY;
+    QuietPairs quiet;
+    if (haveSlack) {
+      travel_[c] += (stepMove_[ct.body1] - stepMove_[ct.body2]).norm() + stepTurn_[ct.body1] + stepTurn_[ct.body2];
+      quiet.until = quietUntil_.data() + ct.firstPair;
+      quiet.travel = travel_[c];
+      quiet.margin = 1e-9 * (base.r1 + base.r2);
+    }
     const ContactLoads loads = planarPairs
-                                   ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base)
-                                   : contactLoads(g, ct, pairs, slack, base);
+                                   ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base, quiet)
+                                   : contactLoads(g, ct, pairs, slack, base, quiet);
+    if (haveSlack) quietCount_[c] = quiet.skipped;
     force2_[c] = loads.force2;
     torque1_[c] = loads.torque1;
     torque2_[c] = loads.torque2;
@@ -392,7 +476,7 @@ void ContactLaw::run(Scene& scene) {
   }
 
   // Fixed-order reduction.
-  long active = 0;
+  long active = 0, quietPairs = 0;
   long deepContact = -1;
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
@@ -405,8 +489,10 @@ void ContactLaw::run(Scene& scene) {
     scene.torque[ct.body1] += torque1_[c];
     scene.torque[ct.body2] += torque2_[c];
     active += active_[c];
+    if (haveSlack) quietPairs += quietCount_[c];
   }
   activePairs_ = active;
+  quietPairs_ = quietPairs;
   if (deepContact >= 0) {
     const Contact& ct = list.contacts[deepContact];
     std::ostringstream msg;

@@ -26,6 +26,15 @@
 // springs, the same forces up to rounding, at a fraction of the arithmetic.
 // prepare() refuses it without a planar NewtonIntegrator.
 //
+// Pairs found apart are skipped until they could touch: after a pair is measured
+// at distance d > r1 + r2, it cannot touch before its two bodies have moved by
+// d - r1 - r2 relative to each other, and the law sums that motion per contact
+// from step to step (`travel`). This is what spares the faces of opened bonds,
+// listed at zero gap and a fraction of a micrometre apart once pulled open,
+// which the Collider's rebuild-time gap cannot skip. It only leaves out pairs
+// whose result would be "apart", so the forces are bit-identical with and
+// without it; it follows Collider::skipDistantPairs (off: every pair is measured).
+//
 // Forces are computed per contact in parallel into per-contact slots, then added
 // to the bodies in contact order by one thread: the sum, and so the trajectory,
 // is bit-identical for any number of threads.
@@ -72,6 +81,9 @@ class ContactLaw : public Engine {
   long planarPairs() const { return planarPairCount_; }
   // Feature pairs in contact (delta > 0) at the last run.
   long activePairs() const { return activePairs_; }
+  // Listed feature pairs left out at the last run because they were measured
+  // apart and their bodies have not moved enough since (see above).
+  long quietPairs() const { return quietPairs_; }
 
  private:
   std::vector<PairParameters> table_;  // materials x materials
@@ -81,11 +93,24 @@ class ContactLaw : public Engine {
   std::vector<int> active_;                       // per contact
   std::vector<double> tooDeep_;                   // per contact: overlap ratio when too deep, else 0
   long activePairs_ = 0;
+  long quietPairs_ = 0;
+  // Quiet-pair bookkeeping: the poses at the last run, the bound on relative
+  // motion summed per contact since the contact list was built, and per pair the
+  // travel below which it cannot touch (0: measure it).
+  std::vector<Vec3> lastPosition_;
+  std::vector<Quat> lastOrientation_;
+  std::vector<Vec3> stepMove_;     // per body: translation since the last run
+  std::vector<double> stepTurn_;   // per body: bound on a core point's turn since the last run
+  std::vector<double> travel_;     // per contact
+  std::vector<float> quietUntil_;  // per listed pair
+  std::vector<int> quietCount_;    // per contact, at the last run
   PlanarFeatures planarFeatures_;
   std::vector<PlanarPair> planarPairs_;  // per listed feature pair
   static constexpr std::uint64_t kNoRevision = ~std::uint64_t{0};
   std::uint64_t planarRevision_ = kNoRevision;  // the contact list revision planarPairs_ reduces
   long planarPairCount_ = 0;
+  std::uint64_t travelRevision_ = kNoRevision;  // the contact list revision travel_ belongs to
+  void updateTravel(const Scene& scene);
   void reducePairs(const Scene& scene);
 };
 

@@ -73,6 +73,24 @@ inline ClosestPoints2 segmentSegment2(const Vec2& p0, const Vec2& p1, const Vec2
   return r;
 }
 
+// A lower bound on the distance of two segments that is accurate to rounding,
+// where segmentSegment2 of nearly parallel segments is not: its closest points
+// come from a near-cancelling division, and a distance from them can be too
+// long by about the angle times the segment length (1e-10 m for a prism's edge
+// at 1e-7 rad). The bound: the distance of one segment from the other's line
+// when it lies wholly on one side of that line, the larger of the two ways
+// round (0 when each crosses the other's line).
+inline double segmentSegmentLowerBound2(const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1) {
+  auto offLine = [](const Vec2& a, const Vec2& b, const Vec2& x, const Vec2& y) {
+    const Vec2 d = b - a;
+    const double length = d.norm();
+    if (!(length > 0)) return 0.0;
+    const double hx = cross2(d, x - a) / length, hy = cross2(d, y - a) / length;
+    return (hx > 0 && hy > 0) || (hx < 0 && hy < 0) ? std::min(std::abs(hx), std::abs(hy)) : 0.0;
+  };
+  return std::max(offLine(p0, p1, q0, q1), offLine(q0, q1, p0, p1));
+}
+
 // A point against the boundary of a level face (vertexFace of scene/Distance.hpp
 // when the point lies in the face's plane). `orientation` is the sign of the face
 // normal's z: +1 when the corners run counter-clockwise seen from +z. A point

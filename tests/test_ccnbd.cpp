@@ -136,7 +136,8 @@ TEST(CcnbdTest, PlanarMirrorHalvesThePairsAndKeepsTheDeformation) {
   EXPECT_GT(static_cast<double>(pairs[1]), 0.44 * static_cast<double>(pairs[0]));
 }
 
-// Skipping pairs whose rebuild gap exceeds their bodies' relative motion is exact:
+// Skipping pairs whose rebuild gap exceeds their bodies' relative motion, and
+// pairs measured apart until their bodies have moved that far, is exact:
 // bit-identical states, with and without mirror listing, 1 and 2 threads.
 TEST(CcnbdTest, SkippingDistantPairsIsBitIdentical) {
   for (int threads : {1, 2}) {
@@ -161,6 +162,11 @@ TEST(CcnbdTest, SkippingDistantPairsIsBitIdentical) {
           for (int k = 0; k < list.contacts[c].pairCount; ++k)
             skipped += list.pairs[list.contacts[c].firstPair + k].gap > list.slack[c];
         EXPECT_GT(skipped, static_cast<long>(list.pairs.size() / 10)) << skipped << " of " << list.pairs.size();
+        // And pairs found apart wait out their bodies' motion (ContactLaw's quiet pairs).
+        const long quiet = scene.findEngine<ContactLaw>()->quietPairs();
+        std::printf("[ figures ] %d thread(s): %ld of %zu listed pairs past the Verlet test left out as quiet\n", threads,
+                    quiet, list.pairs.size());
+        EXPECT_GT(quiet, static_cast<long>(list.pairs.size() / 50));
       }
     }
     ASSERT_EQ(with.size(), without.size());
