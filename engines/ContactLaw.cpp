@@ -70,6 +70,7 @@ void ContactLaw::prepare(Scene& scene) {
   travelRevision_ = kNoRevision;  // nothing is known quiet yet
   planarPairs_.clear();
   planarPairCount_ = 0;
+  twinPairCount_ = 0;
   if (planar) {
     const auto* integrator = scene.findEngine<NewtonIntegrator>();
     if (!integrator || !integrator->planar)
@@ -97,9 +98,15 @@ void ContactLaw::reducePairs(const Scene& scene) {
   long reduced = 0;
   for (std::size_t k = 0; k < list.pairs.size(); ++k) {
     planarPairs_[k] = planarFeatures_.reduce(scene.geometry, list.pairs[k]);
+    planarPairs_[k].weight = list.pairs[k].weight;
     reduced += planarPairs_[k].kind != PlanarKind::General ? 1 : 0;
   }
+  long twins = 0;
+  if (mergeTwins)
+    for (const Contact& c : list.contacts)
+      twins += planarFeatures_.mergeTwins(list.pairs.data() + c.firstPair, planarPairs_.data() + c.firstPair, c.pairCount);
   planarPairCount_ = reduced;
+  twinPairCount_ = twins;
   planarRevision_ = list.revision;
 }
 
@@ -232,7 +239,7 @@ struct PairSetting {
 // The same for a pair measured in the plane (planar mode: velocities in x, y,
 // spins about z): loadPair with the z components, all zero, left out.
 [[gnu::always_inline]] inline void loadPlanarPair(const PairSetting& s, const ClosestPoints2& cp, double distance, FeaturePair& fp,
-                           ContactLoads& out) {
+                           int weight, ContactLoads& out) {
   const double delta = s.r1 + s.r2 - distance;
   if (distance < 0.5 * std::min(s.r1, s.r2)) out.deepest = std::max(out.deepest, delta / (s.r1 + s.r2));
   const Vec2 n = (cp.onSecond - cp.onFirst) / distance;
@@ -251,7 +258,7 @@ struct PairSetting {
   if (shearForce > cap) shear *= cap / shearForce;
   fp.shear = Vec3(shear.x(), shear.y(), 0.0);
   const double fn = std::max(0.0, elastic - s.damping * vn);
-  const Vec2 f = static_cast<double>(fp.weight) * (fn * n - s.pp.kt * shear);  // on body2, with its mirror
+  const Vec2 f = static_cast<double>(weight) * (fn * n - s.pp.kt * shear);  // on body2, with its mirror and twins
   out.force2.x() += f.x();
   out.force2.y() += f.y();
   out.torque1.z() -= cross2(arm1, f);
@@ -362,14 +369,20 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
                                 double slack, const PairSetting& base, QuietPairs& quiet) {
   static thread_local std::vector<Touching2> touch2;
   static thread_local std::vector<Touching3> touch3;
+  static thread_local std::vector<int> twins;
   if (touch2.size() < static_cast<std::size_t>(ct.pairCount)) {
     touch2.resize(ct.pairCount);
     touch3.resize(ct.pairCount);
+    twins.resize(ct.pairCount);
   }
-  int touching = 0, count2 = 0, count3 = 0;
+  int touching = 0, count2 = 0, count3 = 0, twinCount = 0;
   const double reach = base.r1 + base.r2, reach2 = reach * reach;
   for (int k = 0; k < ct.pairCount; ++k) {
     FeaturePair& fp = pairs[k];
+    if (planar[k].kind == PlanarKind::Twin) {  // takes its first twin's spring below
+      twins[twinCount++] = k;
+      continue;
+    }
     bool touched = false;
     if (static_cast<double>(fp.gap) <= slack && !quiet.skip(k)) {
       if (planar[k].kind == PlanarKind::General) {
@@ -382,16 +395,24 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
         else if (cp.squaredDistance >= reach2) quiet.apart(k, quietDistance(g, planar[k], cp), reach);
       }
     }
-    if (touched) touching += fp.weight;
+    if (touched) touching += planar[k].weight;
     else releaseSpring(fp);
   }
   ContactLoads out;
   out.touching = touching;
-  if (touching == 0) return out;
-  const PairSetting s = withDamping(base, touching);
-  for (int i = 0; i < count2; ++i)
-    loadPlanarPair(s, touch2[i].cp, std::sqrt(touch2[i].cp.squaredDistance), pairs[touch2[i].pair], out);
-  for (int i = 0; i < count3; ++i) loadPair(s, touch3[i].cp, pairs[touch3[i].pair], out);
+  if (touching > 0) {
+    const PairSetting s = withDamping(base, touching);
+    for (int i = 0; i < count2; ++i) {
+      const int k = touch2[i].pair;
+      loadPlanarPair(s, touch2[i].cp, std::sqrt(touch2[i].cp.squaredDistance), pairs[k], planar[k].weight, out);
+    }
+    for (int i = 0; i < count3; ++i) loadPair(s, touch3[i].cp, pairs[touch3[i].pair], out);
+  }
+  for (int i = 0; i < twinCount; ++i) {
+    FeaturePair& twin = pairs[twins[i]];
+    const Vec3& spring = pairs[planar[twins[i]].v[0]].shear;
+    if (twin.shear != spring) twin.shear = spring;  // as releaseSpring: leave clean lines clean
+  }
   return out;
 }
 

@@ -77,8 +77,13 @@ class ContactLaw : public Engine {
   // Smallest floor of the time-step stiffness bound, in springs (see stiffnessBound).
   int minimumPairsPerBody = 4;
   bool planar = false;
+  // Planar mode: measure and load twin pairs once (PlanarFeatures.hpp). Off
+  // only to compare against (a test, a benchmark); not saved.
+  bool mergeTwins = true;
   // Listed feature pairs measured in the plane at the last run (planar mode).
   long planarPairs() const { return planarPairCount_; }
+  // Of those, how many are twins of an earlier pair of their contact.
+  long twinPairs() const { return twinPairCount_; }
   // Feature pairs in contact (delta > 0) at the last run.
   long activePairs() const { return activePairs_; }
   // Listed feature pairs left out at the last run because they were measured
@@ -109,6 +114,7 @@ class ContactLaw : public Engine {
   static constexpr std::uint64_t kNoRevision = ~std::uint64_t{0};
   std::uint64_t planarRevision_ = kNoRevision;  // the contact list revision planarPairs_ reduces
   long planarPairCount_ = 0;
+  long twinPairCount_ = 0;
   std::uint64_t travelRevision_ = kNoRevision;  // the contact list revision travel_ belongs to
   void updateTravel(const Scene& scene);
   void reducePairs(const Scene& scene);

@@ -16,6 +16,8 @@ void PlanarFeatures::classify(const Scene& scene) {
   edgeVertical_.assign(g.edge.size(), 0);
   faceZ_.assign(g.normal.size(), {0, 0});
   sideCorners_.assign(g.normal.size(), {0, 0});
+  column_.resize(g.vertex.size());
+  for (std::size_t v = 0; v < column_.size(); ++v) column_[v] = static_cast<int>(v);
   extrudedBodies_ = 0;
   for (int b = 0; b < n; ++b) {
     // The same tolerance as the Collider's mirror check: far below any feature
@@ -75,8 +77,51 @@ void PlanarFeatures::classify(const Scene& scene) {
       sideCorners_[f] = {top[0], top[1]};
     }
     bodyExtruded_[b] = extruded ? 1 : 0;
+    if (extruded)
+      for (int e = g.edgeBegin[b]; e < g.edgeBegin[b + 1]; ++e)
+        if (edgeVertical_[e]) column_[g.edge[e][0]] = column_[g.edge[e][1]] = std::min(g.edge[e][0], g.edge[e][1]);
     extrudedBodies_ += extruded ? 1 : 0;
   }
+}
+
+int PlanarFeatures::mergeTwins(const FeaturePair* pairs, PlanarPair* reduced, int count) const {
+  // The problem a reduced pair poses, by columns, segments with their ends in
+  // order; caps and General pairs are left alone.
+  struct Key {
+    PlanarKind kind;
+    int c[4];
+    bool operator==(const Key&) const = default;
+  };
+  auto keyOf = [&](const PlanarPair& p, Key& k) {
+    auto col = [&](int v) { return column_[v]; };
+    auto segment = [&](int* out, int a, int b) {
+      out[0] = std::min(col(a), col(b));
+      out[1] = std::max(col(a), col(b));
+    };
+    k = {p.kind, {0, 0, 0, 0}};
+    switch (p.kind) {
+      case PlanarKind::PointSegment: k.c[0] = col(p.v[0]); segment(k.c + 1, p.v[1], p.v[2]); return true;
+      case PlanarKind::SegmentPoint: segment(k.c, p.v[0], p.v[1]); k.c[2] = col(p.v[2]); return true;
+      case PlanarKind::PointPoint: k.c[0] = col(p.v[0]), k.c[1] = col(p.v[1]); return true;
+      case PlanarKind::SegmentSegment: segment(k.c, p.v[0], p.v[1]); segment(k.c + 2, p.v[2], p.v[3]); return true;
+      default: return false;
+    }
+  };
+  for (int k = 0; k < count; ++k) reduced[k].weight = pairs[k].weight;
+  int twins = 0;
+  Key a, b;
+  for (int k = 1; k < count; ++k) {
+    if (!keyOf(reduced[k], a)) continue;
+    for (int j = 0; j < k; ++j) {
+      if (reduced[j].kind == PlanarKind::Twin || !keyOf(reduced[j], b) || !(a == b)) continue;
+      if (reduced[j].weight + reduced[k].weight > 255) continue;
+      reduced[j].weight = static_cast<std::uint8_t>(reduced[j].weight + reduced[k].weight);
+      reduced[k] = PlanarPair{PlanarKind::Twin, 0, {j, 0, 0, 0}};
+      ++twins;
+      break;
+    }
+  }
+  return twins;
 }
 
 PlanarPair PlanarFeatures::reduce(const WorldGeometry& g, const FeaturePair& pair) const {

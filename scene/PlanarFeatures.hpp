@@ -43,10 +43,17 @@ enum class PlanarKind : std::uint8_t {
   SegmentSegment,  // v[0]-v[1] of body1, v[2]-v[3] of body2
   PointCap,        // vertex v[0] of body1, the boundary of level face v[1] of body2
   CapPoint,        // the boundary of level face v[0] of body1, vertex v[1] of body2
+  Twin,            // the same problem in the plane as pair v[0] of its contact (see below)
 };
 
+// Twins: a vertex against a side face and the vertical edge through that vertex
+// against a level edge of the side are one problem in the plane, a point of the
+// same column against the same segment, so the same closest points, force and
+// spring. The contact law measures and loads the first of such a set once, with
+// the weight of all, and gives the others its spring (PlanarFeatures::mergeTwins).
 struct PlanarPair {
   PlanarKind kind = PlanarKind::General;
+  std::uint8_t weight = 1;  // the feature pairs this one stands for, twins and mirror images included
   int v[4] = {0, 0, 0, 0};  // global vertex indices (a face index where said above)
 };
 
@@ -57,6 +64,11 @@ class PlanarFeatures {
   void classify(const Scene& scene);
   // The reduction of one listed feature pair (General when there is none).
   PlanarPair reduce(const WorldGeometry& g, const FeaturePair& pair) const;
+  // Marks the twins among the reduced pairs of one contact (`pairs` and
+  // `reduced` of equal length): the first of a set keeps its kind and takes the
+  // weight of all, the others become Twin with v[0] its index in the contact.
+  // Returns how many became twins.
+  int mergeTwins(const FeaturePair* pairs, PlanarPair* reduced, int count) const;
   // How many bodies are extruded; the rest keep the 3D kernels.
   int extrudedBodies() const { return extrudedBodies_; }
   std::size_t classifiedBodies() const { return bodyExtruded_.size(); }
@@ -71,6 +83,7 @@ class PlanarFeatures {
   std::vector<Range> faceZ_;                    // per face: z range
   std::vector<std::array<int, 2>> sideCorners_; // per side face: its two top corners, in face order
   std::vector<double> tolerance_;               // per body
+  std::vector<int> column_;                     // per vertex: the lower vertex index of its vertical edge, else itself
   int extrudedBodies_ = 0;
 };
 

@@ -181,34 +181,46 @@ TEST(PlanarContactLaw, ForcesOnASqueezedDiscEqualThe3DKernels) {
   buildCcnbdTest(loaded, o);
   loaded.run(1500);
   const std::string bytes = sceneToBytes(loaded, SceneFormat::Binary);
-  std::vector<Vec3> force[2], torque[2];
-  long active[2] = {0, 0};
-  for (int planar : {0, 1}) {
+  // 0: the 3D kernels; 1: planar, each pair measured; 2: planar, twins merged.
+  std::vector<Vec3> force[3], torque[3];
+  long active[3] = {0, 0, 0};
+  for (int mode : {0, 1, 2}) {
     auto scene = sceneFromBytes(bytes, SceneFormat::Binary, "loaded");
-    scene->findEngine<ContactLaw>()->planar = planar == 1;
+    ContactLaw& law = *scene->findEngine<ContactLaw>();
+    law.planar = mode > 0;
+    law.mergeTwins = mode == 2;
     scene->prepare();
     contactForcesOnly(*scene);
-    force[planar] = scene->force;
-    torque[planar] = scene->torque;
-    active[planar] = scene->findEngine<ContactLaw>()->activePairs();
-    if (planar) {
-      EXPECT_EQ(scene->findEngine<ContactLaw>()->planarPairs(), static_cast<long>(scene->contacts.pairs.size()));
+    force[mode] = scene->force;
+    torque[mode] = scene->torque;
+    active[mode] = law.activePairs();
+    if (mode > 0) {
+      EXPECT_EQ(law.planarPairs(), static_cast<long>(scene->contacts.pairs.size()));
+    }
+    if (mode == 2) {
+      EXPECT_GT(law.twinPairs(), static_cast<long>(scene->contacts.pairs.size() / 20));
     }
   }
-  double scaleF = 0, scaleT = 0, worstF = 0, worstT = 0;
+  double scaleF = 0, scaleT = 0;
   for (std::size_t i = 0; i < force[0].size(); ++i) {
     scaleF = std::max(scaleF, force[0][i].head<2>().norm());
     scaleT = std::max(scaleT, std::abs(torque[0][i].z()));
-    worstF = std::max(worstF, (force[1][i] - force[0][i]).head<2>().norm());
-    worstT = std::max(worstT, std::abs(torque[1][i].z() - torque[0][i].z()));
   }
-  std::printf("[ figures ] %ld vs %ld touching pairs; largest in-plane force %.4g N, worst difference %.3g of it; "
-              "torque about z %.3g of the largest\n",
-              active[1], active[0], scaleF, worstF / scaleF, worstT / scaleT);
   EXPECT_GT(scaleF, 1.0);  // really squeezed
-  EXPECT_EQ(active[1], active[0]);
-  EXPECT_LT(worstF, 1e-9 * scaleF);
-  EXPECT_LT(worstT, 1e-9 * scaleT);
+  for (int mode : {1, 2}) {
+    double worstF = 0, worstT = 0;
+    for (std::size_t i = 0; i < force[0].size(); ++i) {
+      worstF = std::max(worstF, (force[mode][i] - force[0][i]).head<2>().norm());
+      worstT = std::max(worstT, std::abs(torque[mode][i].z() - torque[0][i].z()));
+    }
+    std::printf("[ figures ] %s: %ld vs %ld touching pairs; largest in-plane force %.4g N, worst difference %.3g of it; "
+                "torque about z %.3g of the largest\n",
+                mode == 1 ? "planar" : "planar, twins merged", active[mode], active[0], scaleF, worstF / scaleF,
+                worstT / scaleT);
+    EXPECT_EQ(active[mode], active[0]);
+    EXPECT_LT(worstF, 1e-9 * scaleF);
+    EXPECT_LT(worstT, 1e-9 * scaleT);
+  }
 }
 
 TEST(PlanarContactLaw, ALoadedRunFollowsThe3DRunAndIsThreadCountIndependent) {
@@ -246,6 +258,115 @@ TEST(PlanarContactLaw, ALoadedRunFollowsThe3DRunAndIsThreadCountIndependent) {
   }
   ASSERT_EQ(state[0].size(), state[1].size());
   EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
+}
+
+// Twins (PlanarFeatures::mergeTwins): pairs merged into an earlier pair of their
+// contact pose that pair's problem in the plane, and measuring and loading them
+// once with the weight of all gives the run of measuring each.
+TEST(PlanarFeatures, TwinsAreTheSameProblemInThePlane) {
+  Scene scene;
+  CcnbdTestOptions o = smallDisc();
+  const CcnbdTest t = buildCcnbdTest(scene, o);
+  scene.prepare();
+  const double r = o.specimen.sweepRadius;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int b : t.specimen.particleBodies) {  // out of the lattice, as above
+    Body& body = scene.bodies[b];
+    body.position += Vec3(0.4 * r * u(rng), 0.4 * r * u(rng), 0);
+    const double turn = 0.3 * r / scene.shapes[body.shape].coreRadius * u(rng);
+    body.orientation = (Quat(Eigen::AngleAxisd(turn, Vec3::UnitZ())) * body.orientation).normalized();
+  }
+  scene.findEngine<Collider>()->rebuild(scene);
+  PlanarFeatures planar;
+  planar.classify(scene);
+  const WorldGeometry& g = scene.geometry;
+  long twins = 0, weightBefore = 0, weightAfter = 0;
+  for (const Contact& c : scene.contacts.contacts) {
+    const FeaturePair* pairs = scene.contacts.pairs.data() + c.firstPair;
+    std::vector<PlanarPair> own(c.pairCount), merged(c.pairCount);
+    for (int k = 0; k < c.pairCount; ++k) own[k] = merged[k] = planar.reduce(g, pairs[k]);
+    twins += planar.mergeTwins(pairs, merged.data(), c.pairCount);
+    for (int k = 0; k < c.pairCount; ++k) {
+      weightBefore += pairs[k].weight;
+      weightAfter += merged[k].kind == PlanarKind::Twin ? 0 : merged[k].weight;
+      if (merged[k].kind != PlanarKind::Twin) continue;
+      const int first = merged[k].v[0];
+      ASSERT_LT(first, k);
+      ASSERT_NE(merged[first].kind, PlanarKind::Twin);
+      // The twin's own problem has the first one's closest points, and both the 3D distance.
+      const ClosestPoints2 a = planarClosestPoints(g, own[k]), b = planarClosestPoints(g, own[first]);
+      EXPECT_NEAR(std::sqrt(a.squaredDistance), std::sqrt(b.squaredDistance), 1e-12 * r);
+      EXPECT_NEAR((a.onFirst - b.onFirst).norm(), 0.0, 1e-12 * r);
+      EXPECT_NEAR((a.onSecond - b.onSecond).norm(), 0.0, 1e-12 * r);
+      const double d3 = featureClosestPoints(g, pairs[k].kind, pairs[k].first, pairs[k].second).distance;
+      EXPECT_NEAR(d3, std::sqrt(b.squaredDistance), 1e-9 * r);
+    }
+  }
+  std::printf("[ figures ] %ld of %zu listed pairs are twins of another; weight %ld before and after merging\n", twins,
+              scene.contacts.pairs.size(), weightAfter);
+  EXPECT_GT(twins, static_cast<long>(scene.contacts.pairs.size() / 20));
+  EXPECT_EQ(weightAfter, weightBefore);  // every feature pair still counts once
+}
+
+TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
+  // A smooth loaded run (no breaks), twins merged and measured one by one. The
+  // bound is that of the planar-3D comparison, for the same reason: bonded faces
+  // start at exactly zero overlap, where rounding decides whether a pair touches,
+  // and with it its contact's damping share.
+  double load[2] = {0, 0}, cmod[2] = {0, 0};
+  long active[2] = {0, 0};
+  for (int merge : {0, 1}) {
+    dsem::testing::ScopedThreads one(1);
+    Scene scene;
+    CcnbdTestOptions o = smallDisc();
+    o.compressionCountsTowardFailure = false;
+    const CcnbdTest t = buildCcnbdTest(scene, o);
+    scene.findEngine<ContactLaw>()->mergeTwins = merge == 1;
+    scene.run(3000);
+    const ContactLaw& law = *scene.findEngine<ContactLaw>();
+    load[merge] = t.loader->load();
+    cmod[merge] = t.cmod->cmod();
+    active[merge] = law.activePairs();
+    if (merge) {
+      EXPECT_GT(law.twinPairs(), 0);
+    } else {
+      EXPECT_EQ(law.twinPairs(), 0);
+    }
+  }
+  std::printf("[ figures ] after 3,000 steps: load %.12g (twins merged) vs %.12g N, CMOD %.12g vs %.12g m, "
+              "touching %ld vs %ld\n", load[1], load[0], cmod[1], cmod[0], active[1], active[0]);
+  EXPECT_GT(load[0], 20.0);
+  EXPECT_NEAR(load[1], load[0], 2e-5 * load[0]);
+  EXPECT_NEAR(cmod[1], cmod[0], 2e-5 * std::abs(cmod[0]));
+
+  // Through breaks and rebuilds, each twin carries the spring of the pair it
+  // merged into, so a pair keeps the right spring whichever of a set is first
+  // after the next rebuild, and a scene saved from a planar run is complete.
+  Scene scene;
+  CcnbdTestOptions o = smallDisc();
+  o.strainRate = 60;
+  buildCcnbdTest(scene, o);
+  scene.run(1500);
+  EXPECT_GE(scene.findEngine<Collider>()->rebuildCount(), 2);
+  EXPECT_FALSE(scene.bonds.breaks.empty());
+  PlanarFeatures planar;
+  planar.classify(scene);
+  long twins = 0, sprung = 0;
+  for (const Contact& c : scene.contacts.contacts) {
+    const FeaturePair* pairs = scene.contacts.pairs.data() + c.firstPair;
+    std::vector<PlanarPair> merged(c.pairCount);
+    for (int k = 0; k < c.pairCount; ++k) merged[k] = planar.reduce(scene.geometry, pairs[k]);
+    planar.mergeTwins(pairs, merged.data(), c.pairCount);
+    for (int k = 0; k < c.pairCount; ++k) {
+      if (merged[k].kind != PlanarKind::Twin) continue;
+      ++twins;
+      EXPECT_EQ(pairs[k].shear, pairs[merged[k].v[0]].shear);
+      sprung += pairs[k].shear.norm() > 0;
+    }
+  }
+  std::printf("[ figures ] after 1,500 fast steps: %ld twins, %ld of them with a spring\n", twins, sprung);
+  EXPECT_GT(sprung, 0);
 }
 
 TEST(PlanarContactLaw, PlanarModeWithoutPlanarMotionIsRefused) {
