@@ -68,6 +68,7 @@ void ContactLaw::prepare(Scene& scene) {
   for (std::size_t k = 0; k < table_.size(); ++k) stiffest_[k] = stabilityStiffness(table_[k]);
   planarRevision_ = kNoRevision;  // reduce at the first run
   travelRevision_ = kNoRevision;  // nothing is known quiet yet
+  orderRevision_ = kNoRevision;
   planarPairs_.clear();
   planarPairCount_ = 0;
   twinPairCount_ = 0;
@@ -342,49 +343,66 @@ PairSetting withDamping(const PairSetting& base, int touching) {
   return s;
 }
 
+// A contact's pairs in the order the law visits them (ContactLaw::buildOrder):
+// by rebuild gap, so the pairs the Verlet test lets through come first and the
+// visit stops at the first that it does not; then the twins.
+struct VisitOrder {
+  const int* order;  // pair indices within the contact
+  int evaluable;     // the non-twin pairs, order[0, evaluable)
+  int& visited;      // how far the last visit went: springs behind it are zero
+};
+
+// Ends a visit that stopped at `reached`: the pairs the last visit reached and
+// this one did not are now beyond the Verlet test, so apart, and lose their spring.
+inline void endVisit(FeaturePair* pairs, VisitOrder& v, int reached) {
+  for (int i = reached; i < v.visited; ++i) releaseSpring(pairs[v.order[i]]);
+  v.visited = reached;
+}
+
 ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, double slack,
-                          const PairSetting& base, QuietPairs& quiet) {
+                          const PairSetting& base, QuietPairs& quiet, VisitOrder visit) {
   static thread_local std::vector<Touching3> touch;
   if (touch.size() < static_cast<std::size_t>(ct.pairCount)) touch.resize(ct.pairCount);
   int touching = 0, count = 0;
   const double reach = base.r1 + base.r2;
-  for (int k = 0; k < ct.pairCount; ++k) {
+  int i = 0;
+  for (; i < visit.evaluable; ++i) {
+    const int k = visit.order[i];
     FeaturePair& fp = pairs[k];
-    if (static_cast<double>(fp.gap) <= slack && !quiet.skip(k) && touches(g, fp, k, reach, touch[count].cp, quiet)) {
+    if (!(static_cast<double>(fp.gap) <= slack)) break;
+    if (!quiet.skip(k) && touches(g, fp, k, reach, touch[count].cp, quiet)) {
       touch[count++].pair = k;
       touching += fp.weight;
     } else {
       releaseSpring(fp);
     }
   }
+  endVisit(pairs, visit, i);
   ContactLoads out;
   out.touching = touching;
   if (touching == 0) return out;
   const PairSetting s = withDamping(base, touching);
-  for (int i = 0; i < count; ++i) loadPair(s, touch[i].cp, pairs[touch[i].pair], out);
+  for (int j = 0; j < count; ++j) loadPair(s, touch[j].cp, pairs[touch[j].pair], out);
   return out;
 }
 
 ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, const PlanarPair* planar,
-                                double slack, const PairSetting& base, QuietPairs& quiet) {
+                                double slack, const PairSetting& base, QuietPairs& quiet, VisitOrder visit) {
   static thread_local std::vector<Touching2> touch2;
   static thread_local std::vector<Touching3> touch3;
-  static thread_local std::vector<int> twins;
   if (touch2.size() < static_cast<std::size_t>(ct.pairCount)) {
     touch2.resize(ct.pairCount);
     touch3.resize(ct.pairCount);
-    twins.resize(ct.pairCount);
   }
-  int touching = 0, count2 = 0, count3 = 0, twinCount = 0;
+  int touching = 0, count2 = 0, count3 = 0;
   const double reach = base.r1 + base.r2, reach2 = reach * reach;
-  for (int k = 0; k < ct.pairCount; ++k) {
+  int i = 0;
+  for (; i < visit.evaluable; ++i) {
+    const int k = visit.order[i];
     FeaturePair& fp = pairs[k];
-    if (planar[k].kind == PlanarKind::Twin) {  // takes its first twin's spring below
-      twins[twinCount++] = k;
-      continue;
-    }
+    if (!(static_cast<double>(fp.gap) <= slack)) break;
     bool touched = false;
-    if (static_cast<double>(fp.gap) <= slack && !quiet.skip(k)) {
+    if (!quiet.skip(k)) {
       if (planar[k].kind == PlanarKind::General) {
         touched = touches(g, fp, k, reach, touch3[count3].cp, quiet);
         if (touched) touch3[count3++].pair = k;
@@ -398,25 +416,51 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
     if (touched) touching += planar[k].weight;
     else releaseSpring(fp);
   }
+  endVisit(pairs, visit, i);
   ContactLoads out;
   out.touching = touching;
   if (touching > 0) {
     const PairSetting s = withDamping(base, touching);
-    for (int i = 0; i < count2; ++i) {
-      const int k = touch2[i].pair;
-      loadPlanarPair(s, touch2[i].cp, std::sqrt(touch2[i].cp.squaredDistance), pairs[k], planar[k].weight, out);
+    for (int j = 0; j < count2; ++j) {
+      const int k = touch2[j].pair;
+      loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], planar[k].weight, out);
     }
-    for (int i = 0; i < count3; ++i) loadPair(s, touch3[i].cp, pairs[touch3[i].pair], out);
+    for (int j = 0; j < count3; ++j) loadPair(s, touch3[j].cp, pairs[touch3[j].pair], out);
   }
-  for (int i = 0; i < twinCount; ++i) {
-    FeaturePair& twin = pairs[twins[i]];
-    const Vec3& spring = pairs[planar[twins[i]].v[0]].shear;
+  for (int j = visit.evaluable; j < ct.pairCount; ++j) {  // the twins take their first twin's spring
+    FeaturePair& twin = pairs[visit.order[j]];
+    const Vec3& spring = pairs[planar[visit.order[j]].v[0]].shear;
     if (twin.shear != spring) twin.shear = spring;  // as releaseSpring: leave clean lines clean
   }
   return out;
 }
 
 }  // namespace
+
+void ContactLaw::buildOrder(const Scene& scene) {
+  const ContactList& list = scene.contacts;
+  order_.resize(list.pairs.size());
+  evaluable_.resize(list.contacts.size());
+  // Every pair is visited at the first run: springs carried over from the last
+  // list (or read from a file) sit on pairs that touch, and those that do not are
+  // released there.
+  visited_.resize(list.contacts.size());
+  const bool twins = planar && planarPairs_.size() == list.pairs.size();
+  for (std::size_t c = 0; c < list.contacts.size(); ++c) {
+    const Contact& ct = list.contacts[c];
+    int* order = order_.data() + ct.firstPair;
+    const FeaturePair* pairs = list.pairs.data() + ct.firstPair;
+    int n = 0;
+    for (int k = 0; k < ct.pairCount; ++k)
+      if (!twins || planarPairs_[ct.firstPair + k].kind != PlanarKind::Twin) order[n++] = k;
+    evaluable_[c] = n;
+    for (int k = 0; k < ct.pairCount; ++k)
+      if (twins && planarPairs_[ct.firstPair + k].kind == PlanarKind::Twin) order[n++] = k;
+    std::stable_sort(order, order + evaluable_[c], [&](int a, int b) { return pairs[a].gap < pairs[b].gap; });
+    visited_[c] = evaluable_[c];
+  }
+  orderRevision_ = list.revision;
+}
 
 void ContactLaw::updateTravel(const Scene& scene) {
   const ContactList& list = scene.contacts;
@@ -465,6 +509,8 @@ void ContactLaw::run(Scene& scene) {
   if (planar && (planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size()))
     reducePairs(scene);
   const PlanarPair* planarPairs = planar ? planarPairs_.data() : nullptr;
+  if (orderRevision_ != list.revision || order_.size() != list.pairs.size() || evaluable_.size() != list.contacts.size())
+    buildOrder(scene);
 
   const bool haveSlack = list.slack.size() == list.contacts.size();  // else evaluate every pair
   if (haveSlack) updateTravel(scene);
@@ -485,9 +531,10 @@ void ContactLaw::run(Scene& scene) {
       quiet.travel = travel_[c];
       quiet.margin = 1e-9 * (base.r1 + base.r2);
     }
+    const VisitOrder visit{order_.data() + ct.firstPair, evaluable_[c], visited_[c]};
     const ContactLoads loads = planarPairs
-                                   ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base, quiet)
-                                   : contactLoads(g, ct, pairs, slack, base, quiet);
+                                   ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base, quiet, visit)
+                                   : contactLoads(g, ct, pairs, slack, base, quiet, visit);
     if (haveSlack) quietCount_[c] = quiet.skipped;
     force2_[c] = loads.force2;
     torque1_[c] = loads.torque1;

@@ -88,7 +88,7 @@ class PlanarFeatures {
 };
 
 // Closest points (in the plane) of a reduced pair; not for General pairs.
-inline ClosestPoints2 planarClosestPoints(const WorldGeometry& g, const PlanarPair& pl) {
+[[gnu::always_inline]] inline ClosestPoints2 planarClosestPoints(const WorldGeometry& g, const PlanarPair& pl) {
   auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
   ClosestPoints2 cp;
   switch (pl.kind) {
