@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -93,8 +94,8 @@ void ContactLaw::prepare(Scene& scene) {
   }
 }
 
-void ContactLaw::reducePairs(const Scene& scene) {
-  const ContactList& list = scene.contacts;
+void ContactLaw::reducePairs(Scene& scene) {
+  ContactList& list = scene.contacts;
   planarPairs_.resize(list.pairs.size());
   long reduced = 0;
   for (std::size_t k = 0; k < list.pairs.size(); ++k) {
@@ -104,8 +105,19 @@ void ContactLaw::reducePairs(const Scene& scene) {
   }
   long twins = 0;
   if (mergeTwins)
-    for (const Contact& c : list.contacts)
-      twins += planarFeatures_.mergeTwins(list.pairs.data() + c.firstPair, planarPairs_.data() + c.firstPair, c.pairCount);
+    for (const Contact& c : list.contacts) {
+      FeaturePair* pairs = list.pairs.data() + c.firstPair;
+      PlanarPair* reduced = planarPairs_.data() + c.firstPair;
+      twins += planarFeatures_.mergeTwins(pairs, reduced, c.pairCount);
+      // The Collider carries a spring over to a pair listed at zero gap; where
+      // rounding gave the first of a set a gap and a twin none, the set keeps
+      // the twin's spring.
+      for (int k = 0; k < c.pairCount; ++k)
+        if (reduced[k].kind == PlanarKind::Twin) {
+          Vec3& first = pairs[reduced[k].v[0]].shear;
+          if (first.isZero(0) && !pairs[k].shear.isZero(0)) first = pairs[k].shear;
+        }
+    }
   planarPairCount_ = reduced;
   twinPairCount_ = twins;
   planarRevision_ = list.revision;
@@ -302,6 +314,10 @@ struct QuietPairs {
   float* until = nullptr;  // per pair of the contact
   double travel = 0;       // the contact's summed relative motion
   double margin = 0;       // covers the rounding of the distance kernels
+  // Squared distance beyond which a pair apart is worth a threshold: a wait
+  // shorter than about one step's relative motion saves nothing and costs the
+  // bookkeeping (at first touch, nearly every bonded face is apart by rounding).
+  double worthWaiting2 = INFINITY;
   int skipped = 0;
   bool skip(int k) {
     if (!until || !(travel < static_cast<double>(until[k]))) return false;
@@ -323,7 +339,7 @@ inline bool touches(const WorldGeometry& g, const FeaturePair& fp, int k, double
   if (!featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) return false;
   cp = featureClosestPoints(g, fp.kind, fp.first, fp.second);
   if (cp.distance < reach && cp.distance > 0) return true;
-  if (fp.kind != FeatureKind::EdgeEdge) quiet.apart(k, cp.distance, reach);
+  if (fp.kind != FeatureKind::EdgeEdge && cp.distance * cp.distance > quiet.worthWaiting2) quiet.apart(k, cp.distance, reach);
   return false;
 }
 
@@ -344,20 +360,12 @@ PairSetting withDamping(const PairSetting& base, int touching) {
 }
 
 // A contact's pairs in the order the law visits them (ContactLaw::buildOrder):
-// by rebuild gap, so the pairs the Verlet test lets through come first and the
-// visit stops at the first that it does not; then the twins.
+// grouped by kind of problem, so that the branches on the kind go the same way
+// pair after pair, then the twins.
 struct VisitOrder {
   const int* order;  // pair indices within the contact
   int evaluable;     // the non-twin pairs, order[0, evaluable)
-  int& visited;      // how far the last visit went: springs behind it are zero
 };
-
-// Ends a visit that stopped at `reached`: the pairs the last visit reached and
-// this one did not are now beyond the Verlet test, so apart, and lose their spring.
-inline void endVisit(FeaturePair* pairs, VisitOrder& v, int reached) {
-  for (int i = reached; i < v.visited; ++i) releaseSpring(pairs[v.order[i]]);
-  v.visited = reached;
-}
 
 ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, double slack,
                           const PairSetting& base, QuietPairs& quiet, VisitOrder visit) {
@@ -365,19 +373,16 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
   if (touch.size() < static_cast<std::size_t>(ct.pairCount)) touch.resize(ct.pairCount);
   int touching = 0, count = 0;
   const double reach = base.r1 + base.r2;
-  int i = 0;
-  for (; i < visit.evaluable; ++i) {
+  for (int i = 0; i < visit.evaluable; ++i) {
     const int k = visit.order[i];
     FeaturePair& fp = pairs[k];
-    if (!(static_cast<double>(fp.gap) <= slack)) break;
-    if (!quiet.skip(k) && touches(g, fp, k, reach, touch[count].cp, quiet)) {
+    if (static_cast<double>(fp.gap) <= slack && !quiet.skip(k) && touches(g, fp, k, reach, touch[count].cp, quiet)) {
       touch[count++].pair = k;
       touching += fp.weight;
     } else {
       releaseSpring(fp);
     }
   }
-  endVisit(pairs, visit, i);
   ContactLoads out;
   out.touching = touching;
   if (touching == 0) return out;
@@ -396,13 +401,11 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
   }
   int touching = 0, count2 = 0, count3 = 0;
   const double reach = base.r1 + base.r2, reach2 = reach * reach;
-  int i = 0;
-  for (; i < visit.evaluable; ++i) {
+  for (int i = 0; i < visit.evaluable; ++i) {
     const int k = visit.order[i];
     FeaturePair& fp = pairs[k];
-    if (!(static_cast<double>(fp.gap) <= slack)) break;
     bool touched = false;
-    if (!quiet.skip(k)) {
+    if (static_cast<double>(fp.gap) <= slack && !quiet.skip(k)) {
       if (planar[k].kind == PlanarKind::General) {
         touched = touches(g, fp, k, reach, touch3[count3].cp, quiet);
         if (touched) touch3[count3++].pair = k;
@@ -410,13 +413,12 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
         const ClosestPoints2 cp = planarClosestPoints(g, planar[k]);
         touched = cp.squaredDistance < reach2 && cp.squaredDistance > 0;
         if (touched) touch2[count2++] = {k, cp};
-        else if (cp.squaredDistance >= reach2) quiet.apart(k, quietDistance(g, planar[k], cp), reach);
+        else if (cp.squaredDistance > quiet.worthWaiting2) quiet.apart(k, quietDistance(g, planar[k], cp), reach);
       }
     }
     if (touched) touching += planar[k].weight;
     else releaseSpring(fp);
   }
-  endVisit(pairs, visit, i);
   ContactLoads out;
   out.touching = touching;
   if (touching > 0) {
@@ -441,56 +443,63 @@ void ContactLaw::buildOrder(const Scene& scene) {
   const ContactList& list = scene.contacts;
   order_.resize(list.pairs.size());
   evaluable_.resize(list.contacts.size());
-  // Every pair is visited at the first run: springs carried over from the last
-  // list (or read from a file) sit on pairs that touch, and those that do not are
-  // released there.
-  visited_.resize(list.contacts.size());
   const bool twins = planar && planarPairs_.size() == list.pairs.size();
   for (std::size_t c = 0; c < list.contacts.size(); ++c) {
     const Contact& ct = list.contacts[c];
     int* order = order_.data() + ct.firstPair;
-    const FeaturePair* pairs = list.pairs.data() + ct.firstPair;
+    const PlanarPair* reduced = twins ? planarPairs_.data() + ct.firstPair : nullptr;
     int n = 0;
     for (int k = 0; k < ct.pairCount; ++k)
-      if (!twins || planarPairs_[ct.firstPair + k].kind != PlanarKind::Twin) order[n++] = k;
+      if (!reduced || reduced[k].kind != PlanarKind::Twin) order[n++] = k;
     evaluable_[c] = n;
     for (int k = 0; k < ct.pairCount; ++k)
-      if (twins && planarPairs_[ct.firstPair + k].kind == PlanarKind::Twin) order[n++] = k;
-    std::stable_sort(order, order + evaluable_[c], [&](int a, int b) { return pairs[a].gap < pairs[b].gap; });
-    visited_[c] = evaluable_[c];
+      if (reduced && reduced[k].kind == PlanarKind::Twin) order[n++] = k;
+    // The list keeps each contact's pairs by feature kind already; the planar
+    // kinds interleave within edge-edge pairs.
+    if (reduced)
+      std::stable_sort(order, order + evaluable_[c], [&](int a, int b) { return reduced[a].kind < reduced[b].kind; });
   }
   orderRevision_ = list.revision;
+  orderPlanar_ = planar;
 }
 
 void ContactLaw::updateTravel(const Scene& scene) {
+  // Motion is taken between the poses the world geometry was computed from, the
+  // positions the distances are measured at, so the bound holds whatever the
+  // engine order and the Collider's period.
   const ContactList& list = scene.contacts;
+  const WorldGeometry& g = scene.geometry;
   const long n = static_cast<long>(scene.bodies.size());
   if (travelRevision_ != list.revision || travel_.size() != list.contacts.size() ||
-      quietUntil_.size() != list.pairs.size() || lastPosition_.size() != static_cast<std::size_t>(n)) {
+      quietUntil_.size() != list.pairs.size() || lastPosition_.size() != static_cast<std::size_t>(n) ||
+      g.posedPosition.size() != static_cast<std::size_t>(n)) {
     // A new list: nothing is known quiet, travel counts from here.
     travel_.assign(list.contacts.size(), 0.0);
     quietUntil_.assign(list.pairs.size(), 0.0f);
     quietCount_.assign(list.contacts.size(), 0);
-    lastPosition_.resize(n);
-    lastOrientation_.resize(n);
+    lastPosition_ = g.posedPosition;
+    lastOrientation_ = g.posedOrientation;
+    lastPosition_.resize(n, Vec3::Zero());
+    lastOrientation_.resize(n, Quat::Identity());
     stepMove_.assign(n, Vec3::Zero());
     stepTurn_.assign(n, 0.0);
-    for (long i = 0; i < n; ++i) {
-      lastPosition_[i] = scene.bodies[i].position;
-      lastOrientation_[i] = scene.bodies[i].orientation;
-    }
     travelRevision_ = list.revision;
     return;
   }
   // The Collider's bound on a core point's motion, from pose to pose:
-  // |dx| + 2 |vec(q q_last^-1)| rho (the chord of the turn at the core radius).
+  // |dx| + 2 |vec(q q_last^-1)| rho (the chord of the turn at the core radius),
+  // padded by a few roundings of the point's coordinates, which the sum over
+  // many steps would otherwise gather.
+  constexpr double kRounding = 8 * std::numeric_limits<double>::epsilon();
 #pragma omp parallel for schedule(static) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {
-    const Body& b = scene.bodies[i];
-    stepMove_[i] = b.position - lastPosition_[i];
-    stepTurn_[i] = 2.0 * (b.orientation * lastOrientation_[i].conjugate()).vec().norm() * scene.shapes[b.shape].coreRadius;
-    lastPosition_[i] = b.position;
-    lastOrientation_[i] = b.orientation;
+    const Vec3& x = g.posedPosition[i];
+    const Quat& q = g.posedOrientation[i];
+    const double rho = scene.shapes[scene.bodies[i].shape].coreRadius;
+    stepMove_[i] = x - lastPosition_[i];
+    stepTurn_[i] = 2.0 * (q * lastOrientation_[i].conjugate()).vec().norm() * rho + kRounding * (x.norm() + rho);
+    lastPosition_[i] = x;
+    lastOrientation_[i] = q;
   }
 }
 
@@ -509,7 +518,8 @@ void ContactLaw::run(Scene& scene) {
   if (planar && (planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size()))
     reducePairs(scene);
   const PlanarPair* planarPairs = planar ? planarPairs_.data() : nullptr;
-  if (orderRevision_ != list.revision || order_.size() != list.pairs.size() || evaluable_.size() != list.contacts.size())
+  if (orderRevision_ != list.revision || orderPlanar_ != planar || order_.size() != list.pairs.size() ||
+      evaluable_.size() != list.contacts.size())
     buildOrder(scene);
 
   const bool haveSlack = list.slack.size() == list.contacts.size();  // else evaluate every pair
@@ -529,9 +539,14 @@ void ContactLaw::run(Scene& scene) {
       travel_[c] += (stepMove_[ct.body1] - stepMove_[ct.body2]).norm() + stepTurn_[ct.body1] + stepTurn_[ct.body2];
       quiet.until = quietUntil_.data() + ct.firstPair;
       quiet.travel = travel_[c];
-      quiet.margin = 1e-9 * (base.r1 + base.r2);
+      // The distance kernels round at the scale of the coordinates and of the features.
+      quiet.margin = 1e-9 * (base.r1 + base.r2) +
+                     64 * std::numeric_limits<double>::epsilon() *
+                         (g.posedPosition[ct.body1].norm() + g.posedPosition[ct.body2].norm() +
+                          scene.shapes[b1.shape].coreRadius + scene.shapes[b2.shape].coreRadius);
+      quiet.worthWaiting2 = std::pow((1 + 1e-6) * (base.r1 + base.r2), 2);
     }
-    const VisitOrder visit{order_.data() + ct.firstPair, evaluable_[c], visited_[c]};
+    const VisitOrder visit{order_.data() + ct.firstPair, evaluable_[c]};
     const ContactLoads loads = planarPairs
                                    ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base, quiet, visit)
                                    : contactLoads(g, ct, pairs, slack, base, quiet, visit);

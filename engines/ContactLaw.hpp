@@ -116,14 +116,14 @@ class ContactLaw : public Engine {
   long planarPairCount_ = 0;
   long twinPairCount_ = 0;
   std::uint64_t travelRevision_ = kNoRevision;  // the contact list revision travel_ belongs to
-  // The order pairs are visited in, per contact: by rebuild gap, twins last.
+  // The order pairs are visited in, per contact: by kind, twins last.
   std::vector<int> order_;      // per listed pair: an index within its contact
   std::vector<int> evaluable_;  // per contact: pairs before the twins
-  std::vector<int> visited_;    // per contact: how far the last visit went
   std::uint64_t orderRevision_ = kNoRevision;
+  bool orderPlanar_ = false;    // the planar setting order_ was built for
   void buildOrder(const Scene& scene);
   void updateTravel(const Scene& scene);
-  void reducePairs(const Scene& scene);
+  void reducePairs(Scene& scene);
 };
 
 }  // namespace dsem

@@ -109,7 +109,7 @@ class PlanarFeatures {
       return segmentSegment2(xy(pl.v[0]), xy(pl.v[1]), xy(pl.v[2]), xy(pl.v[3]));
     case PlanarKind::PointCap:
     case PlanarKind::CapPoint:
-    default: {
+    default: {  // General and Twin pairs never come here (the contact law sorts them out)
       const bool capFirst = pl.kind == PlanarKind::CapPoint;
       const int face = capFirst ? pl.v[0] : pl.v[1];
       const int* corner = g.faceCorner.data() + g.faceCornerBegin[face];

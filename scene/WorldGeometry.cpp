@@ -37,12 +37,16 @@ void WorldGeometry::buildTopology(const Scene& scene) {
   }
   vertex.assign(vertexBegin.back(), Vec3::Zero());
   normal.assign(faceBegin.back(), Vec3::Zero());
+  posedPosition.assign(n, Vec3::Zero());
+  posedOrientation.assign(n, Quat::Identity());
 }
 
 void WorldGeometry::updateBody(const Scene& scene, int i) {
   const Body& b = scene.bodies[i];
   const Shape& s = scene.shapes[b.shape];
   const Eigen::Matrix3d R = b.orientation.toRotationMatrix();
+  posedPosition[i] = b.position;
+  posedOrientation[i] = b.orientation;
   Vec3* v = vertex.data() + vertexBegin[i];
   for (std::size_t k = 0; k < s.vertices.size(); ++k) v[k] = b.position + R * s.vertices[k];
   Vec3* nn = normal.data() + faceBegin[i];

@@ -6,6 +6,7 @@
 // other bodies' entries are as of the last rebuild (call updatePositions to
 // refresh them all).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <vector>
 
@@ -13,6 +14,7 @@ namespace dsem {
 
 class Scene;
 using Vec3 = Eigen::Vector3d;
+using Quat = Eigen::Quaterniond;
 
 struct WorldGeometry {
   // Per body (size bodies + 1): ranges into the global arrays below.
@@ -24,6 +26,10 @@ struct WorldGeometry {
   std::vector<std::array<int, 2>> edge;  // global vertex indices
   std::vector<double> edgeHalfLength;
   std::vector<int> bodyOfVertex, bodyOfFace, bodyOfEdge;
+  // Per body: the pose its world vertices were computed from, for whoever
+  // bounds how far they have moved between two reads (ContactLaw's quiet pairs).
+  std::vector<Vec3> posedPosition;
+  std::vector<Quat> posedOrientation;
 
   std::size_t bodyCount() const { return vertexBegin.empty() ? 0 : vertexBegin.size() - 1; }
   void buildTopology(const Scene& scene);

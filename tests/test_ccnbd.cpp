@@ -138,22 +138,43 @@ TEST(CcnbdTest, PlanarMirrorHalvesThePairsAndKeepsTheDeformation) {
 
 // Skipping pairs whose rebuild gap exceeds their bodies' relative motion, and
 // pairs measured apart until their bodies have moved that far, is exact:
-// bit-identical states, with and without mirror listing, 1 and 2 threads.
+// bit-identical positions, velocities and springs with and without, through
+// rebuilds and breaks. Planar kernels on 1 and 2 threads; the 3D kernels
+// without mirror listing; and a Collider that refreshes the geometry only every
+// second step (the contact law then measures the same geometry twice).
 TEST(CcnbdTest, SkippingDistantPairsIsBitIdentical) {
-  for (int threads : {1, 2}) {
-    dsem::testing::ScopedThreads n(threads);
+  struct Variant {
+    const char* name;
+    int threads;
+    bool planarKernels, mirror;
+    int colliderPeriod;
+  };
+  const Variant variants[] = {{"planar kernels", 1, true, true, 1},
+                              {"planar kernels", 2, true, true, 1},
+                              {"3D kernels, no mirror", 1, false, false, 1},
+                              {"planar kernels, Collider every 2nd step", 1, true, true, 2}};
+  for (const Variant& v : variants) {
+    dsem::testing::ScopedThreads n(v.threads);
     dsem::testing::ScopedForceParallel force;
     std::vector<double> with, without;
     for (bool skip : {true, false}) {
       Scene scene;
       CcnbdTestOptions o = smallDisc();
       o.strainRate = 60;  // fast, so that bodies move through their gaps and rebuilds happen
+      o.planarContactKernels = v.planarKernels;
       buildCcnbdTest(scene, o);
-      scene.findEngine<Collider>()->skipDistantPairs = skip;
+      Collider& collider = *scene.findEngine<Collider>();
+      collider.skipDistantPairs = skip;
+      collider.planarMirror = v.mirror;
+      collider.period = v.colliderPeriod;
       scene.prepare();
-      (skip ? with : without) = stateAfter(scene, 1500);
+      std::vector<double>& state = skip ? with : without;
+      state = stateAfter(scene, 1500);
+      for (const FeaturePair& fp : scene.contacts.pairs)
+        for (int k = 0; k < 3; ++k) state.push_back(fp.shear[k]);
       if (skip) {
-        EXPECT_GE(scene.findEngine<Collider>()->rebuildCount(), 2);
+        EXPECT_GE(collider.rebuildCount(), 2) << v.name;
+        EXPECT_FALSE(scene.bonds.breaks.empty()) << v.name;
         // Some pairs really are skipped, so the comparison tests something.
         const ContactList& list = scene.contacts;
         ASSERT_EQ(list.slack.size(), list.contacts.size());
@@ -161,16 +182,16 @@ TEST(CcnbdTest, SkippingDistantPairsIsBitIdentical) {
         for (std::size_t c = 0; c < list.contacts.size(); ++c)
           for (int k = 0; k < list.contacts[c].pairCount; ++k)
             skipped += list.pairs[list.contacts[c].firstPair + k].gap > list.slack[c];
-        EXPECT_GT(skipped, static_cast<long>(list.pairs.size() / 10)) << skipped << " of " << list.pairs.size();
+        EXPECT_GT(skipped, static_cast<long>(list.pairs.size() / 10)) << v.name << ": " << skipped << " of " << list.pairs.size();
         // And pairs found apart wait out their bodies' motion (ContactLaw's quiet pairs).
         const long quiet = scene.findEngine<ContactLaw>()->quietPairs();
-        std::printf("[ figures ] %d thread(s): %ld of %zu listed pairs past the Verlet test left out as quiet\n", threads,
-                    quiet, list.pairs.size());
-        EXPECT_GT(quiet, static_cast<long>(list.pairs.size() / 50));
+        std::printf("[ figures ] %s, %d thread(s): %ld of %zu listed pairs skipped by the Verlet test, %ld more as quiet\n",
+                    v.name, v.threads, skipped, list.pairs.size(), quiet);
+        EXPECT_GT(quiet, static_cast<long>(list.pairs.size() / 100)) << v.name;
       }
     }
-    ASSERT_EQ(with.size(), without.size());
-    EXPECT_EQ(std::memcmp(with.data(), without.data(), with.size() * sizeof(double)), 0) << threads << " threads";
+    ASSERT_EQ(with.size(), without.size()) << v.name;
+    EXPECT_EQ(std::memcmp(with.data(), without.data(), with.size() * sizeof(double)), 0) << v.name << ", " << v.threads << " threads";
   }
 }
 

@@ -106,6 +106,44 @@ TEST(PlanarFeatures, EveryPairOfAShakenDiscReducesToThe3DAnswer) {
   EXPECT_GT(touching, reduced / 10);  // the comparison covers overlapping pairs
 }
 
+// segmentSegmentLowerBound2 never exceeds the distance of two segments, found by
+// brute force over both, and is close to it for the nearly parallel segments of
+// bonded faces, where segmentSegment2's distance can come out too long.
+TEST(PlanarDistance, SegmentLowerBoundIsBelowTheDistanceAndTightWhenNearlyParallel) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto bruteForce = [](const Vec2& p0, const Vec2& p1, const Vec2& q0, const Vec2& q1) {
+    // The distance is convex along each segment: the smallest point-segment
+    // distance over a fine sampling of one, refined, with the ends of both.
+    double best = INFINITY;
+    for (int i = 0; i <= 2000; ++i) {
+      const Vec2 p = p0 + (i / 2000.0) * (p1 - p0), q = q0 + (i / 2000.0) * (q1 - q0);
+      best = std::min({best, (closestOnSegment2(p, q0, q1) - p).norm(), (closestOnSegment2(q, p0, p1) - q).norm()});
+    }
+    return best;
+  };
+  double worstTooHigh = 0, worstLoose = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const double length = 1.5e-3, offset = 1e-4 * (1 + u(rng));
+    const bool nearlyParallel = trial % 2 == 0;
+    const double angle = nearlyParallel ? 1e-6 * u(rng) : 0.5 * u(rng);
+    const Vec2 p0(0.0375 * u(rng), 0.0375 * u(rng));
+    const Vec2 dir(std::cos(3 * u(rng)), std::sin(3 * u(rng)));
+    const Vec2 d = dir.normalized(), nrm(-d.y(), d.x());
+    const Vec2 p1 = p0 + length * d;
+    const Vec2 d2 = Eigen::Rotation2Dd(angle) * d;
+    const Vec2 q0 = p0 + offset * nrm + length * u(rng) * 0.5 * d, q1 = q0 + length * (1 + 0.2 * u(rng)) * d2;
+    const double bound = segmentSegmentLowerBound2(p0, p1, q0, q1);
+    const double exact = bruteForce(p0, p1, q0, q1);
+    worstTooHigh = std::max(worstTooHigh, bound - exact);
+    if (nearlyParallel) worstLoose = std::max(worstLoose, (exact - bound) / exact);
+  }
+  std::printf("[ figures ] lower bound above the brute-force distance by at most %.3g m; nearly parallel, at most %.3g "
+              "below it (relative)\n", worstTooHigh, worstLoose);
+  EXPECT_LE(worstTooHigh, 1e-16);  // rounding at coordinates of 0.04 m; the quiet margin is 1e-13 m
+  EXPECT_LT(worstLoose, 1e-3);
+}
+
 TEST(PlanarFeatures, OtherShapesAndOtherLevelsKeepThe3DKernel) {
   // A prism of core thickness 2 h - 2 r, one thinner by r beside it (its levels
   // half a sweep radius inside the first one's), and a box
