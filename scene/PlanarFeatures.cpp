@@ -108,12 +108,17 @@ int PlanarFeatures::mergeTwins(const FeaturePair* pairs, PlanarPair* reduced, in
     }
   };
   for (int k = 0; k < count; ++k) reduced[k].weight = pairs[k].weight;
+  // Keys once per pair (a contact has a few dozen pairs: the pairwise search is cheap).
+  static thread_local std::vector<Key> keys;
+  static thread_local std::vector<char> hasKey;
+  keys.resize(count);
+  hasKey.resize(count);
+  for (int k = 0; k < count; ++k) hasKey[k] = keyOf(reduced[k], keys[k]);
   int twins = 0;
-  Key a, b;
   for (int k = 1; k < count; ++k) {
-    if (!keyOf(reduced[k], a)) continue;
+    if (!hasKey[k]) continue;
     for (int j = 0; j < k; ++j) {
-      if (reduced[j].kind == PlanarKind::Twin || !keyOf(reduced[j], b) || !(a == b)) continue;
+      if (!hasKey[j] || reduced[j].kind == PlanarKind::Twin || !(keys[k] == keys[j])) continue;
       if (reduced[j].weight + reduced[k].weight > 255) continue;
       reduced[j].weight = static_cast<std::uint8_t>(reduced[j].weight + reduced[k].weight);
       reduced[k] = PlanarPair{PlanarKind::Twin, 0, {j, 0, 0, 0}};
