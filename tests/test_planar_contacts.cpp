@@ -301,50 +301,55 @@ TEST(PlanarContactLaw, ALoadedRunFollowsThe3DRunAndIsThreadCountIndependent) {
 // Twins (PlanarFeatures::mergeTwins): pairs merged into an earlier pair of their
 // contact pose that pair's problem in the plane, and measuring and loading them
 // once with the weight of all gives the run of measuring each.
+// With mirror listing (one level lists for both) and without (the two levels'
+// copies of a problem are twins too).
 TEST(PlanarFeatures, TwinsAreTheSameProblemInThePlane) {
-  Scene scene;
-  CcnbdTestOptions o = smallDisc();
-  const CcnbdTest t = buildCcnbdTest(scene, o);
-  scene.prepare();
-  const double r = o.specimen.sweepRadius;
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (int b : t.specimen.particleBodies) {  // out of the lattice, as above
-    Body& body = scene.bodies[b];
-    body.position += Vec3(0.4 * r * u(rng), 0.4 * r * u(rng), 0);
-    const double turn = 0.3 * r / scene.shapes[body.shape].coreRadius * u(rng);
-    body.orientation = (Quat(Eigen::AngleAxisd(turn, Vec3::UnitZ())) * body.orientation).normalized();
-  }
-  scene.findEngine<Collider>()->rebuild(scene);
-  PlanarFeatures planar;
-  planar.classify(scene);
-  const WorldGeometry& g = scene.geometry;
-  long twins = 0, weightBefore = 0, weightAfter = 0;
-  for (const Contact& c : scene.contacts.contacts) {
-    const FeaturePair* pairs = scene.contacts.pairs.data() + c.firstPair;
-    std::vector<PlanarPair> own(c.pairCount), merged(c.pairCount);
-    for (int k = 0; k < c.pairCount; ++k) own[k] = merged[k] = planar.reduce(g, pairs[k]);
-    twins += planar.mergeTwins(pairs, merged.data(), c.pairCount);
-    for (int k = 0; k < c.pairCount; ++k) {
-      weightBefore += pairs[k].weight;
-      weightAfter += merged[k].kind == PlanarKind::Twin ? 0 : merged[k].weight;
-      if (merged[k].kind != PlanarKind::Twin) continue;
-      const int first = merged[k].v[0];
-      ASSERT_LT(first, k);
-      ASSERT_NE(merged[first].kind, PlanarKind::Twin);
-      // The twin's own problem has the first one's closest points, and both the 3D distance.
-      const ClosestPoints2 a = planarClosestPoints(g, own[k]), b = planarClosestPoints(g, own[first]);
-      EXPECT_NEAR(std::sqrt(a.squaredDistance), std::sqrt(b.squaredDistance), 1e-12 * r);
-      EXPECT_NEAR((a.onFirst - b.onFirst).norm(), 0.0, 1e-12 * r);
-      EXPECT_NEAR((a.onSecond - b.onSecond).norm(), 0.0, 1e-12 * r);
-      const double d3 = featureClosestPoints(g, pairs[k].kind, pairs[k].first, pairs[k].second).distance;
-      EXPECT_NEAR(d3, std::sqrt(b.squaredDistance), 1e-9 * r);
+  for (bool mirror : {true, false}) {
+    Scene scene;
+    CcnbdTestOptions o = smallDisc();
+    const CcnbdTest t = buildCcnbdTest(scene, o);
+    scene.findEngine<Collider>()->planarMirror = mirror;
+    scene.prepare();
+    const double r = o.specimen.sweepRadius;
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int b : t.specimen.particleBodies) {  // out of the lattice, as above
+      Body& body = scene.bodies[b];
+      body.position += Vec3(0.4 * r * u(rng), 0.4 * r * u(rng), 0);
+      const double turn = 0.3 * r / scene.shapes[body.shape].coreRadius * u(rng);
+      body.orientation = (Quat(Eigen::AngleAxisd(turn, Vec3::UnitZ())) * body.orientation).normalized();
     }
+    scene.findEngine<Collider>()->rebuild(scene);
+    PlanarFeatures planar;
+    planar.classify(scene);
+    const WorldGeometry& g = scene.geometry;
+    long twins = 0, weightBefore = 0, weightAfter = 0;
+    for (const Contact& c : scene.contacts.contacts) {
+      const FeaturePair* pairs = scene.contacts.pairs.data() + c.firstPair;
+      std::vector<PlanarPair> own(c.pairCount), merged(c.pairCount);
+      for (int k = 0; k < c.pairCount; ++k) own[k] = merged[k] = planar.reduce(g, pairs[k]);
+      twins += planar.mergeTwins(pairs, merged.data(), c.pairCount);
+      for (int k = 0; k < c.pairCount; ++k) {
+        weightBefore += pairs[k].weight;
+        weightAfter += merged[k].kind == PlanarKind::Twin ? 0 : merged[k].weight;
+        if (merged[k].kind != PlanarKind::Twin) continue;
+        const int first = merged[k].v[0];
+        ASSERT_LT(first, k);
+        ASSERT_NE(merged[first].kind, PlanarKind::Twin);
+        // The twin's own problem has the first one's closest points, and both the 3D distance.
+        const ClosestPoints2 a = planarClosestPoints(g, own[k]), b = planarClosestPoints(g, own[first]);
+        EXPECT_NEAR(std::sqrt(a.squaredDistance), std::sqrt(b.squaredDistance), 1e-12 * r);
+        EXPECT_NEAR((a.onFirst - b.onFirst).norm(), 0.0, 1e-12 * r);
+        EXPECT_NEAR((a.onSecond - b.onSecond).norm(), 0.0, 1e-12 * r);
+        const double d3 = featureClosestPoints(g, pairs[k].kind, pairs[k].first, pairs[k].second).distance;
+        EXPECT_NEAR(d3, std::sqrt(b.squaredDistance), 1e-9 * r);
+      }
+    }
+    std::printf("[ figures ] %s: %ld of %zu listed pairs are twins of another; weight %ld before and after merging\n",
+                mirror ? "mirror listing" : "both levels listed", twins, scene.contacts.pairs.size(), weightAfter);
+    EXPECT_GT(twins, static_cast<long>(scene.contacts.pairs.size() / (mirror ? 20 : 3)));
+    EXPECT_EQ(weightAfter, weightBefore);  // every feature pair still counts once
   }
-  std::printf("[ figures ] %ld of %zu listed pairs are twins of another; weight %ld before and after merging\n", twins,
-              scene.contacts.pairs.size(), weightAfter);
-  EXPECT_GT(twins, static_cast<long>(scene.contacts.pairs.size() / 20));
-  EXPECT_EQ(weightAfter, weightBefore);  // every feature pair still counts once
 }
 
 TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
