@@ -24,12 +24,15 @@
 // prisms): feature pairs that reduce to two dimensions (scene/PlanarFeatures.hpp)
 // are measured and loaded in the plane, the rest with the 3D kernels. The same
 // springs, the same forces up to rounding, at a fraction of the arithmetic.
-// prepare() refuses it without a planar NewtonIntegrator.
+// prepare() refuses it without a planar NewtonIntegrator. Twins, pairs that pose
+// one problem in the plane, are measured once with the weight of all
+// (`mergeTwins`, PlanarFeatures::mergeTwins).
 //
 // Pairs found apart are skipped until they could touch: after a pair is measured
 // at distance d > r1 + r2, it cannot touch before its two bodies have moved by
 // d - r1 - r2 relative to each other, and the law sums that motion per contact
-// from step to step (`travel`). This is what spares the faces of opened bonds,
+// from step to step (`travel`), between the poses the world geometry was
+// computed from. This is what spares the faces of opened bonds,
 // listed at zero gap and a fraction of a micrometre apart once pulled open,
 // which the Collider's rebuild-time gap cannot skip. It only leaves out pairs
 // whose result would be "apart", so the forces are bit-identical with and
