@@ -157,10 +157,8 @@ double Collider::measureMotion(const Scene& scene, std::vector<double>& turn) co
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
-    // A core point at distance rho from the centre moves by at most
-    // |dx| + 2 sin(theta/2) rho, and 2 sin(theta/2) = 2 |vec(q q0^-1)|.
-    turn[i] = (b.orientation * refOrientation_[i].conjugate()).vec().norm();
-    const double d = (b.position - refPosition_[i]).norm() + 2.0 * turn[i] * scene.shapes[b.shape].coreRadius;
+    turn[i] = turnChord(b.orientation, refOrientation_[i], scene.shapes[b.shape].coreRadius);
+    const double d = (b.position - refPosition_[i]).norm() + turn[i];
     worst = std::max(worst, d);
   }
   return worst;
@@ -202,8 +200,7 @@ void Collider::updateSlack(Scene& scene) const {
     const Body& bi = scene.bodies[i];
     const Body& bj = scene.bodies[j];
     const Vec3 relative = (bi.position - refPosition_[i]) - (bj.position - refPosition_[j]);
-    list.slack[c] = relative.norm() + 2.0 * turn_[i] * scene.shapes[bi.shape].coreRadius +
-                    2.0 * turn_[j] * scene.shapes[bj.shape].coreRadius + margin;
+    list.slack[c] = relative.norm() + turn_[i] + turn_[j] + margin;
   }
 }
 

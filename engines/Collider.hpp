@@ -59,7 +59,7 @@ class Collider : public Engine {
   void broadPhase(const Scene& scene);
   void updateSlack(Scene& scene) const;
   // Largest core-point displacement since the rebuild; fills each body's turn
-  // |vec(q q0^-1)|.
+  // chord at its core radius (turnChord).
   double measureMotion(const Scene& scene, std::vector<double>& turn) const;
   std::vector<double> turn_;  // per body, this step
   // The bodies of the listed contacts, sorted: those whose geometry the steps read.

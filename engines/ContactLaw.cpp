@@ -483,21 +483,24 @@ void ContactLaw::updateTravel(const Scene& scene) {
     lastOrientation_.resize(n, Quat::Identity());
     stepMove_.assign(n, Vec3::Zero());
     stepTurn_.assign(n, 0.0);
+    coordinateScale_.resize(n);
+    for (long i = 0; i < n; ++i)
+      coordinateScale_[i] = lastPosition_[i].norm() + scene.shapes[scene.bodies[i].shape].coreRadius;
     travelRevision_ = list.revision;
     return;
   }
-  // The Collider's bound on a core point's motion, from pose to pose:
-  // |dx| + 2 |vec(q q_last^-1)| rho (the chord of the turn at the core radius),
-  // padded by a few roundings of the point's coordinates, which the sum over
-  // many steps would otherwise gather.
+  // The Collider's bound on a core point's motion, from pose to pose: |dx| plus
+  // the turn chord at the core radius, padded by a few roundings of the point's
+  // coordinates, which the sum over many steps would otherwise gather.
   constexpr double kRounding = 8 * std::numeric_limits<double>::epsilon();
 #pragma omp parallel for schedule(static) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {
     const Vec3& x = g.posedPosition[i];
     const Quat& q = g.posedOrientation[i];
     const double rho = scene.shapes[scene.bodies[i].shape].coreRadius;
+    coordinateScale_[i] = x.norm() + rho;
     stepMove_[i] = x - lastPosition_[i];
-    stepTurn_[i] = 2.0 * (q * lastOrientation_[i].conjugate()).vec().norm() * rho + kRounding * (x.norm() + rho);
+    stepTurn_[i] = turnChord(q, lastOrientation_[i], rho) + kRounding * coordinateScale_[i];
     lastPosition_[i] = x;
     lastOrientation_[i] = q;
   }
@@ -540,11 +543,10 @@ void ContactLaw::run(Scene& scene) {
       quiet.until = quietUntil_.data() + ct.firstPair;
       quiet.travel = travel_[c];
       // The distance kernels round at the scale of the coordinates and of the features.
-      quiet.margin = 1e-9 * (base.r1 + base.r2) +
-                     64 * std::numeric_limits<double>::epsilon() *
-                         (g.posedPosition[ct.body1].norm() + g.posedPosition[ct.body2].norm() +
-                          scene.shapes[b1.shape].coreRadius + scene.shapes[b2.shape].coreRadius);
-      quiet.worthWaiting2 = std::pow((1 + 1e-6) * (base.r1 + base.r2), 2);
+      const double reach = base.r1 + base.r2, waitBeyond = (1 + 1e-6) * reach;
+      quiet.margin = 1e-9 * reach + 64 * std::numeric_limits<double>::epsilon() *
+                                        (coordinateScale_[ct.body1] + coordinateScale_[ct.body2]);
+      quiet.worthWaiting2 = waitBeyond * waitBeyond;
     }
     const VisitOrder visit{order_.data() + ct.firstPair, evaluable_[c]};
     const ContactLoads loads = planarPairs

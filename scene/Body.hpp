@@ -38,6 +38,14 @@ struct Body {
   double inverseMass() const { return isFixed(kDofTranslation) ? 0.0 : 1.0 / mass; }
 };
 
+// How far any point within `radius` of a body's centre moves when the body turns
+// from q0 to q: the chord 2 sin(theta/2) radius, and 2 sin(theta/2) = 2 |vec(q q0^-1)|.
+// With the centre's own displacement it bounds every core point's motion (the
+// Collider's skin and slack, the contact law's quiet pairs).
+inline double turnChord(const Quat& q, const Quat& q0, double radius) {
+  return 2.0 * (q * q0.conjugate()).vec().norm() * radius;
+}
+
 struct Material {
   double density = 2650;       // kg/m^3
   double normalStiffness = 1e7;      // Kn, N/m per contacting feature pair
