@@ -3,6 +3,7 @@
 // summary.json and the pictures to --out (apps/SceneRun.hpp); or, with -o FILE,
 // write the scene as built to a scene file for `dsem run`.
 #include "apps/Commands.hpp"
+#include "apps/MaterialFiles.hpp"
 #include "apps/SceneRun.hpp"
 #include "apps/Units.hpp"
 #include "engines/HistoryRecorder.hpp"
@@ -13,6 +14,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,6 +48,7 @@ struct RunSettings {
   long vtkEvery = SceneRunOptions::kVtkAutomatic, checkpointEvery = 0;
   std::string sceneFile;   // -o: write the scene there instead of running it
   bool quiet = false;
+  bool pictures = true;
   int threads = 0;
 };
 
@@ -59,13 +62,26 @@ struct QuantityFlag {
   std::function<void(double)> check;
 };
 
-std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& s) {
+std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& s, bool brazilian,
+                     const std::string& material) {
   std::ostringstream os;
-  os << "usage: dsem ccnbd [flags]\n"
-        "Builds a CCNBD specimen of bonded sphero-prisms between two rigid platens and loads it\n"
-        "at a constant strain rate until it fails (the load falls below half its peak).\n"
-        "Values are SI; a unit suffix converts (75mm, 50GPa, 2kN, 1e7N/m, 2.65g/cm3, 5ns).\n\n";
-  os << "  --out DIR                 output directory (default ccnbd_beta<BETA>)\n";
+  if (brazilian)
+    os << "usage: dsem brazilian [flags]\n"
+          "Builds a plain (un-notched) Brazilian disc of bonded sphero-prisms between two rigid platens,\n"
+          "loads it at a constant strain rate until it fails (the load falls below half its peak) and\n"
+          "reports the tensile strength 2P/(pi D B) at the peak load P and, from the lateral extension\n"
+          "before the first break, the Young's modulus. The same flags as dsem ccnbd, less the notch.\n";
+  else
+    os << "usage: dsem ccnbd [flags]\n"
+          "Builds a CCNBD specimen of bonded sphero-prisms between two rigid platens and loads it\n"
+          "at a constant strain rate until it fails (the load falls below half its peak).\n";
+  os << "Values are SI; a unit suffix converts (75mm, 50GPa, 2kN, 1e7N/m, 2.65g/cm3, 5ns).\n"
+        "Defaults shown are those of the material in use (" << material << ").\n\n";
+  os << "  --material NAME|FILE      micro-parameters from a material (default " << kDefaultMaterial << "; built in:";
+  for (const auto& n : builtInMaterialNames()) os << " " << n;
+  os << ");\n"
+        "                            flags given after it, or anywhere, override its values\n";
+  os << "  --out DIR                 output directory (default " << (brazilian ? "brazilian" : "ccnbd_beta<BETA>") << ")\n";
   os << "  --particles N             target number of cells (default " << s.test.specimen.mesh.targetCells
      << "; the mesh lands within 3 %)\n";
   os << "  --seed N                  mesh seed (default " << s.test.specimen.mesh.seed << ")\n";
@@ -86,7 +102,8 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
   os << "  --checkpoint-every N      write DIR/checkpoint.bin every N steps (resume: dsem run DIR/checkpoint.bin)\n";
   os << "  -o FILE                   write the scene to FILE (.xml, .xml.gz or .bin) instead of running it\n";
   os << "  --threads N               OpenMP threads (default: all cores)\n";
-  os << "  --quiet                   no progress lines\n\n";
+  os << "  --quiet                   no progress lines\n";
+  os << "  --no-pictures             no load_cmod.png and cracks.png (the numbers only)\n\n";
   os << "Writes DIR/history.csv, cracks.csv, summary.json, load_cmod.png, cracks.png and final.bin\n"
         "(the final state: dsem run DIR/final.bin goes on from it).\n"
         "Exit status: 0 finished, 1 error, 2 bad input, 3 numerical stability stop,\n"
@@ -104,7 +121,18 @@ void nonNegative(const char* what, double v) {
 
 }  // namespace
 
-int ccnbdCommand(const Args& args) {
+namespace {
+
+bool isMaterialKey(const std::string& flag) {
+  const auto& keys = materialKeys();
+  return std::find(keys.begin(), keys.end(), flag) != keys.end();
+}
+
+int platenTestCommand(const Args& userArgs, bool brazilian) {
+  std::string materialName;
+  std::size_t materialFlagCount = 0;  // args[0, this) are the material's, the rest the user's
+  const Args args = expandMaterial(userArgs, materialName, materialFlagCount);
+  std::vector<std::string> overridden;
   RunSettings s;
   CcnbdTestOptions& t = s.test;
   DiscGeometry& g = t.specimen.geometry;
@@ -152,7 +180,7 @@ int ccnbdCommand(const Args& args) {
       return args[++i];
     };
     if (a == "--help" || a == "-h") {
-      std::fputs(helpText(flags, s).c_str(), stdout);
+      std::fputs(helpText(flags, s, brazilian, materialName).c_str(), stdout);
       return 0;
     }
     bool matched = false;
@@ -162,6 +190,7 @@ int ccnbdCommand(const Args& args) {
         f.check(v);
         *f.target = v;
         matched = true;
+        if (i >= materialFlagCount && isMaterialKey(f.name)) overridden.push_back(f.name);
         break;
       }
     }
@@ -178,11 +207,13 @@ int ccnbdCommand(const Args& args) {
       if (n < 0) throw UsageError("--seed must be >= 0");
       t.specimen.mesh.seed = static_cast<std::uint64_t>(n);
     } else if (a == "--criterion") {
+      if (i >= materialFlagCount) overridden.push_back("criterion");
       const std::string c = value();
       if (c == "linear") t.criterion = FailureCriterion::Linear;
       else if (c == "quadratic") t.criterion = FailureCriterion::Quadratic;
       else throw UsageError("--criterion must be linear or quadratic, not '" + c + "'");
     } else if (a == "--compression-breaks") {
+      if (i >= materialFlagCount) overridden.push_back("compression-breaks");
       const std::string c = value();
       if (c == "yes") t.compressionCountsTowardFailure = true;
       else if (c == "no") t.compressionCountsTowardFailure = false;
@@ -219,11 +250,14 @@ int ccnbdCommand(const Args& args) {
       if (s.checkpointEvery < 1) throw UsageError("--checkpoint-every must be >= 1");
     } else if (a == "--quiet") {
       s.quiet = true;
+    } else if (a == "--no-pictures") {
+      s.pictures = false;
     } else {
-      throw UsageError("unknown flag '" + a + "' (see dsem ccnbd --help)");
+      throw UsageError("unknown flag '" + a + "' (see dsem " + (brazilian ? "brazilian" : "ccnbd") + " --help)");
     }
   }
-  if (!outGiven) s.out = "ccnbd_beta" + shortNumber(g.notchAngleDeg);
+  if (brazilian) t.specimen.mesh.notch = false;
+  if (!outGiven) s.out = brazilian ? std::string("brazilian") : "ccnbd_beta" + shortNumber(g.notchAngleDeg);
   if (s.threads > 0) omp_set_num_threads(s.threads);
 
   // Every input is checked before anything is built or written.
@@ -244,14 +278,31 @@ int ccnbdCommand(const Args& args) {
     throw UsageError(e.what());
   }
   if (s.historyEvery > 0) test.history->rowEvery = s.historyEvery;
+  scene.info["material"] = materialName;
+  {
+    std::string list;
+    for (const auto& name : overridden)
+      if (list.find(name) == std::string::npos) list += (list.empty() ? "" : ",") + name;
+    // Which of the material's values the command line replaced ("" none).
+    scene.info["material_overrides"] = list;
+    if (brazilian) scene.info["builder"] = "dsem brazilian";
+  }
   const Specimen& sp = test.specimen;
   const std::string criterionName = t.criterion == FailureCriterion::Linear ? "linear" : "quadratic";
-  std::printf("ccnbd: beta %g deg, D %g mm, B %g mm, notch %g x %g mm, %zu particles, %d bonds, %d thread(s)\n",
-              g.notchAngleDeg, g.diameter * 1e3, g.thickness * 1e3, 2 * g.notchHalfLength * 1e3, g.notchWidth * 1e3,
-              sp.particleBodies.size(), sp.bondCount, omp_get_max_threads());
-  std::printf("ccnbd: Kn %g N/m, Kt %g N/m, e %g, mu %g, Bn %g Pa, Bt %g Pa, eps_th %g (%s), r %g m\n",
-              m.normalStiffness, m.tangentialStiffness, m.restitution, m.friction, t.bondNormalModulus,
-              t.bondTangentialModulus, t.strainThreshold, criterionName.c_str(), t.specimen.sweepRadius);
+  const char* who = brazilian ? "brazilian" : "ccnbd";
+  if (brazilian)
+    std::printf("%s: plain disc, D %g mm, B %g mm, %zu particles, %d bonds, %d thread(s)\n", who, g.diameter * 1e3,
+                g.thickness * 1e3, sp.particleBodies.size(), sp.bondCount, omp_get_max_threads());
+  else
+    std::printf("%s: beta %g deg, D %g mm, B %g mm, notch %g x %g mm, %zu particles, %d bonds, %d thread(s)\n", who,
+                g.notchAngleDeg, g.diameter * 1e3, g.thickness * 1e3, 2 * g.notchHalfLength * 1e3, g.notchWidth * 1e3,
+                sp.particleBodies.size(), sp.bondCount, omp_get_max_threads());
+  std::printf("%s: material %s%s%s%s\n", who, materialName.c_str(), overridden.empty() ? "" : " (overridden: ",
+              scene.info["material_overrides"].c_str(), overridden.empty() ? "" : ")");
+  std::printf("%s: Kn %g N/m, Kt %g N/m, e %g, mu %g, Bn %g Pa, Bt %g Pa, eps_th %g (%s, compression %s), r %g m\n",
+              who, m.normalStiffness, m.tangentialStiffness, m.restitution, m.friction, t.bondNormalModulus,
+              t.bondTangentialModulus, t.strainThreshold, criterionName.c_str(),
+              t.compressionCountsTowardFailure ? "counts" : "does not count", t.specimen.sweepRadius);
   if (!s.sceneFile.empty()) {
     if (s.vtkEvery != SceneRunOptions::kVtkAutomatic || s.checkpointEvery > 0)
       throw UsageError("-o writes the scene only: give --vtk-every, --no-vtk and --checkpoint-every to dsem run");
@@ -259,25 +310,31 @@ int ccnbdCommand(const Args& args) {
     if (std::isfinite(s.maxStrain)) scene.info["run_max_strain"] = shortNumber(s.maxStrain);
     // The scene as built, before its first step: `dsem run FILE` runs it.
     saveScene(scene, s.sceneFile);
-    std::printf("ccnbd: scene written to %s (%s); run it with: dsem run %s --out DIR\n", s.sceneFile.c_str(),
+    std::printf("%s: scene written to %s (%s); run it with: dsem run %s --out DIR\n", who, s.sceneFile.c_str(),
                 sceneFormatName(sceneFormatOf(s.sceneFile)), s.sceneFile.c_str());
     return 0;
   }
-  std::printf("ccnbd: strain rate %g 1/s (platens close at %g m/s), %s, output in %s\n", t.strainRate,
+  std::printf("%s: strain rate %g 1/s (platens close at %g m/s), %s, output in %s\n", who, t.strainRate,
               test.loader->closingSpeed(),
               t.targetLoad > 0 ? ("until " + shortNumber(t.targetLoad) + " N").c_str() : "until failure", s.out.c_str());
   std::fflush(stdout);
 
   SceneRunOptions run;
   run.out = s.out;
-  run.source = "dsem ccnbd";
+  run.source = brazilian ? "dsem brazilian" : "dsem ccnbd";
   run.maxStrain = s.maxStrain;
   run.historyEvery = s.historyEvery;
   run.vtkEvery = s.vtkEvery;
   run.checkpointEvery = s.checkpointEvery;
   run.quiet = s.quiet;
+  run.pictures = s.pictures;
   run.buildWall = seconds(tBuild, Clock::now());
   return runScene(scene, run);
 }
+
+}  // namespace
+
+int ccnbdCommand(const Args& args) { return platenTestCommand(args, false); }
+int brazilianCommand(const Args& args) { return platenTestCommand(args, true); }
 
 }  // namespace dsem::cli

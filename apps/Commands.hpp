@@ -9,6 +9,9 @@ using Args = std::vector<std::string>;
 
 int demoCommand(const Args& args);
 int ccnbdCommand(const Args& args);
+int brazilianCommand(const Args& args);
+int calibrateCommand(const Args& args);
+int sweepCommand(const Args& args);
 int runCommand(const Args& args);
 int infoCommand(const Args& args);
 int convertCommand(const Args& args);

@@ -35,7 +35,8 @@ const char* kRunHelp =
     "  --no-vtk               no VTK frames (they go to DIR/vtk, DIR/scene.pvd and DIR/scene.visit list them)\n"
     "  --checkpoint-every N   write DIR/checkpoint.bin every N steps\n"
     "  --threads N            OpenMP threads (default: all cores)\n"
-    "  --quiet                no progress lines\n\n"
+    "  --quiet                no progress lines\n"
+    "  --no-pictures          no load_cmod.png and cracks.png\n\n"
     "Exit status: 0 finished, 1 error (a bad or unreadable scene file), 2 bad flags,\n"
     "3 numerical stability stop, 4 stopped at --max-strain, 130 interrupted (files still written).\n";
 
@@ -101,6 +102,8 @@ int runCommand(const Args& args) {
       const long n = parseInteger(a, value());
       if (n < 1 || n > 1024) throw UsageError("--threads must be in [1, 1024]");
       omp_set_num_threads(static_cast<int>(n));
+    } else if (a == "--no-pictures") {
+      o.pictures = false;
     } else if (a == "--quiet") {
       o.quiet = true;
     } else if (!a.empty() && a[0] == '-') {

@@ -10,6 +10,7 @@
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
 #include "io/SceneArchive.hpp"
+#include "scene/BrazilianDisc.hpp"
 #include "scene/DiscMesh.hpp"
 #include "scene/Scene.hpp"
 
@@ -300,6 +301,31 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     g.notchHalfLength = infoNumber(scene, "notch_half_length_m");
     g.notchAngleDeg = infoNumber(scene, "beta_deg");
   }
+  // The load when the first bond broke: the last history row before it (rows
+  // are ~1/5,000 of the closure cap apart).
+  double firstBreakLoad = NAN;
+  if (recorder && !scene.bonds.breaks.empty()) {
+    const long breakStep = scene.bonds.breaks.front().step;
+    for (const HistoryRow& r : recorder->rows())
+      if (r.step <= breakStep && r.broken_mode1 + r.broken_mode2 == 0) firstBreakLoad = r.load_N;
+  }
+  // A plain Brazilian disc: tensile strength at the peak, Young's modulus from
+  // the lateral extension before damage (scene/BrazilianDisc.hpp), and how many
+  // breaks lie near the loaded diameter (|x| < D/10: a split along it).
+  const auto gaugeInfo = scene.info.find("gauge");
+  const bool lateral = gaugeInfo != scene.info.end() && gaugeInfo->second == "lateral";
+  const double thickness = infoNumber(scene, "thickness_m");
+  double tensileStrength = NAN, youngsModulus = NAN, nearLoadedDiameter = NAN;
+  if (lateral && loader && std::isfinite(thickness)) {
+    tensileStrength = brazilianTensileStrength(loader->peakLoad(), infoNumber(scene, "diameter_m"), thickness);
+    if (std::isfinite(cmodPerLoad) && cmodPerLoad > 0)
+      youngsModulus = youngsModulusFromLateralExtension(cmodPerLoad, thickness, kAssumedPoissonRatio);
+    if (!scene.bonds.breaks.empty()) {
+      long near = 0;
+      for (const auto& b : scene.bonds.breaks) near += std::abs(b.position.x()) < 0.1 * infoNumber(scene, "diameter_m");
+      nearLoadedDiameter = static_cast<double>(near) / static_cast<double>(scene.bonds.breaks.size());
+    }
+  }
   double firstBreakTip = NAN;
   long firstBreakStep = -1;
   if (!scene.bonds.breaks.empty()) {
@@ -310,6 +336,8 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   auto mark = [&](std::size_t k) { return recorder ? recorder->cmodAtMark(k) : NAN; };
   const long stepsRun = scene.clock.step - startStep;
   const double particleSteps = static_cast<double>(particles) * static_cast<double>(stepsRun);
+  // A plain disc's gauge is its lateral extension, and its fields say so.
+  const std::string gaugeKey = lateral ? "lateral_extension" : "cmod";
   std::vector<std::pair<std::string, JsonValue>> summary = {
       {"particles", particles},
       {"bonds", static_cast<long>(scene.bonds.bonds.size())},
@@ -318,13 +346,14 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
       {"steps", scene.clock.step},
       {"time_s", scene.clock.time},
       {"peak_load_N", loader ? loader->peakLoad() : 0.0},
-      {"cmod_at_2000N_m", orNull(mark(3))},
-      {"cmod_at_500N_m", orNull(mark(0))},
-      {"cmod_at_1000N_m", orNull(mark(1))},
-      {"cmod_at_1500N_m", orNull(mark(2))},
-      {"cmod_at_peak_m", recorder ? recorder->cmodAtPeak() : 0.0},
-      {"cmod_per_load_before_damage_m_per_N", orNull(cmodPerLoad)},
-      {"cmod_linearity_residual_before_damage", orNull(linearityResidual)},
+      {gaugeKey + "_at_2000N_m", orNull(mark(3))},
+      {gaugeKey + "_at_500N_m", orNull(mark(0))},
+      {gaugeKey + "_at_1000N_m", orNull(mark(1))},
+      {gaugeKey + "_at_1500N_m", orNull(mark(2))},
+      {gaugeKey + "_at_peak_m", recorder ? recorder->cmodAtPeak() : 0.0},
+      {gaugeKey + "_per_load_before_damage_m_per_N", orNull(cmodPerLoad)},
+      {gaugeKey + "_linearity_residual_before_damage", orNull(linearityResidual)},
+      {"load_at_first_break_N", orNull(firstBreakLoad)},
       {"platen_disp_at_peak_m", recorder ? recorder->closureAtPeak() : 0.0},
       {"step_at_peak", recorder ? recorder->stepAtPeak() : 0L},
       {"broken_mode1", m1},
@@ -341,6 +370,12 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
       {"threads", static_cast<long>(omp_get_max_threads())},
       {"target_load_N", loader ? loader->targetLoad : 0.0},
       {"scene", o.source}};
+  if (lateral) {
+    summary.emplace_back("tensile_strength_Pa", orNull(tensileStrength));
+    summary.emplace_back("youngs_modulus_Pa", orNull(youngsModulus));
+    summary.emplace_back("youngs_modulus_poisson_ratio_assumed", kAssumedPoissonRatio);
+    summary.emplace_back("breaks_near_loaded_diameter_fraction", orNull(nearLoadedDiameter));
+  }
   for (const auto& [key, value] : scene.info) {
     bool taken = false;
     for (const auto& f : summary) taken = taken || f.first == key;
@@ -355,7 +390,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     std::printf("  peak load %.1f N at closure %.4g um, CMOD at peak %+.4g um\n", loader->peakLoad(),
                 recorder ? recorder->closureAtPeak() * 1e6 : 0.0, recorder ? recorder->cmodAtPeak() * 1e6 : 0.0);
   if (recorder && gauge) {
-    std::printf("  CMOD at");
+    std::printf(lateral ? "  lateral extension at" : "  CMOD at");
     const auto& marks = HistoryRecorder::markLoads;
     for (std::size_t k = 0; k < marks.size(); ++k) {
       const char* sep = k + 1 < marks.size() ? "," : "";
@@ -365,22 +400,29 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     std::printf("\n");
   }
   if (std::isfinite(cmodPerLoad))
-    std::printf("  before the first break CMOD = %.4g um/kN x load, largest misfit %.2g of the CMOD\n", cmodPerLoad * 1e9,
-                linearityResidual);
+    std::printf("  before the first break %s = %.4g um/kN x load, largest misfit %.2g of it\n",
+                lateral ? "lateral extension" : "CMOD", cmodPerLoad * 1e9, linearityResidual);
+  if (std::isfinite(tensileStrength))
+    std::printf("  tensile strength 2P/(pi D B) = %.4g MPa at the peak load; Young's modulus %.4g GPa (lateral "
+                "extension, nu = %g assumed); %.0f %% of the breaks within D/10 of the loaded diameter\n",
+                tensileStrength * 1e-6, youngsModulus * 1e-9, kAssumedPoissonRatio,
+                std::isfinite(nearLoadedDiameter) ? 100 * nearLoadedDiameter : 0.0);
   std::printf("  broken bonds %ld mode I, %ld mode II", m1, m2);
   if (std::isfinite(firstBreakTip)) std::printf("; first break %.3g mm from a notch tip", firstBreakTip * 1e3);
   std::printf("\n  wall %.1f s for %ld steps, %.3e particle-steps/s\n", wall, stepsRun, wall > 0 ? particleSteps / wall : 0.0);
 
-  if (ccnbd && recorder) {
+  if (ccnbd && recorder && o.pictures) {
     PlotGeometry pg;
     pg.diameter = g.diameter;
     pg.notchWidth = g.notchWidth;
     pg.notchHalfLength = g.notchHalfLength;
     pg.notchAngleDeg = g.notchAngleDeg;
-    pg.notch = gauge != nullptr;
+    pg.notch = gauge != nullptr && !lateral;
+    pg.lateralGauge = lateral;
     pg.markLoad = HistoryRecorder::markLoads.back();
     std::ostringstream title;
-    title << "CCNBD beta = " << g.notchAngleDeg << " deg, " << particles << " particles";
+    if (lateral) title << "Brazilian disc, " << particles << " particles";
+    else title << "CCNBD beta = " << g.notchAngleDeg << " deg, " << particles << " particles";
     if (failure) title << ", " << (failure->criterion == FailureCriterion::Linear ? "linear" : "quadratic") << " criterion";
     if (loader) title << ", strain rate " << loader->strainRate << "/s";
     const std::string plotError = drawRunPlots(o.out, pg, title.str());

@@ -34,6 +34,7 @@ struct SceneRunOptions {
   static constexpr long kVtkAutomatic = -1, kVtkOff = 0;
   long checkpointEvery = 0;   // steps between checkpoints; 0 = the scene's CheckpointWriter if any, else none
   bool quiet = false;
+  bool pictures = true;       // load_cmod.png and cracks.png (off: the numbers only, ~1 s less per run)
   double buildWall = 0;       // s spent building the scene, for the summary
 };
 

@@ -14,6 +14,9 @@ const char* kUsage =
     "\n"
     "commands:\n"
     "  ccnbd      build a CCNBD specimen and load it between platens to failure\n"
+    "  brazilian  the same for a plain (un-notched) disc: tensile strength and Young's modulus\n"
+    "  calibrate  map the CMOD at 2 kN over Kn x Bt at two notch angles and fit the laboratory's\n"
+    "  sweep      run the CCNBD test over notch angles (and mesh seeds), with tables and pictures\n"
     "  run        run a scene file (from ccnbd -o, a checkpoint or a final.bin)\n"
     "  info       what a scene file holds: bodies, bonds, engines, step\n"
     "  convert    a scene file in another format (.xml, .xml.gz, .bin)\n"
@@ -32,6 +35,9 @@ int main(int argc, char** argv) {
   dsem::cli::Args args(argv + 2, argv + argc);
   try {
     if (command == "ccnbd") return dsem::cli::ccnbdCommand(args);
+    if (command == "brazilian") return dsem::cli::brazilianCommand(args);
+    if (command == "calibrate") return dsem::cli::calibrateCommand(args);
+    if (command == "sweep") return dsem::cli::sweepCommand(args);
     if (command == "run") return dsem::cli::runCommand(args);
     if (command == "info") return dsem::cli::infoCommand(args);
     if (command == "convert") return dsem::cli::convertCommand(args);

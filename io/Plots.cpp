@@ -20,6 +20,7 @@ import matplotlib.pyplot as plt
 from matplotlib.patches import Circle, Polygon
 
 d, D, w, a, beta, notch, mark, title = sys.argv[1], *map(float, sys.argv[2:6]), sys.argv[6] == "1", float(sys.argv[7]), sys.argv[8]
+lateral = sys.argv[6] == "L"
 
 def rows(name):
     with open(os.path.join(d, name), newline="") as f:
@@ -49,10 +50,13 @@ if notch:
             ax1.plot([c], [mark / 1e3], "o", color="tab:red")
             ax1.annotate(" %.3g um at %.0f N" % (c, mark), (c, mark / 1e3), color="tab:red")
             break
+elif lateral:
+    ax1.plot(cmod, load, color="tab:blue", lw=1.2)
+    ax1.set_xlabel("lateral extension of the diameter across the load (um)")
 else:
     ax1.text(0.5, 0.5, "no notch: no CMOD", ha="center", transform=ax1.transAxes)
 ax1.set_ylabel("load (kN)")
-ax1.set_title("load - CMOD")
+ax1.set_title("load - lateral extension" if lateral else "load - CMOD")
 ax1.grid(alpha=0.3)
 ax2.plot(disp, load, color="tab:blue", lw=1.2, label="load")
 if load:
@@ -115,29 +119,42 @@ std::string quote(const std::string& s) {
 
 }  // namespace
 
-std::string drawRunPlots(const std::string& dir, const PlotGeometry& g, const std::string& title) {
-  const std::string script = (std::filesystem::path(dir) / "plot_run.py").string();
+std::string runPlotScript(const std::string& dir, const std::string& scriptName, const std::string& script,
+                          const std::vector<std::string>& args) {
+  const std::string path = (std::filesystem::path(dir) / scriptName).string();
   {
-    std::ofstream f(script);
-    f << kScript;
-    if (!f) return "cannot write " + script;
+    std::ofstream f(path);
+    f << script;
+    if (!f) return "cannot write " + path;
   }
+  const std::string log = (std::filesystem::path(dir) / (scriptName + ".log")).string();
   std::ostringstream cmd;
-  cmd.precision(17);
-  cmd << quote(python()) << ' ' << quote(script) << ' ' << quote(dir) << ' ' << g.diameter << ' ' << g.notchWidth << ' '
-      << g.notchHalfLength << ' ' << g.notchAngleDeg << ' ' << (g.notch ? 1 : 0) << ' ' << g.markLoad << ' '
-      << quote(title) << " 2>" << quote(dir + "/plot_run.log");
+  cmd << quote(python()) << ' ' << quote(path);
+  for (const auto& a : args) cmd << ' ' << quote(a);
+  cmd << " 2>" << quote(log);
   const int status = std::system(cmd.str().c_str());
   if (status == 0) {
-    std::filesystem::remove(dir + "/plot_run.log");
+    std::filesystem::remove(log);
     return "";
   }
-  std::ifstream log(dir + "/plot_run.log");
+  std::ifstream in(log);
   std::string line, last;
-  while (std::getline(log, line))
+  while (std::getline(in, line))
     if (!line.empty()) last = line;
   return "the plotting script failed (" + (last.empty() ? "exit " + std::to_string(WEXITSTATUS(status)) : last) +
-         "; see " + dir + "/plot_run.log)";
+         "; see " + log + ")";
+}
+
+std::string drawRunPlots(const std::string& dir, const PlotGeometry& g, const std::string& title) {
+  auto number = [](double v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+  };
+  return runPlotScript(dir, "plot_run.py", kScript,
+                       {dir, number(g.diameter), number(g.notchWidth), number(g.notchHalfLength),
+                        number(g.notchAngleDeg), g.notch ? "1" : g.lateralGauge ? "L" : "0", number(g.markLoad), title});
 }
 
 }  // namespace dsem

@@ -86,6 +86,25 @@ void findNotchGauge(const DiscGeometry& g, Specimen& sp) {
   }
 }
 
+// The rim points furthest along -x and +x, and a triangle holding each (the
+// lowest index on ties).
+void findLateralGauge(Specimen& sp) {
+  const TriangleMesh& m = sp.mesh;
+  for (int k = 0; k < 2; ++k) {
+    const double side = k == 0 ? -1.0 : 1.0;
+    double best = -std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < m.triangles.size(); ++t)
+      for (int v : m.triangles[t]) {
+        const double x = side * m.points[v].x();
+        if (x > best) {
+          best = x;
+          sp.lateralBodies[k] = sp.particleBodies[t];
+          sp.lateralPoints[k] = Vec3(m.points[v].x(), m.points[v].y(), 0.0);
+        }
+      }
+  }
+}
+
 }  // namespace
 
 Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& o) {
@@ -133,6 +152,7 @@ Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& o) {
       bondSharedFaces(scene, sp.particleBodies[pair[0]], sp.particleBodies[pair[1]]);
     sp.bondCount = static_cast<int>(scene.bonds.bonds.size()) - sp.firstBond;
     if (o.mesh.notch) findNotchGauge(g, sp);
+    else findLateralGauge(sp);
   } catch (...) {
     rollback.undo();
     throw;

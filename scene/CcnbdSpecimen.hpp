@@ -43,6 +43,13 @@ struct Specimen {
   // The point is a material point of that body; CMOD = (u0 - u1) . normal.
   std::array<int, 2> notchBodies{-1, -1};
   std::array<Vec3, 2> notchPoints{Vec3::Zero(), Vec3::Zero()};
+  // Lateral gauge (plain Brazilian discs): the bodies holding the mesh points
+  // furthest along -x (index 0) and +x (index 1), the ends of the diameter
+  // across the load, and those rim points (z = 0). Their separation change is
+  // the lateral extension, from which the disc's Young's modulus follows
+  // (scene/BrazilianDisc.hpp).
+  std::array<int, 2> lateralBodies{-1, -1};
+  std::array<Vec3, 2> lateralPoints{Vec3::Zero(), Vec3::Zero()};
 };
 
 // Throws std::invalid_argument (message naming the input) for bad geometry, mesh

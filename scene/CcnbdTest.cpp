@@ -102,6 +102,13 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
     cmod.setPoints(scene, sp.notchBodies[1], sp.notchPoints[1], sp.notchBodies[0], sp.notchPoints[0],
                    Vec3(n.x(), n.y(), 0));
     t.cmod = &cmod;
+  } else if (sp.lateralBodies[0] >= 0 && sp.lateralBodies[1] >= 0) {
+    // A plain disc measures its lateral extension instead (the CMOD column of
+    // its history, scene.info gauge = lateral).
+    auto& lateral = scene.addEngine<CmodRecorder>();
+    lateral.setPoints(scene, sp.lateralBodies[0], sp.lateralPoints[0], sp.lateralBodies[1], sp.lateralPoints[1],
+                      Vec3::UnitX());
+    t.cmod = &lateral;
   }
   t.history = &scene.addEngine<HistoryRecorder>();
   t.history->rowEvery = 0;  // automatic: the run driver spaces ~5,000 rows to its closure cap
@@ -128,6 +135,7 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   put("notch_width_m", g.notchWidth);
   put("notch_half_length_m", g.notchHalfLength);
   scene.info["notch"] = o.specimen.mesh.notch ? "yes" : "no";
+  scene.info["gauge"] = o.specimen.mesh.notch ? "cmod" : "lateral";
   put("sweep_radius_m", r);
   put("kn_N_per_m", o.specimen.material.normalStiffness);
   put("kt_N_per_m", o.specimen.material.tangentialStiffness);

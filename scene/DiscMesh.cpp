@@ -31,6 +31,9 @@ using Vec2 = Eigen::Vector2d;
 constexpr double kPi = std::numbers::pi;
 constexpr int kMinCells = 50, kMaxCells = 200000;
 constexpr double kCountTolerance = 0.03;  // the result is within +-3 % of the target
+// meshDisc meshes the disc scaled to this diameter (m), the default D, and scales
+// the result back, so the mesh does not depend on the unit of length.
+constexpr double kReferenceDiameter = 0.075;
 // CGAL's shape bound B = sin^2 of the smallest angle: 0.125 is its default and
 // guarantees termination; smallest angle asin(sqrt(0.125)) = 20.7 deg.
 constexpr double kShapeBound = 0.125;
@@ -244,8 +247,18 @@ void validateDiscInputs(const DiscGeometry& g, const DiscMeshOptions& o) {
                                 "or raise targetCells");
 }
 
-TriangleMesh meshDisc(const DiscGeometry& g, const DiscMeshOptions& o) {
-  validateDiscInputs(g, o);
+TriangleMesh meshDisc(const DiscGeometry& user, const DiscMeshOptions& o) {
+  validateDiscInputs(user, o);  // in the user's units, so the messages quote them
+  // The mesh is built for the disc scaled to the reference diameter, then scaled
+  // back: discs that differ only in size get the same mesh, scaled (every length
+  // and tolerance below acts in the reference frame). At D = kReferenceDiameter
+  // both factors are exactly 1.
+  const double toReference = kReferenceDiameter / user.diameter;
+  DiscGeometry g = user;
+  g.diameter = kReferenceDiameter;  // exactly, whatever D * (D_ref / D) rounds to
+  g.thickness = user.thickness * toReference;
+  g.notchWidth = user.notchWidth * toReference;
+  g.notchHalfLength = user.notchHalfLength * toReference;
   const double target = o.targetCells;
   // Saturated dart throwing at spacing s gives about 0.7 / s^2 points per area and
   // twice as many triangles: start there, then secant steps on log N vs log s,
@@ -284,10 +297,16 @@ TriangleMesh meshDisc(const DiscGeometry& g, const DiscMeshOptions& o) {
                    : "at this size the count moves in steps larger than 3 %: choose another targetCells or seed"));
   }
 
-  // Rotate from the notch frame (axis +y) to the disc frame (axis at beta).
+  // Rotate from the notch frame (axis +y) to the disc frame (axis at beta), and
+  // scale from the reference diameter to the user's.
   TriangleMesh mesh = std::move(best.mesh);
   const NotchFrame f = notchFrame(g);
   for (auto& p : mesh.points) p = p.x() * f.normal + p.y() * f.axis;
+  const double fromReference = user.diameter / kReferenceDiameter;
+  if (fromReference != 1.0) {
+    for (auto& p : mesh.points) p *= fromReference;
+    mesh.spacing *= fromReference;
+  }
   return mesh;
 }
 

@@ -65,7 +65,12 @@ void validateDiscInputs(const DiscGeometry& g, const DiscMeshOptions& o);
 // the seed are tried. Deterministic: the seed alone decides the points. The mesh
 // is built in the notch's own frame and rotated by beta at the end, so meshes
 // that differ only in beta are rotations of each other (same triangles, same
-// bonds): comparing angles compares the same realisation.
+// bonds): comparing angles compares the same realisation. Likewise for size: the
+// mesh is built for the disc scaled to the reference diameter 0.075 m (every
+// length of g times 0.075 / D; the default D, where the factor is exactly 1) and
+// its points and spacing are multiplied by D / 0.075 at the end, so discs that
+// differ only in size (same shape, seed and target) get the same triangles, with
+// points scaled to rounding. Validation reads g as given, in the caller's units.
 TriangleMesh meshDisc(const DiscGeometry& g, const DiscMeshOptions& o);
 
 }  // namespace dsem

@@ -2,7 +2,7 @@
 # Regenerates the shipped scenes from the dsem that is built in build/:
 #   bash scenes/make_scenes.sh [path/to/dsem]
 # The six CCNBD scenes of the paper's notch angles at the defaults (3,164 target
-# cells, Table 4 parameters) and a small demo disc of 60 cells. Same dsem, same
+# cells, the calibrated material brisbane-tuff) and a small demo disc of 60 cells. Same dsem, same
 # bytes: the mesh is seeded and gzip writes no time stamp.
 set -euo pipefail
 cd "$(dirname "$0")/.."

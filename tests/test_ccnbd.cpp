@@ -308,8 +308,12 @@ TEST(CcnbdCli, HelpListsEveryFlagWithUnitAndDefault) {
                            "--restitution", "--mu", "--bn Pa", "--bt Pa", "--eps-th", "--density kg/m^3",
                            "--strain-rate 1/s", "--until-failure", "--until-load", "--threads"})
     EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
+  EXPECT_NE(r.output.find("--material NAME|FILE"), std::string::npos);
   EXPECT_NE(r.output.find("(default 5e+10)"), std::string::npos);  // Bn
-  EXPECT_NE(r.output.find("(default 0.015)"), std::string::npos);  // eps_th
+  // The defaults shown are the material's: Table 4's eps_th with paper-table4.
+  const CommandResult t4 = runDsem("ccnbd --material paper-table4 --help");
+  EXPECT_NE(t4.output.find("(default 0.015)"), std::string::npos) << t4.output;  // eps_th
+  EXPECT_NE(t4.output.find("material in use (paper-table4)"), std::string::npos) << t4.output;
 }
 
 TEST(CcnbdCli, BadInputIsRefusedBeforeAnythingIsWritten) {

@@ -44,7 +44,9 @@ CcnbdTestOptions breakingDisc() {
   o.strainRate = 10;
   return o;
 }
-const char* kBreakingDiscFlags = "--particles 150 --eps-th 0.004 --strain-rate 10";
+// Table 4's material: these tests were written against its runs (a 150-cell
+// disc that breaks within a few thousand steps).
+const char* kBreakingDiscFlags = "--material paper-table4 --particles 150 --eps-th 0.004 --strain-rate 10";
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }

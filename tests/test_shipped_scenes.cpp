@@ -32,14 +32,17 @@ TEST_P(ShippedCcnbd, IsTheDefaultDiscAtItsNotchAngle) {
   EXPECT_EQ(scene->bonds.intactCount(), static_cast<long>(scene->bonds.bonds.size()));
   ASSERT_NE(scene->findEngine<PlatenLoader>(), nullptr);
   EXPECT_EQ(scene->findEngine<PlatenLoader>()->strainRate, 1.0);
-  EXPECT_EQ(scene->findEngine<FailureChecker>()->strainThreshold, 0.015);
+  // The calibrated default material, by name (materials/brisbane-tuff.material).
+  EXPECT_EQ(scene->info.at("material"), "brisbane-tuff");
+  EXPECT_EQ(scene->info.at("material_overrides"), "");
+  EXPECT_EQ(scene->findEngine<FailureChecker>()->strainThreshold, std::stod(scene->info.at("eps_th")));
   EXPECT_EQ(scene->engines.size(), 9u);
-  if (beta == 30) {  // one angle in full: the same scene as a fresh build
-    Scene fresh;
-    CcnbdTestOptions o;
-    o.specimen.geometry.notchAngleDeg = beta;
-    buildCcnbdTest(fresh, o);
-    EXPECT_TRUE(sceneToBytes(fresh, SceneFormat::Xml) == sceneToBytes(*scene, SceneFormat::Xml))
+  if (beta == 30) {  // one angle in full: the same scene as this build's dsem ccnbd makes
+    dsem::testing::TempDir dir;
+    const auto r = dsem::testing::runDsem("ccnbd --beta 30 -o " + dir.file("fresh.xml"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const auto fresh = loadScene(dir.file("fresh.xml"));
+    EXPECT_TRUE(sceneToBytes(*fresh, SceneFormat::Xml) == sceneToBytes(*scene, SceneFormat::Xml))
         << "scenes/ccnbd_beta30.xml.gz is not what this build makes: run scenes/make_scenes.sh";
   }
 }

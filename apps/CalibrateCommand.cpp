@@ -1,0 +1,354 @@
+// `dsem calibrate`: the paper's calibration (Section 3.1, Fig. 13) as a command.
+// The CMOD at 2 kN is mapped over a grid of Kn/Knr x Bt/Btr at two notch
+// angles, all else fixed; the map is fitted to the laboratory's CMOD at both
+// angles together, and the fit is confirmed by full-size runs (and, where the
+// full size differs from the map's specimen, the targets are corrected by that
+// difference and the fit repeated: --refine).
+#include "apps/CalibrationFit.hpp"
+#include "apps/Commands.hpp"
+#include "apps/MaterialFiles.hpp"
+#include "apps/PointRuns.hpp"
+#include "apps/Units.hpp"
+#include "io/Plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace dsem::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Table 2 of the paper: the reference values the ratios are taken against.
+constexpr double kKnReference = 1e7;    // Knr, N/m
+constexpr double kKtReference = 1e7;    // Ktr, N/m
+constexpr double kBtReference = 100e9;  // Btr, Pa
+
+const char* kHelp =
+    "usage: dsem calibrate [flags] [-- flags for every dsem ccnbd run]\n"
+    "Maps the CMOD at 2 kN over a grid of Kn/Knr x Bt/Btr (Knr = 1e7 N/m, Btr = 100 GPa, the\n"
+    "paper's Table 2) at each notch angle, all other inputs from the material; fits both angles\n"
+    "together (least squares in relative error) and confirms the fit with full-size runs.\n"
+    "Each grid point is its own dsem ccnbd run in DIR/points/; a rerun skips finished points and\n"
+    "resumes interrupted ones, so a calibration survives Ctrl-C and crashes.\n\n"
+    "  --out DIR               output folder (default calibration)\n"
+    "  --material NAME|FILE    the inputs held fixed (default " "brisbane-tuff" ")\n"
+    "  --kn-ratios LIST        Kn/Knr values (default 0.5,1,2,4,8)\n"
+    "  --bt-ratios LIST        Bt/Btr values (default 0.03,0.1,0.3,1,3)\n"
+    "  --target BETA:CMOD      a target, e.g. \"0:5um\"; repeat for each angle\n"
+    "                          (default the paper's Table 3: 0:5um and 70:-9um)\n"
+    "  --kt-fixed              keep the material's Kt (default: Kt/Ktr follows Kn/Knr)\n"
+    "  --particles N           cells of the map's specimen (default 800; the confirmation\n"
+    "                          runs use the material's full-size default unless --confirm-particles)\n"
+    "  --confirm-particles N   cells of the confirmation runs (default: dsem ccnbd's default)\n"
+    "  --refine N              confirmation rounds: after each, the targets are corrected by the\n"
+    "                          full-size/map ratio at the fit and the fit repeated (default 2; 0: no\n"
+    "                          confirmation runs)\n"
+    "  --jobs N                runs at a time (default: one per core)\n"
+    "  --quiet                 only the progress lines and the result\n\n"
+    "Writes DIR/calibration.csv (one row per grid point), DIR/calibration_beta<B>.png (paper Fig. 13),\n"
+    "DIR/fit.json and DIR/calibrated.material (the material with the fitted Kn, Kt and Bt).\n";
+
+struct Settings {
+  std::string out = "calibration";
+  std::string material = kDefaultMaterial;
+  std::vector<double> knRatios{0.5, 1, 2, 4, 8}, btRatios{0.03, 0.1, 0.3, 1, 3};
+  std::vector<CalibrationTarget> targets;
+  bool ktFixed = false;
+  long particles = 800, confirmParticles = 0;
+  int refine = 2, jobs = 0;
+  bool quiet = false;
+  std::vector<std::string> passThrough;
+};
+
+std::string pointName(double beta, double kn, double bt) {
+  // Appended piece by piece: `"b" + std::string` trips GCC 12's false -Wrestrict (GCC PR 105329).
+  std::string name = "b";
+  name += exactText(beta);
+  name += "_kn";
+  name += exactText(kn);
+  name += "_bt";
+  name += exactText(bt);
+  return name;
+}
+
+std::vector<std::string> runArgs(const Settings& s, double beta, double kn, double bt, long particles,
+                                 const std::string& dir) {
+  std::vector<std::string> a = {"ccnbd", "--material", s.material, "--beta", exactText(beta),
+                                "--kn", exactText(kn * kKnReference), "--bt", exactText(bt * kBtReference)};
+  if (!s.ktFixed) a.insert(a.end(), {"--kt", exactText(kn * kKtReference)});
+  if (particles > 0) a.insert(a.end(), {"--particles", std::to_string(particles)});
+  a.insert(a.end(), {"--until-load", "2000", "--no-vtk", "--no-pictures", "--quiet", "--out", dir});
+  a.insert(a.end(), s.passThrough.begin(), s.passThrough.end());
+  return a;
+}
+
+void writeAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, path);
+}
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+const char* kPlotScript = R"PY(
+import csv, json, math, os, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+d = sys.argv[1]
+rows = list(csv.DictReader(open(os.path.join(d, "calibration.csv"))))
+fit = json.load(open(os.path.join(d, "fit.json")))
+for t in fit["targets"]:
+    beta = t["beta_deg"]
+    sel = [r for r in rows if float(r["beta_deg"]) == beta and r["cmod_2000N_m"]]
+    fig, ax = plt.subplots(figsize=(6.4, 4.6))
+    bts = sorted(set(float(r["bt_ratio"]) for r in sel))
+    for bt in bts:
+        pts = sorted((float(r["kn_ratio"]), float(r["cmod_2000N_m"]) * 1e6) for r in sel if float(r["bt_ratio"]) == bt)
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=4, label="Bt/Btr = %g" % bt)
+    c = t["cmod_m"] * 1e6
+    ax.axhspan(c * 0.9, c * 1.1, color="tab:red", alpha=0.15, label="target %+g um +-10 %%" % c)
+    ax.axhline(c, color="tab:red", lw=0.8)
+    f = fit["fit"]
+    ax.plot([f["kn_ratio"]], [t["map_cmod_m"] * 1e6], "*", ms=14, color="k",
+            label="fit: Kn/Knr = %.3g, Bt/Btr = %.3g" % (f["kn_ratio"], f["bt_ratio"]))
+    if t.get("full_size_cmod_m") is not None:
+        ax.plot([f["kn_ratio"]], [t["full_size_cmod_m"] * 1e6], "D", ms=8, color="tab:purple",
+                label="full-size run at the fit: %+.3g um" % (t["full_size_cmod_m"] * 1e6))
+    ax.set_xscale("log")
+    ax.set_xlabel("Kn / Knr  (Knr = 1e7 N/m)")
+    ax.set_ylabel("CMOD at 2 kN (um, + opening)")
+    ax.set_title("CMOD at 2 kN, beta = %g deg (%s cells; paper Fig. 13)" % (beta, fit["map_particles"]))
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    name = "calibration_beta%g.png" % beta
+    fig.savefig(os.path.join(d, name + ".tmp.png"), dpi=130)
+    os.replace(os.path.join(d, name + ".tmp.png"), os.path.join(d, name))
+)PY";
+
+}  // namespace
+
+int calibrateCommand(const Args& args) {
+  Settings s;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    } else if (a == "--") {
+      s.passThrough.assign(args.begin() + static_cast<long>(i) + 1, args.end());
+      break;
+    } else if (a == "--out") {
+      s.out = value();
+    } else if (a == "--material") {
+      s.material = value();
+      loadMaterial(s.material);  // a bad name fails now, not in every point
+    } else if (a == "--kn-ratios" || a == "--bt-ratios") {
+      auto list = parseList(a, value());
+      for (double v : list)
+        if (!(v > 0)) throw UsageError(a + ": ratios must be > 0");
+      std::sort(list.begin(), list.end());
+      if (list.size() < 2) throw UsageError(a + " needs at least 2 values");
+      (a == "--kn-ratios" ? s.knRatios : s.btRatios) = list;
+    } else if (a == "--target") {
+      const std::string t = value();
+      const auto colon = t.find(':');
+      if (colon == std::string::npos) throw UsageError("--target must be BETA:CMOD, such as 0:5um, not '" + t + "'");
+      CalibrationTarget target;
+      target.beta = parseQuantity("--target", t.substr(0, colon), Quantity::Angle);
+      target.cmod = parseQuantity("--target", t.substr(colon + 1), Quantity::Length);
+      if (target.cmod == 0) throw UsageError("--target: a CMOD of zero has no relative error");
+      s.targets.push_back(target);
+    } else if (a == "--kt-fixed") {
+      s.ktFixed = true;
+    } else if (a == "--particles" || a == "--confirm-particles") {
+      const long n = parseInteger(a, value());
+      if (n < 20 || n > 2000000) throw UsageError(a + " must be in [20, 2000000]");
+      (a == "--particles" ? s.particles : s.confirmParticles) = n;
+    } else if (a == "--refine") {
+      const long n = parseInteger(a, value());
+      if (n < 0 || n > 10) throw UsageError("--refine must be in [0, 10]");
+      s.refine = static_cast<int>(n);
+    } else if (a == "--jobs") {
+      const long n = parseInteger(a, value());
+      if (n < 1 || n > 256) throw UsageError("--jobs must be in [1, 256]");
+      s.jobs = static_cast<int>(n);
+    } else if (a == "--quiet") {
+      s.quiet = true;
+    } else {
+      throw UsageError("unknown flag '" + a + "' (see dsem calibrate --help; flags for the runs go after --)");
+    }
+  }
+  if (s.targets.empty()) s.targets = {{0, 5e-6}, {70, -9e-6}};  // the paper's Table 3
+  const std::string identity = materialFingerprint(loadMaterial(s.material));
+
+  const fs::path out = s.out;
+  fs::create_directories(out / "points");
+  std::vector<PointRun> points;
+  for (const auto& t : s.targets)
+    for (double kn : s.knRatios)
+      for (double bt : s.btRatios) {
+        PointRun p;
+        p.dir = (out / "points" / pointName(t.beta, kn, bt)).string();
+        p.args = runArgs(s, t.beta, kn, bt, s.particles, p.dir);
+        p.label = "beta " + exactText(t.beta) + ", Kn/Knr " + exactText(kn) + ", Bt/Btr " + exactText(bt);
+        p.identity = identity;
+        points.push_back(p);
+      }
+  PointPoolOptions pool;
+  pool.jobs = s.jobs;
+  pool.what = "grid points";
+  pool.who = "calibrate";
+  const PointPoolResult mapped = runPointPool(points, pool);
+  if (mapped.interrupted) {
+    std::printf("calibrate: interrupted; run the same command again to go on\n");
+    return 130;
+  }
+
+  // The table, and the maps it makes.
+  std::ostringstream csv;
+  csv << "kn_ratio,bt_ratio,beta_deg,kn_N_per_m,kt_N_per_m,bt_Pa,particles,cmod_500N_m,cmod_1000N_m,cmod_1500N_m,"
+         "cmod_2000N_m,cmod_per_load_before_first_break_m_per_N,load_at_first_break_N,steps,wall_s,stop_reason,folder\n";
+  std::vector<CmodMap> maps(s.targets.size());
+  std::size_t k = 0;
+  for (std::size_t ti = 0; ti < s.targets.size(); ++ti) {
+    maps[ti].knRatios = s.knRatios;
+    maps[ti].btRatios = s.btRatios;
+    maps[ti].cmod.assign(s.knRatios.size(), std::vector<double>(s.btRatios.size(), NAN));
+    for (std::size_t i = 0; i < s.knRatios.size(); ++i)
+      for (std::size_t j = 0; j < s.btRatios.size(); ++j, ++k) {
+        const auto sum = readSummary((fs::path(points[k].dir) / "summary.json").string());
+        const double c2 = pointFinished(points[k]) ? summaryNumber(sum, "cmod_at_2000N_m") : NAN;
+        maps[ti].cmod[i][j] = c2;
+        csv << num(s.knRatios[i]) << ',' << num(s.btRatios[j]) << ',' << num(s.targets[ti].beta) << ','
+            << num(summaryNumber(sum, "kn_N_per_m")) << ',' << num(summaryNumber(sum, "kt_N_per_m")) << ','
+            << num(summaryNumber(sum, "bt_Pa")) << ',' << num(summaryNumber(sum, "particles")) << ','
+            << num(summaryNumber(sum, "cmod_at_500N_m")) << ',' << num(summaryNumber(sum, "cmod_at_1000N_m")) << ','
+            << num(summaryNumber(sum, "cmod_at_1500N_m")) << ',' << num(c2) << ','
+            << num(summaryNumber(sum, "cmod_per_load_before_damage_m_per_N")) << ','
+            << num(summaryNumber(sum, "load_at_first_break_N")) << ',' << num(summaryNumber(sum, "steps")) << ','
+            << num(summaryNumber(sum, "wall_s")) << ',' << (sum.count("stop_reason") ? sum.at("stop_reason") : "not run")
+            << ',' << fs::relative(points[k].dir, out).string() << '\n';
+      }
+  }
+  writeAtomically(out / "calibration.csv", csv.str());
+  if (mapped.failed > 0)
+    std::printf("calibrate: %d grid point(s) failed; the fit uses the others (cells next to them are left out)\n",
+                mapped.failed);
+
+  // Fit; confirm at full size; correct the targets by the full-size/map ratio and fit again.
+  std::vector<CalibrationTarget> aims = s.targets;
+  CalibrationFit fit = fitCalibration(maps, aims);
+  std::vector<double> fullSize(s.targets.size(), NAN);
+  std::string rounds;
+  for (int round = 1; round <= s.refine; ++round) {
+    std::printf("calibrate: fit %d: Kn/Knr = %.4g, Bt/Btr = %.4g (Kn = %.4g N/m, Bt = %.4g GPa), map misfit %.2g%s\n",
+                round, fit.knRatio, fit.btRatio, fit.knRatio * kKnReference, fit.btRatio * kBtReference * 1e-9,
+                std::sqrt(fit.misfit), fit.onBoundary ? " — ON THE GRID'S EDGE: widen the grid" : "");
+    std::vector<PointRun> confirm;
+    for (const auto& t : s.targets) {
+      PointRun p;
+      p.dir = (out / "confirm" / ("round" + std::to_string(round) + "_b" + exactText(t.beta))).string();
+      p.args = runArgs(s, t.beta, fit.knRatio, fit.btRatio, s.confirmParticles, p.dir);
+      p.label = "confirmation " + std::to_string(round) + ", beta " + exactText(t.beta);
+      p.identity = identity;
+      confirm.push_back(p);
+    }
+    pool.what = "confirmation runs";
+    const PointPoolResult confirmed = runPointPool(confirm, pool);
+    if (confirmed.interrupted) {
+      std::printf("calibrate: interrupted; run the same command again to go on\n");
+      return 130;
+    }
+    bool allClose = true;
+    std::ostringstream line;
+    line << "{\"round\": " << round << ", \"kn_ratio\": " << num(fit.knRatio) << ", \"bt_ratio\": " << num(fit.btRatio)
+         << ", \"runs\": [";
+    for (std::size_t ti = 0; ti < s.targets.size(); ++ti) {
+      const auto sum = readSummary((fs::path(confirm[ti].dir) / "summary.json").string());
+      fullSize[ti] = summaryNumber(sum, "cmod_at_2000N_m");
+      const double err = (fullSize[ti] - s.targets[ti].cmod) / s.targets[ti].cmod;
+      std::printf("calibrate:   beta %g: full size (%s cells) CMOD at 2 kN %+.4g um, target %+.4g um (%+.1f %%); the "
+                  "map said %+.4g um (full size / map %.4f)\n",
+                  s.targets[ti].beta, sum.count("particles") ? sum.at("particles").c_str() : "?", fullSize[ti] * 1e6,
+                  s.targets[ti].cmod * 1e6, 100 * err, fit.predicted[ti] * 1e6, fullSize[ti] / fit.predicted[ti]);
+      allClose = allClose && std::abs(err) < 0.03;
+      line << (ti ? ", " : "") << "{\"beta_deg\": " << num(s.targets[ti].beta)
+           << ", \"map_cmod_m\": " << num(fit.predicted[ti]) << ", \"full_size_cmod_m\": "
+           << (std::isfinite(fullSize[ti]) ? num(fullSize[ti]) : "null") << "}";
+    }
+    line << "]}";
+    rounds += (rounds.empty() ? "" : ",\n    ") + line.str();
+    if (allClose || round == s.refine) break;
+    // The map's specimen differs from the full size by about this ratio at the
+    // fit: aim the map at target / ratio, so that the full size lands on target.
+    for (std::size_t ti = 0; ti < s.targets.size(); ++ti)
+      if (std::isfinite(fullSize[ti]) && fullSize[ti] / fit.predicted[ti] > 0)
+        aims[ti].cmod = s.targets[ti].cmod * fit.predicted[ti] / fullSize[ti];
+    fit = fitCalibration(maps, aims);
+  }
+  if (s.refine == 0)
+    std::printf("calibrate: fit: Kn/Knr = %.4g, Bt/Btr = %.4g (Kn = %.4g N/m, Bt = %.4g GPa), map misfit %.2g%s\n",
+                fit.knRatio, fit.btRatio, fit.knRatio * kKnReference, fit.btRatio * kBtReference * 1e-9,
+                std::sqrt(fit.misfit), fit.onBoundary ? " — ON THE GRID'S EDGE: widen the grid" : "");
+
+  std::ostringstream json;
+  json << "{\n  \"material\": \"" << s.material << "\",\n  \"map_particles\": " << s.particles
+       << ",\n  \"kn_reference_N_per_m\": " << num(kKnReference) << ",\n  \"bt_reference_Pa\": " << num(kBtReference)
+       << ",\n  \"fit\": {\"kn_ratio\": " << num(fit.knRatio) << ", \"bt_ratio\": " << num(fit.btRatio)
+       << ", \"kn_N_per_m\": " << num(fit.knRatio * kKnReference) << ", \"kt_N_per_m\": "
+       << (s.ktFixed ? "null" : num(fit.knRatio * kKtReference)) << ", \"bt_Pa\": " << num(fit.btRatio * kBtReference)
+       << ", \"map_rms_relative_error\": " << num(std::sqrt(fit.misfit / static_cast<double>(s.targets.size())))
+       << ", \"on_grid_edge\": " << (fit.onBoundary ? "true" : "false") << "},\n  \"targets\": [";
+  for (std::size_t ti = 0; ti < s.targets.size(); ++ti)
+    json << (ti ? ", " : "") << "{\"beta_deg\": " << num(s.targets[ti].beta) << ", \"cmod_m\": " << num(s.targets[ti].cmod)
+         << ", \"map_aim_m\": " << num(aims[ti].cmod) << ", \"map_cmod_m\": " << num(fit.predicted[ti])
+         << ", \"full_size_cmod_m\": " << (std::isfinite(fullSize[ti]) ? num(fullSize[ti]) : "null") << "}";
+  json << "],\n  \"rounds\": [" << (rounds.empty() ? "" : "\n    " + rounds) << "]\n}\n";
+  writeAtomically(out / "fit.json", json.str());
+
+  // The fitted material, ready for --material FILE.
+  {
+    MaterialSet base = loadMaterial(s.material);
+    std::ostringstream m;
+    m << "# Written by dsem calibrate from the material '" << s.material << "' with Kn, Kt and Bt fitted\n"
+      << "# to the CMOD at 2 kN (targets";
+    for (const auto& t : s.targets) m << " beta " << t.beta << ": " << t.cmod * 1e6 << " um";
+    m << "). See fit.json.\n";
+    for (auto [key, value] : base.values) {
+      if (key == "kn") value = num(fit.knRatio * kKnReference) + "N/m";
+      if (key == "kt" && !s.ktFixed) value = num(fit.knRatio * kKtReference) + "N/m";
+      if (key == "bt") value = num(fit.btRatio * kBtReference) + "Pa";
+      m << key << " = " << value << "\n";
+    }
+    writeAtomically(out / "calibrated.material", m.str());
+  }
+  const std::string plotError = runPlotScript(s.out, "plot_calibration.py", kPlotScript, {s.out});
+  if (!plotError.empty()) std::fprintf(stderr, "dsem calibrate: warning: no pictures: %s\n", plotError.c_str());
+  std::printf("calibrate: wrote %s/calibration.csv, fit.json, calibrated.material%s\n", s.out.c_str(),
+              plotError.empty() ? " and calibration_beta<B>.png" : "");
+  return mapped.failed > 0 ? 1 : 0;
+}
+
+}  // namespace dsem::cli

@@ -1,0 +1,279 @@
+#include "apps/PointRuns.hpp"
+
+#include "apps/Commands.hpp"
+
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace dsem::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile std::sig_atomic_t poolStop = 0;
+extern "C" void requestPoolStop(int sig) { poolStop = sig; }
+
+std::string joined(const std::vector<std::string>& args) {
+  std::string s;
+  for (const auto& a : args) s += (s.empty() ? "" : "\n") + a;
+  return s + "\n";
+}
+
+// What point.args holds: the arguments, one a line, then the identity.
+std::string pointRecord(const PointRun& p) { return joined(p.args) + (p.identity.empty() ? "" : "# " + p.identity + "\n"); }
+
+std::string fileText(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) return "";
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void writeFile(const fs::path& p, const std::string& text) {
+  const fs::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, p);
+}
+
+std::string selfExecutable() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find this program's own path (/proc/self/exe)");
+  return p.string();
+}
+
+// Starts `exe args...` with stdout and stderr into `log`; returns its pid.
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const fs::path& log, int threads) {
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid > 0) return pid;
+  // The child: stop when the pool dies, however it dies.
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
+  if (getppid() != parent) _exit(130);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd >= 0) {
+    dup2(fd, 1);
+    dup2(fd, 2);
+    close(fd);
+  }
+  // A terminal's Ctrl-C reaches the pool only; it stops the children itself.
+  setpgid(0, 0);
+  const std::string t = std::to_string(threads);
+  setenv("OMP_NUM_THREADS", t.c_str(), 1);
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(exe.c_str()));
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  execv(exe.c_str(), argv.data());
+  std::perror("execv");
+  _exit(127);
+}
+
+std::string minutes(double s) {
+  char text[32];
+  if (s < 90) std::snprintf(text, sizeof text, "%.0f s", s);
+  else std::snprintf(text, sizeof text, "%.1f min", s / 60);
+  return text;
+}
+
+}  // namespace
+
+std::map<std::string, std::string> readSummary(const std::string& path) {
+  std::map<std::string, std::string> out;
+  const std::string text = fileText(path);
+  std::size_t i = 0;
+  while ((i = text.find('"', i)) != std::string::npos) {
+    const std::size_t keyEnd = text.find('"', i + 1);
+    if (keyEnd == std::string::npos) break;
+    const std::string key = text.substr(i + 1, keyEnd - i - 1);
+    std::size_t j = text.find(':', keyEnd);
+    if (j == std::string::npos) break;
+    ++j;
+    while (j < text.size() && text[j] == ' ') ++j;
+    std::string value;
+    if (j < text.size() && text[j] == '"') {
+      std::size_t k = j + 1;
+      while (k < text.size() && text[k] != '"') k += text[k] == '\\' ? 2 : 1;
+      value = text.substr(j + 1, k - j - 1);
+      i = k + 1;
+    } else {
+      std::size_t k = j;
+      while (k < text.size() && text[k] != ',' && text[k] != '\n' && text[k] != '}') ++k;
+      value = text.substr(j, k - j);
+      i = k;
+    }
+    out[key] = value;
+  }
+  return out;
+}
+
+double summaryNumber(const std::map<std::string, std::string>& summary, const std::string& key) {
+  const auto it = summary.find(key);
+  if (it == summary.end() || it->second.empty()) return NAN;
+  char* end = nullptr;
+  const double v = std::strtod(it->second.c_str(), &end);
+  return *end == '\0' ? v : NAN;
+}
+
+std::vector<double> parseList(const std::string& flag, const std::string& text) {
+  std::vector<double> out;
+  std::string item;
+  std::istringstream in(text);
+  std::string all = text;
+  for (char& c : all)
+    if (c == ',') c = ' ';
+  std::istringstream words(all);
+  while (words >> item) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(v)) throw UsageError(flag + ": '" + item + "' is not a number");
+    out.push_back(v);
+  }
+  if (out.empty()) throw UsageError(flag + " needs a list of numbers, such as 0,28,70");
+  return out;
+}
+
+std::string exactText(double v) {
+  char text[40];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, v);
+    if (std::strtod(text, nullptr) == v) break;
+  }
+  return text;
+}
+
+bool pointFinished(const PointRun& p) {
+  if (fileText(fs::path(p.dir) / "point.args") != pointRecord(p)) return false;
+  const auto s = readSummary((fs::path(p.dir) / "summary.json").string());
+  const auto reason = s.find("stop_reason");
+  return reason != s.end() && reason->second.rfind("interrupted", 0) != 0;
+}
+
+PointPoolResult runPointPool(const std::vector<PointRun>& points, const PointPoolOptions& o) {
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  const int jobs = o.jobs > 0 ? o.jobs : cores;
+  const int threads = o.threadsPerPoint > 0 ? o.threadsPerPoint : std::max(1, cores / jobs);
+  const std::string exe = selfExecutable();
+  PointPoolResult result;
+
+  std::vector<std::size_t> todo;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (pointFinished(points[k])) ++result.skipped;
+    else todo.push_back(k);
+  }
+  if (!o.quiet)
+    std::printf("%s: %zu %s, %d finished earlier, %zu to run, %d at a time (%d thread(s) each)\n", o.who.c_str(),
+                points.size(), o.what.c_str(), result.skipped, todo.size(), jobs, threads);
+  std::fflush(stdout);
+
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto lastPrint = t0;
+  std::map<pid_t, std::size_t> running;
+  std::size_t next = 0;
+  double wallDone = 0;  // summed wall time of the points finished in this call
+  poolStop = 0;
+  auto* oldInt = std::signal(SIGINT, requestPoolStop);
+  auto* oldTerm = std::signal(SIGTERM, requestPoolStop);
+  // For the resume tests: the pool kills itself (SIGKILL, as a crash would)
+  // once this many points have finished in this call.
+  const char* killAfter = std::getenv("DSEM_TEST_KILL_POOL_AFTER");
+  const int killAfterPoints = killAfter ? std::atoi(killAfter) : -1;
+  std::map<pid_t, Clock::time_point> started;
+  bool stopSent = false;
+
+  auto progress = [&](bool force) {
+    if (o.quiet) return;
+    const auto now = Clock::now();
+    if (!force && std::chrono::duration<double>(now - lastPrint).count() < 30) return;
+    lastPrint = now;
+    const int done = result.finished + result.failed;
+    const std::size_t left = todo.size() - static_cast<std::size_t>(done);
+    std::printf("%s: %d/%zu %s done (%d earlier), %zu running, %zu left", o.who.c_str(), done + result.skipped,
+                points.size(), o.what.c_str(), result.skipped, running.size(), left);
+    if (done > 0 && left > 0) {
+      const double perPoint = wallDone / done;
+      std::printf(", ETA %s", minutes(perPoint * static_cast<double>(left) / jobs).c_str());
+    }
+    std::printf(" (%s elapsed)\n", minutes(std::chrono::duration<double>(now - t0).count()).c_str());
+    std::fflush(stdout);
+  };
+
+  while ((next < todo.size() || !running.empty())) {
+    while (!poolStop && next < todo.size() && static_cast<int>(running.size()) < jobs) {
+      const PointRun& p = points[todo[next]];
+      fs::create_directories(p.dir);
+      const fs::path argsFile = fs::path(p.dir) / "point.args";
+      std::vector<std::string> args = p.args;
+      // An interrupted run of the same point resumes from its exact final state.
+      const bool sameArgs = fileText(argsFile) == pointRecord(p);
+      if (sameArgs && fs::exists(fs::path(p.dir) / "final.bin")) {
+        args = {"run", (fs::path(p.dir) / "final.bin").string(), "--out", p.dir, "--quiet", "--no-vtk"};
+        for (const auto& a : p.args)
+          if (a == "--no-pictures") args.push_back(a);
+      } else {
+        writeFile(argsFile, pointRecord(p));
+      }
+      const pid_t pid = spawn(exe, args, fs::path(p.dir) / "run.log", threads);
+      running[pid] = todo[next];
+      started[pid] = Clock::now();
+      ++next;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid > 0 && running.count(pid)) {
+      const PointRun& p = points[running[pid]];
+      const double wall = std::chrono::duration<double>(Clock::now() - started[pid]).count();
+      running.erase(pid);
+      started.erase(pid);
+      const bool ok = pointFinished(p);
+      if (ok) {
+        ++result.finished;
+        wallDone += wall;
+      } else if (!poolStop) {
+        ++result.failed;
+        std::fprintf(stderr, "%s: %s failed (exit %d): see %s/run.log\n", o.who.c_str(), p.label.c_str(),
+                     WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), p.dir.c_str());
+      }
+      if (!o.quiet && ok)
+        std::printf("%s: %s finished in %s\n", o.who.c_str(), p.label.c_str(), minutes(wall).c_str());
+      progress(true);
+      if (killAfterPoints >= 0 && result.finished >= killAfterPoints) std::raise(SIGKILL);
+      continue;
+    }
+    if (poolStop && !stopSent) {
+      // Once: a second signal would kill a point before it saved its state.
+      for (const auto& [child, k] : running) kill(child, SIGTERM);
+      stopSent = true;
+    }
+    progress(false);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::signal(SIGINT, oldInt);
+  std::signal(SIGTERM, oldTerm);
+  result.interrupted = poolStop != 0;
+  return result;
+}
+
+}  // namespace dsem::cli
