@@ -10,6 +10,7 @@
 #include "apps/PointRuns.hpp"
 #include "apps/Units.hpp"
 #include "io/Plots.hpp"
+#include "io/RunOutput.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -46,24 +47,24 @@ const char* kHelp =
     "  --particles N           cells of the map's specimen (default 800; the confirmation\n"
     "                          runs use the material's full-size default unless --confirm-particles)\n"
     "  --confirm-particles N   cells of the confirmation runs (default: dsem ccnbd's default)\n"
-    "  --refine N              confirmation rounds: after each, the targets are corrected by the\n"
-    "                          full-size/map ratio at the fit and the fit repeated (default 2; 0: no\n"
-    "                          confirmation runs)\n"
+    "  --refine N              confirmation rounds (default 1; 0: none): after each but the last, the\n"
+    "                          targets are corrected by the full-size/map ratio at the fit and the\n"
+    "                          fit repeated\n"
+    "  --include-damaged       fit also the grid points where a bond broke before 2 kN (default:\n"
+    "                          left out, the CMOD is read before damage)\n"
     "  --jobs N                runs at a time (default: one per core)\n"
     "  --quiet                 only the progress lines and the result\n\n"
     "Writes DIR/calibration.csv (one row per grid point), DIR/calibration_beta<B>.png (paper Fig. 13),\n"
     "DIR/fit.json and DIR/calibrated.material (the material with the fitted Kn, Kt and Bt).\n";
 
 struct Settings {
-  std::string out = "calibration";
-  std::string material = kDefaultMaterial;
+  PoolCommandFlags pool{"calibration", kDefaultMaterial, 0, {}};
   std::vector<double> knRatios{0.5, 1, 2, 4, 8}, btRatios{0.03, 0.1, 0.3, 1, 3};
   std::vector<CalibrationTarget> targets;
   bool ktFixed = false;
   long particles = 800, confirmParticles = 0;
-  int refine = 2, jobs = 0;
-  bool quiet = false;
-  std::vector<std::string> passThrough;
+  int refine = 1;
+  bool quiet = false, includeDamaged = false;
 };
 
 std::string pointName(double beta, double kn, double bt) {
@@ -79,23 +80,13 @@ std::string pointName(double beta, double kn, double bt) {
 
 std::vector<std::string> runArgs(const Settings& s, double beta, double kn, double bt, long particles,
                                  const std::string& dir) {
-  std::vector<std::string> a = {"ccnbd", "--material", s.material, "--beta", exactText(beta),
+  std::vector<std::string> a = {"ccnbd", "--material", s.pool.material, "--beta", exactText(beta),
                                 "--kn", exactText(kn * kKnReference), "--bt", exactText(bt * kBtReference)};
   if (!s.ktFixed) a.insert(a.end(), {"--kt", exactText(kn * kKtReference)});
   if (particles > 0) a.insert(a.end(), {"--particles", std::to_string(particles)});
   a.insert(a.end(), {"--until-load", "2000", "--no-vtk", "--no-pictures", "--quiet", "--out", dir});
-  a.insert(a.end(), s.passThrough.begin(), s.passThrough.end());
+  a.insert(a.end(), s.pool.passThrough.begin(), s.pool.passThrough.end());
   return a;
-}
-
-void writeAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
 }
 
 std::string num(double v) {
@@ -120,8 +111,13 @@ for t in fit["targets"]:
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     bts = sorted(set(float(r["bt_ratio"]) for r in sel))
     for bt in bts:
-        pts = sorted((float(r["kn_ratio"]), float(r["cmod_2000N_m"]) * 1e6) for r in sel if float(r["bt_ratio"]) == bt)
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=4, label="Bt/Btr = %g" % bt)
+        pts = sorted((float(r["kn_ratio"]), float(r["cmod_2000N_m"]) * 1e6, r["load_at_first_break_N"] != "")
+                     for r in sel if float(r["bt_ratio"]) == bt)
+        line, = ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=4, label="Bt/Btr = %g" % bt)
+        # Hollow: a bond broke before 2 kN (left out of the fit).
+        dmg = [p for p in pts if p[2]]
+        if dmg:
+            ax.plot([p[0] for p in dmg], [p[1] for p in dmg], "o", ms=8, mfc="white", color=line.get_color())
     c = t["cmod_m"] * 1e6
     ax.axhspan(c * 0.9, c * 1.1, color="tab:red", alpha=0.15, label="target %+g um +-10 %%" % c)
     ax.axhline(c, color="tab:red", lw=0.8)
@@ -134,7 +130,8 @@ for t in fit["targets"]:
     ax.set_xscale("log")
     ax.set_xlabel("Kn / Knr  (Knr = 1e7 N/m)")
     ax.set_ylabel("CMOD at 2 kN (um, + opening)")
-    ax.set_title("CMOD at 2 kN, beta = %g deg (%s cells; paper Fig. 13)" % (beta, fit["map_particles"]))
+    ax.set_title("CMOD at 2 kN, beta = %g deg (%s cells; paper Fig. 13)\nhollow: a bond broke before 2 kN (not fitted)"
+                 % (beta, fit["map_particles"]), fontsize=10)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -148,6 +145,7 @@ for t in fit["targets"]:
 int calibrateCommand(const Args& args) {
   Settings s;
   for (std::size_t i = 0; i < args.size(); ++i) {
+    if (takePoolFlag(args, i, s.pool)) continue;
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
       if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
@@ -156,14 +154,6 @@ int calibrateCommand(const Args& args) {
     if (a == "--help" || a == "-h") {
       std::fputs(kHelp, stdout);
       return 0;
-    } else if (a == "--") {
-      s.passThrough.assign(args.begin() + static_cast<long>(i) + 1, args.end());
-      break;
-    } else if (a == "--out") {
-      s.out = value();
-    } else if (a == "--material") {
-      s.material = value();
-      loadMaterial(s.material);  // a bad name fails now, not in every point
     } else if (a == "--kn-ratios" || a == "--bt-ratios") {
       auto list = parseList(a, value());
       for (double v : list)
@@ -182,6 +172,8 @@ int calibrateCommand(const Args& args) {
       s.targets.push_back(target);
     } else if (a == "--kt-fixed") {
       s.ktFixed = true;
+    } else if (a == "--include-damaged") {
+      s.includeDamaged = true;
     } else if (a == "--particles" || a == "--confirm-particles") {
       const long n = parseInteger(a, value());
       if (n < 20 || n > 2000000) throw UsageError(a + " must be in [20, 2000000]");
@@ -190,10 +182,6 @@ int calibrateCommand(const Args& args) {
       const long n = parseInteger(a, value());
       if (n < 0 || n > 10) throw UsageError("--refine must be in [0, 10]");
       s.refine = static_cast<int>(n);
-    } else if (a == "--jobs") {
-      const long n = parseInteger(a, value());
-      if (n < 1 || n > 256) throw UsageError("--jobs must be in [1, 256]");
-      s.jobs = static_cast<int>(n);
     } else if (a == "--quiet") {
       s.quiet = true;
     } else {
@@ -201,9 +189,15 @@ int calibrateCommand(const Args& args) {
     }
   }
   if (s.targets.empty()) s.targets = {{0, 5e-6}, {70, -9e-6}};  // the paper's Table 3
-  const std::string identity = materialFingerprint(loadMaterial(s.material));
+  // The values the runs take from the material: all but the fitted ones, which
+  // every point sets itself (so a calibrated material, used as the base of the
+  // same calibration, finds its own map finished).
+  MaterialSet held = loadMaterial(s.pool.material);
+  std::erase_if(held.values, [&](const auto& kv) { return kv.first == "kn" || kv.first == "bt" || (kv.first == "kt" && !s.ktFixed); });
+  held.name = "held fixed";
+  const std::string identity = materialFingerprint(held);
 
-  const fs::path out = s.out;
+  const fs::path out = s.pool.out;
   fs::create_directories(out / "points");
   std::vector<PointRun> points;
   for (const auto& t : s.targets)
@@ -217,7 +211,7 @@ int calibrateCommand(const Args& args) {
         points.push_back(p);
       }
   PointPoolOptions pool;
-  pool.jobs = s.jobs;
+  pool.jobs = s.pool.jobs;
   pool.what = "grid points";
   pool.who = "calibrate";
   const PointPoolResult mapped = runPointPool(points, pool);
@@ -232,6 +226,7 @@ int calibrateCommand(const Args& args) {
          "cmod_2000N_m,cmod_per_load_before_first_break_m_per_N,load_at_first_break_N,steps,wall_s,stop_reason,folder\n";
   std::vector<CmodMap> maps(s.targets.size());
   std::size_t k = 0;
+  int excluded = 0;
   for (std::size_t ti = 0; ti < s.targets.size(); ++ti) {
     maps[ti].knRatios = s.knRatios;
     maps[ti].btRatios = s.btRatios;
@@ -240,7 +235,12 @@ int calibrateCommand(const Args& args) {
       for (std::size_t j = 0; j < s.btRatios.size(); ++j, ++k) {
         const auto sum = readSummary((fs::path(points[k].dir) / "summary.json").string());
         const double c2 = pointFinished(points[k]) ? summaryNumber(sum, "cmod_at_2000N_m") : NAN;
-        maps[ti].cmod[i][j] = c2;
+        // The laboratory's CMOD is read "well before failure": a point where a
+        // bond broke before the calibration load is not elastic, and is left out
+        // of the fit (it stays in the table).
+        const bool damaged = std::isfinite(summaryNumber(sum, "load_at_first_break_N"));
+        maps[ti].cmod[i][j] = damaged && !s.includeDamaged ? NAN : c2;
+        excluded += damaged && !s.includeDamaged && std::isfinite(c2) ? 1 : 0;
         csv << num(s.knRatios[i]) << ',' << num(s.btRatios[j]) << ',' << num(s.targets[ti].beta) << ','
             << num(summaryNumber(sum, "kn_N_per_m")) << ',' << num(summaryNumber(sum, "kt_N_per_m")) << ','
             << num(summaryNumber(sum, "bt_Pa")) << ',' << num(summaryNumber(sum, "particles")) << ','
@@ -252,7 +252,10 @@ int calibrateCommand(const Args& args) {
             << ',' << fs::relative(points[k].dir, out).string() << '\n';
       }
   }
-  writeAtomically(out / "calibration.csv", csv.str());
+  writeFileAtomically((out / "calibration.csv").string(), csv.str());
+  if (excluded > 0)
+    std::printf("calibrate: %d grid point(s) broke a bond before 2 kN and are left out of the fit "
+                "(--include-damaged keeps them)\n", excluded);
   if (mapped.failed > 0)
     std::printf("calibrate: %d grid point(s) failed; the fit uses the others (cells next to them are left out)\n",
                 mapped.failed);
@@ -289,10 +292,15 @@ int calibrateCommand(const Args& args) {
       const auto sum = readSummary((fs::path(confirm[ti].dir) / "summary.json").string());
       fullSize[ti] = summaryNumber(sum, "cmod_at_2000N_m");
       const double err = (fullSize[ti] - s.targets[ti].cmod) / s.targets[ti].cmod;
-      std::printf("calibrate:   beta %g: full size (%s cells) CMOD at 2 kN %+.4g um, target %+.4g um (%+.1f %%); the "
-                  "map said %+.4g um (full size / map %.4f)\n",
-                  s.targets[ti].beta, sum.count("particles") ? sum.at("particles").c_str() : "?", fullSize[ti] * 1e6,
-                  s.targets[ti].cmod * 1e6, 100 * err, fit.predicted[ti] * 1e6, fullSize[ti] / fit.predicted[ti]);
+      if (std::isfinite(fullSize[ti]))
+        std::printf("calibrate:   beta %g: full size (%s cells) CMOD at 2 kN %+.4g um, target %+.4g um (%+.1f %%); the "
+                    "map said %+.4g um (full size / map %.4f)\n",
+                    s.targets[ti].beta, sum.count("particles") ? sum.at("particles").c_str() : "?", fullSize[ti] * 1e6,
+                    s.targets[ti].cmod * 1e6, 100 * err, fit.predicted[ti] * 1e6, fullSize[ti] / fit.predicted[ti]);
+      else
+        std::printf("calibrate:   beta %g: the full-size run did not reach 2 kN (%s, peak %.0f N)\n", s.targets[ti].beta,
+                    sum.count("stop_reason") ? sum.at("stop_reason").c_str() : "no result",
+                    summaryNumber(sum, "peak_load_N"));
       allClose = allClose && std::abs(err) < 0.03;
       line << (ti ? ", " : "") << "{\"beta_deg\": " << num(s.targets[ti].beta)
            << ", \"map_cmod_m\": " << num(fit.predicted[ti]) << ", \"full_size_cmod_m\": "
@@ -314,7 +322,7 @@ int calibrateCommand(const Args& args) {
                 std::sqrt(fit.misfit), fit.onBoundary ? " — ON THE GRID'S EDGE: widen the grid" : "");
 
   std::ostringstream json;
-  json << "{\n  \"material\": \"" << s.material << "\",\n  \"map_particles\": " << s.particles
+  json << "{\n  \"material\": \"" << s.pool.material << "\",\n  \"map_particles\": " << s.particles
        << ",\n  \"kn_reference_N_per_m\": " << num(kKnReference) << ",\n  \"bt_reference_Pa\": " << num(kBtReference)
        << ",\n  \"fit\": {\"kn_ratio\": " << num(fit.knRatio) << ", \"bt_ratio\": " << num(fit.btRatio)
        << ", \"kn_N_per_m\": " << num(fit.knRatio * kKnReference) << ", \"kt_N_per_m\": "
@@ -326,13 +334,13 @@ int calibrateCommand(const Args& args) {
          << ", \"map_aim_m\": " << num(aims[ti].cmod) << ", \"map_cmod_m\": " << num(fit.predicted[ti])
          << ", \"full_size_cmod_m\": " << (std::isfinite(fullSize[ti]) ? num(fullSize[ti]) : "null") << "}";
   json << "],\n  \"rounds\": [" << (rounds.empty() ? "" : "\n    " + rounds) << "]\n}\n";
-  writeAtomically(out / "fit.json", json.str());
+  writeFileAtomically((out / "fit.json").string(), json.str());
 
   // The fitted material, ready for --material FILE.
   {
-    MaterialSet base = loadMaterial(s.material);
+    MaterialSet base = loadMaterial(s.pool.material);
     std::ostringstream m;
-    m << "# Written by dsem calibrate from the material '" << s.material << "' with Kn, Kt and Bt fitted\n"
+    m << "# Written by dsem calibrate from the material '" << s.pool.material << "' with Kn, Kt and Bt fitted\n"
       << "# to the CMOD at 2 kN (targets";
     for (const auto& t : s.targets) m << " beta " << t.beta << ": " << t.cmod * 1e6 << " um";
     m << "). See fit.json.\n";
@@ -342,11 +350,11 @@ int calibrateCommand(const Args& args) {
       if (key == "bt") value = num(fit.btRatio * kBtReference) + "Pa";
       m << key << " = " << value << "\n";
     }
-    writeAtomically(out / "calibrated.material", m.str());
+    writeFileAtomically((out / "calibrated.material").string(), m.str());
   }
-  const std::string plotError = runPlotScript(s.out, "plot_calibration.py", kPlotScript, {s.out});
+  const std::string plotError = runPlotScript(s.pool.out, "plot_calibration.py", kPlotScript, {s.pool.out});
   if (!plotError.empty()) std::fprintf(stderr, "dsem calibrate: warning: no pictures: %s\n", plotError.c_str());
-  std::printf("calibrate: wrote %s/calibration.csv, fit.json, calibrated.material%s\n", s.out.c_str(),
+  std::printf("calibrate: wrote %s/calibration.csv, fit.json, calibrated.material%s\n", s.pool.out.c_str(),
               plotError.empty() ? " and calibration_beta<B>.png" : "");
   return mapped.failed > 0 ? 1 : 0;
 }

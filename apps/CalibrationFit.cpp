@@ -26,18 +26,33 @@ double CmodMap::at(double knRatio, double btRatio) const {
   locate(knRatios, knRatio, i, fi);
   locate(btRatios, btRatio, j, fj);
   const double c00 = cmod[i][j], c10 = cmod[i + 1][j], c01 = cmod[i][j + 1], c11 = cmod[i + 1][j + 1];
+  // A corner of zero weight does not count, so a point on the line between a
+  // valid cell and an empty one (NaN corners) still has a value.
   auto blend = [&](double a, double b, double c, double d) {
-    return (1 - fi) * (1 - fj) * a + fi * (1 - fj) * b + (1 - fi) * fj * c + fi * fj * d;
+    const double w[4] = {(1 - fi) * (1 - fj), fi * (1 - fj), (1 - fi) * fj, fi * fj};
+    const double v[4] = {a, b, c, d};
+    double sum = 0;
+    for (int k = 0; k < 4; ++k)
+      if (w[k] > 0) sum += w[k] * v[k];
+    return sum;
   };
   // The CMOD goes nearly as a power of the stiffnesses (paper Fig. 13 is
   // straight on log axes), so a cell whose corners share a sign is blended in
   // log |CMOD|: exact for a power law, where the linear blend is off by ~10 %
   // in the middle of a cell a factor 2 wide.
-  const bool positive = c00 > 0 && c10 > 0 && c01 > 0 && c11 > 0;
-  const bool negative = c00 < 0 && c10 < 0 && c01 < 0 && c11 < 0;
+  const double w[4] = {(1 - fi) * (1 - fj), fi * (1 - fj), (1 - fi) * fj, fi * fj};
+  const double c[4] = {c00, c10, c01, c11};
+  bool positive = true, negative = true;
+  for (int k = 0; k < 4; ++k) {
+    if (w[k] <= 0) continue;
+    if (!std::isfinite(c[k])) return NAN;
+    positive = positive && c[k] > 0;
+    negative = negative && c[k] < 0;
+  }
   if (positive || negative) {
     const double sign = positive ? 1.0 : -1.0;
-    return sign * std::exp(blend(std::log(sign * c00), std::log(sign * c10), std::log(sign * c01), std::log(sign * c11)));
+    auto lg = [&](double x) { return std::isfinite(x) && sign * x > 0 ? std::log(sign * x) : NAN; };
+    return sign * std::exp(blend(lg(c00), lg(c10), lg(c01), lg(c11)));
   }
   return blend(c00, c10, c01, c11);
 }

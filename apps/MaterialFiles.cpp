@@ -1,6 +1,8 @@
 #include "apps/MaterialFiles.hpp"
 
 #include "apps/Commands.hpp"
+#include "apps/Units.hpp"
+#include "scene/CcnbdTest.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -93,6 +95,23 @@ MaterialSet loadMaterial(const std::string& nameOrPath) {
   std::string names;
   for (const auto& [name, text] : built) names += (names.empty() ? "" : ", ") + name;
   throw UsageError("--material '" + nameOrPath + "': no such file, and not a built-in material (" + names + ")");
+}
+
+void applyMaterial(const MaterialSet& m, CcnbdTestOptions& o) {
+  Material& mat = o.specimen.material;
+  for (const auto& [key, v] : m.values) {
+    const std::string flag = "--" + key;
+    if (key == "kn") mat.normalStiffness = parseQuantity(flag, v, Quantity::Stiffness);
+    else if (key == "kt") mat.tangentialStiffness = parseQuantity(flag, v, Quantity::Stiffness);
+    else if (key == "restitution") mat.restitution = parseQuantity(flag, v, Quantity::Dimensionless);
+    else if (key == "mu") mat.friction = parseQuantity(flag, v, Quantity::Dimensionless);
+    else if (key == "density") mat.density = parseQuantity(flag, v, Quantity::Density);
+    else if (key == "bn") o.bondNormalModulus = parseQuantity(flag, v, Quantity::Pressure);
+    else if (key == "bt") o.bondTangentialModulus = parseQuantity(flag, v, Quantity::Pressure);
+    else if (key == "eps-th") o.strainThreshold = parseQuantity(flag, v, Quantity::Dimensionless);
+    else if (key == "criterion") o.criterion = v == "quadratic" ? FailureCriterion::Quadratic : FailureCriterion::Linear;
+    else if (key == "compression-breaks") o.compressionCountsTowardFailure = v == "yes";
+  }
 }
 
 std::string materialFingerprint(const MaterialSet& m) {

@@ -16,6 +16,10 @@
 #include <utility>
 #include <vector>
 
+namespace dsem {
+struct CcnbdTestOptions;
+}
+
 namespace dsem::cli {
 
 // The material every command uses when --material is not given.
@@ -39,6 +43,12 @@ MaterialSet loadMaterial(const std::string& nameOrPath);
 MaterialSet parseMaterial(const std::string& text, const std::string& where);
 
 std::vector<std::string> builtInMaterialNames();
+
+// Sets the options a material names, for programs that build the test
+// without the command line (bench_ccnbd_run); values are not range-checked
+// here (buildCcnbdTest checks them). Throws UsageError for a value that does
+// not parse.
+void applyMaterial(const MaterialSet& m, CcnbdTestOptions& options);
 
 // One line naming every value, for records ("kn=2.5e7N/m bt=...").
 std::string materialFingerprint(const MaterialSet& m);

@@ -1,6 +1,8 @@
 #include "apps/PointRuns.hpp"
 
 #include "apps/Commands.hpp"
+#include "apps/MaterialFiles.hpp"
+#include "io/RunOutput.hpp"
 
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -41,16 +43,6 @@ std::string fileText(const fs::path& p) {
   std::stringstream s;
   s << f.rdbuf();
   return s.str();
-}
-
-void writeFile(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
 }
 
 std::string selfExecutable() {
@@ -163,6 +155,30 @@ std::string exactText(double v) {
   return text;
 }
 
+bool takePoolFlag(const std::vector<std::string>& args, std::size_t& i, PoolCommandFlags& f) {
+  const std::string& a = args[i];
+  auto value = [&]() -> const std::string& {
+    if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+    return args[++i];
+  };
+  if (a == "--") {
+    f.passThrough.assign(args.begin() + static_cast<long>(i) + 1, args.end());
+    i = args.size();
+  } else if (a == "--out") {
+    f.out = value();
+  } else if (a == "--material") {
+    f.material = value();
+    loadMaterial(f.material);
+  } else if (a == "--jobs") {
+    const long n = parseInteger(a, value());
+    if (n < 1 || n > 256) throw UsageError("--jobs must be in [1, 256]");
+    f.jobs = static_cast<int>(n);
+  } else {
+    return false;
+  }
+  return true;
+}
+
 bool pointFinished(const PointRun& p) {
   if (fileText(fs::path(p.dir) / "point.args") != pointRecord(p)) return false;
   const auto s = readSummary((fs::path(p.dir) / "summary.json").string());
@@ -233,7 +249,7 @@ PointPoolResult runPointPool(const std::vector<PointRun>& points, const PointPoo
         for (const auto& a : p.args)
           if (a == "--no-pictures") args.push_back(a);
       } else {
-        writeFile(argsFile, pointRecord(p));
+        writeFileAtomically(argsFile.string(), pointRecord(p));
       }
       const pid_t pid = spawn(exe, args, fs::path(p.dir) / "run.log", threads);
       running[pid] = todo[next];

@@ -59,6 +59,18 @@ double summaryNumber(const std::map<std::string, std::string>& summary, const st
 // through parseQuantity; throws UsageError naming the flag.
 std::vector<double> parseList(const std::string& flag, const std::string& text);
 
+// The flags dsem calibrate and dsem sweep share.
+struct PoolCommandFlags {
+  std::string out;
+  std::string material;
+  int jobs = 0;                          // 0: one run per core
+  std::vector<std::string> passThrough;  // what follows `--`: flags for every run
+};
+// Takes args[i] (and its value) when it is --out, --material (checked now, so
+// a bad name fails before any run), --jobs or `--` (which takes all the rest);
+// returns false for any other flag. Throws UsageError for a bad value.
+bool takePoolFlag(const std::vector<std::string>& args, std::size_t& i, PoolCommandFlags& flags);
+
 // The shortest text that reads back as the same double (for folder names and
 // child arguments).
 std::string exactText(double v);

@@ -8,6 +8,7 @@
 #include "apps/PointRuns.hpp"
 #include "apps/Units.hpp"
 #include "io/Plots.hpp"
+#include "io/RunOutput.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,13 +42,10 @@ const char* kHelp =
     "DIR/sweep_load_cmod.png (paper Fig. 15) and DIR/sweep_cracks.png (paper Fig. 10).\n";
 
 struct Settings {
-  std::string out = "sweep";
-  std::string material = kDefaultMaterial;
+  PoolCommandFlags pool{"sweep", kDefaultMaterial, 0, {}};
   std::vector<double> betas{0, 28, 30, 33, 45, 70}, seeds{1}, halfLengths;
   long particles = 0;
-  int jobs = 0;
   bool vtk = false;
-  std::vector<std::string> passThrough;
 };
 
 std::string num(double v) {
@@ -56,16 +54,6 @@ std::string num(double v) {
   os.precision(8);
   os << v;
   return os.str();
-}
-
-void writeAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, path);
 }
 
 // Positions of the first `count` breaks along the notch, as s / a with s the
@@ -152,6 +140,7 @@ save(fig, "sweep_cracks.png")
 int sweepCommand(const Args& args) {
   Settings s;
   for (std::size_t i = 0; i < args.size(); ++i) {
+    if (takePoolFlag(args, i, s.pool)) continue;
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
       if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
@@ -160,13 +149,6 @@ int sweepCommand(const Args& args) {
     if (a == "--help" || a == "-h") {
       std::fputs(kHelp, stdout);
       return 0;
-    } else if (a == "--") {
-      s.passThrough.assign(args.begin() + static_cast<long>(i) + 1, args.end());
-      break;
-    } else if (a == "--out") {
-      s.out = value();
-    } else if (a == "--material") {
-      s.material = value();
     } else if (a == "--betas") {
       s.betas = parseList(a, value());
       for (double b : s.betas)
@@ -187,18 +169,14 @@ int sweepCommand(const Args& args) {
       const long n = parseInteger(a, value());
       if (n < 20 || n > 2000000) throw UsageError("--particles must be in [20, 2000000]");
       s.particles = n;
-    } else if (a == "--jobs") {
-      const long n = parseInteger(a, value());
-      if (n < 1 || n > 256) throw UsageError("--jobs must be in [1, 256]");
-      s.jobs = static_cast<int>(n);
     } else if (a == "--vtk") {
       s.vtk = true;
     } else {
       throw UsageError("unknown flag '" + a + "' (see dsem sweep --help; flags for the runs go after --)");
     }
   }
-  const std::string identity = materialFingerprint(loadMaterial(s.material));
-  const fs::path out = s.out;
+  const std::string identity = materialFingerprint(loadMaterial(s.pool.material));
+  const fs::path out = s.pool.out;
   fs::create_directories(out / "points");
   std::vector<double> halfLengths = s.halfLengths;
   if (halfLengths.empty()) halfLengths.push_back(NAN);  // dsem ccnbd's own
@@ -213,19 +191,19 @@ int sweepCommand(const Args& args) {
         name += exactText(seed);
         if (std::isfinite(a)) name += "_a" + exactText(a * 1e3) + "mm";
         p.dir = (out / "points" / name).string();
-        p.args = {"ccnbd", "--material", s.material, "--beta", exactText(beta), "--seed", exactText(seed), "--quiet",
+        p.args = {"ccnbd", "--material", s.pool.material, "--beta", exactText(beta), "--seed", exactText(seed), "--quiet",
                   "--out", p.dir};
         if (std::isfinite(a)) p.args.insert(p.args.end(), {"--notch-half-length", exactText(a)});
         if (s.particles > 0) p.args.insert(p.args.end(), {"--particles", std::to_string(s.particles)});
         if (!s.vtk) p.args.push_back("--no-vtk");
-        p.args.insert(p.args.end(), s.passThrough.begin(), s.passThrough.end());
+        p.args.insert(p.args.end(), s.pool.passThrough.begin(), s.pool.passThrough.end());
         p.label = "beta " + exactText(beta) + ", seed " + exactText(seed) +
                   (std::isfinite(a) ? ", a " + exactText(a * 1e3) + " mm" : "");
         p.identity = identity;
         points.push_back(p);
       }
   PointPoolOptions pool;
-  pool.jobs = s.jobs;
+  pool.jobs = s.pool.jobs;
   pool.what = "runs";
   pool.who = "sweep";
   const PointPoolResult result = runPointPool(points, pool);
@@ -277,7 +255,7 @@ int sweepCommand(const Args& args) {
                   (num(meanAbs) + " (mean)").c_str(), summaryNumber(sum, "wall_s"));
     }
   }
-  writeAtomically(out / "sweep.csv", csv.str());
+  writeFileAtomically((out / "sweep.csv").string(), csv.str());
 
   auto meanSd = [](const std::vector<double>& v, double& mean, double& sd) {
     mean = 0, sd = 0;
@@ -305,10 +283,10 @@ int sweepCommand(const Args& args) {
                 std::isfinite(cs) ? 100 * cs / std::abs(cm) : 0.0, pm, std::isfinite(ps) ? ps : 0.0,
                 std::isfinite(ps) ? 100 * ps / pm : 0.0);
   }
-  writeAtomically(out / "sweep_by_angle.csv", agg.str());
-  const std::string plotError = runPlotScript(s.out, "plot_sweep.py", kPlotScript, {s.out});
+  writeFileAtomically((out / "sweep_by_angle.csv").string(), agg.str());
+  const std::string plotError = runPlotScript(s.pool.out, "plot_sweep.py", kPlotScript, {s.pool.out});
   if (!plotError.empty()) std::fprintf(stderr, "dsem sweep: warning: no pictures: %s\n", plotError.c_str());
-  std::printf("sweep: wrote %s/sweep.csv, sweep_by_angle.csv%s\n", s.out.c_str(),
+  std::printf("sweep: wrote %s/sweep.csv, sweep_by_angle.csv%s\n", s.pool.out.c_str(),
               plotError.empty() ? ", sweep_load_cmod.png and sweep_cracks.png" : "");
   return result.failed > 0 ? 1 : 0;
 }

@@ -1,9 +1,10 @@
-// Whole-run benchmark of the default CCNBD test (3,164 target cells, paper Table 4
-// parameters, the scene `dsem ccnbd` builds): loads it from first touch to failure
+// Whole-run benchmark of the default CCNBD test (3,164 target cells, the default
+// material brisbane-tuff, the scene `dsem ccnbd` builds): loads it from first touch to failure
 // and prints the wall time and particle-steps per second, with a split of the
 // time per engine. Quicker: `--steps N` times only the first N steps.
 //
 //   bench_ccnbd_run [--beta DEG] [--threads N] [--steps N] [--particles N]
+#include "apps/MaterialFiles.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
@@ -37,7 +38,8 @@ int main(int argc, char** argv) {
   }
   using Clock = std::chrono::steady_clock;
   dsem::Scene scene;
-  dsem::CcnbdTestOptions options;  // the command's defaults
+  dsem::CcnbdTestOptions options;  // the command's defaults: its default material
+  dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), options);
   options.specimen.mesh.targetCells = cells;
   options.specimen.geometry.notchAngleDeg = beta;
   const auto tb = Clock::now();

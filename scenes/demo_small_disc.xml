@@ -4,7 +4,7 @@
 <scene class_id="0" tracking_level="0" version="1">
 	<format>dsem-scene</format>
 	<info class_id="1" tracking_level="0" version="0">
-		<count>22</count>
+		<count>25</count>
 		<item_version>0</item_version>
 		<item class_id="2" tracking_level="0" version="0">
 			<first>beta_deg</first>
@@ -24,7 +24,7 @@
 		</item>
 		<item>
 			<first>compression_breaks</first>
-			<second>yes</second>
+			<second>no</second>
 		</item>
 		<item>
 			<first>criterion</first>
@@ -43,12 +43,24 @@
 			<second>0.004</second>
 		</item>
 		<item>
+			<first>gauge</first>
+			<second>cmod</second>
+		</item>
+		<item>
 			<first>kn_N_per_m</first>
-			<second>1e+07</second>
+			<second>2.831e+07</second>
 		</item>
 		<item>
 			<first>kt_N_per_m</first>
-			<second>1e+07</second>
+			<second>2.831e+07</second>
+		</item>
+		<item>
+			<first>material</first>
+			<second>brisbane-tuff</second>
+		</item>
+		<item>
+			<first>material_overrides</first>
+			<second>eps-th</second>
 		</item>
 		<item>
 			<first>mu</first>
@@ -11134,8 +11146,8 @@
 		<count>1</count>
 		<item class_id="13" tracking_level="0" version="1">
 			<density>2.65000000000000000e+03</density>
-			<kn>1.00000000000000000e+07</kn>
-			<kt>1.00000000000000000e+07</kt>
+			<kn>2.83100000000000000e+07</kn>
+			<kt>2.83100000000000000e+07</kt>
 			<restitution>2.00000000000000011e-01</restitution>
 			<friction>2.99999999999999989e-01</friction>
 		</item>
@@ -16094,7 +16106,7 @@
 		<period>1</period>
 		<criterion>linear</criterion>
 		<eps_th>4.00000000000000008e-03</eps_th>
-		<compression_counts>1</compression_counts>
+		<compression_counts>0</compression_counts>
 	</FailureChecker>
 	<engine_type>PlatenLoader</engine_type>
 	<PlatenLoader class_id="29" tracking_level="0" version="1">

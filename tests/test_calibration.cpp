@@ -8,6 +8,7 @@
 #include "apps/Units.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/BrazilianDisc.hpp"
+#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
 
 #include <gtest/gtest.h>
@@ -72,6 +73,22 @@ TEST(Materials, TheDefaultIsTheCalibratedSetAndFlagsOverrideIt) {
   EXPECT_EQ(infoNumber(*b, "kn_N_per_m"), 3.5e7);
   EXPECT_EQ(infoNumber(*b, "kt_N_per_m"), 1e7);
   EXPECT_EQ(b->info.at("material_overrides"), "kn");  // beta is not a material value
+}
+
+// Programs that build the test without the command line (bench_ccnbd_run)
+// get the command's default disc from applyMaterial.
+TEST(Materials, ApplyingTheDefaultMaterialBuildsTheCommandsDisc) {
+  TempDir dir;
+  ASSERT_EQ(runDsem("ccnbd --particles 100 -o " + dir.file("c.xml")).status, 0);
+  const auto command = dsem::loadScene(dir.file("c.xml"));
+  dsem::Scene built;
+  dsem::CcnbdTestOptions o;
+  o.specimen.mesh.targetCells = 100;
+  dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), o);
+  dsem::buildCcnbdTest(built, o);
+  for (const char* key : {"kn_N_per_m", "kt_N_per_m", "restitution", "mu", "density_kg_per_m3", "bn_Pa", "bt_Pa",
+                          "eps_th", "criterion", "compression_breaks"})
+    EXPECT_EQ(built.info.at(key), command->info.at(key)) << key;
 }
 
 TEST(Materials, BadMaterialFilesGiveOneClearError) {
