@@ -329,7 +329,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   double firstBreakTip = NAN;
   long firstBreakStep = -1;
   if (!scene.bonds.breaks.empty()) {
-    if (ccnbd && gauge) firstBreakTip = distanceToNotchTip(g, scene.bonds.breaks.front().position);
+    if (ccnbd && gauge && !lateral) firstBreakTip = distanceToNotchTip(g, scene.bonds.breaks.front().position);
     firstBreakStep = scene.bonds.breaks.front().step;
   }
   auto orNull = [](double v) -> JsonValue { return std::isfinite(v) ? JsonValue(v) : JsonValue(nullptr); };
