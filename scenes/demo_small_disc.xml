@@ -40,7 +40,7 @@
 		</item>
 		<item>
 			<first>eps_th</first>
-			<second>0.004</second>
+			<second>0.001</second>
 		</item>
 		<item>
 			<first>gauge</first>
@@ -16105,7 +16105,7 @@
 	<FailureChecker class_id="28" tracking_level="0" version="1">
 		<period>1</period>
 		<criterion>linear</criterion>
-		<eps_th>4.00000000000000008e-03</eps_th>
+		<eps_th>1.00000000000000002e-03</eps_th>
 		<compression_counts>0</compression_counts>
 	</FailureChecker>
 	<engine_type>PlatenLoader</engine_type>

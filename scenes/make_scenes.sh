@@ -10,4 +10,4 @@ dsem=${1:-./build/dsem}
 for beta in 0 28 30 33 45 70; do
   "$dsem" ccnbd --beta "$beta" -o "scenes/ccnbd_beta${beta}.xml.gz"
 done
-"$dsem" ccnbd --particles 60 --eps-th 0.004 --strain-rate 10 -o scenes/demo_small_disc.xml
+"$dsem" ccnbd --particles 60 --eps-th 0.001 --strain-rate 10 -o scenes/demo_small_disc.xml

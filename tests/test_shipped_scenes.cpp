@@ -54,7 +54,7 @@ INSTANTIATE_TEST_SUITE_P(PaperAngles, ShippedCcnbd, ::testing::Values(0, 28, 30,
 // make_scenes.sh's own route for the demo: `dsem ccnbd ... -o`, byte for byte.
 TEST(ShippedScenes, TheDemoDiscIsWhatMakeScenesWrites) {
   dsem::testing::TempDir dir;
-  const auto r = dsem::testing::runDsem("ccnbd --particles 60 --eps-th 0.004 --strain-rate 10 -o " + dir.file("demo.xml"));
+  const auto r = dsem::testing::runDsem("ccnbd --particles 60 --eps-th 0.001 --strain-rate 10 -o " + dir.file("demo.xml"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(dsem::testing::slurp(dir.file("demo.xml")) == dsem::testing::slurp(shipped("demo_small_disc.xml")))
       << "scenes/demo_small_disc.xml is not what scenes/make_scenes.sh writes: run it";
@@ -66,7 +66,7 @@ TEST(ShippedScenes, TheDemoDiscIsWhatItsRecipeBuilds) {
   CcnbdTestOptions o;
   dsem::cli::applyMaterial(dsem::cli::loadMaterial("brisbane-tuff"), o);
   o.specimen.mesh.targetCells = 60;
-  o.strainThreshold = 0.004;
+  o.strainThreshold = 0.001;
   o.strainRate = 10;
   buildCcnbdTest(fresh, o);
   // What the command adds: the material's name and the value the recipe overrides.
