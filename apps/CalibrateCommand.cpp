@@ -89,14 +89,6 @@ std::vector<std::string> runArgs(const Settings& s, double beta, double kn, doub
   return a;
 }
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "";
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
 const char* kPlotScript = R"PY(
 import csv, json, math, os, sys
 import matplotlib
@@ -241,14 +233,14 @@ int calibrateCommand(const Args& args) {
         const bool damaged = std::isfinite(summaryNumber(sum, "load_at_first_break_N"));
         maps[ti].cmod[i][j] = damaged && !s.includeDamaged ? NAN : c2;
         excluded += damaged && !s.includeDamaged && std::isfinite(c2) ? 1 : 0;
-        csv << num(s.knRatios[i]) << ',' << num(s.btRatios[j]) << ',' << num(s.targets[ti].beta) << ','
-            << num(summaryNumber(sum, "kn_N_per_m")) << ',' << num(summaryNumber(sum, "kt_N_per_m")) << ','
-            << num(summaryNumber(sum, "bt_Pa")) << ',' << num(summaryNumber(sum, "particles")) << ','
-            << num(summaryNumber(sum, "cmod_at_500N_m")) << ',' << num(summaryNumber(sum, "cmod_at_1000N_m")) << ','
-            << num(summaryNumber(sum, "cmod_at_1500N_m")) << ',' << num(c2) << ','
-            << num(summaryNumber(sum, "cmod_per_load_before_damage_m_per_N")) << ','
-            << num(summaryNumber(sum, "load_at_first_break_N")) << ',' << num(summaryNumber(sum, "steps")) << ','
-            << num(summaryNumber(sum, "wall_s")) << ',' << (sum.count("stop_reason") ? sum.at("stop_reason") : "not run")
+        csv << csvNumber(s.knRatios[i]) << ',' << csvNumber(s.btRatios[j]) << ',' << csvNumber(s.targets[ti].beta) << ','
+            << csvNumber(summaryNumber(sum, "kn_N_per_m")) << ',' << csvNumber(summaryNumber(sum, "kt_N_per_m")) << ','
+            << csvNumber(summaryNumber(sum, "bt_Pa")) << ',' << csvNumber(summaryNumber(sum, "particles")) << ','
+            << csvNumber(summaryNumber(sum, "cmod_at_500N_m")) << ',' << csvNumber(summaryNumber(sum, "cmod_at_1000N_m")) << ','
+            << csvNumber(summaryNumber(sum, "cmod_at_1500N_m")) << ',' << csvNumber(c2) << ','
+            << csvNumber(summaryNumber(sum, "cmod_per_load_before_damage_m_per_N")) << ','
+            << csvNumber(summaryNumber(sum, "load_at_first_break_N")) << ',' << csvNumber(summaryNumber(sum, "steps")) << ','
+            << csvNumber(summaryNumber(sum, "wall_s")) << ',' << (sum.count("stop_reason") ? sum.at("stop_reason") : "not run")
             << ',' << fs::relative(points[k].dir, out).string() << '\n';
       }
   }
@@ -286,7 +278,7 @@ int calibrateCommand(const Args& args) {
     }
     bool allClose = true;
     std::ostringstream line;
-    line << "{\"round\": " << round << ", \"kn_ratio\": " << num(fit.knRatio) << ", \"bt_ratio\": " << num(fit.btRatio)
+    line << "{\"round\": " << round << ", \"kn_ratio\": " << csvNumber(fit.knRatio) << ", \"bt_ratio\": " << csvNumber(fit.btRatio)
          << ", \"runs\": [";
     for (std::size_t ti = 0; ti < s.targets.size(); ++ti) {
       const auto sum = readSummary((fs::path(confirm[ti].dir) / "summary.json").string());
@@ -302,9 +294,9 @@ int calibrateCommand(const Args& args) {
                     sum.count("stop_reason") ? sum.at("stop_reason").c_str() : "no result",
                     summaryNumber(sum, "peak_load_N"));
       allClose = allClose && std::abs(err) < 0.03;
-      line << (ti ? ", " : "") << "{\"beta_deg\": " << num(s.targets[ti].beta)
-           << ", \"map_cmod_m\": " << num(fit.predicted[ti]) << ", \"full_size_cmod_m\": "
-           << (std::isfinite(fullSize[ti]) ? num(fullSize[ti]) : "null") << "}";
+      line << (ti ? ", " : "") << "{\"beta_deg\": " << csvNumber(s.targets[ti].beta)
+           << ", \"map_cmod_m\": " << csvNumber(fit.predicted[ti]) << ", \"full_size_cmod_m\": "
+           << (std::isfinite(fullSize[ti]) ? csvNumber(fullSize[ti]) : "null") << "}";
     }
     line << "]}";
     rounds += (rounds.empty() ? "" : ",\n    ") + line.str();
@@ -323,16 +315,16 @@ int calibrateCommand(const Args& args) {
 
   std::ostringstream json;
   json << "{\n  \"material\": \"" << s.pool.material << "\",\n  \"map_particles\": " << s.particles
-       << ",\n  \"kn_reference_N_per_m\": " << num(kKnReference) << ",\n  \"bt_reference_Pa\": " << num(kBtReference)
-       << ",\n  \"fit\": {\"kn_ratio\": " << num(fit.knRatio) << ", \"bt_ratio\": " << num(fit.btRatio)
-       << ", \"kn_N_per_m\": " << num(fit.knRatio * kKnReference) << ", \"kt_N_per_m\": "
-       << (s.ktFixed ? "null" : num(fit.knRatio * kKtReference)) << ", \"bt_Pa\": " << num(fit.btRatio * kBtReference)
-       << ", \"map_rms_relative_error\": " << num(std::sqrt(fit.misfit / static_cast<double>(s.targets.size())))
+       << ",\n  \"kn_reference_N_per_m\": " << csvNumber(kKnReference) << ",\n  \"bt_reference_Pa\": " << csvNumber(kBtReference)
+       << ",\n  \"fit\": {\"kn_ratio\": " << csvNumber(fit.knRatio) << ", \"bt_ratio\": " << csvNumber(fit.btRatio)
+       << ", \"kn_N_per_m\": " << csvNumber(fit.knRatio * kKnReference) << ", \"kt_N_per_m\": "
+       << (s.ktFixed ? "null" : csvNumber(fit.knRatio * kKtReference)) << ", \"bt_Pa\": " << csvNumber(fit.btRatio * kBtReference)
+       << ", \"map_rms_relative_error\": " << csvNumber(std::sqrt(fit.misfit / static_cast<double>(s.targets.size())))
        << ", \"on_grid_edge\": " << (fit.onBoundary ? "true" : "false") << "},\n  \"targets\": [";
   for (std::size_t ti = 0; ti < s.targets.size(); ++ti)
-    json << (ti ? ", " : "") << "{\"beta_deg\": " << num(s.targets[ti].beta) << ", \"cmod_m\": " << num(s.targets[ti].cmod)
-         << ", \"map_aim_m\": " << num(aims[ti].cmod) << ", \"map_cmod_m\": " << num(fit.predicted[ti])
-         << ", \"full_size_cmod_m\": " << (std::isfinite(fullSize[ti]) ? num(fullSize[ti]) : "null") << "}";
+    json << (ti ? ", " : "") << "{\"beta_deg\": " << csvNumber(s.targets[ti].beta) << ", \"cmod_m\": " << csvNumber(s.targets[ti].cmod)
+         << ", \"map_aim_m\": " << csvNumber(aims[ti].cmod) << ", \"map_cmod_m\": " << csvNumber(fit.predicted[ti])
+         << ", \"full_size_cmod_m\": " << (std::isfinite(fullSize[ti]) ? csvNumber(fullSize[ti]) : "null") << "}";
   json << "],\n  \"rounds\": [" << (rounds.empty() ? "" : "\n    " + rounds) << "]\n}\n";
   writeFileAtomically((out / "fit.json").string(), json.str());
 
@@ -345,9 +337,9 @@ int calibrateCommand(const Args& args) {
     for (const auto& t : s.targets) m << " beta " << t.beta << ": " << t.cmod * 1e6 << " um";
     m << "). See fit.json.\n";
     for (auto [key, value] : base.values) {
-      if (key == "kn") value = num(fit.knRatio * kKnReference) + "N/m";
-      if (key == "kt" && !s.ktFixed) value = num(fit.knRatio * kKtReference) + "N/m";
-      if (key == "bt") value = num(fit.btRatio * kBtReference) + "Pa";
+      if (key == "kn") value = csvNumber(fit.knRatio * kKnReference) + "N/m";
+      if (key == "kt" && !s.ktFixed) value = csvNumber(fit.knRatio * kKtReference) + "N/m";
+      if (key == "bt") value = csvNumber(fit.btRatio * kBtReference) + "Pa";
       m << key << " = " << value << "\n";
     }
     writeFileAtomically((out / "calibrated.material").string(), m.str());

@@ -131,7 +131,6 @@ double summaryNumber(const std::map<std::string, std::string>& summary, const st
 std::vector<double> parseList(const std::string& flag, const std::string& text) {
   std::vector<double> out;
   std::string item;
-  std::istringstream in(text);
   std::string all = text;
   for (char& c : all)
     if (c == ',') c = ' ';
@@ -144,6 +143,14 @@ std::vector<double> parseList(const std::string& flag, const std::string& text) 
   }
   if (out.empty()) throw UsageError(flag + " needs a list of numbers, such as 0,28,70");
   return out;
+}
+
+std::string csvNumber(double v) {
+  if (!std::isfinite(v)) return "";
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
 }
 
 std::string exactText(double v) {

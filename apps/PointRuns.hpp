@@ -71,6 +71,10 @@ struct PoolCommandFlags {
 // returns false for any other flag. Throws UsageError for a bad value.
 bool takePoolFlag(const std::vector<std::string>& args, std::size_t& i, PoolCommandFlags& flags);
 
+// A number for the tables of calibrate and sweep: 10 significant digits, and
+// an empty field for NaN (a point that has no such value).
+std::string csvNumber(double v);
+
 // The shortest text that reads back as the same double (for folder names and
 // child arguments).
 std::string exactText(double v);

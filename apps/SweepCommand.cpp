@@ -48,14 +48,6 @@ struct Settings {
   bool vtk = false;
 };
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "";
-  std::ostringstream os;
-  os.precision(8);
-  os << v;
-  return os.str();
-}
-
 // Positions of the first `count` breaks along the notch, as s / a with s the
 // coordinate along the notch axis from its centre (|s/a| = 1 at a tip).
 std::vector<double> firstBreaksAlongNotch(const fs::path& cracks, double betaDeg, double a, int count) {
@@ -230,19 +222,19 @@ int sweepCommand(const Args& args) {
     std::string alongText;
     double meanAbs = 0;
     for (double v : along) {
-      alongText += (alongText.empty() ? "" : ";") + num(std::round(v * 1000) / 1000);
+      alongText += (alongText.empty() ? "" : ";") + csvNumber(std::round(v * 1000) / 1000);
       meanAbs += std::abs(v) / static_cast<double>(along.size());
     }
     if (along.empty()) meanAbs = NAN;
     const double c2 = summaryNumber(sum, "cmod_at_2000N_m"), peak = summaryNumber(sum, "peak_load_N");
-    csv << num(beta) << ',' << sum["seed"] << ',' << num(a) << ',' << num(summaryNumber(sum, "diameter_m")) << ','
-        << num(summaryNumber(sum, "notch_width_m")) << ',' << num(summaryNumber(sum, "particles")) << ','
-        << num(summaryNumber(sum, "cmod_at_500N_m")) << ',' << num(summaryNumber(sum, "cmod_at_1000N_m")) << ','
-        << num(summaryNumber(sum, "cmod_at_1500N_m")) << ',' << num(c2) << ',' << num(peak) << ','
-        << num(summaryNumber(sum, "cmod_at_peak_m")) << ',' << num(summaryNumber(sum, "broken_mode1")) << ','
-        << num(summaryNumber(sum, "broken_mode2")) << ',' << num(summaryNumber(sum, "load_at_first_break_N")) << ','
-        << alongText << ',' << num(meanAbs) << ',' << num(summaryNumber(sum, "steps")) << ','
-        << num(summaryNumber(sum, "wall_s")) << ',' << num(summaryNumber(sum, "particle_steps_per_s")) << ','
+    csv << csvNumber(beta) << ',' << sum["seed"] << ',' << csvNumber(a) << ',' << csvNumber(summaryNumber(sum, "diameter_m")) << ','
+        << csvNumber(summaryNumber(sum, "notch_width_m")) << ',' << csvNumber(summaryNumber(sum, "particles")) << ','
+        << csvNumber(summaryNumber(sum, "cmod_at_500N_m")) << ',' << csvNumber(summaryNumber(sum, "cmod_at_1000N_m")) << ','
+        << csvNumber(summaryNumber(sum, "cmod_at_1500N_m")) << ',' << csvNumber(c2) << ',' << csvNumber(peak) << ','
+        << csvNumber(summaryNumber(sum, "cmod_at_peak_m")) << ',' << csvNumber(summaryNumber(sum, "broken_mode1")) << ','
+        << csvNumber(summaryNumber(sum, "broken_mode2")) << ',' << csvNumber(summaryNumber(sum, "load_at_first_break_N")) << ','
+        << alongText << ',' << csvNumber(meanAbs) << ',' << csvNumber(summaryNumber(sum, "steps")) << ','
+        << csvNumber(summaryNumber(sum, "wall_s")) << ',' << csvNumber(summaryNumber(sum, "particle_steps_per_s")) << ','
         << (done ? sum["stop_reason"] : "not finished") << ',' << fs::relative(p.dir, out).string() << '\n';
     if (done) {
       auto& st = byAngle[{a, beta}];
@@ -252,7 +244,7 @@ int sweepCommand(const Args& args) {
                   sum["seed"].c_str(), a * 1e3, summaryNumber(sum, "cmod_at_500N_m") * 1e6,
                   summaryNumber(sum, "cmod_at_1000N_m") * 1e6, summaryNumber(sum, "cmod_at_1500N_m") * 1e6, c2 * 1e6,
                   peak, summaryNumber(sum, "broken_mode1"), summaryNumber(sum, "broken_mode2"),
-                  (num(meanAbs) + " (mean)").c_str(), summaryNumber(sum, "wall_s"));
+                  (csvNumber(meanAbs) + " (mean)").c_str(), summaryNumber(sum, "wall_s"));
     }
   }
   writeFileAtomically((out / "sweep.csv").string(), csv.str());
@@ -276,8 +268,8 @@ int sweepCommand(const Args& args) {
     double cm, cs, pm, ps;
     const int n = meanSd(st.cmod2, cm, cs);
     meanSd(st.peak, pm, ps);
-    agg << num(key.first) << ',' << num(key.second) << ',' << n << ',' << num(cm) << ',' << num(cs) << ','
-        << num(cs / std::abs(cm)) << ',' << num(pm) << ',' << num(ps) << ',' << num(ps / pm) << '\n';
+    agg << csvNumber(key.first) << ',' << csvNumber(key.second) << ',' << n << ',' << csvNumber(cm) << ',' << csvNumber(cs) << ','
+        << csvNumber(cs / std::abs(cm)) << ',' << csvNumber(pm) << ',' << csvNumber(ps) << ',' << csvNumber(ps / pm) << '\n';
     std::printf("  a %.4g mm, beta %g: %d run(s), CMOD %+.4g +- %.2g um (%.1f %%), peak %.0f +- %.0f N (%.1f %%)\n",
                 key.first * 1e3, key.second, n, cm * 1e6, std::isfinite(cs) ? cs * 1e6 : 0.0,
                 std::isfinite(cs) ? 100 * cs / std::abs(cm) : 0.0, pm, std::isfinite(ps) ? ps : 0.0,
