@@ -93,6 +93,14 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
   }
   os << "  --compression-breaks yes|no  whether compressive bond strain counts in the criterion\n"
         "                            (default yes: |eps_n|, paper Eq. 2 as written; no: tension only)\n";
+  os << "  --method dynamic|static|hybrid  how the test is solved (default dynamic): explicit dynamics;\n"
+        "                            static: one equilibrium per load increment (Newton, sparse), bonds\n"
+        "                            breaking one event at a time; hybrid: static until the first bond is\n"
+        "                            about to break, then dynamics at the loading rate (docs/speed-accuracy.md)\n";
+  os << "  --static-increment -      static/hybrid: platen closure / D per load increment (default "
+     << shortNumber(s.test.staticIncrementStrain) << ")\n";
+  os << "  --handover-ratio -        hybrid: hand over when the worst bond reaches this fraction of its criterion\n"
+        "                            (default " << shortNumber(s.test.handoverRatio) << ")\n";
   os << "  --until-failure           stop when the load falls below half its peak (the default)\n";
   os << "  --until-load N            stop when the load reaches N newtons instead\n";
   os << "  --max-strain -            stop unfinished at this platen closure / D (default " << SceneRunOptions::kDefaultMaxStrain << ")\n";
@@ -218,6 +226,19 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
       if (c == "yes") t.compressionCountsTowardFailure = true;
       else if (c == "no") t.compressionCountsTowardFailure = false;
       else throw UsageError("--compression-breaks must be yes or no, not '" + c + "'");
+    } else if (a == "--method") {
+      const std::string c = value();
+      if (c == "dynamic") t.method = SolutionMethod::Dynamic;
+      else if (c == "static") t.method = SolutionMethod::Static;
+      else if (c == "hybrid") t.method = SolutionMethod::Hybrid;
+      else throw UsageError("--method must be dynamic, static or hybrid, not '" + c + "'");
+    } else if (a == "--static-increment") {
+      t.staticIncrementStrain = parseQuantity(a, value(), Quantity::Dimensionless);
+      if (!(t.staticIncrementStrain > 0 && t.staticIncrementStrain <= 1e-3))
+        throw UsageError("--static-increment must be in (0, 1e-3] (platen closure / D per load increment)");
+    } else if (a == "--handover-ratio") {
+      t.handoverRatio = parseQuantity(a, value(), Quantity::Dimensionless);
+      if (!(t.handoverRatio > 0 && t.handoverRatio <= 1)) throw UsageError("--handover-ratio must be in (0, 1]");
     } else if (a == "--until-failure") {
       t.targetLoad = 0;
     } else if (a == "--until-load") {

@@ -6,6 +6,7 @@
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
+#include "engines/QuasiStaticSolver.hpp"
 #include "engines/VtkRecorder.hpp"
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
@@ -105,6 +106,47 @@ E& frontEngine(Scene& scene) {
   return static_cast<E&>(*scene.engines.front());
 }
 
+// The transient at a hybrid run's switch from static to dynamic: the kinetic
+// energy of the velocity field it starts with, and over the next kWindow steps
+// the largest kinetic energy and the largest departure of the load from the
+// static curve extrapolated along its last secant.
+struct HandoverWatch {
+  static constexpr long kWindow = 2000;
+  long step = -1;  // the last static step; -1: no handover
+  double load = 0, closure = 0, kinetic = 0;   // the static state handed over (load on the static curve)
+  double rowLoad = 0, rowClosure = 0, secant = 0;  // the last static row and the curve's last secant (N/m)
+  long seen = 0;
+  double largestKinetic = 0, largestJump = 0;
+  void observe(const Scene& scene, const PlatenLoader* loader) {
+    if (step < 0 || seen >= kWindow || scene.clock.step <= step + 1 || !loader) return;
+    if (seen == 0) {  // the first dynamic step read the handed-over configuration
+      closure = loader->platenDisplacement();
+      load = rowLoad + secant * (closure - rowClosure);
+    }
+    ++seen;
+    largestKinetic = std::max(largestKinetic, scene.kineticEnergyOfFreeBodies());
+    const double expected = load + secant * (loader->platenDisplacement() - closure);
+    largestJump = std::max(largestJump, std::abs(loader->load() - expected));
+  }
+};
+
+void handOver(Scene& scene, HandoverWatch& watch) {
+  const HistoryRecorder* recorder = scene.findEngine<HistoryRecorder>();
+  watch.step = scene.clock.step;
+  if (recorder && !recorder->rows().empty()) {
+    const HistoryRow& b = recorder->rows().back();
+    watch.rowLoad = b.load_N;
+    watch.rowClosure = b.platen_disp_m;
+    if (recorder->rows().size() >= 2) {
+      const HistoryRow& a = recorder->rows()[recorder->rows().size() - 2];
+      watch.secant = b.platen_disp_m > a.platen_disp_m ? (b.load_N - a.load_N) / (b.platen_disp_m - a.platen_disp_m) : 0;
+    }
+  }
+  handOverToDynamics(scene);
+  watch.kinetic = scene.kineticEnergyOfFreeBodies();
+  scene.info["handover_step"] = std::to_string(watch.step);
+}
+
 }  // namespace
 
 int runScene(Scene& scene, const SceneRunOptions& o) {
@@ -113,6 +155,10 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   const CmodRecorder* gauge = scene.findEngine<CmodRecorder>();
   const FailureChecker* failure = scene.findEngine<FailureChecker>();
   const NewtonIntegrator* integrator = scene.findEngine<NewtonIntegrator>();
+  QuasiStaticSolver* solver = scene.findEngine<QuasiStaticSolver>();
+  // A run that began static (or hybrid) stops at its closure cap by closure:
+  // its increments have no fixed length.
+  const bool startedStatic = solver != nullptr || scene.info.count("handover_step") > 0;
   if (!loader && o.untilStep <= 0)
     throw std::runtime_error(o.source + ": the scene has no PlatenLoader to stop it: give --until-step N");
   if (loader && o.targetLoad >= 0) {
@@ -165,7 +211,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   // resumed run stops where the uninterrupted one would.
   long stepCap = o.untilStep > 0 ? o.untilStep : std::numeric_limits<long>::max();
   long strainCapSteps = stepCap;
-  if (loader) {
+  if (loader && !startedStatic) {
     const double D = loader->specimenHeight;
     const long strainCap =
         static_cast<long>(std::min(4e9, std::ceil(maxStrain * D / (loader->closingSpeed() * dt))));
@@ -174,10 +220,19 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     // A fresh run whose row spacing was left automatic: about 5,000 rows to the cap.
     if (recorder && recorder->rowEvery <= 0 && recorder->rows().empty()) recorder->rowEvery = std::max(1L, strainCap / 5000);
   }
+  // A static increment is a row.
+  if (recorder && recorder->rowEvery <= 0 && solver) recorder->rowEvery = 1;
   if (recorder && recorder->rowEvery <= 0) recorder->rowEvery = HistoryRecorder::kDefaultRowEvery;
   // About 50 frames to the stop (a frame of the full disc is ~0.5 MB), and one at the end.
   // From the closure cap, not --until-step, so that a run made of segments has
   // the frames of a run made at once.
+  // Steps to the closure cap at the present time step, for the spacing of rows and frames.
+  auto stepsToCap = [&] {
+    if (!loader) return stepCap;
+    const double left = maxStrain * loader->specimenHeight - loader->platenDisplacement();
+    return static_cast<long>(std::min(4e9, std::ceil(std::max(left, 0.0) / (loader->closingSpeed() * scene.clock.dt))));
+  };
+  if (startedStatic && solver && loader) strainCapSteps = stepsToCap();
   if (vtkAutomatic) vtk->period = std::max(1L, (loader ? strainCapSteps : stepCap) / 50);
 
   std::filesystem::create_directories(o.out);
@@ -214,15 +269,35 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   // as a crash or `kill -9` would) when it is about to run this step.
   const char* killAt = std::getenv("DSEM_TEST_KILL_AT_STEP");
   const long killAtStep = killAt ? std::atol(killAt) : -1;
-  while ((!loader || !loader->finished()) && scene.clock.step < stepCap && !stopRequested) {
+  auto closureCapReached = [&] {
+    return startedStatic && loader && loader->platenDisplacement() >= maxStrain * loader->specimenHeight;
+  };
+  HandoverWatch watch;
+  if (scene.info.count("handover_step")) watch.step = std::atol(scene.info["handover_step"].c_str());
+  while ((!loader || !loader->finished()) && scene.clock.step < stepCap && !stopRequested && !closureCapReached() &&
+         !(solver && solver->stopped())) {
     if (scene.clock.step == killAtStep) std::raise(SIGKILL);
     try {
       scene.step();
+      if (solver && solver->handoverDue()) {
+        handOver(scene, watch);
+        solver = nullptr;
+        scene.prepare();
+        integrator = scene.findEngine<NewtonIntegrator>();
+        // Rows and frames spaced for the dynamic part, as a dynamic run would.
+        if (recorder && o.historyEvery <= 0) recorder->rowEvery = std::max(1L, stepsToCap() / 5000);
+        if (vtkAutomatic && vtk) vtk->period = std::max(1L, stepsToCap() / 50);
+        std::printf("run: handed over to dynamics after step %ld (load %.1f N at the last static row), dt %.6g s, "
+                    "kinetic energy of the quasi-static velocity field %.4g J\n",
+                    watch.step, watch.rowLoad, scene.clock.dt, watch.kinetic);
+        std::fflush(stdout);
+      }
+      watch.observe(scene, loader);
     } catch (const StabilityError& e) {
       throw StabilityError(o.source + ": " + e.what());
     }
     streamRows();
-    if (!o.quiet && (scene.clock.step & 255) == 0) {
+    if (!o.quiet && (solver || (scene.clock.step & 255) == 0)) {
       const auto now = WallClock::now();
       if (seconds(lastPrint, now) >= 2.0) {
         lastPrint = now;
@@ -262,12 +337,14 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
 
   long m1, m2;
   countBreaks(m1, m2);
+  const bool staticStop = solver && solver->stopped();
   const bool finished = loader ? loader->finished() : scene.clock.step >= stepCap;
   const bool untilStepReached = o.untilStep > 0 && scene.clock.step >= o.untilStep && !(loader && loader->finished());
-  const bool interrupted = !finished && !untilStepReached && stopRequested != 0;
+  const bool interrupted = !finished && !untilStepReached && !staticStop && stopRequested != 0;
   const std::string goal = loader ? (loader->targetLoad > 0 ? "the target load" : "failure") : "the last step";
   std::string reason;
   if (loader && loader->finished()) reason = loader->stopReason();
+  else if (staticStop) reason = solver->stopReason();
   else if (untilStepReached) reason = "reached --until-step " + std::to_string(o.untilStep);
   else if (interrupted) reason = std::string("interrupted by ") + (stopRequested == SIGINT ? "SIGINT" : "SIGTERM") + " before " + goal;
   else reason = "stopped at --max-strain " + shortNumber(maxStrain) + " before " + goal;
@@ -370,6 +447,24 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
       {"threads", static_cast<long>(omp_get_max_threads())},
       {"target_load_N", loader ? loader->targetLoad : 0.0},
       {"scene", o.source}};
+  const auto methodInfo = scene.info.find("method");
+  summary.emplace_back("method", methodInfo != scene.info.end() ? methodInfo->second : std::string(solver ? "static" : "dynamic"));
+  if (solver) {
+    summary.emplace_back("static_newton_iterations", solver->iterations());
+    summary.emplace_back("static_solves", solver->solves());
+    summary.emplace_back("static_events", solver->events());
+    summary.emplace_back("static_increment_cuts", solver->cuts());
+    summary.emplace_back("static_residual_N", solver->residual());
+  }
+  if (watch.step >= 0) {
+    summary.emplace_back("handover_step", watch.step);
+    summary.emplace_back("handover_load_N", watch.load);
+    summary.emplace_back("handover_closure_m", watch.closure);
+    summary.emplace_back("handover_kinetic_J", watch.kinetic);
+    summary.emplace_back("handover_watch_steps", watch.seen);
+    summary.emplace_back("handover_largest_kinetic_J", watch.largestKinetic);
+    summary.emplace_back("handover_largest_load_jump_N", watch.largestJump);
+  }
   if (lateral) {
     summary.emplace_back("tensile_strength_Pa", orNull(tensileStrength));
     summary.emplace_back("youngs_modulus_Pa", orNull(youngsModulus));
@@ -429,7 +524,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     if (plotError.empty()) std::printf("  pictures: %s/load_cmod.png, %s/cracks.png\n", o.out.c_str(), o.out.c_str());
     else std::fprintf(stderr, "dsem: warning: no pictures: %s\n", plotError.c_str());
   }
-  return finished || untilStepReached ? 0 : (interrupted ? 130 : 4);
+  return finished || untilStepReached ? 0 : (interrupted ? 130 : (staticStop ? 5 : 4));
 }
 
 }  // namespace dsem::cli

@@ -9,6 +9,23 @@
 
 namespace dsem {
 
+BondState bondState(const Bond& bd, const Body& b1, const Body& b2, const Eigen::Matrix3d& R1, const Eigen::Matrix3d& R2,
+                    double bn, double bt) {
+  const Vec3 n = (R1 * bd.normal1 - R2 * bd.normal2).normalized();
+  const Vec3 p1 = b1.position + R1 * bd.anchor1;
+  const Vec3 p2 = b2.position + R2 * bd.anchor2;
+  const Vec3 D = p2 - p1;
+  const double L0 = bd.length, A = bd.area;
+  const double dn = D.dot(n);
+  const Vec3 td = D - dn * n;
+  BondState st;
+  st.strainNormal = (dn - L0) / L0;
+  st.strainTangential = td.norm() / L0;
+  st.force1 = (bn * A * std::max(st.strainNormal, 0.0)) * n + (bt * A / L0) * td;
+  st.point = 0.5 * (p1 + p2);
+  return st;
+}
+
 void BondStrainUpdater::validate() const {
   if (!(normalModulus > 0)) throw std::invalid_argument("BondStrainUpdater: normalModulus (Bn) must be > 0 Pa");
   if (!(tangentialModulus > 0))
@@ -71,20 +88,11 @@ void BondStrainUpdater::run(Scene& scene) {
     if (bd.broken) continue;
     const Body& b1 = scene.bodies[bd.body1];
     const Body& b2 = scene.bodies[bd.body2];
-    const Eigen::Matrix3d& R1 = rotation_[bd.body1];
-    const Eigen::Matrix3d& R2 = rotation_[bd.body2];
-    const Vec3 n = (R1 * bd.normal1 - R2 * bd.normal2).normalized();
-    const Vec3 p1 = b1.position + R1 * bd.anchor1;
-    const Vec3 p2 = b2.position + R2 * bd.anchor2;
-    const Vec3 D = p2 - p1;
-    const double L0 = bd.length, A = bd.area;
-    const double dn = D.dot(n);
-    const Vec3 td = D - dn * n;
-    const double epsN = (dn - L0) / L0;
-    bd.strainNormal = epsN;
-    bd.strainTangential = td.norm() / L0;
-    const Vec3 f1 = (bn * A * std::max(epsN, 0.0)) * n + (bt * A / L0) * td;
-    const Vec3 x = 0.5 * (p1 + p2);
+    const BondState st = bondState(bd, b1, b2, rotation_[bd.body1], rotation_[bd.body2], bn, bt);
+    bd.strainNormal = st.strainNormal;
+    bd.strainTangential = st.strainTangential;
+    const Vec3& f1 = st.force1;
+    const Vec3& x = st.point;
     force1_[k] = f1;
     torque1_[k] = (x - b1.position).cross(f1);
     torque2_[k] = -(x - b2.position).cross(f1);

@@ -27,6 +27,19 @@
 
 namespace dsem {
 
+struct Bond;
+
+// One bond's strains and force at the bodies' present poses (R1, R2 their
+// rotation matrices), as the updater computes them; the QuasiStaticSolver
+// judges its events with the same numbers.
+struct BondState {
+  double strainNormal, strainTangential;
+  Vec3 force1;  // on body1, N
+  Vec3 point;   // where it acts, world
+};
+BondState bondState(const Bond& bond, const Body& b1, const Body& b2, const Eigen::Matrix3d& R1, const Eigen::Matrix3d& R2,
+                    double normalModulus, double tangentialModulus);
+
 class BondStrainUpdater : public Engine {
  public:
   std::string name() const override { return "BondStrainUpdater"; }

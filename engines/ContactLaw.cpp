@@ -1,6 +1,6 @@
 #include "engines/ContactLaw.hpp"
 
-#include "engines/NewtonIntegrator.hpp"
+#include "engines/Integrator.hpp"
 #include "scene/FeatureDistance.hpp"
 #include "scene/PlanarDistance.hpp"
 #include "scene/Parallel.hpp"
@@ -74,9 +74,9 @@ void ContactLaw::prepare(Scene& scene) {
   planarPairCount_ = 0;
   twinPairCount_ = 0;
   if (planar) {
-    const auto* integrator = scene.findEngine<NewtonIntegrator>();
+    const auto* integrator = scene.findEngine<Integrator>();
     if (!integrator || !integrator->planar)
-      throw std::invalid_argument("ContactLaw.planar needs a planar NewtonIntegrator (motion in x, y and about z only)");
+      throw std::invalid_argument("ContactLaw.planar needs a planar NewtonIntegrator or QuasiStaticSolver (motion in x, y and about z only)");
     // A prescribed motion out of the plane would move the levels classified here.
     for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
       const Body& body = scene.bodies[b];
@@ -95,32 +95,9 @@ void ContactLaw::prepare(Scene& scene) {
 }
 
 void ContactLaw::reducePairs(Scene& scene) {
-  ContactList& list = scene.contacts;
-  planarPairs_.resize(list.pairs.size());
-  long reduced = 0;
-  for (std::size_t k = 0; k < list.pairs.size(); ++k) {
-    planarPairs_[k] = planarFeatures_.reduce(scene.geometry, list.pairs[k]);
-    planarPairs_[k].weight = list.pairs[k].weight;
-    reduced += planarPairs_[k].kind != PlanarKind::General ? 1 : 0;
-  }
-  long twins = 0;
-  if (mergeTwins)
-    for (const Contact& c : list.contacts) {
-      FeaturePair* pairs = list.pairs.data() + c.firstPair;
-      PlanarPair* reduced = planarPairs_.data() + c.firstPair;
-      twins += planarFeatures_.mergeTwins(pairs, reduced, c.pairCount);
-      // The Collider carries a spring over to a pair listed at zero gap; where
-      // rounding gave the first of a set a gap and a twin none, the set keeps
-      // the twin's spring.
-      for (int k = 0; k < c.pairCount; ++k)
-        if (reduced[k].kind == PlanarKind::Twin) {
-          Vec3& first = pairs[reduced[k].v[0]].shear;
-          if (first.isZero(0) && !pairs[k].shear.isZero(0)) first = pairs[k].shear;
-        }
-    }
-  planarPairCount_ = reduced;
-  twinPairCount_ = twins;
-  planarRevision_ = list.revision;
+  reduceContactList(planarFeatures_, scene.geometry, scene.contacts, planarPairs_, mergeTwins, planarPairCount_,
+                    twinPairCount_);
+  planarRevision_ = scene.contacts.revision;
 }
 
 int faceToFaceTouchingPairs(const Shape& s) {

@@ -46,23 +46,28 @@ void FailureChecker::prepare(Scene& scene) {
     throw std::invalid_argument("FailureChecker reads the bond strains: put a BondStrainUpdater before it in the engine list");
 }
 
+void breakBond(Scene& scene, int k) {
+  Bond& b = scene.bonds.bonds[k];
+  b.broken = true;
+  const Body& b1 = scene.bodies[b.body1];
+  const Body& b2 = scene.bodies[b.body2];
+  BondBreak br;
+  br.step = scene.clock.step;
+  br.time = scene.clock.time;
+  br.bond = k;
+  br.position = 0.5 * ((b1.position + b1.orientation * b.anchor1) + (b2.position + b2.orientation * b.anchor2));
+  br.strainNormal = b.strainNormal;
+  br.strainTangential = b.strainTangential;
+  br.mode = b.strainNormal > b.strainTangential ? BreakMode::ModeI : BreakMode::ModeII;
+  scene.bonds.breaks.push_back(br);
+}
+
 void FailureChecker::run(Scene& scene) {
   auto& bonds = scene.bonds.bonds;
   for (int k = 0; k < static_cast<int>(bonds.size()); ++k) {
     Bond& b = bonds[k];
     if (b.broken || !exceeds(b.strainNormal, b.strainTangential)) continue;
-    b.broken = true;
-    const Body& b1 = scene.bodies[b.body1];
-    const Body& b2 = scene.bodies[b.body2];
-    BondBreak br;
-    br.step = scene.clock.step;
-    br.time = scene.clock.time;
-    br.bond = k;
-    br.position = 0.5 * ((b1.position + b1.orientation * b.anchor1) + (b2.position + b2.orientation * b.anchor2));
-    br.strainNormal = b.strainNormal;
-    br.strainTangential = b.strainTangential;
-    br.mode = b.strainNormal > b.strainTangential ? BreakMode::ModeI : BreakMode::ModeII;
-    scene.bonds.breaks.push_back(br);
+    breakBond(scene, k);
   }
 }
 

@@ -32,6 +32,12 @@ namespace dsem {
 
 enum class FailureCriterion { Linear, Quadratic };
 
+class Scene;
+// Breaks bond k for good and appends the break to scene.bonds.breaks (with the
+// strains it has stored, its position and its mode): what the FailureChecker
+// does to each bond over the criterion, and the QuasiStaticSolver to one at a time.
+void breakBond(Scene& scene, int k);
+
 class FailureChecker : public Engine {
  public:
   std::string name() const override { return "FailureChecker"; }

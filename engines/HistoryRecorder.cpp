@@ -1,7 +1,7 @@
 #include "engines/HistoryRecorder.hpp"
 
 #include "engines/CmodRecorder.hpp"
-#include "engines/NewtonIntegrator.hpp"
+#include "engines/Integrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "scene/Scene.hpp"
 
@@ -21,7 +21,7 @@ void HistoryRecorder::prepare(Scene& scene) {
     if (e == this) self = k;
     if (auto* p = dynamic_cast<PlatenLoader*>(e); p && !loader_) loader_ = p, loaderAt = k;
     if (auto* c = dynamic_cast<CmodRecorder*>(e); c && !cmod_) cmod_ = c, cmodAt = k;
-    if (dynamic_cast<NewtonIntegrator*>(e) && integratorAt < 0) integratorAt = k;
+    if (dynamic_cast<Integrator*>(e) && integratorAt < 0) integratorAt = k;
   }
   if (!loader_) throw std::invalid_argument("HistoryRecorder records a platen test: the scene has no PlatenLoader");
   if (self >= 0) {
@@ -29,7 +29,7 @@ void HistoryRecorder::prepare(Scene& scene) {
       throw std::invalid_argument("HistoryRecorder reads this step's load and CMOD: put the PlatenLoader and the "
                                   "CmodRecorder before it");
     if (integratorAt >= 0 && integratorAt < self)
-      throw std::invalid_argument("HistoryRecorder must run before the NewtonIntegrator, or a row would mix two "
+      throw std::invalid_argument("HistoryRecorder must run before the NewtonIntegrator (or QuasiStaticSolver), or a row would mix two "
                                   "configurations");
   }
 }

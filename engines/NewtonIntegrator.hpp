@@ -23,7 +23,7 @@
 // Every step, each body's stiffness of that step (Scene::stiffness) is checked
 // against the same limit, so a network that stiffens past dt stops the run with
 // a clear message before anything blows up.
-#include "engines/Engine.hpp"
+#include "engines/Integrator.hpp"
 #include "scene/Body.hpp"
 
 #include <vector>
@@ -40,7 +40,7 @@ CriticalTimeStep criticalTimeStep(const Scene& scene);
 // radius and the world I_zz, since only the rotation about z moves.
 double inverseMassAtSurface(const Scene& scene, const Body& body, bool planar);
 
-class NewtonIntegrator : public Engine {
+class NewtonIntegrator : public Integrator {
  public:
   std::string name() const override { return "NewtonIntegrator"; }
   void prepare(Scene& scene) override;
@@ -48,7 +48,6 @@ class NewtonIntegrator : public Engine {
 
   Vec3 gravity = Vec3::Zero();  // m/s^2
   double damping = 0;           // Cundall non-viscous damping coefficient, 0 = off
-  bool planar = false;          // only x, y, rotation about z move
   double safetyFactor = 0.3;    // dt = safetyFactor * dt_crit when dt is automatic
   // A body moving more than this fraction of its bounding radius in one step is
   // taken as the signature of an unstable time step.

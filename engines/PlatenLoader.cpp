@@ -2,7 +2,7 @@
 
 #include "engines/BondStrainUpdater.hpp"
 #include "engines/ContactLaw.hpp"
-#include "engines/NewtonIntegrator.hpp"
+#include "engines/Integrator.hpp"
 #include "scene/Scene.hpp"
 
 #include <cmath>
@@ -53,8 +53,8 @@ void PlatenLoader::prepare(Scene& scene) {
       const bool force = dynamic_cast<const ContactLaw*>(e) || dynamic_cast<const BondStrainUpdater*>(e);
       if (force && k > self)
         throw std::invalid_argument("PlatenLoader reads this step's forces: put " + e->name() + " before it");
-      if (dynamic_cast<const NewtonIntegrator*>(e) && k < self)
-        throw std::invalid_argument("PlatenLoader must run before the NewtonIntegrator, or load and displacement "
+      if (dynamic_cast<const Integrator*>(e) && k < self)
+        throw std::invalid_argument("PlatenLoader must run before the NewtonIntegrator (or QuasiStaticSolver), or load and displacement "
                                     "would belong to different steps");
     }
   }

@@ -21,6 +21,7 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/ProgressReporter.hpp"
+#include "engines/QuasiStaticSolver.hpp"
 #include "engines/VtkRecorder.hpp"
 #include "io/SceneSerialization.hpp"
 
@@ -40,6 +41,7 @@ BOOST_CLASS_VERSION(dsem::ProgressReporter, 1)
 BOOST_CLASS_VERSION(dsem::HistoryRecorder, 1)
 BOOST_CLASS_VERSION(dsem::CheckpointWriter, 1)
 BOOST_CLASS_VERSION(dsem::VtkRecorder, 1)
+BOOST_CLASS_VERSION(dsem::QuasiStaticSolver, 1)
 BOOST_CLASS_VERSION(dsem::VtkRecorder::Frame, 1)
 BOOST_CLASS_VERSION(dsem::CriticalTimeStep, 1)
 // Engines are stored by value under their names, never through pointers.
@@ -55,6 +57,7 @@ BOOST_CLASS_TRACKING(dsem::ProgressReporter, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::HistoryRecorder, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::CheckpointWriter, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::VtkRecorder, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::QuasiStaticSolver, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::VtkRecorder::Frame, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::CriticalTimeStep, boost::serialization::track_never)
 
@@ -192,6 +195,23 @@ struct EngineSerializer {
     ar& make_nvp("frames", e.frames_) & make_nvp("reference_positions", e.referencePositions_);
   }
 
+  template <class Ar>
+  static void serialize(Ar& ar, QuasiStaticSolver& e, unsigned version) {
+    archive::knownVersion<QuasiStaticSolver>(ar, version, "QuasiStaticSolver");
+    using boost::serialization::make_nvp;
+    common(ar, e);
+    ar& make_nvp("planar", e.planar) & make_nvp("increment_time", e.incrementTime);
+    ar& make_nvp("relative_tolerance", e.relativeTolerance) & make_nvp("max_iterations", e.maxIterations);
+    ar& make_nvp("max_cuts", e.maxCuts) & make_nvp("locate_events", e.locateEvents);
+    ar& make_nvp("event_tolerance", e.eventTolerance) & make_nvp("max_events_per_increment", e.maxEventsPerIncrement);
+    ar& make_nvp("handover_ratio", e.handoverRatio) & make_nvp("dynamic_safety_factor", e.dynamicSafetyFactor);
+    ar& make_nvp("dynamic_damping", e.dynamicDamping) & make_nvp("kink_width", e.kinkWidth);
+    ar& make_nvp("stopped", e.stopped_) & make_nvp("stop_reason", e.stopReason_) & make_nvp("handover_due", e.handoverDue_);
+    ar& make_nvp("residual", e.residual_) & make_nvp("iterations", e.iterations_) & make_nvp("solves", e.solves_);
+    ar& make_nvp("events", e.events_) & make_nvp("cuts", e.cuts_);
+    ar& make_nvp("rates", e.rate_) & make_nvp("turn_rates", e.turnRate_);
+  }
+
   // Saves or loads `e` under its type name. Returns false for a type this
   // function does not know (it then touches nothing).
   template <class Ar>
@@ -222,6 +242,7 @@ bool EngineSerializer::dispatch(Ar& ar, Engine& e) {
   if (auto* p = dynamic_cast<HistoryRecorder*>(&e)) return ar & make_nvp("HistoryRecorder", *p), true;
   if (auto* p = dynamic_cast<CheckpointWriter*>(&e)) return ar & make_nvp("CheckpointWriter", *p), true;
   if (auto* p = dynamic_cast<VtkRecorder*>(&e)) return ar & make_nvp("VtkRecorder", *p), true;
+  if (auto* p = dynamic_cast<QuasiStaticSolver*>(&e)) return ar & make_nvp("QuasiStaticSolver", *p), true;
   return false;
 }
 
@@ -251,6 +272,7 @@ DSEM_ENGINE_SERIALIZE(ProgressReporter)
 DSEM_ENGINE_SERIALIZE(HistoryRecorder)
 DSEM_ENGINE_SERIALIZE(CheckpointWriter)
 DSEM_ENGINE_SERIALIZE(VtkRecorder)
+DSEM_ENGINE_SERIALIZE(QuasiStaticSolver)
 
 template <class Ar>
 void serialize(Ar& ar, dsem::VtkRecorder::Frame& f, unsigned version) {

@@ -104,6 +104,7 @@ std::unique_ptr<Engine> EngineSerializer::make(const std::string& type) {
   if (type == "HistoryRecorder") return std::make_unique<HistoryRecorder>();
   if (type == "CheckpointWriter") return std::make_unique<CheckpointWriter>();
   if (type == "VtkRecorder") return std::make_unique<VtkRecorder>();
+  if (type == "QuasiStaticSolver") return std::make_unique<QuasiStaticSolver>();
   return nullptr;
 }
 
@@ -192,6 +193,19 @@ void EngineSerializer::check(const Scene& scene, const Engine& engine) {
       if (!(w >= 0) || !std::isfinite(w)) wrong(where, "an inverse mass is negative or not finite");
     for (double i : n->planarInertia_) positive(where, "a planar inertia", i);
     if (!n->inverseMass_.empty() && !(n->critical_.dt > 0)) wrong(where, "the critical time step must be > 0");
+  } else if (auto* q = dynamic_cast<const QuasiStaticSolver*>(&engine)) {
+    try {
+      q->validateParameters();
+    } catch (const std::invalid_argument& e) {
+      wrong(where, e.what());
+    }
+    for (const auto* v : {&q->rate_})
+      if (!v->empty() && static_cast<long>(v->size()) != bodies)
+        wrong(where, "its per-body rates do not match the " + std::to_string(bodies) + " bodies");
+    if (q->turnRate_.size() != q->rate_.size()) wrong(where, "its rates and turn rates differ in length");
+    for (const Vec3& v : q->rate_) finite(where, "a rate", v);
+    for (double v : q->turnRate_) finite(where, "a turn rate", v);
+    finite(where, "residual", q->residual_);
   } else if (auto* r = dynamic_cast<const ProgressReporter*>(&engine)) {
     if (r->targetStep < 0) wrong(where, "target_step must be >= 0");
   } else if (auto* h = dynamic_cast<const HistoryRecorder*>(&engine)) {

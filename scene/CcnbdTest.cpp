@@ -8,6 +8,7 @@
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
+#include "engines/QuasiStaticSolver.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
 
@@ -47,6 +48,11 @@ void validateCcnbdTestOptions(const CcnbdTestOptions& o) {
   require(o.timeStepSafety > 0 && o.timeStepSafety <= 1, "time step safety factor", o.timeStepSafety, "must be in (0, 1]");
   require(o.numericalDamping >= 0 && o.numericalDamping < 1, "numerical damping", o.numericalDamping, "must be in [0, 1)");
   require(std::isfinite(o.timeStep) && o.timeStep >= 0, "time step", o.timeStep, "must be >= 0 s (0: automatic)");
+  require(std::isfinite(o.staticIncrementStrain) && o.staticIncrementStrain > 0 && o.staticIncrementStrain <= 1e-3,
+          "static increment (closure / D)", o.staticIncrementStrain, "must be in (0, 1e-3]");
+  require(o.handoverRatio > 0 && o.handoverRatio <= 1, "handover ratio", o.handoverRatio, "must be in (0, 1]");
+  require(o.method == SolutionMethod::Dynamic || o.planar, "method", 0,
+          "static and hybrid need planar motion (the solver is planar)");
 }
 
 CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
@@ -112,11 +118,21 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   }
   t.history = &scene.addEngine<HistoryRecorder>();
   t.history->rowEvery = 0;  // automatic: the run driver spaces ~5,000 rows to its closure cap
-  auto& integrator = scene.addEngine<NewtonIntegrator>();
-  integrator.planar = o.planar;
-  integrator.safetyFactor = o.timeStepSafety;
-  integrator.damping = o.numericalDamping;
-  scene.clock.dt = o.timeStep;
+  if (o.method == SolutionMethod::Dynamic) {
+    auto& integrator = scene.addEngine<NewtonIntegrator>();
+    integrator.planar = o.planar;
+    integrator.safetyFactor = o.timeStepSafety;
+    integrator.damping = o.numericalDamping;
+    t.integrator = &integrator;
+  } else {
+    auto& solver = scene.addEngine<QuasiStaticSolver>();
+    solver.incrementTime = o.staticIncrementStrain / o.strainRate;
+    solver.handoverRatio = o.method == SolutionMethod::Hybrid ? o.handoverRatio : 0.0;
+    solver.dynamicSafetyFactor = o.timeStepSafety;
+    solver.dynamicDamping = o.numericalDamping;
+    t.solver = &solver;
+  }
+  scene.clock.dt = o.method == SolutionMethod::Dynamic ? o.timeStep : 0.0;
 
   // The inputs, for the reports of runs made from a saved copy of this scene.
   auto put = [&](const char* key, double v) {
@@ -149,13 +165,15 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   scene.info["compression_breaks"] = o.compressionCountsTowardFailure ? "yes" : "no";
   put("strain_rate_per_s", o.strainRate);
   put("numerical_damping", o.numericalDamping);
+  scene.info["method"] = o.method == SolutionMethod::Dynamic ? "dynamic" : (o.method == SolutionMethod::Static ? "static" : "hybrid");
+  if (o.method != SolutionMethod::Dynamic) put("static_increment_strain", o.staticIncrementStrain);
+  if (o.method == SolutionMethod::Hybrid) put("handover_ratio", o.handoverRatio);
   scene.info["seed"] = std::to_string(o.specimen.mesh.seed);
   scene.info["target_cells"] = std::to_string(o.specimen.mesh.targetCells);
 
   t.loader = &loader;
   t.failure = &failure;
   t.bonds = &bonds;
-  t.integrator = &integrator;
   return t;
 }
 

@@ -29,6 +29,12 @@ class CmodRecorder;
 class NewtonIntegrator;
 class BondStrainUpdater;
 class HistoryRecorder;
+class QuasiStaticSolver;
+
+// How the test is solved: explicit dynamics (NewtonIntegrator), one
+// equilibrium per load increment (QuasiStaticSolver), or static until the
+// first break and dynamics from there (hybrid).
+enum class SolutionMethod { Dynamic, Static, Hybrid };
 
 struct CcnbdTestOptions {
   SpecimenOptions specimen;                  // geometry, mesh, sweep radius, contact material
@@ -54,6 +60,13 @@ struct CcnbdTestOptions {
   // 0.1-0.4 to calm the ringing of the bond network after a burst of breaks
   // (the bonds have no dashpot, only the contacts do).
   double numericalDamping = 0;
+  SolutionMethod method = SolutionMethod::Dynamic;
+  // Static and hybrid: platen closure / D per load increment (an increment
+  // that crosses a bond's criterion is shortened to end there).
+  double staticIncrementStrain = 1e-5;
+  // Hybrid: hand over to dynamics when the most strained bond reaches this
+  // fraction of its criterion.
+  double handoverRatio = 1.0;
 };
 
 struct CcnbdTest {
@@ -64,7 +77,8 @@ struct CcnbdTest {
   FailureChecker* failure = nullptr;
   BondStrainUpdater* bonds = nullptr;
   HistoryRecorder* history = nullptr;
-  NewtonIntegrator* integrator = nullptr;
+  NewtonIntegrator* integrator = nullptr;   // dynamic method
+  QuasiStaticSolver* solver = nullptr;      // static and hybrid methods
 };
 
 // Builds everything into an empty scene, and records its inputs in scene.info

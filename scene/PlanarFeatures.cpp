@@ -180,4 +180,30 @@ PlanarPair PlanarFeatures::reduce(const WorldGeometry& g, const FeaturePair& pai
   return r;
 }
 
+void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, ContactList& list,
+                       std::vector<PlanarPair>& out, bool mergeTwins, long& reduced, long& twins) {
+  out.resize(list.pairs.size());
+  reduced = 0;
+  for (std::size_t k = 0; k < list.pairs.size(); ++k) {
+    out[k] = features.reduce(g, list.pairs[k]);
+    out[k].weight = list.pairs[k].weight;
+    reduced += out[k].kind != PlanarKind::General ? 1 : 0;
+  }
+  twins = 0;
+  if (!mergeTwins) return;
+  for (const Contact& c : list.contacts) {
+    FeaturePair* pairs = list.pairs.data() + c.firstPair;
+    PlanarPair* r = out.data() + c.firstPair;
+    twins += features.mergeTwins(pairs, r, c.pairCount);
+    // The Collider carries a spring over to a pair listed at zero gap; where
+    // rounding gave the first of a set a gap and a twin none, the set keeps
+    // the twin's spring.
+    for (int k = 0; k < c.pairCount; ++k)
+      if (r[k].kind == PlanarKind::Twin) {
+        Vec3& first = pairs[r[k].v[0]].shear;
+        if (first.isZero(0) && !pairs[k].shear.isZero(0)) first = pairs[k].shear;
+      }
+  }
+}
+
 }  // namespace dsem

@@ -87,6 +87,14 @@ class PlanarFeatures {
   int extrudedBodies_ = 0;
 };
 
+// The reduction of a whole contact list, one PlanarPair per listed pair, with
+// the listed weights and, when mergeTwins, the twins marked (each set keeps
+// the spring the Collider carried over to one of them). `reduced` and
+// `twins` return how many pairs reduced to the plane and how many are twins.
+// The contact law and the quasi-static solver both read the list through it.
+void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, ContactList& list,
+                       std::vector<PlanarPair>& out, bool mergeTwins, long& reduced, long& twins);
+
 // Closest points (in the plane) of a reduced pair; not for General pairs.
 [[gnu::always_inline]] inline ClosestPoints2 planarClosestPoints(const WorldGeometry& g, const PlanarPair& pl) {
   auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
