@@ -117,6 +117,7 @@ struct HandoverWatch {
   double rowLoad = 0, rowClosure = 0, secant = 0;  // the last static row and the curve's last secant (N/m)
   long seen = 0;
   double largestKinetic = 0, largestJump = 0;
+  std::string reason;
   void observe(const Scene& scene, const PlatenLoader* loader) {
     if (step < 0 || seen >= kWindow || scene.clock.step <= step + 1 || !loader) return;
     if (seen == 0) {  // the first dynamic step read the handed-over configuration
@@ -145,6 +146,7 @@ void handOver(Scene& scene, HandoverWatch& watch) {
   handOverToDynamics(scene);
   watch.kinetic = scene.kineticEnergyOfFreeBodies();
   scene.info["handover_step"] = std::to_string(watch.step);
+  scene.info["handover_reason"] = watch.reason;
 }
 
 }  // namespace
@@ -280,6 +282,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     try {
       scene.step();
       if (solver && solver->handoverDue()) {
+        watch.reason = solver->handoverReason();
         handOver(scene, watch);
         solver = nullptr;
         scene.prepare();
@@ -287,9 +290,9 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
         // Rows and frames spaced for the dynamic part, as a dynamic run would.
         if (recorder && o.historyEvery <= 0) recorder->rowEvery = std::max(1L, stepsToCap() / 5000);
         if (vtkAutomatic && vtk) vtk->period = std::max(1L, stepsToCap() / 50);
-        std::printf("run: handed over to dynamics after step %ld (load %.1f N at the last static row), dt %.6g s, "
-                    "kinetic energy of the quasi-static velocity field %.4g J\n",
-                    watch.step, watch.rowLoad, scene.clock.dt, watch.kinetic);
+        std::printf("run: handed over to dynamics after step %ld (load %.1f N at the last static row, %zu bonds broken): %s; "
+                    "dt %.6g s, kinetic energy of the quasi-static velocity field %.4g J\n",
+                    watch.step, watch.rowLoad, scene.bonds.breaks.size(), watch.reason.c_str(), scene.clock.dt, watch.kinetic);
         std::fflush(stdout);
       }
       watch.observe(scene, loader);

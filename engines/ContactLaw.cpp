@@ -1,6 +1,7 @@
 #include "engines/ContactLaw.hpp"
 
 #include "engines/Integrator.hpp"
+#include "engines/EquilibriumKernels.hpp"
 #include "scene/FeatureDistance.hpp"
 #include "scene/PlanarDistance.hpp"
 #include "scene/Parallel.hpp"
@@ -229,11 +230,11 @@ struct PairSetting {
 // The same for a pair measured in the plane (planar mode: velocities in x, y,
 // spins about z): loadPair with the z components, all zero, left out.
 [[gnu::always_inline]] inline void loadPlanarPair(const PairSetting& s, const ClosestPoints2& cp, double distance, FeaturePair& fp,
-                           int weight, ContactLoads& out) {
+                           int weight, ContactLoads& out, const Vec2* forceFirst = nullptr) {
   const double delta = s.r1 + s.r2 - distance;
   if (distance < 0.5 * std::min(s.r1, s.r2)) out.deepest = std::max(out.deepest, delta / (s.r1 + s.r2));
   const Vec2 n = (cp.onSecond - cp.onFirst) / distance;
-  const Vec2 point = cp.onFirst + (s.r1 - 0.5 * delta) * n;
+  const Vec2 point = (forceFirst ? *forceFirst : cp.onFirst) + (s.r1 - 0.5 * delta) * n;
   const Vec2 arm1 = point - s.b1.position.head<2>(), arm2 = point - s.b2.position.head<2>();
   const double w1 = s.b1.angularVelocity.z(), w2 = s.b2.angularVelocity.z();
   const Vec2 vRel = (s.b2.velocity.head<2>() + w2 * Vec2(-arm2.y(), arm2.x())) -
@@ -369,7 +370,8 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
 }
 
 ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, const PlanarPair* planar,
-                                double slack, const PairSetting& base, QuietPairs& quiet, VisitOrder visit) {
+                                double slack, const PairSetting& base, QuietPairs& quiet, VisitOrder visit,
+                                bool segmentMeanForcePoint) {
   static thread_local std::vector<Touching2> touch2;
   static thread_local std::vector<Touching3> touch3;
   if (touch2.size() < static_cast<std::size_t>(ct.pairCount)) {
@@ -402,7 +404,14 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
     const PairSetting s = withDamping(base, touching);
     for (int j = 0; j < count2; ++j) {
       const int k = touch2[j].pair;
-      loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], planar[k].weight, out);
+      if (segmentMeanForcePoint && planar[k].kind == PlanarKind::SegmentSegment) {
+        auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
+        equilibrium::Closest<double> c{touch2[j].cp.onFirst, touch2[j].cp.onSecond};
+        const auto m = equilibrium::segmentForcePoints<double>(planar[k], xy, base.r1 + base.r2, c);
+        loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], planar[k].weight, out, &m.onFirst);
+      } else {
+        loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], planar[k].weight, out);
+      }
     }
     for (int j = 0; j < count3; ++j) loadPair(s, touch3[j].cp, pairs[touch3[j].pair], out);
   }
@@ -527,7 +536,8 @@ void ContactLaw::run(Scene& scene) {
     }
     const VisitOrder visit{order_.data() + ct.firstPair, evaluable_[c]};
     const ContactLoads loads = planarPairs
-                                   ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base, quiet, visit)
+                                   ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base, quiet, visit,
+                                                        segmentMeanForcePoint)
                                    : contactLoads(g, ct, pairs, slack, base, quiet, visit);
     if (haveSlack) quietCount_[c] = quiet.skipped;
     force2_[c] = loads.force2;

@@ -83,6 +83,13 @@ class ContactLaw : public Engine {
   // Planar mode: measure and load twin pairs once (PlanarFeatures.hpp). Off
   // only to compare against (a test, a benchmark); not saved.
   bool mergeTwins = true;
+  // Planar mode: load a pair of two level edges at the overlap-weighted mean of
+  // its end-to-segment closest points (equilibrium::segmentForcePoints), as
+  // the QuasiStaticSolver does, instead of at its closest points. The closest
+  // points of two nearly parallel segments jump from one end to the other
+  // when the tilt changes sign, and the torque with them; the mean is
+  // continuous. Off (the calibrated law) but for comparisons; not saved.
+  bool segmentMeanForcePoint = false;
   // Listed feature pairs measured in the plane at the last run (planar mode).
   long planarPairs() const { return planarPairCount_; }
   // Of those, how many are twins of an earlier pair of their contact.

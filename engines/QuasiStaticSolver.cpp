@@ -106,16 +106,22 @@ void QuasiStaticSolver::prepare(Scene& scene) {
     radius += r;
     ++free;
   }
-  inertiaOfUnknown_.assign(unknowns_, 1.0);
-  // Rotations are solved as theta times this length, so that every unknown is
-  // a length and every equation a force.
-  lengthScale_ = free > 0 && radius > 0 ? radius / free : 1.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Body& b = scene.bodies[i];
-    const Eigen::Matrix3d R = b.orientation.toRotationMatrix();
-    const double izz = (R * b.inertia.asDiagonal() * R.transpose())(2, 2);
-    for (int k = 0; k < 3; ++k)
-      if (dof_[3 * i + k] >= 0) inertiaOfUnknown_[dof_[3 * i + k]] = k < 2 ? b.mass : izz / (lengthScale_ * lengthScale_);
+  // From a checkpoint: the scales the run was solved with (recomputing them
+  // from the present orientations would round differently, and the solves
+  // with them), as the NewtonIntegrator keeps its planar inertias.
+  const bool keepScales = restored && inertiaOfUnknown_.size() == static_cast<std::size_t>(unknowns_) && lengthScale_ > 0;
+  if (!keepScales) {
+    // Rotations are solved as theta times this length, so that every unknown
+    // is a length and every equation a force.
+    lengthScale_ = free > 0 && radius > 0 ? radius / free : 1.0;
+    inertiaOfUnknown_.assign(unknowns_, 1.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Body& b = scene.bodies[i];
+      const Eigen::Matrix3d R = b.orientation.toRotationMatrix();
+      const double izz = (R * b.inertia.asDiagonal() * R.transpose())(2, 2);
+      for (int k = 0; k < 3; ++k)
+        if (dof_[3 * i + k] >= 0) inertiaOfUnknown_[dof_[3 * i + k]] = k < 2 ? b.mass : izz / (lengthScale_ * lengthScale_);
+    }
   }
   if (rate_.size() != n || !restored) {
     rate_.assign(n, Vec3::Zero());
@@ -159,10 +165,6 @@ void QuasiStaticSolver::restoreStart(Scene& scene) {
 
 void QuasiStaticSolver::moveTo(Scene& scene, double fraction) {
   const double h = fraction * incrementTime;
-  double prescribed = 0;
-  for (const Body& b : scene.bodies)
-    if (b.fixedDofs) prescribed = std::max(prescribed, h * b.prescribedVelocity.head<2>().norm());
-  stepLimit_ = std::getenv("DSEM_NO_TRUST") ? 1e300 : std::max(100 * prescribed, 0.01 * collider_->skin());
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     Body& b = scene.bodies[i];
     Vec3 x = start_.position[i];
@@ -376,10 +378,8 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
       reaction[body][a % 3] += f[a];
     }
   };
-  static const bool noContacts = std::getenv("DSEM_NO_CONTACTS") != nullptr, noBonds = std::getenv("DSEM_NO_BONDS") != nullptr;
-  if (!noContacts)
   for (long c = 0; c < nc; ++c) gather(list.contacts[c].body1, list.contacts[c].body2, &contactLoads_[6 * c]);
-  if (bondEngine_ && !noBonds)
+  if (bondEngine_)
     for (long k = 0; k < nb; ++k)
       if (!bonds[k].broken) gather(bonds[k].body1, bonds[k].body2, &bondLoads_[6 * k]);
   reactionScale_ = 0;
@@ -483,9 +483,6 @@ QuasiStaticSolver::Solve QuasiStaticSolver::newton(Scene& scene, double pseudoSt
     nearKinks_ = it == 0 && !(smoothing_ > 0);
     const double r = evaluate(scene, true);
     const double tolerance = relativeTolerance * std::max(reactionScale_, 1.0);
-    if (std::getenv("DSEM_STATIC_DEBUG"))
-      std::fprintf(stderr, "  newton it %d residual %.3e tol %.3e reaction %.3e tau %.3g\n", it, r, tolerance,
-                   reactionScale_, tau);
     if (!std::isfinite(r)) return Solve::NotConverged;
     // A smoothed solve only prepares the next: a looser goal.
     if (r <= (smoothing_ > kinkWidth ? 10 : 1) * tolerance) {
@@ -540,12 +537,6 @@ QuasiStaticSolver::Solve QuasiStaticSolver::newton(Scene& scene, double pseudoSt
     if (lu_.info() != Eigen::Success) return Solve::Singular;
     Eigen::VectorXd du = lu_.solve(rhs_);
     if (!du.allFinite()) return Solve::Singular;
-    // A trust region: no body moves further in one iteration than a few times
-    // the increment's prescribed motion. A step that lets go of the platens
-    // would otherwise free the disc's rigid turn, and the next iterates drift
-    // into a configuration that no longer touches them.
-    const double longest = du.lpNorm<Eigen::Infinity>();
-    if (longest > stepLimit_) du *= stepLimit_ / longest;
     applyCorrection(scene, du, 1.0);
   }
 }
@@ -585,43 +576,6 @@ void QuasiStaticSolver::commit(Scene& scene) {
 void QuasiStaticSolver::run(Scene& scene) {
   if (stopped_ || handoverDue_) return;  // the driver stops here, or hands over
   saveStart(scene);
-  if (std::getenv("DSEM_STATIC_FD")) {
-    evaluate(scene, false);
-    const Eigen::VectorXd rd = rhs_;
-    evaluate(scene, true);
-    int wr = 0;
-    (rd - rhs_).cwiseAbs().maxCoeff(&wr);
-    std::fprintf(stderr, "double vs ad residual: |diff| %.4e of %.4e, worst row %d: %.6e vs %.6e, length scale %g\n",
-                 (rd - rhs_).norm(), rhs_.norm(), wr, rd[wr], rhs_[wr], lengthScale_);
-    const Eigen::VectorXd r0 = rhs_;
-    const Eigen::SparseMatrix<double> J = matrix_;
-    for (int u : {0, 1, 2, 300, 301, 302, 1200, 1201, 1202}) {
-      if (u >= unknowns_) continue;
-      Eigen::VectorXd e = Eigen::VectorXd::Zero(unknowns_);
-      const double h = std::atof(std::getenv("DSEM_STATIC_FD"));
-      e[u] = h;
-      applyCorrection(scene, e, 1.0);
-      evaluate(scene, false);
-      if (u == 0) {
-        for (std::size_t k = 0; k < scene.bonds.bonds.size(); ++k)
-          if (scene.bonds.bonds[k].body1 == 0) std::fprintf(stderr, "   bond %zu torque %.8e  pos0 %.17g\n", k, bondLoads_[6 * k + 2], scene.bodies[0].position.x());
-        std::fprintf(stderr, "   rhs row2 %.8e reaction %.8e\n", rhs_[2], reaction_[0].z());
-      }
-      const Eigen::VectorXd rp = rhs_;
-      applyCorrection(scene, e, -2.0);
-      evaluate(scene, false);
-      const Eigen::VectorXd fd = (rp - rhs_) / (2 * h);
-      applyCorrection(scene, e, 1.0);
-      const Eigen::VectorXd col = J.col(u);
-      int worst = 0;
-      (fd - col).cwiseAbs().maxCoeff(&worst);
-      if (u == 0)
-        for (int r = 0; r < unknowns_; ++r)
-          if (std::abs(fd[r]) > 1e9 || std::abs(col[r]) > 1e9) std::fprintf(stderr, "   row %d fd %.4e J %.4e\n", r, fd[r], col[r]);
-      std::fprintf(stderr, "FD col %d: |fd| %.4e |J| %.4e |diff| %.4e  diag fd %.4e J %.4e worst row %d fd %.4e J %.4e\n", u,
-                   fd.norm(), col.norm(), (fd - col).norm(), fd[u], col[u], worst, fd[worst], col[worst]);
-    }
-  }
   int which = -1;
   const double before = worstBond(scene, which);
   auto solveAt = [&](double fraction) {
@@ -629,6 +583,16 @@ void QuasiStaticSolver::run(Scene& scene) {
     moveTo(scene, fraction);
     ++solves_;
     return solve(scene);
+  };
+  // Where static equilibrium is lost: the hybrid method hands over to
+  // dynamics from the last equilibrium, the static method stops there.
+  auto lose = [&](const std::string& why) {
+    if (handoverOnInstability) {
+      handoverDue_ = true;
+      handoverReason_ = why;
+    } else {
+      stop(why);
+    }
   };
   double fraction = 1;
   int cut = 0;
@@ -641,18 +605,19 @@ void QuasiStaticSolver::run(Scene& scene) {
           << (result == Solve::Singular ? "met a singular tangent (a body nothing holds)" : "did not converge")
           << " even with the increment halved " << maxCuts << " times (out-of-balance force " << residual_
           << " N); the load path cannot be followed statically from here";
-      stop(msg.str());
+      lose(msg.str());
       break;
     }
     ++cuts_;
     fraction *= 0.5;
   }
-  double worst = stopped_ ? before : worstBond(scene, which);
+  const bool lost = stopped_ || handoverDue_;
+  double worst = lost ? before : worstBond(scene, which);
   const bool hybrid = handoverRatio > 0;
   // The window an increment that crosses a criterion is shortened into.
   const double low = hybrid ? handoverRatio - eventTolerance : 1.0;
   const double high = hybrid ? handoverRatio : 1.0 + eventTolerance;
-  if (!stopped_ && locateEvents && worst >= high && before < low) {
+  if (!lost && locateEvents && worst >= high && before < low) {
     // Regula falsi (Illinois) on the fraction of the increment.
     double a = 0, fa = before - 0.5 * (low + high), b = fraction, fb = worst - 0.5 * (low + high);
     int side = 0;
@@ -679,22 +644,25 @@ void QuasiStaticSolver::run(Scene& scene) {
     }
   }
   const double taken = fraction * incrementTime;
-  if (!stopped_) {
+  if (!lost) {
     for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
       rate_[i] = (scene.bodies[i].position - start_.position[i]) / taken;
       turnRate_[i] = turned_[i] / taken;
     }
     commit(scene);
   }
-  if (hybrid && !stopped_ && worst >= low) handoverDue_ = true;
+  if (hybrid && !lost && worst >= low) {
+    handoverDue_ = true;
+    handoverReason_ = "the most strained bond reached " + std::to_string(handoverRatio) + " of its criterion";
+  }
   long burst = 0;
-  while (!hybrid && !stopped_ && worst > 1.0) {
+  while (!hybrid && !lost && !stopped_ && !handoverDue_ && worst > 1.0) {
     if (++burst > maxEventsPerIncrement) {
       std::ostringstream msg;
       msg << "static equilibrium lost at step " << scene.clock.step << ": more than " << maxEventsPerIncrement
           << " bonds broke at one platen position (unstable crack growth: the quasi-static load path snaps back "
              "here); the curve so far holds, what follows needs dynamics (--method hybrid or dynamic)";
-      stop(msg.str());
+      lose(msg.str());
       break;
     }
     breakBond(scene, which);
@@ -706,8 +674,8 @@ void QuasiStaticSolver::run(Scene& scene) {
       msg << "static equilibrium lost at step " << scene.clock.step << " after bond " << which << " broke: Newton "
           << (s == Solve::Singular ? "met a singular tangent (a body nothing holds)" : "did not converge")
           << " (out-of-balance force " << residual_ << " N); what follows needs dynamics (--method hybrid or dynamic)";
-      stop(msg.str());
       restoreStart(scene);
+      lose(msg.str());
       break;
     }
     commit(scene);

@@ -49,7 +49,6 @@
 #include <Eigen/SparseLU>
 
 #include <cstdint>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -87,12 +86,17 @@ class QuasiStaticSolver : public Integrator {
   // its criterion (0: never, the static method). The integrator that takes
   // over gets these settings:
   double handoverRatio = 0;
+  // Hybrid: hand over where static equilibrium is lost (a burst of breaks, a
+  // solve that does not converge) instead of stopping; the bonds broken so
+  // far broke one event at a time. handoverRatio > 0 hands over earlier.
+  bool handoverOnInstability = false;
   double dynamicSafetyFactor = 0.7;
   double dynamicDamping = 0;
 
   bool stopped() const { return stopped_; }
   const std::string& stopReason() const { return stopReason_; }
   bool handoverDue() const { return handoverDue_; }
+  const std::string& handoverReason() const { return handoverReason_; }
   // The largest out-of-balance force (N, rotations as torque / lengthScale) on
   // a free body at the last converged state, and the Newton iterations, solves
   // and events so far.
@@ -139,7 +143,7 @@ class QuasiStaticSolver : public Integrator {
 
   // State carried between steps (saved).
   bool stopped_ = false, handoverDue_ = false;
-  std::string stopReason_;
+  std::string stopReason_, handoverReason_;
   double residual_ = 0;
   long iterations_ = 0, solves_ = 0, events_ = 0, cuts_ = 0, continuations_ = 0;
   std::vector<Vec3> rate_;       // per body, m/s
@@ -169,10 +173,12 @@ class QuasiStaticSolver : public Integrator {
   double reactionScale_ = 0;
   double pseudoStep_ = 1e300;  // the first pseudo time step of a solve (huge: plain Newton)
   std::vector<double> inertiaOfUnknown_, scratch_;  // per unknown: mass, or I_zz / lengthScale^2
-  double stepLimit_ = 1e-6;
-  double regularization_ = std::getenv("DSEM_REG") ? std::atof(std::getenv("DSEM_REG")) : 1e-8;  // m: the largest move of one Newton iteration (moveTo sets it)
+  // A spring on every unknown in the tangent only (not in the forces), this
+  // fraction of the stiffest: a body or rigid turn nothing holds then takes a
+  // bounded step instead of an arbitrary one.
+  double regularization_ = 1e-8;
   double smoothing_ = 0;   // continuation width of the kinks (strain), 0: the law itself
-  bool nearKinks_ = true;  // the tangent counts pairs and bonds on the verge of touching or tension  // the first pseudo time step of the next solve (large once a predictor is good)
+  bool nearKinks_ = true;  // the tangent counts pairs and bonds on the verge of touching or tension
   long generalPairs_ = 0;
 };
 

@@ -206,6 +206,8 @@ struct EngineSerializer {
     ar& make_nvp("event_tolerance", e.eventTolerance) & make_nvp("max_events_per_increment", e.maxEventsPerIncrement);
     ar& make_nvp("handover_ratio", e.handoverRatio) & make_nvp("dynamic_safety_factor", e.dynamicSafetyFactor);
     ar& make_nvp("dynamic_damping", e.dynamicDamping) & make_nvp("kink_width", e.kinkWidth);
+    ar& make_nvp("handover_on_instability", e.handoverOnInstability) & make_nvp("handover_reason", e.handoverReason_);
+    ar& make_nvp("length_scale", e.lengthScale_) & make_nvp("unknown_inertia", e.inertiaOfUnknown_);
     ar& make_nvp("stopped", e.stopped_) & make_nvp("stop_reason", e.stopReason_) & make_nvp("handover_due", e.handoverDue_);
     ar& make_nvp("residual", e.residual_) & make_nvp("iterations", e.iterations_) & make_nvp("solves", e.solves_);
     ar& make_nvp("events", e.events_) & make_nvp("cuts", e.cuts_);

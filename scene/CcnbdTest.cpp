@@ -50,7 +50,8 @@ void validateCcnbdTestOptions(const CcnbdTestOptions& o) {
   require(std::isfinite(o.timeStep) && o.timeStep >= 0, "time step", o.timeStep, "must be >= 0 s (0: automatic)");
   require(std::isfinite(o.staticIncrementStrain) && o.staticIncrementStrain > 0 && o.staticIncrementStrain <= 1e-3,
           "static increment (closure / D)", o.staticIncrementStrain, "must be in (0, 1e-3]");
-  require(o.handoverRatio > 0 && o.handoverRatio <= 1, "handover ratio", o.handoverRatio, "must be in (0, 1]");
+  require(o.handoverRatio >= 0 && o.handoverRatio <= 1, "handover ratio", o.handoverRatio,
+          "must be in [0, 1] (0: where static equilibrium is lost)");
   require(o.method == SolutionMethod::Dynamic || o.planar, "method", 0,
           "static and hybrid need planar motion (the solver is planar)");
 }
@@ -128,6 +129,7 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
     auto& solver = scene.addEngine<QuasiStaticSolver>();
     solver.incrementTime = o.staticIncrementStrain / o.strainRate;
     solver.handoverRatio = o.method == SolutionMethod::Hybrid ? o.handoverRatio : 0.0;
+    solver.handoverOnInstability = o.method == SolutionMethod::Hybrid;
     solver.dynamicSafetyFactor = o.timeStepSafety;
     solver.dynamicDamping = o.numericalDamping;
     t.solver = &solver;
@@ -165,7 +167,8 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   scene.info["compression_breaks"] = o.compressionCountsTowardFailure ? "yes" : "no";
   put("strain_rate_per_s", o.strainRate);
   put("numerical_damping", o.numericalDamping);
-  scene.info["method"] = o.method == SolutionMethod::Dynamic ? "dynamic" : (o.method == SolutionMethod::Static ? "static" : "hybrid");
+  // Dynamic scenes carry no method key, as before the static method existed.
+  if (o.method != SolutionMethod::Dynamic) scene.info["method"] = o.method == SolutionMethod::Static ? "static" : "hybrid";
   if (o.method != SolutionMethod::Dynamic) put("static_increment_strain", o.staticIncrementStrain);
   if (o.method == SolutionMethod::Hybrid) put("handover_ratio", o.handoverRatio);
   scene.info["seed"] = std::to_string(o.specimen.mesh.seed);

@@ -64,9 +64,11 @@ struct CcnbdTestOptions {
   // Static and hybrid: platen closure / D per load increment (an increment
   // that crosses a bond's criterion is shortened to end there).
   double staticIncrementStrain = 1e-5;
-  // Hybrid: hand over to dynamics when the most strained bond reaches this
-  // fraction of its criterion.
-  double handoverRatio = 1.0;
+  // Hybrid: hand over to dynamics where static equilibrium is lost (a burst
+  // of breaks at one platen position, a solve that does not converge); with
+  // handoverRatio > 0 instead when the most strained bond reaches that
+  // fraction of its criterion (1: just before the first break).
+  double handoverRatio = 0;
 };
 
 struct CcnbdTest {

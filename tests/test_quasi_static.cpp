@@ -1,0 +1,308 @@
+// The quasi-static method (engines/QuasiStaticSolver): closed-form chains of
+// bonded prisms in tension and in compression, a small CCNBD against a slow
+// explicit run of the same disc, bonds breaking one event at a time, the
+// hybrid handover, restart from a saved scene, and the bad inputs it refuses.
+#include "engines/BondStrainUpdater.hpp"
+#include "engines/Collider.hpp"
+#include "engines/ContactLaw.hpp"
+#include "engines/FailureChecker.hpp"
+#include "engines/ForceResetter.hpp"
+#include "engines/HistoryRecorder.hpp"
+#include "engines/NewtonIntegrator.hpp"
+#include "engines/PlatenLoader.hpp"
+#include "engines/QuasiStaticSolver.hpp"
+#include "io/SceneArchive.hpp"
+#include "scene/BondFactory.hpp"
+#include "scene/CcnbdTest.hpp"
+#include "scene/Scene.hpp"
+#include "scene/ShapeBuilder.hpp"
+#include "TestSupport.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace {
+
+using namespace dsem;
+
+template <class F>
+std::string thrownMessage(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(nothing thrown)";
+}
+#define EXPECT_THROW_MESSAGE(statement, type, text) \
+  EXPECT_NE(thrownMessage([&] { statement; }).find(text), std::string::npos) << thrownMessage([&] { statement; })
+
+// A chain of `n` extruded boxes along x, bonded face to face (bond length
+// 2 r), in planar motion: body 0 is held, body n-1 moves at `speed` along x
+// (displacement control), the rest are free.
+struct Chain {
+  int n = 0;
+  double pitch = 0, area = 0, length = 0;
+  QuasiStaticSolver* solver = nullptr;
+};
+
+Chain buildChain(Scene& scene, int n, double speed, double increment) {
+  Chain c;
+  c.n = n;
+  const double a = 1e-3, h = 2e-3, t = 5e-3, r = 5e-5;  // half extents and sweep radius
+  Material m;
+  m.normalStiffness = m.tangentialStiffness = 1e7;
+  const int mat = scene.addMaterial(m);
+  const int shape = scene.addShape(boxShape(Vec3(a, h, t), r));
+  c.pitch = 2 * a + 2 * r;
+  for (int i = 0; i < n; ++i) scene.addBody(shape, mat, Vec3(i * c.pitch, 0, 0));
+  for (int i = 0; i + 1 < n; ++i) bondSharedFaces(scene, i, i + 1);
+  for (int end : {0, n - 1}) scene.bodies[end].fixedDofs = kDofAll;
+  scene.bodies[n - 1].prescribedVelocity = Vec3(speed, 0, 0);
+  scene.addEngine<ForceResetter>();
+  scene.addEngine<Collider>().planarMirror = true;
+  scene.addEngine<ContactLaw>().planar = true;
+  scene.addEngine<BondStrainUpdater>();
+  auto& solver = scene.addEngine<QuasiStaticSolver>();
+  solver.incrementTime = increment;
+  c.solver = &solver;
+  c.area = scene.bonds.bonds[0].area;
+  c.length = scene.bonds.bonds[0].length;
+  return c;
+}
+
+// The explicit engines' forces at the present state (ForceResetter, Collider,
+// ContactLaw, BondStrainUpdater: the first four of the chain's list).
+void evaluateForces(Scene& scene) {
+  for (int k = 0; k < 4; ++k) scene.engines[k]->run(scene);
+}
+
+TEST(QuasiStatic, ChainInTensionStretchesEveryBondAlikeAsSpringsInSeries) {
+  // Pulled by D at one end: every bond carries F = Bn A D / ((n - 1) L0), and
+  // body i has moved i D / (n - 1) (rigid bodies, springs in series); no
+  // contact is touching. Closed form, no geometry beyond translation along x.
+  Scene scene;
+  const int n = 6;
+  const double speed = 0.01, increment = 1e-6;  // 10 nm per increment
+  const Chain c = buildChain(scene, n, speed, increment);
+  const int steps = 20;
+  scene.run(steps);
+  ASSERT_FALSE(c.solver->stopped()) << c.solver->stopReason();
+  const double pull = scene.bodies[n - 1].position.x() - (n - 1) * c.pitch;
+  EXPECT_NEAR(pull, speed * increment * steps, 1e-15);
+  const double bn = scene.findEngine<BondStrainUpdater>()->normalModulus;
+  const double expectedForce = bn * c.area * pull / ((n - 1) * c.length);
+  double worst = 0;
+  for (int i = 1; i < n - 1; ++i) {
+    const double moved = scene.bodies[i].position.x() - i * c.pitch;
+    worst = std::max(worst, std::abs(moved - i * pull / (n - 1)) / (pull / (n - 1)));
+    EXPECT_NEAR(scene.bodies[i].position.y(), 0, 1e-15);
+  }
+  EXPECT_LT(worst, 1e-5);
+  evaluateForces(scene);
+  for (const Bond& b : scene.bonds.bonds) EXPECT_NEAR(b.strainNormal * bn * c.area, expectedForce, 1e-5 * expectedForce);
+  EXPECT_NEAR(-scene.force[n - 1].x(), expectedForce, 1e-5 * expectedForce);
+  for (int i = 1; i < n - 1; ++i) EXPECT_LT(scene.force[i].norm(), 1e-5 * expectedForce);
+  EXPECT_EQ(scene.findEngine<ContactLaw>()->activePairs(), 0);
+  std::printf("[ figures  ] chain of %d in tension, pull %.4g m: bond force %.10g N (closed form %.10g), worst "
+              "position error %.2g of a bond's stretch, %ld Newton iterations\n",
+              n, pull, -scene.force[n - 1].x(), expectedForce, worst, c.solver->iterations());
+}
+
+TEST(QuasiStatic, ChainInCompressionSharesTheShorteningAndTheForceAlongItsContacts) {
+  // Pushed: bonds carry no compression, the contacts between the bonded
+  // faces do. All interfaces are alike, so each overlaps by D / (n - 1) and
+  // carries the same force, equal to the push on the end, whatever the number
+  // of feature pairs each interface has.
+  Scene scene;
+  const int n = 5;
+  const Chain c = buildChain(scene, n, -0.01, 1e-6);
+  scene.run(15);
+  ASSERT_FALSE(c.solver->stopped()) << c.solver->stopReason();
+  const double push = (n - 1) * c.pitch - scene.bodies[n - 1].position.x();
+  double worst = 0;
+  for (int i = 1; i < n - 1; ++i) {
+    const double moved = i * c.pitch - scene.bodies[i].position.x();
+    worst = std::max(worst, std::abs(moved - i * push / (n - 1)) / (push / (n - 1)));
+  }
+  // To the solver's tolerance: out-of-balance forces up to relativeTolerance
+  // (1e-3) of the reaction, against the interfaces' contact stiffness.
+  EXPECT_LT(worst, 2e-3);
+  evaluateForces(scene);
+  for (const Bond& b : scene.bonds.bonds) {
+    EXPECT_LT(b.strainNormal, 0);
+    EXPECT_NEAR(b.strainNormal, -push / ((n - 1) * c.length), 2e-3 * push / ((n - 1) * c.length));
+  }
+  const double endForce = scene.force[n - 1].x();
+  EXPECT_GT(endForce, 0);
+  EXPECT_NEAR(scene.force[0].x(), -endForce, 2e-3 * endForce);
+  double unbalanced = 0;
+  for (int i = 1; i < n - 1; ++i) unbalanced = std::max(unbalanced, scene.force[i].norm() / endForce);
+  EXPECT_LT(unbalanced, 1e-3);
+  std::printf("[ figures  ] chain of %d in compression, push %.4g m: end force %.6g N, worst position error %.2g of "
+              "an interface's overlap, largest out-of-balance force on a free body %.2g of it\n",
+              n, push, endForce, worst, unbalanced);
+}
+
+CcnbdTestOptions smallDisc(SolutionMethod method, int cells) {
+  CcnbdTestOptions o;
+  o.specimen.mesh.targetCells = cells;
+  // The calibrated tuff (materials/brisbane-tuff.material).
+  o.specimen.material.normalStiffness = o.specimen.material.tangentialStiffness = 2.831e7;
+  o.bondTangentialModulus = 10e9;
+  o.strainThreshold = 1.5e-3;
+  o.compressionCountsTowardFailure = false;
+  o.method = method;
+  return o;
+}
+
+// Runs until the loader stops (or the solver does); returns the history recorder.
+const HistoryRecorder& runToStop(Scene& scene, const CcnbdTest& t, long cap) {
+  for (long k = 0; k < cap && !t.loader->finished() && !(t.solver && t.solver->stopped()); ++k) {
+    scene.step();
+    if (t.solver && t.solver->handoverDue()) {
+      handOverToDynamics(scene);
+      scene.prepare();
+    }
+  }
+  return *scene.findEngine<HistoryRecorder>();
+}
+
+TEST(QuasiStatic, SmallDiscAgreesWithASlowExplicitRun) {
+  // The same 150-cell disc to 1.5 kN: static, explicit at half the default
+  // strain rate with the static method's force point for level-edge pairs
+  // (ContactLaw::segmentMeanForcePoint: the same law), and explicit with the
+  // calibrated law, whose end-point choice for nearly parallel edges is the
+  // difference (docs/speed-accuracy.md has the full-size figures).
+  double cmod[3][3];
+  for (int m = 0; m < 3; ++m) {
+    Scene scene;
+    CcnbdTestOptions o = smallDisc(m == 0 ? SolutionMethod::Static : SolutionMethod::Dynamic, 150);
+    o.targetLoad = 1500;
+    if (m > 0) o.strainRate = 0.5;
+    const CcnbdTest t = buildCcnbdTest(scene, o);
+    scene.findEngine<ContactLaw>()->segmentMeanForcePoint = m == 1;
+    const HistoryRecorder& h = runToStop(scene, t, m == 0 ? 1000 : 5000000);
+    ASSERT_TRUE(t.loader->finished()) << (t.solver ? t.solver->stopReason() : "");
+    for (int k = 0; k < 3; ++k) cmod[m][k] = h.cmodAtMark(k);
+  }
+  for (int k = 0; k < 3; ++k) {
+    // The first 500 N still carry the explicit run's start-up transient.
+    EXPECT_NEAR(cmod[0][k], cmod[1][k], (k == 0 ? 0.03 : 0.01) * std::abs(cmod[1][k]))
+        << "at " << HistoryRecorder::markLoads[k] << " N";
+    EXPECT_NEAR(cmod[0][k], cmod[2][k], 0.08 * std::abs(cmod[2][k])) << "at " << HistoryRecorder::markLoads[k] << " N";
+    std::printf("[ figures  ] 150 cells, CMOD at %g N: static %+.5g um, explicit at 0.5/s with the same force point "
+                "%+.5g um (%+.2f %%), with the calibrated law %+.5g um (%+.2f %%)\n",
+                HistoryRecorder::markLoads[k], cmod[0][k] * 1e6, cmod[1][k] * 1e6, 100 * (cmod[0][k] / cmod[1][k] - 1),
+                cmod[2][k] * 1e6, 100 * (cmod[0][k] / cmod[2][k] - 1));
+  }
+}
+
+TEST(QuasiStatic, BondsBreakOneEventAtATimeAtTheirCriterion) {
+  // A disc taken to failure statically: every break is recorded at a state
+  // the solver has balanced, within the event window of its criterion, and
+  // after each the disc re-equilibrates before the next is judged.
+  Scene scene;
+  CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
+  const CcnbdTest t = buildCcnbdTest(scene, o);
+  runToStop(scene, t, 2000);
+  ASSERT_FALSE(scene.bonds.breaks.empty());
+  const FailureChecker& f = *scene.findEngine<FailureChecker>();
+  const double window = t.solver->eventTolerance;
+  long inWindow = 0;
+  for (const BondBreak& b : scene.bonds.breaks) {
+    const double r = f.ratio(b.strainNormal, b.strainTangential);
+    EXPECT_GT(r, 1.0);
+    inWindow += r <= 1.0 + window ? 1 : 0;
+  }
+  // The first break of an increment is located; breaks of a burst that
+  // follow at the same platen position may be further past.
+  EXPECT_LE(f.ratio(scene.bonds.breaks.front().strainNormal, scene.bonds.breaks.front().strainTangential), 1.0 + window);
+  EXPECT_EQ(t.solver->events(), static_cast<long>(scene.bonds.breaks.size()));
+  EXPECT_TRUE(t.loader->finished() || t.solver->stopped());
+  std::printf("[ figures  ] 150 cells to failure statically: %zu breaks (%ld within %.0e of the criterion), peak %.1f "
+              "N, stop: %s\n",
+              scene.bonds.breaks.size(), inWindow, window, t.loader->peakLoad(),
+              t.loader->finished() ? t.loader->stopReason().c_str() : t.solver->stopReason().c_str());
+}
+
+TEST(QuasiStatic, HybridHandsOverJustBeforeTheFirstBreakWithTheQuasiStaticVelocities) {
+  Scene scene;
+  CcnbdTestOptions o = smallDisc(SolutionMethod::Hybrid, 150);
+  o.handoverRatio = 1;
+  const CcnbdTest t = buildCcnbdTest(scene, o);
+  long handover = -1;
+  double kinetic = 0;
+  for (long k = 0; k < 1000 && handover < 0; ++k) {
+    scene.step();
+    if (t.solver->handoverDue()) {
+      EXPECT_TRUE(scene.bonds.breaks.empty());
+      const double worst = scene.findEngine<FailureChecker>()->worstRatio(scene);
+      EXPECT_LT(worst, 1.0);
+      EXPECT_GE(worst, 1.0 - t.solver->eventTolerance - 1e-12);
+      handover = scene.clock.step;
+      handOverToDynamics(scene);
+      kinetic = scene.kineticEnergyOfFreeBodies();
+    }
+  }
+  ASSERT_GE(handover, 0);
+  EXPECT_EQ(scene.findEngine<QuasiStaticSolver>(), nullptr);
+  ASSERT_NE(scene.findEngine<NewtonIntegrator>(), nullptr);
+  EXPECT_GT(kinetic, 0);  // the quasi-static velocity field
+  scene.prepare();
+  const double load0 = [&] {
+    scene.step();
+    return t.loader->load();
+  }();
+  for (int k = 0; k < 200; ++k) scene.step();
+  EXPECT_GT(t.loader->load(), 0.5 * load0);
+  EXPECT_TRUE(std::isfinite(scene.kineticEnergy()));
+  std::printf("[ figures  ] hybrid handover after step %ld at %.1f N, kinetic energy %.3g J\n", handover, load0, kinetic);
+}
+
+TEST(QuasiStatic, ASavedStaticRunResumesExactly) {
+  Scene a;
+  CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
+  o.targetLoad = 800;
+  buildCcnbdTest(a, o);
+  a.run(6);
+  const std::string bytes = sceneToBytes(a, SceneFormat::Binary);
+  a.run(6);
+  std::unique_ptr<Scene> b = sceneFromBytes(bytes, SceneFormat::Binary, "saved");
+  b->run(6);
+  ASSERT_EQ(a.bodies.size(), b->bodies.size());
+  for (std::size_t i = 0; i < a.bodies.size(); ++i) {
+    EXPECT_EQ(a.bodies[i].position, b->bodies[i].position) << "body " << i;
+    EXPECT_EQ(a.bodies[i].orientation.coeffs(), b->bodies[i].orientation.coeffs()) << "body " << i;
+  }
+  EXPECT_EQ(a.clock.time, b->clock.time);
+}
+
+TEST(QuasiStatic, RefusesWhatItCannotSolve) {
+  {
+    Scene scene;
+    CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
+    buildCcnbdTest(scene, o);
+    scene.findEngine<QuasiStaticSolver>()->incrementTime = -1;
+    EXPECT_THROW_MESSAGE(scene.prepare(), std::invalid_argument, "incrementTime");
+  }
+  {
+    Scene scene;
+    CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
+    buildCcnbdTest(scene, o);
+    scene.addEngine<NewtonIntegrator>().planar = true;
+    EXPECT_THROW_MESSAGE(scene.prepare(), std::invalid_argument, "NewtonIntegrator's place");
+  }
+  {
+    CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
+    o.planar = false;
+    Scene scene;
+    EXPECT_THROW_MESSAGE(buildCcnbdTest(scene, o), std::invalid_argument, "planar");
+  }
+}
+
+}  // namespace
