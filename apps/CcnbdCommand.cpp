@@ -115,7 +115,8 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
   os << "Writes DIR/history.csv, cracks.csv, summary.json, load_cmod.png, cracks.png and final.bin\n"
         "(the final state: dsem run DIR/final.bin goes on from it).\n"
         "Exit status: 0 finished, 1 error, 2 bad input, 3 numerical stability stop,\n"
-        "4 stopped at --max-strain before failure or the target load, 130 interrupted\n"
+        "4 stopped at --max-strain before failure or the target load, 5 static equilibrium lost\n"
+        "(--method static: the message says where; the files hold the curve up to there), 130 interrupted\n"
         "(Ctrl-C or SIGTERM ends the run after the current step and still writes every file).\n";
   return os.str();
 }

@@ -5,10 +5,18 @@
 #include "engines/PlatenLoader.hpp"
 #include "scene/Scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace dsem {
+
+double HistoryRecorder::unbalancedForce(const Scene& scene) {
+  double worst = 0;
+  for (std::size_t i = 0; i < scene.bodies.size() && i < scene.force.size(); ++i)
+    if (!scene.bodies[i].isFixed(kDofAll)) worst = std::max(worst, scene.force[i].norm());
+  return worst;
+}
 
 void HistoryRecorder::prepare(Scene& scene) {
   if (rowEvery < 0) throw std::invalid_argument("HistoryRecorder: rowEvery must be >= 1 (0: automatic)");
@@ -66,6 +74,7 @@ void HistoryRecorder::run(Scene& scene) {
     // The specimen's (the platens move as prescribed); O(bodies), so only for
     // the rows that are kept.
     row.kinetic_J = scene.kineticEnergyOfFreeBodies();
+    row.unbalanced_force_N = unbalancedForce(scene);
     rows_.push_back(row);
   }
 }
@@ -73,6 +82,7 @@ void HistoryRecorder::run(Scene& scene) {
 void HistoryRecorder::appendLatestRow(const Scene& scene) {
   if (!hasLatest_ || (!rows_.empty() && rows_.back().step == latest_.step)) return;
   latest_.kinetic_J = scene.kineticEnergyOfFreeBodies();
+  latest_.unbalanced_force_N = unbalancedForce(scene);
   rows_.push_back(latest_);
 }
 

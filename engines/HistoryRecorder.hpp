@@ -38,6 +38,10 @@ class HistoryRecorder : public Engine {
   static constexpr std::array<double, 4> markLoads = {500, 1000, 1500, 2000};
 
   const std::vector<HistoryRow>& rows() const { return rows_; }
+  // The largest net force on a free body in scene.force (N), as a row records
+  // it: read before the integrator, it is the out-of-balance force of the
+  // configuration the row describes.
+  static double unbalancedForce(const Scene& scene);
   // The row of the last step run, whether or not it was due: a run that stops
   // between rows appends it so that its history ends where the run ended. Its
   // kinetic energy is taken then, from the velocities after that step (half a

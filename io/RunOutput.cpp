@@ -86,9 +86,10 @@ void HistoryWriter::append(const HistoryRow& r) {
   requireFinite(r.load_bottom_N, "load_bottom_N", where);
   requireFinite(r.cmod_m, "cmod_m", where);
   requireFinite(r.kinetic_J, "kinetic_J", where);
-  if (std::fprintf(file_, "%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%ld,%.17g\n", r.step,
+  requireFinite(r.unbalanced_force_N, "unbalanced_force_N", where);
+  if (std::fprintf(file_, "%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%ld,%.17g,%.17g\n", r.step,
                    r.time_s, r.platen_disp_m, r.load_N, r.load_top_N, r.load_bottom_N, r.cmod_m,
-                   r.broken_mode1, r.broken_mode2, r.kinetic_J) < 0)
+                   r.broken_mode1, r.broken_mode2, r.kinetic_J, r.unbalanced_force_N) < 0)
     throw ioError("cannot write", tmpPath_, errno);
   if (++rows_ % flushEvery_ == 0) flush();
 }

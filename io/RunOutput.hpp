@@ -32,12 +32,15 @@ struct HistoryRow {
          cmod_m = 0;
   long broken_mode1 = 0, broken_mode2 = 0;
   double kinetic_J = 0;
+  // The largest net force on any free body (N): zero at an exact equilibrium,
+  // the static method's residual; in a dynamic run the inertial force m a.
+  double unbalanced_force_N = 0;
 };
 
 // The exact header lines, exposed so readers and tests need not repeat them.
 inline constexpr const char* kHistoryHeader =
     "step,time_s,platen_disp_m,load_N,load_top_N,load_bottom_N,cmod_m,broken_mode1,"
-    "broken_mode2,kinetic_J";
+    "broken_mode2,kinetic_J,unbalanced_force_N";
 inline constexpr const char* kCracksHeader = "step,time_s,x_m,y_m,z_m,eps_n,eps_t,mode";
 
 class HistoryWriter {

@@ -216,7 +216,7 @@ void EngineSerializer::check(const Scene& scene, const Engine& engine) {
       if (row.step <= previous) wrong(where, "its rows are not in increasing step order");
       previous = row.step;
       for (double v : {row.time_s, row.platen_disp_m, row.load_N, row.load_top_N, row.load_bottom_N, row.cmod_m,
-                       row.kinetic_J})
+                       row.kinetic_J, row.unbalanced_force_N})
         finite(where, "a history value", v);
     }
   } else if (auto* v = dynamic_cast<const VtkRecorder*>(&engine)) {

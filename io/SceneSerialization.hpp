@@ -50,7 +50,7 @@ BOOST_CLASS_VERSION(dsem::Contact, 1)
 BOOST_CLASS_VERSION(dsem::FeaturePair, 1)
 BOOST_CLASS_VERSION(dsem::ContactList, 1)
 BOOST_CLASS_VERSION(dsem::Clock, 1)
-BOOST_CLASS_VERSION(dsem::HistoryRow, 1)
+BOOST_CLASS_VERSION(dsem::HistoryRow, 2)
 
 BOOST_CLASS_IMPLEMENTATION(dsem::Vec3, boost::serialization::object_serializable)
 BOOST_CLASS_TRACKING(dsem::Vec3, boost::serialization::track_never)
@@ -260,6 +260,7 @@ void serialize(Ar& ar, dsem::HistoryRow& r, unsigned version) {
   ar& make_nvp("load_N", r.load_N) & make_nvp("load_top_N", r.load_top_N) & make_nvp("load_bottom_N", r.load_bottom_N);
   ar& make_nvp("cmod_m", r.cmod_m) & make_nvp("broken_mode1", r.broken_mode1) & make_nvp("broken_mode2", r.broken_mode2);
   ar& make_nvp("kinetic_J", r.kinetic_J);
+  if (version >= 2) ar& make_nvp("unbalanced_force_N", r.unbalanced_force_N);  // version 1: not recorded, 0
 }
 
 }  // namespace boost::serialization

@@ -63,7 +63,7 @@ struct CcnbdTestOptions {
   SolutionMethod method = SolutionMethod::Dynamic;
   // Static and hybrid: platen closure / D per load increment (an increment
   // that crosses a bond's criterion is shortened to end there).
-  double staticIncrementStrain = 1e-5;
+  double staticIncrementStrain = 4e-5;
   // Hybrid: hand over to dynamics where static equilibrium is lost (a burst
   // of breaks at one platen position, a solve that does not converge); with
   // handoverRatio > 0 instead when the most strained bond reaches that

@@ -16161,7 +16161,7 @@
 			<count>0</count>
 		</rows>
 		<has_latest>0</has_latest>
-		<latest class_id="33" tracking_level="0" version="1">
+		<latest class_id="33" tracking_level="0" version="2">
 			<step>0</step>
 			<time_s>0.00000000000000000e+00</time_s>
 			<platen_disp_m>0.00000000000000000e+00</platen_disp_m>
@@ -16172,6 +16172,7 @@
 			<broken_mode1>0</broken_mode1>
 			<broken_mode2>0</broken_mode2>
 			<kinetic_J>0.00000000000000000e+00</kinetic_J>
+			<unbalanced_force_N>0.00000000000000000e+00</unbalanced_force_N>
 		</latest>
 		<cmod_at_mark0_kind>3</cmod_at_mark0_kind>
 		<cmod_at_mark0>0.00000000000000000e+00</cmod_at_mark0>

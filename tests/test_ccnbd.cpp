@@ -230,7 +230,7 @@ TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
   long lastStep = -1;
   double peak = 0;
   for (const auto& row : rows) {
-    ASSERT_EQ(row.size(), 10u);
+    ASSERT_EQ(row.size(), 11u);
     for (const auto& cell : row) {
       char* end = nullptr;
       const double v = std::strtod(cell.c_str(), &end);

@@ -46,6 +46,33 @@ TEST(Cli, BadInputIsOneClearErrorAndNonZeroExit) {
   }
 }
 
+TEST(Cli, StaticMethodRunsAPlatenTestAndRefusesBadSettings) {
+  dsem::testing::TempDir dir;
+  const std::string out = dir.file("static");
+  const CommandResult r =
+      runDsem("ccnbd --particles 150 --method static --until-load 1kN --no-vtk --no-pictures --quiet --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string summary = dsem::testing::slurp(out + "/summary.json");
+  EXPECT_NE(summary.find("\"method\": \"static\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"static_newton_iterations\""), std::string::npos);
+  // Every body at rest, and the residual column filled in.
+  const std::string history = dsem::testing::slurp(out + "/history.csv");
+  EXPECT_NE(history.find("kinetic_J,unbalanced_force_N"), std::string::npos);
+  const struct {
+    const char* args;
+    const char* message;
+  } cases[] = {
+      {"ccnbd --method implicit", "--method must be dynamic, static or hybrid"},
+      {"ccnbd --method static --static-increment 0", "--static-increment must be in"},
+      {"ccnbd --method hybrid --handover-ratio 2", "--handover-ratio must be in"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult bad = runDsem(std::string(c.args) + " --out " + dir.file("bad"));
+    EXPECT_EQ(bad.status, 2) << c.args;
+    EXPECT_NE(bad.output.find(c.message), std::string::npos) << c.args << " -> " << bad.output;
+  }
+}
+
 TEST(Cli, HelpAndVersion) {
   EXPECT_EQ(runDsem("--help").status, 0);
   EXPECT_EQ(runDsem("demo --help").status, 0);

@@ -17,10 +17,13 @@
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
 #include "TestSupport.hpp"
+#include "TestThreads.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -280,6 +283,26 @@ TEST(QuasiStatic, ASavedStaticRunResumesExactly) {
     EXPECT_EQ(a.bodies[i].orientation.coeffs(), b->bodies[i].orientation.coeffs()) << "body " << i;
   }
   EXPECT_EQ(a.clock.time, b->clock.time);
+}
+
+TEST(QuasiStatic, OneAndTwoThreadsGiveTheSameBits) {
+  // The forces and tangents are computed per interaction in parallel and summed
+  // in a fixed order; the factorization is serial.
+  std::vector<double> state[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    dsem::testing::ScopedThreads scoped(threads);
+    dsem::testing::ScopedForceParallel forced;
+    Scene scene;
+    CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
+    buildCcnbdTest(scene, o);
+    scene.run(8);
+    for (const Body& b : scene.bodies)
+      for (int k = 0; k < 3; ++k) state[threads - 1].push_back(b.position[k]);
+    for (const auto& p : scene.contacts.pairs)
+      for (int k = 0; k < 3; ++k) state[threads - 1].push_back(p.shear[k]);
+  }
+  ASSERT_EQ(state[0].size(), state[1].size());
+  EXPECT_EQ(0, std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)));
 }
 
 TEST(QuasiStatic, RefusesWhatItCannotSolve) {

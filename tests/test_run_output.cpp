@@ -61,6 +61,7 @@ dsem::HistoryRow sampleRow() {
   r.broken_mode1 = 7;
   r.broken_mode2 = 42;
   r.kinetic_J = 1e-300;
+  r.unbalanced_force_N = 2.5e-7;
   return r;
 }
 
@@ -99,9 +100,9 @@ TEST(RunOutput, HistoryHeaderAndRowRoundTrip) {
   ASSERT_EQ(ls.size(), 2u);
   EXPECT_EQ(ls[0],
             "step,time_s,platen_disp_m,load_N,load_top_N,load_bottom_N,cmod_m,broken_mode1,"
-            "broken_mode2,kinetic_J");
+            "broken_mode2,kinetic_J,unbalanced_force_N");
   const auto f = split(ls[1]);
-  ASSERT_EQ(f.size(), 10u);
+  ASSERT_EQ(f.size(), 11u);
   EXPECT_EQ(std::stol(f[0]), r.step);
   EXPECT_EQ(parse(f[1]), r.time_s);
   EXPECT_EQ(parse(f[2]), r.platen_disp_m);
@@ -113,6 +114,7 @@ TEST(RunOutput, HistoryHeaderAndRowRoundTrip) {
   EXPECT_EQ(std::stol(f[7]), r.broken_mode1);
   EXPECT_EQ(std::stol(f[8]), r.broken_mode2);
   EXPECT_EQ(parse(f[9]), r.kinetic_J);
+  EXPECT_EQ(parse(f[10]), r.unbalanced_force_N);
 }
 
 TEST(RunOutput, HistoryRefusesNonFiniteInEveryColumn) {
@@ -120,9 +122,9 @@ TEST(RunOutput, HistoryRefusesNonFiniteInEveryColumn) {
       &dsem::HistoryRow::time_s,        &dsem::HistoryRow::platen_disp_m,
       &dsem::HistoryRow::load_N,        &dsem::HistoryRow::load_top_N,
       &dsem::HistoryRow::load_bottom_N, &dsem::HistoryRow::cmod_m,
-      &dsem::HistoryRow::kinetic_J};
+      &dsem::HistoryRow::kinetic_J,     &dsem::HistoryRow::unbalanced_force_N};
   const char* names[] = {"time_s", "platen_disp_m", "load_N",   "load_top_N",
-                         "load_bottom_N", "cmod_m", "kinetic_J"};
+                         "load_bottom_N", "cmod_m", "kinetic_J", "unbalanced_force_N"};
   TempDir dir;
   dsem::HistoryWriter w(dir.path.string(), 1);
   w.append(sampleRow());
