@@ -95,12 +95,13 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
         "                            (default yes: |eps_n|, paper Eq. 2 as written; no: tension only)\n";
   os << "  --method dynamic|static|hybrid  how the test is solved (default dynamic): explicit dynamics;\n"
         "                            static: one equilibrium per load increment (Newton, sparse), bonds\n"
-        "                            breaking one event at a time; hybrid: static until equilibrium is lost\n"
-        "                            (unstable crack growth), then dynamics at the loading rate (docs/speed-accuracy.md)\n";
+        "                            breaking one event at a time; hybrid: static until the first bond is about\n"
+        "                            to break, then dynamics at the loading rate (docs/speed-accuracy.md)\n";
   os << "  --static-increment -      static/hybrid: platen closure / D per load increment (default "
      << shortNumber(s.test.staticIncrementStrain) << ")\n";
-  os << "  --handover-ratio -        hybrid: hand over instead when the worst bond reaches this fraction of its\n"
-        "                            criterion (1: just before the first break; default 0: where equilibrium is lost)\n";
+  os << "  --handover-ratio -        hybrid: hand over when the worst bond reaches this fraction of its criterion\n"
+        "                            (default 1: just before the first break; 0: static, breaks one event at a time,\n"
+        "                            for as long as static equilibrium holds)\n";
   os << "  --until-failure           stop when the load falls below half its peak (the default)\n";
   os << "  --until-load N            stop when the load reaches N newtons instead\n";
   os << "  --max-strain -            stop unfinished at this platen closure / D (default " << SceneRunOptions::kDefaultMaxStrain << ")\n";

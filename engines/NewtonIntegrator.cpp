@@ -114,7 +114,7 @@ void NewtonIntegrator::prepare(Scene& scene) {
     if (!std::isfinite(critical_.dt))
       throw std::invalid_argument("cannot choose a time step: no engine reports a stiffness; set clock.dt");
     scene.clock.dt = safetyFactor * critical_.dt;
-  } else if (scene.clock.dt > critical_.dt) {
+  } else if (stabilityGuard && scene.clock.dt > critical_.dt) {
     std::ostringstream msg;
     msg << "time step " << scene.clock.dt << " s is past the stability limit " << critical_.dt
         << " s (stiffness " << critical_.stiffness << " N/m on body " << critical_.body
@@ -139,7 +139,7 @@ void NewtonIntegrator::run(Scene& scene) {
   for (long i = 0; i < n; ++i) {
     Body& b = scene.bodies[i];
     // Gershgorin bound of the body's highest frequency: sufficient for stability.
-    if (dt * dt * scene.stiffness[i] * inverseMass_[i] > 2.0) overstiff = std::max(overstiff, i);
+    if (stabilityGuard && dt * dt * scene.stiffness[i] * inverseMass_[i] > 2.0) overstiff = std::max(overstiff, i);
     Vec3 f = scene.force[i];
     Vec3 t = scene.torque[i];
     if (damping > 0) {

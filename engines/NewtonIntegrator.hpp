@@ -52,6 +52,11 @@ class NewtonIntegrator : public Integrator {
   // A body moving more than this fraction of its bounding radius in one step is
   // taken as the signature of an unstable time step.
   double maxStepFraction = 0.25;
+  // Off only in the benchmark that charts the guard against the real edge
+  // (bench/bench_stability_edge): no refusal of a dt past dt_crit, no
+  // per-step stiffness check; the step-size check stays, as the detector of a
+  // blow-up. Not saved: a scene file always runs guarded.
+  bool stabilityGuard = true;
 
   const CriticalTimeStep& critical() const { return critical_; }
 

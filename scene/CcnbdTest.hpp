@@ -64,11 +64,12 @@ struct CcnbdTestOptions {
   // Static and hybrid: platen closure / D per load increment (an increment
   // that crosses a bond's criterion is shortened to end there).
   double staticIncrementStrain = 4e-5;
-  // Hybrid: hand over to dynamics where static equilibrium is lost (a burst
-  // of breaks at one platen position, a solve that does not converge); with
-  // handoverRatio > 0 instead when the most strained bond reaches that
-  // fraction of its criterion (1: just before the first break).
-  double handoverRatio = 0;
+  // Hybrid: hand over to dynamics when the most strained bond reaches this
+  // fraction of its criterion (1: just before the first break, the default:
+  // its full-size peak came within 0.3 % of the explicit run's,
+  // docs/speed-accuracy.md); 0: static for as long as static equilibrium
+  // holds (a burst of breaks, a solve that does not converge), then dynamics.
+  double handoverRatio = 1.0;
 };
 
 struct CcnbdTest {
