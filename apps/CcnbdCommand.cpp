@@ -97,6 +97,7 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
         "                            static: one equilibrium per load increment (Newton, sparse), bonds\n"
         "                            breaking one event at a time; hybrid: static until the first bond is about\n"
         "                            to break, then dynamics at the loading rate (docs/speed-accuracy.md)\n";
+  os << "  --contact-kernels planar|3d  feature pairs measured in the plane (default) or with the 3D kernels\n";
   os << "  --static-increment -      static/hybrid: platen closure / D per load increment (default "
      << shortNumber(s.test.staticIncrementStrain) << ")\n";
   os << "  --handover-ratio -        hybrid: hand over when the worst bond reaches this fraction of its criterion\n"
@@ -234,6 +235,11 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
       else if (c == "static") t.method = SolutionMethod::Static;
       else if (c == "hybrid") t.method = SolutionMethod::Hybrid;
       else throw UsageError("--method must be dynamic, static or hybrid, not '" + c + "'");
+    } else if (a == "--contact-kernels") {
+      const std::string c = value();
+      if (c == "planar") t.planarContactKernels = true;
+      else if (c == "3d") t.planarContactKernels = false;
+      else throw UsageError("--contact-kernels must be planar or 3d, not '" + c + "'");
     } else if (a == "--static-increment") {
       t.staticIncrementStrain = parseQuantity(a, value(), Quantity::Dimensionless);
       if (!(t.staticIncrementStrain > 0 && t.staticIncrementStrain <= 1e-3))

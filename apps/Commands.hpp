@@ -12,6 +12,7 @@ int ccnbdCommand(const Args& args);
 int brazilianCommand(const Args& args);
 int calibrateCommand(const Args& args);
 int sweepCommand(const Args& args);
+int studyCommand(const Args& args);
 int runCommand(const Args& args);
 int infoCommand(const Args& args);
 int convertCommand(const Args& args);

@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include <array>
 #include <cstdio>
 #include <string>
@@ -65,12 +70,50 @@ TEST(Cli, StaticMethodRunsAPlatenTestAndRefusesBadSettings) {
       {"ccnbd --method implicit", "--method must be dynamic, static or hybrid"},
       {"ccnbd --method static --static-increment 0", "--static-increment must be in"},
       {"ccnbd --method hybrid --handover-ratio 2", "--handover-ratio must be in"},
+      {"ccnbd --contact-kernels curved", "--contact-kernels must be planar or 3d"},
+      {"study frobnicate", "the one study is speed-accuracy"},
+      {"study speed-accuracy --bogus", "unknown flag '--bogus'"},
+      {"study speed-accuracy --resolutions 10", "--resolutions: whole numbers in"},
   };
   for (const auto& c : cases) {
     const CommandResult bad = runDsem(std::string(c.args) + " --out " + dir.file("bad"));
     EXPECT_EQ(bad.status, 2) << c.args;
     EXPECT_NE(bad.output.find(c.message), std::string::npos) << c.args << " -> " << bad.output;
   }
+}
+
+TEST(Cli, StudyChartsEveryKnobAgainstItsReferenceAndResumes) {
+  // A tiny disc, each run to 2 kN (flags after -- go to every run), keeps it
+  // short: every knob's runs, the table with one finite error per run, the
+  // chart and the page; a second call reruns nothing.
+  dsem::testing::TempDir dir;
+  const std::string out = dir.file("study");
+  const std::string args = "study speed-accuracy --particles 60 --resolutions 60,100 --jobs 2 --out " + out + " -- --until-load 2kN";
+  const CommandResult r = runDsem(args);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string csv = dsem::testing::slurp(out + "/study.csv");
+  int rows = 0, finite = 0;
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "series,value,cells,wall_s,cmod_2000N_m,peak_load_N,cmod_2000N_error,peak_error,stop_reason,command");
+  while (std::getline(lines, line)) {
+    ++rows;
+    std::vector<std::string> f;
+    std::istringstream cells(line);
+    std::string c;
+    while (std::getline(cells, c, ',')) f.push_back(c);
+    ASSERT_GE(f.size(), 8u) << line;
+    finite += !f[6].empty() ? 1 : 0;  // the CMOD error: every run reaches 2 kN
+  }
+  EXPECT_EQ(rows, 22);  // the reference, 5 + 4 + 3 + 2 + 2 + 3 knob settings, 2 resolutions
+  EXPECT_EQ(finite, rows);
+  EXPECT_TRUE(std::filesystem::exists(out + "/speed-accuracy.md"));
+  EXPECT_NE(dsem::testing::slurp(out + "/speed-accuracy.md").find("| method | static |"), std::string::npos);
+  // A second call finds every run finished and rewrites the same table.
+  const CommandResult again = runDsem(args);
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(dsem::testing::slurp(out + "/study.csv"), csv);
 }
 
 TEST(Cli, HelpAndVersion) {
