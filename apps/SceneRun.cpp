@@ -118,6 +118,7 @@ struct HandoverWatch {
   long seen = 0;
   double largestKinetic = 0, largestJump = 0;
   std::string reason;
+  bool measured = false;  // this run made the handover
   void observe(const Scene& scene, const PlatenLoader* loader) {
     if (step < 0 || seen >= kWindow || scene.clock.step <= step + 1 || !loader) return;
     if (seen == 0) {  // the first dynamic step read the handed-over configuration
@@ -144,6 +145,7 @@ void handOver(Scene& scene, HandoverWatch& watch) {
     }
   }
   handOverToDynamics(scene);
+  watch.measured = true;
   watch.kinetic = scene.kineticEnergyOfFreeBodies();
   scene.info["handover_step"] = std::to_string(watch.step);
   scene.info["handover_reason"] = watch.reason;
@@ -459,8 +461,10 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     summary.emplace_back("static_increment_cuts", solver->cuts());
     summary.emplace_back("static_residual_N", solver->residual());
   }
-  if (watch.step >= 0) {
-    summary.emplace_back("handover_step", watch.step);
+  if (watch.step >= 0) summary.emplace_back("handover_step", watch.step);
+  // Measured by the run that made the handover; a run resumed after it has
+  // only the step (from Scene::info), not the transient.
+  if (watch.step >= 0 && watch.measured) {
     summary.emplace_back("handover_load_N", watch.load);
     summary.emplace_back("handover_closure_m", watch.closure);
     summary.emplace_back("handover_kinetic_J", watch.kinetic);

@@ -653,7 +653,9 @@ void QuasiStaticSolver::run(Scene& scene) {
   }
   if (hybrid && !lost && worst >= low) {
     handoverDue_ = true;
-    handoverReason_ = "the most strained bond reached " + std::to_string(handoverRatio) + " of its criterion";
+    std::ostringstream why;
+    why << "the most strained bond reached " << handoverRatio << " of its criterion";
+    handoverReason_ = why.str();
   }
   long burst = 0;
   while (!hybrid && !lost && !stopped_ && !handoverDue_ && worst > 1.0) {
