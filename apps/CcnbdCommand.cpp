@@ -98,6 +98,8 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
         "                            breaking one event at a time; hybrid: static until the first bond is about\n"
         "                            to break, then dynamics at the loading rate (docs/speed-accuracy.md)\n";
   os << "  --contact-kernels planar|3d  feature pairs measured in the plane (default) or with the 3D kernels\n";
+  os << "  --edge-force-point closest|mean  where a pair of level edges is loaded in the explicit law: its closest\n"
+        "                            points (default, as calibrated) or the static method's continuous mean point\n";
   os << "  --static-increment -      static/hybrid: platen closure / D per load increment (default "
      << shortNumber(s.test.staticIncrementStrain) << ")\n";
   os << "  --handover-ratio -        hybrid: hand over when the worst bond reaches this fraction of its criterion\n"
@@ -235,6 +237,11 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
       else if (c == "static") t.method = SolutionMethod::Static;
       else if (c == "hybrid") t.method = SolutionMethod::Hybrid;
       else throw UsageError("--method must be dynamic, static or hybrid, not '" + c + "'");
+    } else if (a == "--edge-force-point") {
+      const std::string c = value();
+      if (c == "closest") t.edgeMeanForcePoint = false;
+      else if (c == "mean") t.edgeMeanForcePoint = true;
+      else throw UsageError("--edge-force-point must be closest or mean, not '" + c + "'");
     } else if (a == "--contact-kernels") {
       const std::string c = value();
       if (c == "planar") t.planarContactKernels = true;

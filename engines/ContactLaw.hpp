@@ -88,7 +88,8 @@ class ContactLaw : public Engine {
   // the QuasiStaticSolver does, instead of at its closest points. The closest
   // points of two nearly parallel segments jump from one end to the other
   // when the tilt changes sign, and the torque with them; the mean is
-  // continuous. Off (the calibrated law) but for comparisons; not saved.
+  // continuous. Off: the law the calibration was made with
+  // (docs/speed-accuracy.md measures the difference); `--edge-force-point mean`.
   bool segmentMeanForcePoint = false;
   // Listed feature pairs measured in the plane at the last run (planar mode).
   long planarPairs() const { return planarPairCount_; }

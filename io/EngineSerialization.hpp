@@ -31,7 +31,7 @@
 
 BOOST_CLASS_VERSION(dsem::ForceResetter, 1)
 BOOST_CLASS_VERSION(dsem::Collider, 1)
-BOOST_CLASS_VERSION(dsem::ContactLaw, 2)
+BOOST_CLASS_VERSION(dsem::ContactLaw, 3)
 BOOST_CLASS_VERSION(dsem::BondStrainUpdater, 1)
 BOOST_CLASS_VERSION(dsem::FailureChecker, 1)
 BOOST_CLASS_VERSION(dsem::PlatenLoader, 1)
@@ -93,6 +93,8 @@ struct EngineSerializer {
     common(ar, e);
     ar& boost::serialization::make_nvp("minimum_pairs_per_body", e.minimumPairsPerBody);
     if (version >= 2) ar& boost::serialization::make_nvp("planar", e.planar);  // version 1: 3D kernels only
+    // Version 2 and before: the closest points, the only force point then.
+    if (version >= 3) ar& boost::serialization::make_nvp("segment_mean_force_point", e.segmentMeanForcePoint);
   }
 
   template <class Ar>

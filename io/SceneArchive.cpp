@@ -489,19 +489,22 @@ std::unique_ptr<Scene> readXml(const std::string& text) {
     const char* name;
   };
   static constexpr AddedField addedLater[] = {
-      {"minimum_pairs_per_body", "planar"},  // ContactLaw version 2
+      {"minimum_pairs_per_body", "planar"},          // ContactLaw version 2
+      {"planar", "segment_mean_force_point"},        // ContactLaw version 3
+      {"kinetic_J", "unbalanced_force_N"},           // HistoryRow version 2
   };
   const auto read = elementNames(text), expected = elementNames(xmlText(*scene));
-  std::size_t k = 0, e = 0;
-  for (; k < read.size() || e < expected.size(); ++k, ++e) {
-    if (k < read.size() && e < expected.size() && read[k].first == expected[e].first) continue;
-    const bool skippable = e > 0 && e < expected.size() && std::any_of(std::begin(addedLater), std::end(addedLater), [&](const AddedField& f) {
+  // expected[e] is a field a later version added right after expected[e - 1]
+  // (itself perhaps such a field): an older file goes on without it.
+  auto addedField = [&](std::size_t e) {
+    return e > 0 && e < expected.size() && std::any_of(std::begin(addedLater), std::end(addedLater), [&](const AddedField& f) {
       return expected[e].first == f.name && expected[e - 1].first == f.after;
     });
-    if (skippable && k < read.size() && e + 1 < expected.size() && read[k].first == expected[e + 1].first) {
-      --k;  // read[k] is matched against the field after the skipped one
-      continue;
-    }
+  };
+  std::size_t k = 0, e = 0;
+  for (; k < read.size() || e < expected.size(); ++k, ++e) {
+    while (k < read.size() && e < expected.size() && read[k].first != expected[e].first && addedField(e)) ++e;
+    if (k < read.size() && e < expected.size() && read[k].first == expected[e].first) continue;
     if (k >= read.size()) throw std::invalid_argument("malformed scene XML: it ends before <" + expected[e].first + ">");
     throw std::invalid_argument("malformed scene XML: unknown field <" + read[k].first.substr(0, 60) + "> on line " +
                                 std::to_string(read[k].second) +

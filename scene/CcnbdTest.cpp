@@ -88,7 +88,9 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   scene.addEngine<ForceResetter>();
   // Planar runs of the extruded specimen keep its mirror symmetry about z = 0.
   scene.addEngine<Collider>().planarMirror = o.planar;
-  scene.addEngine<ContactLaw>().planar = o.planar && o.planarContactKernels;
+  auto& law = scene.addEngine<ContactLaw>();
+  law.planar = o.planar && o.planarContactKernels;
+  law.segmentMeanForcePoint = o.edgeMeanForcePoint;
   auto& bonds = scene.addEngine<BondStrainUpdater>();
   bonds.normalModulus = o.bondNormalModulus;
   bonds.tangentialModulus = o.bondTangentialModulus;
@@ -170,6 +172,7 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   // Dynamic scenes carry no method key, as before the static method existed.
   if (o.method != SolutionMethod::Dynamic) scene.info["method"] = o.method == SolutionMethod::Static ? "static" : "hybrid";
   if (o.method != SolutionMethod::Dynamic) put("static_increment_strain", o.staticIncrementStrain);
+  if (o.edgeMeanForcePoint) scene.info["edge_force_point"] = "mean";
   if (o.method == SolutionMethod::Hybrid) put("handover_ratio", o.handoverRatio);
   scene.info["seed"] = std::to_string(o.specimen.mesh.seed);
   scene.info["target_cells"] = std::to_string(o.specimen.mesh.targetCells);

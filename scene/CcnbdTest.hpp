@@ -61,6 +61,10 @@ struct CcnbdTestOptions {
   // (the bonds have no dashpot, only the contacts do).
   double numericalDamping = 0;
   SolutionMethod method = SolutionMethod::Dynamic;
+  // Explicit law: load pairs of level edges at the overlap-weighted mean of
+  // their end points (ContactLaw::segmentMeanForcePoint, the static law's
+  // point) instead of at their closest points.
+  bool edgeMeanForcePoint = false;
   // Static and hybrid: platen closure / D per load increment (an increment
   // that crosses a bond's criterion is shortened to end there).
   double staticIncrementStrain = 4e-5;

@@ -16090,10 +16090,11 @@
 		</reference_orientations>
 	</Collider>
 	<engine_type>ContactLaw</engine_type>
-	<ContactLaw class_id="26" tracking_level="0" version="2">
+	<ContactLaw class_id="26" tracking_level="0" version="3">
 		<period>1</period>
 		<minimum_pairs_per_body>4</minimum_pairs_per_body>
 		<planar>1</planar>
+		<segment_mean_force_point>0</segment_mean_force_point>
 	</ContactLaw>
 	<engine_type>BondStrainUpdater</engine_type>
 	<BondStrainUpdater class_id="27" tracking_level="0" version="1">

@@ -71,6 +71,7 @@ TEST(Cli, StaticMethodRunsAPlatenTestAndRefusesBadSettings) {
       {"ccnbd --method static --static-increment 0", "--static-increment must be in"},
       {"ccnbd --method hybrid --handover-ratio 2", "--handover-ratio must be in"},
       {"ccnbd --contact-kernels curved", "--contact-kernels must be planar or 3d"},
+      {"ccnbd --edge-force-point far", "--edge-force-point must be closest or mean"},
       {"study frobnicate", "the one study is speed-accuracy"},
       {"study speed-accuracy --bogus", "unknown flag '--bogus'"},
       {"study speed-accuracy --resolutions 10", "--resolutions: whole numbers in"},

@@ -227,22 +227,26 @@ TEST(SceneFiles, ANewerClassVersionOrAnUnknownEngineIsRefusedByName) {
 }
 
 TEST(SceneFiles, AnOlderContactLawVersionLoadsWithItsOwnDefaults) {
-  // ContactLaw version 1 had no `planar` field: such files (the scenes of
-  // issue 4) still load, with the 3D kernels they were written for, and an
-  // edit that drops the field from a version 2 file is still refused.
+  // ContactLaw version 1 had no `planar` field (nor version 3's force-point
+  // switch): such files (the scenes of issue 4) still load, with the 3D
+  // kernels they were written for, and an edit that drops the fields from a
+  // version 3 file is still refused.
   Scene scene;
   buildCcnbdTest(scene, breakingDisc());
   ASSERT_TRUE(scene.findEngine<ContactLaw>()->planar);
   const std::string xml = sceneToBytes(scene, SceneFormat::Xml);
   const auto c = xml.find("<ContactLaw class_id=");
   ASSERT_NE(c, std::string::npos);
-  const auto v = xml.find("version=\"2\"", c);
+  const auto v = xml.find("version=\"3\"", c);
   const std::string field = "\n\t\t<planar>1</planar>";
+  const std::string meanPoint = "\n\t\t<segment_mean_force_point>0</segment_mean_force_point>";
   const auto f = xml.find(field, c);
   ASSERT_NE(v, std::string::npos);
   ASSERT_NE(f, std::string::npos);
+  ASSERT_NE(xml.find(meanPoint, c), std::string::npos);
   std::string older = xml;
-  older.erase(f, field.size());
+  older.erase(older.find(meanPoint, c), meanPoint.size());  // version 3's field
+  older.erase(f, field.size());                             // version 2's
   std::string dropped = older;
   older.replace(v, 11, "version=\"1\"");
   const auto loaded = sceneFromBytes(older, SceneFormat::Xml, "older.xml");
