@@ -10,13 +10,17 @@
 //  2. Newton iterations on the out-of-balance forces R(u) of the contact pairs
 //     and bonds (engines/EquilibriumKernels.hpp): the consistent tangent dR/du
 //     by automatic differentiation of the force law itself, assembled sparse by
-//     body blocks, solved by Eigen's SparseLU; a backtracking line search on
-//     |R|. Unilateral contacts and tension-only bonds are an active set that
-//     each iterate re-reads from its own geometry (a semismooth Newton method);
-//     Coulomb friction is a return mapping of each tangential spring from the
-//     increment's start. The Collider rebuilds the contact list inside the
-//     solve whenever a body has moved more than half its skin, so new feature
-//     pairs are found as in a dynamic run.
+//     body blocks, solved by Eigen's SparseLU. Unilateral contacts and
+//     tension-only bonds are an active set that each iterate re-reads from its
+//     own geometry (a semismooth Newton method); Coulomb friction is a return
+//     mapping of each tangential spring from the increment's start. The kinks
+//     of the law are solved smoothed over kinkWidth; where plain Newton from
+//     the previous increment's rate does not converge (the first increment, a
+//     break), continuation over wider kinks first, and pseudo-transient
+//     damping where Newton cycles. The Collider rebuilds the contact list at a
+//     converged state whenever a body has moved more than half its skin, and
+//     the solve is repeated on the new list, so new feature pairs are found as
+//     in a dynamic run.
 //  3. Bonds break one event at a time (sequentially linear, event by event):
 //     when an increment takes some bond past its criterion, the increment is
 //     first shortened, by regula falsi on the worst bond's criterion, so that it
@@ -29,10 +33,11 @@
 //
 // Where it stops being valid it says so rather than drawing a wrong curve:
 // when Newton does not converge even after the increment has been halved
-// maxCuts times, or a burst of more than maxEventsPerIncrement breaks happens
-// at one platen position, equilibrium is lost there (a snap-back, a loose
-// particle): stopped() latches with stopReason(), the last converged state is
-// kept, and the run driver stops.
+// maxCuts times, or a solve after a break does not converge, or a burst of more
+// than maxEventsPerIncrement breaks happens at one platen position,
+// equilibrium is lost there (a snap-back, a loose particle): stopped() latches
+// with stopReason(), the last converged state is kept, and the run driver
+// stops (exit status 5). With handoverOnInstability it hands over instead.
 //
 // Hybrid (handoverRatio > 0): static until the most strained bond reaches
 // handoverRatio of its criterion (1: just before the first break; the
