@@ -459,6 +459,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     summary.emplace_back("static_solves", solver->solves());
     summary.emplace_back("static_events", solver->events());
     summary.emplace_back("static_increment_cuts", solver->cuts());
+    summary.emplace_back("static_continuations", solver->continuations());
     summary.emplace_back("static_residual_N", solver->residual());
   }
   if (watch.step >= 0) summary.emplace_back("handover_step", watch.step);

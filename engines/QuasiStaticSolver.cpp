@@ -197,9 +197,9 @@ void QuasiStaticSolver::refreshList(Scene& scene) {
   if (reducedRevision_ != list.revision || reduced_.size() != list.pairs.size()) {
     long reduced = 0, twins = 0;
     reduceContactList(features_, scene.geometry, list, reduced_, contactLaw_->mergeTwins, reduced, twins);
-    generalPairs_ = static_cast<long>(list.pairs.size()) - reduced;
-    if (generalPairs_ > 0)
-      throw std::invalid_argument("QuasiStaticSolver: " + std::to_string(generalPairs_) +
+    const long general = static_cast<long>(list.pairs.size()) - reduced;
+    if (general > 0)
+      throw std::invalid_argument("QuasiStaticSolver: " + std::to_string(general) +
                                   " listed feature pairs do not reduce to the plane (bodies that are not extrusions, "
                                   "or features on different levels); the static method needs a planar scene of "
                                   "extruded bodies: use the dynamic method");
@@ -440,7 +440,7 @@ QuasiStaticSolver::Solve QuasiStaticSolver::solveOnList(Scene& scene) {
   maxIterations = std::min(fullIterations, 12);
   bool predictor = false;
   for (const Vec3& v : rate_) predictor = predictor || !v.isZero(0);
-  Solve s = predictor ? newton(scene, pseudoStep_) : Solve::NotConverged;
+  Solve s = predictor ? newton(scene, kPlainNewton) : Solve::NotConverged;
   maxIterations = fullIterations;
   if (s == Solve::Converged) return s;
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -452,7 +452,7 @@ QuasiStaticSolver::Solve QuasiStaticSolver::solveOnList(Scene& scene) {
   ++continuations_;
   for (double w = 1e-5; ; w *= 0.1) {
     smoothing_ = std::max(w, kinkWidth);
-    s = newton(scene, pseudoStep_);
+    s = newton(scene, kPlainNewton);
     if (s == Solve::Singular || smoothing_ <= kinkWidth) break;
   }
   return s;

@@ -110,6 +110,7 @@ class QuasiStaticSolver : public Integrator {
   long solves() const { return solves_; }
   long events() const { return events_; }
   long cuts() const { return cuts_; }
+  long continuations() const { return continuations_; }
   double lengthScale() const { return lengthScale_; }
   // The quasi-static velocity of body i over the last increment (m/s, rad/s about z).
   Vec3 rateOf(int i) const;
@@ -120,8 +121,6 @@ class QuasiStaticSolver : public Integrator {
   struct Start {
     std::vector<Vec3> position;
     std::vector<Quat> orientation;
-    std::vector<Vec3> springs;  // per listed pair
-    std::uint64_t revision = 0;
   };
   enum class Solve { Converged, NotConverged, Singular };
 
@@ -176,7 +175,7 @@ class QuasiStaticSolver : public Integrator {
   std::vector<Vec3> reaction_;             // per body: the interaction loads (Fx, Fy, Tz)
   std::vector<PairParameters> table_;      // materials x materials
   double reactionScale_ = 0;
-  double pseudoStep_ = 1e300;  // the first pseudo time step of a solve (huge: plain Newton)
+  static constexpr double kPlainNewton = 1e300;  // a pseudo time step so large that the damping vanishes
   std::vector<double> inertiaOfUnknown_, scratch_;  // per unknown: mass, or I_zz / lengthScale^2
   // A spring on every unknown in the tangent only (not in the forces), this
   // fraction of the stiffest: a body or rigid turn nothing holds then takes a
@@ -184,7 +183,6 @@ class QuasiStaticSolver : public Integrator {
   double regularization_ = 1e-8;
   double smoothing_ = 0;   // continuation width of the kinks (strain), 0: the law itself
   bool nearKinks_ = true;  // the tangent counts pairs and bonds on the verge of touching or tension
-  long generalPairs_ = 0;
 };
 
 // Replaces the QuasiStaticSolver of the scene by a NewtonIntegrator with its
