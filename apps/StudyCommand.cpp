@@ -48,6 +48,10 @@ struct Point {
   std::vector<std::string> flags;  // what differs from the defaults
   int cells = 0;
   std::string folder;
+  // Relative wall time, for running the longest first so that no hour-long
+  // point starts last: steps scale as 1 / (rate x dt), dt as the cell size,
+  // the work per step as the cells.
+  double cost = 1;
 };
 
 std::string folderName(const Point& p) {
@@ -131,22 +135,23 @@ int studyCommand(const Args& argsIn) {
   }
   const int n = static_cast<int>(cells);
   std::vector<Point> points;
-  auto add = [&](std::string series, std::string value, std::vector<std::string> flags, int c) {
-    points.push_back({std::move(series), std::move(value), std::move(flags), c, ""});
+  auto add = [&](std::string series, std::string value, std::vector<std::string> flags, int c, double work = 1) {
+    const double cost = work * std::pow(static_cast<double>(c), 1.5);
+    points.push_back({std::move(series), std::move(value), std::move(flags), c, "", cost});
   };
-  add("reference", "0.25 /s, dt 0.3", {"--strain-rate", "0.25", "--dt-safety", "0.3"}, n);
-  for (const char* r : {"4", "2", "1", "0.5", "0.25"}) add("strain rate (/s)", r, {"--strain-rate", r}, n);
-  for (const char* f : {"0.3", "0.5", "0.7", "0.9"}) add("dt safety", f, {"--dt-safety", f}, n);
+  add("reference", "0.25 /s, dt 0.3", {"--strain-rate", "0.25", "--dt-safety", "0.3"}, n, 4 * 0.7 / 0.3);
+  for (const char* r : {"4", "2", "1", "0.5", "0.25"}) add("strain rate (/s)", r, {"--strain-rate", r}, n, 1 / std::atof(r));
+  for (const char* f : {"0.3", "0.5", "0.7", "0.9"}) add("dt safety", f, {"--dt-safety", f}, n, 0.7 / std::atof(f));
   for (const char* m : {"10", "100"})
-    add("density scaling", std::string("x") + m, {"--density", exactText(2650 * std::atof(m))}, n);
+    add("density scaling", std::string("x") + m, {"--density", exactText(2650 * std::atof(m))}, n, 1 / std::sqrt(std::atof(m)));
   add("density scaling", "x1", {}, n);
   add("contact kernels", "planar", {}, n);
-  add("contact kernels", "3d", {"--contact-kernels", "3d"}, n);
+  add("contact kernels", "3d", {"--contact-kernels", "3d"}, n, 2);
   add("Cundall damping", "0", {}, n);
   add("Cundall damping", "0.2", {"--damping", "0.2"}, n);
   add("method", "dynamic", {}, n);
-  add("method", "static", {"--method", "static"}, n);
-  add("method", "hybrid", {"--method", "hybrid"}, n);
+  add("method", "static", {"--method", "static"}, n, 0.05);
+  add("method", "hybrid", {"--method", "hybrid"}, n, 0.7);
   for (double r : resolutions) add("resolution (cells)", exactText(r), {}, static_cast<int>(r));
 
   const std::string identity = materialFingerprint(loadMaterial(pool.material));
@@ -154,6 +159,7 @@ int studyCommand(const Args& argsIn) {
   fs::create_directories(out / "points");
   std::vector<PointRun> runs;
   std::map<std::string, std::size_t> byFolder;  // the same settings run once
+  std::vector<double> runCost;
   for (Point& p : points) {
     p.folder = folderName(p);
     if (byFolder.count(p.folder)) continue;
@@ -167,12 +173,18 @@ int studyCommand(const Args& argsIn) {
     r.identity = identity;
     byFolder[p.folder] = runs.size();
     runs.push_back(r);
+    runCost.push_back(p.cost);
   }
+  std::vector<std::size_t> longestFirst(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) longestFirst[i] = i;
+  std::stable_sort(longestFirst.begin(), longestFirst.end(), [&](std::size_t a, std::size_t b) { return runCost[a] > runCost[b]; });
+  std::vector<PointRun> ordered;
+  for (std::size_t i : longestFirst) ordered.push_back(runs[i]);
   PointPoolOptions options;
   options.jobs = pool.jobs;
   options.what = "runs";
   options.who = "study";
-  const PointPoolResult result = runPointPool(runs, options);
+  const PointPoolResult result = runPointPool(ordered, options);
   if (result.interrupted) {
     std::printf("study: interrupted; run the same command again to go on\n");
     return 130;

@@ -94,6 +94,9 @@ void QuasiStaticSolver::prepare(Scene& scene) {
   unknowns_ = 0;
   double radius = 0;
   int free = 0;
+  double thinnest = INFINITY;
+  for (const Body& b : scene.bodies) thinnest = std::min(thinnest, scene.shapes[b.shape].sweepRadius);
+  stepCap_ = std::isfinite(thinnest) && thinnest > 0 ? 0.25 * thinnest : INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
     const std::uint8_t fixed[3] = {kDofX, kDofY, kDofRotZ};
@@ -537,7 +540,14 @@ QuasiStaticSolver::Solve QuasiStaticSolver::newton(Scene& scene, double pseudoSt
     if (lu_.info() != Eigen::Success) return Solve::Singular;
     Eigen::VectorXd du = lu_.solve(rhs_);
     if (!du.allFinite()) return Solve::Singular;
-    applyCorrection(scene, du, 1.0);
+    // A trust region: no iterate moves a body (or turns it, as the arc at the
+    // length scale) by more than a quarter of the thinnest sweep radius. A full
+    // step from a far predictor, such as a large first increment from rest,
+    // could otherwise carry a core vertex through a platen's core face, where
+    // the unsigned distance grows again and the contact lets go: a converged
+    // state of the wrong branch, with the disc free of load.
+    const double longest = du.lpNorm<Eigen::Infinity>();
+    applyCorrection(scene, du, longest > stepCap_ ? stepCap_ / longest : 1.0);
   }
 }
 

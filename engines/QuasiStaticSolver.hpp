@@ -53,6 +53,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -144,6 +145,7 @@ class QuasiStaticSolver : public Integrator {
   const FailureChecker* failure_ = nullptr;
   const ContactLaw* contactLaw_ = nullptr;
   double lengthScale_ = 1;
+  double stepCap_ = INFINITY;  // m: the largest change of one unknown per Newton iteration (prepare)
 
   // State carried between steps (saved).
   bool stopped_ = false, handoverDue_ = false;

@@ -7,6 +7,7 @@
 #include "engines/ContactLaw.hpp"
 #include "engines/FailureChecker.hpp"
 #include "engines/ForceResetter.hpp"
+#include "engines/CmodRecorder.hpp"
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
@@ -203,6 +204,35 @@ TEST(QuasiStatic, SmallDiscAgreesWithASlowExplicitRun) {
                 HistoryRecorder::markLoads[k], cmod[0][k] * 1e6, cmod[1][k] * 1e6, 100 * (cmod[0][k] / cmod[1][k] - 1),
                 cmod[2][k] * 1e6, 100 * (cmod[0][k] / cmod[2][k] - 1));
   }
+}
+
+TEST(QuasiStatic, OneLargeIncrementFromRestReachesTheSameStateAsManySmallOnes) {
+  // Equilibrium does not depend on the path while nothing slips or breaks, so
+  // one increment of 5e-4 D from rest must carry the load that 50 increments
+  // of 1e-5 D carry at the same closure. Without the Newton step limit the
+  // large increment converged to a state with the disc clear of both platens
+  // (0 N): core vertices had passed through the platen faces.
+  double load[2], cmod[2];
+  for (int m = 0; m < 2; ++m) {
+    Scene scene;
+    CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
+    o.staticIncrementStrain = m == 0 ? 5e-4 : 1e-5;
+    const CcnbdTest t = buildCcnbdTest(scene, o);
+    scene.prepare();
+    const long increments = m == 0 ? 1 : 50;
+    for (long k = 0; k < increments; ++k) scene.step();
+    ASSERT_FALSE(t.solver->stopped()) << t.solver->stopReason();
+    ASSERT_TRUE(scene.bonds.breaks.empty());
+    // The recorders ran before this step's solve: measure the state it left.
+    ASSERT_EQ(scene.engines[3]->name(), "BondStrainUpdater");
+    evaluateForces(scene);
+    load[m] = std::abs(scene.force[t.topPlaten].y());
+    t.cmod->run(scene);
+    cmod[m] = t.cmod->cmod();
+  }
+  EXPECT_GT(load[1], 1000.0);
+  EXPECT_NEAR(load[0], load[1], 0.01 * load[1]);
+  EXPECT_NEAR(cmod[0], cmod[1], 0.01 * std::abs(cmod[1]));
 }
 
 TEST(QuasiStatic, BondsBreakOneEventAtATimeAtTheirCriterion) {
