@@ -243,7 +243,7 @@ PointPoolResult runPointPool(const std::vector<PointRun>& points, const PointPoo
     std::fflush(stdout);
   };
 
-  while ((next < todo.size() || !running.empty())) {
+  while ((next < todo.size() && !poolStop) || !running.empty()) {
     while (!poolStop && next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const PointRun& p = points[todo[next]];
       fs::create_directories(p.dir);

@@ -19,6 +19,8 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <thread>
+#include <ctime>
 
 namespace dsem::cli {
 
@@ -37,7 +39,9 @@ const char* kHelp =
     "  --particles N        cells of every run but the resolution series (default 800)\n"
     "  --resolutions LIST   cells of the resolution series (default 800,3164,10000; drawn against the finest)\n"
     "  --beta DEG           notch angle (default 0)\n"
-    "  --jobs N             runs at a time (default: one per core)\n\n"
+    "  --jobs N             runs at a time (default: one per core)\n"
+    "  --docs DIR           also write the page as DIR/speed-accuracy.md, its picture as DIR/img/speed_accuracy.png\n"
+    "                       (the repository's page: --docs docs)\n\n"
     "The knobs: strain rate 4, 2, 1, 0.5, 0.25 /s; dt safety 0.3, 0.5, 0.7, 0.9; density x1, x10, x100;\n"
     "contact kernels planar, 3d; Cundall damping 0, 0.2; method static, hybrid.\n"
     "Writes DIR/study.csv (a row per point, with its command), DIR/speed_accuracy.png and\n"
@@ -95,6 +99,220 @@ fig.savefig(os.path.join(d, "speed_accuracy.tmp.png"), dpi=130)
 os.replace(os.path.join(d, "speed_accuracy.tmp.png"), os.path.join(d, "speed_accuracy.png"))
 )PY";
 
+std::string commandLine(const Args& args) {
+  std::string c = "dsem study";
+  for (const auto& a : args) c += " " + a;
+  return c;
+}
+
+struct StudyReport {
+  const std::vector<Point>& points;
+  fs::path out;
+  const PoolCommandFlags& pool;
+  int cells;
+  double beta;
+  std::string docs;  // also write the page and picture here (the repository's docs/), "" none
+  std::string command;
+};
+
+struct PointResult {
+  const Point* point = nullptr;
+  double wall = NAN, cmod = NAN, peak = NAN, crackStart = NAN;
+  double marks[4] = {NAN, NAN, NAN, NAN};
+  double cmodError = NAN, peakError = NAN;
+  std::string stop;
+};
+
+std::string fixed(const char* format, double v) {
+  char t[64];
+  std::snprintf(t, sizeof t, format, v);
+  return t;
+}
+
+std::string utcDate() {
+  const std::time_t now = std::time(nullptr);
+  char t[32];
+  std::strftime(t, sizeof t, "%Y-%m-%d", std::gmtime(&now));
+  return t;
+}
+
+std::vector<PointResult> readResults(const StudyReport& r) {
+  std::vector<PointResult> results;
+  for (const Point& p : r.points) {
+    const auto s = readSummary((r.out / "points" / p.folder / "summary.json").string());
+    PointResult x;
+    x.point = &p;
+    x.wall = summaryNumber(s, "wall_s") + summaryNumber(s, "build_wall_s");
+    x.cmod = summaryNumber(s, "cmod_at_2000N_m");
+    x.peak = summaryNumber(s, "peak_load_N");
+    x.crackStart = summaryNumber(s, "first_break_distance_to_notch_tip_m");
+    const char* keys[4] = {"cmod_at_500N_m", "cmod_at_1000N_m", "cmod_at_1500N_m", "cmod_at_2000N_m"};
+    for (int m = 0; m < 4; ++m) x.marks[m] = summaryNumber(s, keys[m]);
+    x.stop = s.count("stop_reason") ? s.at("stop_reason") : std::string("not finished");
+    results.push_back(x);
+  }
+  // Errors: against the reference (the first point); the resolution series, a
+  // model change, against its finest member.
+  const PointResult& ref = results.front();
+  const PointResult* finest = nullptr;
+  for (const PointResult& x : results)
+    if (x.point->series == "resolution (cells)" && (!finest || x.point->cells > finest->point->cells)) finest = &x;
+  for (PointResult& x : results) {
+    const PointResult& against = x.point->series == "resolution (cells)" && finest ? *finest : ref;
+    x.cmodError = x.cmod / against.cmod - 1;
+    x.peakError = x.peak / against.peak - 1;
+  }
+  return results;
+}
+
+const PointResult* find(const std::vector<PointResult>& results, const std::string& series, const std::string& value) {
+  for (const PointResult& x : results)
+    if (x.point->series == series && x.point->value == value) return &x;
+  return nullptr;
+}
+
+std::string pointCommand(const Point& p) {
+  std::string command = "dsem ccnbd --particles " + std::to_string(p.cells);
+  for (const auto& f : p.flags) command += " " + f;
+  return command;
+}
+
+// The crack starts "in the same place" when the first break lies within a
+// cell size of the reference's first break, measured from the notch tip.
+bool sameCrackStart(const PointResult& x, const PointResult& ref, double cellSize) {
+  return std::abs(x.crackStart - ref.crackStart) <= cellSize;
+}
+
+std::string targetsSection(const std::vector<PointResult>& results, double cellSize) {
+  const PointResult& ref = results.front();
+  const PointResult* dynamic = find(results, "method", "dynamic");
+  const PointResult* fixedStatic = find(results, "method", "static");
+  const PointResult* hybrid = find(results, "method", "hybrid");
+  std::ostringstream t;
+  t << "## The targets (issue 12, point 5)\n\n"
+    << "Benchmarks, not tests. Wall times are those of this study (runs side by side); the ratio is against the "
+       "explicit run at the default settings in the same study.\n\n";
+  if (fixedStatic) {
+    double worst = 0;
+    t << "- **Static, CMOD at 500/1,000/1,500/2,000 N within 1 % of the reference, in under 5 s:**";
+    for (int m = 0; m < 4; ++m) {
+      const double e = fixedStatic->marks[m] / ref.marks[m] - 1;
+      worst = std::max(worst, std::abs(e));
+      t << (m ? ", " : " ") << fixed("%+.2f %%", 100 * e);
+    }
+    t << "; " << fixed("%.1f s", fixedStatic->wall);
+    if (dynamic) t << " (the explicit run to failure: " << fixed("%.1f s", dynamic->wall) << ")";
+    t << ". Accuracy " << (worst <= 0.01 ? "met" : "not met") << ", time " << (fixedStatic->wall < 5 ? "met" : "not met")
+      << ".\n";
+  }
+  auto toFailure = [&](const PointResult* x, const char* name) {
+    if (!x) return;
+    t << "- **" << name << " to failure, the peak within 5 % and the crack starting in the same place, in under 60 s:** "
+      << "peak " << fixed("%.0f N", x->peak) << " (" << fixed("%+.2f %%", 100 * x->peakError) << "), first break "
+      << fixed("%.1f mm", 1e3 * x->crackStart) << " from a notch tip (reference " << fixed("%.1f mm", 1e3 * ref.crackStart)
+      << "), " << fixed("%.1f s", x->wall);
+    if (dynamic) t << " (the explicit run " << fixed("%.1f s", dynamic->wall) << ": " << fixed("%.2fx", dynamic->wall / x->wall) << ")";
+    t << "; stopped: " << x->stop;
+    if (x == fixedStatic) t << " (the static run's peak is its last balanced state)";
+    t << ". Peak " << (std::abs(x->peakError) <= 0.05 ? "met" : "not met") << ", place "
+      << (sameCrackStart(*x, ref, cellSize) ? "met" : "not met") << ", time " << (x->wall < 60 ? "met" : "not met")
+      << ".\n";
+  };
+  toFailure(fixedStatic, "Static");
+  toFailure(hybrid, "Hybrid");
+  return t.str();
+}
+
+std::string adviceSection(const std::vector<PointResult>& results, double cellSize) {
+  struct Best {
+    double wall = INFINITY;
+    std::string what;
+  } cmod, peak, crack;
+  const PointResult& ref = results.front();
+  for (const PointResult& x : results) {
+    const Point& p = *x.point;
+    if (p.series == "resolution (cells)" || p.series == "reference") continue;
+    const std::string name = p.series + " " + p.value;
+    if (std::abs(x.cmodError) <= 0.01 && x.wall < cmod.wall) cmod = {x.wall, name};
+    if (std::abs(x.peakError) <= 0.05 && x.wall < peak.wall) peak = {x.wall, name};
+    if (std::abs(x.peakError) <= 0.05 && sameCrackStart(x, ref, cellSize) && x.stop.rfind("failure", 0) == 0 &&
+        x.wall < crack.wall)
+      crack = {x.wall, name};
+  }
+  auto line = [](const char* question, const char* within, const Best& b) {
+    std::string l = std::string("- ") + question + ": ";
+    if (b.what.empty()) return l + "no point came " + within + ";\n";
+    return l + "**" + b.what + "**, the fastest " + within + " (" + fixed("%.1f s", b.wall) + ");\n";
+  };
+  std::string a = "## Which to pick, from these runs\n\n";
+  a += line("the CMOD at a load", "within 1 %", cmod);
+  a += line("the peak load", "within 5 %", peak);
+  a += line("the crack path (run to failure, the peak within 5 %, the first break within a cell of the reference's)",
+            "with all three", crack);
+  a += "- what no knob here changes: the model. The resolution series moves the answers more than any knob; "
+       "compare runs at one resolution.\n";
+  return a;
+}
+
+void writeStudyReport(const StudyReport& r) {
+  const std::vector<PointResult> results = readResults(r);
+  const PointResult& ref = results.front();
+  const double cellSize = 0.075 * std::sqrt(3.14159265358979 / 4 / r.cells);  // D 75 mm: area / cells
+  std::ostringstream csv, table;
+  csv << "series,value,cells,wall_s,cmod_2000N_m,peak_load_N,cmod_2000N_error,peak_error,first_break_to_notch_tip_m,"
+         "stop_reason,command\n";
+  table << "| series | value | wall (s) | CMOD at 2 kN | error | peak load | error | first break from the notch tip | "
+           "command |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const PointResult& x : results) {
+    const Point& p = *x.point;
+    const std::string command = pointCommand(p);
+    csv << p.series << ',' << p.value << ',' << p.cells << ',' << csvNumber(x.wall) << ',' << csvNumber(x.cmod) << ','
+        << csvNumber(x.peak) << ',' << csvNumber(x.cmodError) << ',' << csvNumber(x.peakError) << ','
+        << csvNumber(x.crackStart) << ',' << x.stop << ',' << command << '\n';
+    char row[640];
+    std::snprintf(row, sizeof row, "| %s | %s | %.1f | %+.4g um | %+.2f %% | %.0f N | %+.2f %% | %.1f mm | `%s` |\n",
+                  p.series.c_str(), p.value.c_str(), x.wall, x.cmod * 1e6, 100 * x.cmodError, x.peak, 100 * x.peakError,
+                  1e3 * x.crackStart, command.c_str());
+    table << row;
+  }
+  writeFileAtomically((r.out / "study.csv").string(), csv.str());
+  const std::string plotError = runPlotScript(r.pool.out, "plot_study.py", kPlotScript, {r.pool.out});
+  if (!plotError.empty()) std::fprintf(stderr, "dsem study: warning: no picture: %s\n", plotError.c_str());
+  auto page = [&](const std::string& picture, const std::string& methodsLink) {
+    std::ostringstream o;
+    o << "# Speed against accuracy: the chart of methods\n\n"
+      << "Generated by `" << r.command << "` on " << utcDate() << ", on a machine with "
+      << std::thread::hardware_concurrency() << " cores; rerun that command to regenerate this page.\n\n"
+      << "- Every point is one run of the CCNBD test to failure: beta = " << exactText(r.beta) << " deg, " << r.cells
+      << " cells unless the resolution series says otherwise, material " << r.pool.material << ".\n"
+      << "- Its wall time is that of the run, the runs going side by side, --jobs of them at a time, "
+         "one thread each when there are as many jobs as cores.\n"
+      << "- The errors are against the reference run: explicit, strain rate 0.25 /s, time step 0.3 x the "
+         "stability limit, the slowest and most careful dynamic run here (CMOD at 2 kN "
+      << fixed("%+.4g um", ref.cmod * 1e6) << ", peak " << fixed("%.0f N", ref.peak) << ", first break "
+      << fixed("%.1f mm", 1e3 * ref.crackStart) << " from a notch tip, " << fixed("%.0f s", ref.wall) << ").\n"
+      << "- The resolution series is a model change and is drawn against its finest member.\n";
+    if (!methodsLink.empty())
+      o << "- How the methods work, and where each one fails (the explicit guard against the real edge, the static "
+           "increment and event limits): [" << methodsLink << "](" << methodsLink << ").\n";
+    o << "\n![wall time against error](" << picture << ")\n\n"
+      << targetsSection(results, cellSize) << "\n" << adviceSection(results, cellSize) << "\n## Every point\n\n"
+      << table.str();
+    return o.str();
+  };
+  writeFileAtomically((r.out / "speed-accuracy.md").string(), page("speed_accuracy.png", ""));
+  if (!r.docs.empty()) {
+    const fs::path docs = r.docs;
+    fs::create_directories(docs / "img");
+    if (plotError.empty())
+      fs::copy_file(r.out / "speed_accuracy.png", docs / "img" / "speed_accuracy.png", fs::copy_options::overwrite_existing);
+    writeFileAtomically((docs / "speed-accuracy.md").string(), page("img/speed_accuracy.png", "methods.md"));
+  }
+  std::printf("study: wrote %s/study.csv, speed-accuracy.md%s%s\n", r.pool.out.c_str(),
+              plotError.empty() ? " and speed_accuracy.png" : "",
+              r.docs.empty() ? "" : (", and " + r.docs + "/speed-accuracy.md").c_str());
+}
+
 }  // namespace
 
 int studyCommand(const Args& argsIn) {
@@ -109,6 +327,7 @@ int studyCommand(const Args& argsIn) {
   long cells = 800;
   std::vector<double> resolutions{800, 3164, 10000};
   double beta = 0;
+  std::string docs;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (takePoolFlag(args, i, pool)) continue;
     const std::string& a = args[i];
@@ -126,6 +345,8 @@ int studyCommand(const Args& argsIn) {
       resolutions = parseList(a, value());
       for (double r : resolutions)
         if (!(r >= 20 && r <= 2000000 && r == std::floor(r))) throw UsageError("--resolutions: whole numbers in [20, 2000000]");
+    } else if (a == "--docs") {
+      docs = value();
     } else if (a == "--beta") {
       beta = parseQuantity(a, value(), Quantity::Angle);
       if (!(beta >= -90 && beta <= 180)) throw UsageError("--beta must be in [-90, 180] deg");
@@ -190,72 +411,8 @@ int studyCommand(const Args& argsIn) {
     return 130;
   }
 
-  auto summaryOf = [&](const Point& p) { return readSummary((out / "points" / p.folder / "summary.json").string()); };
-  const auto reference = summaryOf(points.front());
-  const double refCmod = summaryNumber(reference, "cmod_at_2000N_m"), refPeak = summaryNumber(reference, "peak_load_N");
-  // The resolution series is a model change: against its finest member.
-  double finestCmod = NAN, finestPeak = NAN;
-  int finest = 0;
-  for (const Point& p : points)
-    if (p.series == "resolution (cells)" && p.cells > finest) {
-      const auto s = summaryOf(p);
-      finest = p.cells, finestCmod = summaryNumber(s, "cmod_at_2000N_m"), finestPeak = summaryNumber(s, "peak_load_N");
-    }
-  std::ostringstream csv, table;
-  csv << "series,value,cells,wall_s,cmod_2000N_m,peak_load_N,cmod_2000N_error,peak_error,stop_reason,command\n";
-  table << "| series | value | wall (s) | CMOD at 2 kN | error | peak load | error | command |\n|---|---|---|---|---|---|---|---|\n";
-  struct Best {
-    double wall = INFINITY;
-    std::string what;
-  } bestCmod, bestPeak;
-  for (const Point& p : points) {
-    const auto s = summaryOf(p);
-    const bool resolution = p.series == "resolution (cells)";
-    const double cmod = summaryNumber(s, "cmod_at_2000N_m"), peak = summaryNumber(s, "peak_load_N");
-    const double wall = summaryNumber(s, "wall_s") + summaryNumber(s, "build_wall_s");
-    const double ce = cmod / (resolution ? finestCmod : refCmod) - 1, pe = peak / (resolution ? finestPeak : refPeak) - 1;
-    std::string command = "dsem ccnbd --particles " + std::to_string(p.cells);
-    for (const auto& f : p.flags) command += " " + f;
-    const auto reason = s.count("stop_reason") ? s.at("stop_reason") : std::string("not finished");
-    csv << p.series << ',' << p.value << ',' << p.cells << ',' << csvNumber(wall) << ',' << csvNumber(cmod) << ','
-        << csvNumber(peak) << ',' << csvNumber(ce) << ',' << csvNumber(pe) << ',' << reason << ',' << command << '\n';
-    char row[512];
-    std::snprintf(row, sizeof row, "| %s | %s | %.1f | %+.4g um | %+.2f %% | %.0f N | %+.2f %% | `%s` |\n",
-                  p.series.c_str(), p.value.c_str(), wall, cmod * 1e6, 100 * ce, peak, 100 * pe, command.c_str());
-    table << row;
-    if (!resolution && p.series != "reference") {
-      if (std::abs(ce) <= 0.01 && wall < bestCmod.wall) bestCmod = {wall, p.series + " " + p.value};
-      if (std::abs(pe) <= 0.05 && wall < bestPeak.wall) bestPeak = {wall, p.series + " " + p.value};
-    }
-  }
-  writeFileAtomically((out / "study.csv").string(), csv.str());
-  const std::string plotError = runPlotScript(pool.out, "plot_study.py", kPlotScript, {pool.out});
-  if (!plotError.empty()) std::fprintf(stderr, "dsem study: warning: no picture: %s\n", plotError.c_str());
-  auto seconds = [](double v) {
-    char t[32];
-    std::snprintf(t, sizeof t, "%.1f s", v);
-    return std::string(t);
-  };
-  std::ostringstream page;
-  page << "# Speed against accuracy: the chart (generated by `dsem study speed-accuracy`)\n\n"
-       << "Every point is one run of the CCNBD test to failure (beta = " << exactText(beta) << " deg, " << n
-       << " cells unless the resolution series says otherwise, material " << pool.material
-       << "), its wall time (the runs went side by side, --jobs of them at a time), and its error against the "
-          "reference run: "
-       << "explicit, strain rate 0.25 /s, time step 0.3 x the stability limit (CMOD at 2 kN "
-       << csvNumber(refCmod * 1e6) << " um, peak " << csvNumber(refPeak) << " N). The resolution series is a model "
-       << "change and is drawn against its finest member (" << finest << " cells).\n\n"
-       << "![wall time against error](speed_accuracy.png)\n\n" << table.str() << "\n"
-       << "Which to pick, from these runs:\n\n"
-       << "- the CMOD at a load (within 1 %): " << (bestCmod.what.empty() ? "no point came within 1 %" : bestCmod.what)
-       << (bestCmod.what.empty() ? "" : ", the fastest within 1 % (" + seconds(bestCmod.wall) + ")") << ";\n"
-       << "- the peak load (within 5 %): " << (bestPeak.what.empty() ? "no point came within 5 %" : bestPeak.what)
-       << (bestPeak.what.empty() ? "" : ", the fastest within 5 % (" + seconds(bestPeak.wall) + ")") << ";\n"
-       << "- the crack path: an explicit or hybrid run (the static method stops where equilibrium is lost, and its "
-          "breaks after that are not computed).\n";
-  writeFileAtomically((out / "speed-accuracy.md").string(), page.str());
-  std::printf("study: wrote %s/study.csv, speed-accuracy.md%s\n", pool.out.c_str(),
-              plotError.empty() ? " and speed_accuracy.png" : "");
+  StudyReport report{points, out, pool, n, beta, docs, commandLine(argsIn)};
+  writeStudyReport(report);
   return result.failed > 0 ? 1 : 0;
 }
 
