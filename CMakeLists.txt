@@ -12,6 +12,14 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG")
 
 option(DSEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DSEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything built here: a
+# memory error or undefined behaviour stops the program with a report (UB is
+# not recovered from, so that a test fails on it). .ci/run builds this too.
+option(DSEM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(DSEM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)

@@ -96,7 +96,7 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
   os << "  --method dynamic|static|hybrid  how the test is solved (default dynamic): explicit dynamics;\n"
         "                            static: one equilibrium per load increment (Newton, sparse), bonds\n"
         "                            breaking one event at a time; hybrid: static until the first bond is about\n"
-        "                            to break, then dynamics at the loading rate (docs/speed-accuracy.md)\n";
+        "                            to break, then dynamics at the loading rate (docs/methods.md)\n";
   os << "  --contact-kernels planar|3d  feature pairs measured in the plane (default) or with the 3D kernels\n";
   os << "  --edge-force-point closest|mean  where a pair of level edges is loaded in the explicit law: its closest\n"
         "                            points (default, as calibrated) or the static method's continuous mean point\n";

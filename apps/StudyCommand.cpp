@@ -161,6 +161,7 @@ std::vector<PointResult> readResults(const StudyReport& r) {
     const PointResult& against = x.point->series == "resolution (cells)" && finest ? *finest : ref;
     x.cmodError = x.cmod / against.cmod - 1;
     x.peakError = x.peak / against.peak - 1;
+    if (x.point->series == "to 2 kN") x.peak = x.peakError = NAN;  // stopped at 2 kN: no peak
   }
   return results;
 }
@@ -188,21 +189,28 @@ std::string targetsSection(const std::vector<PointResult>& results, double cellS
   const PointResult* dynamic = find(results, "method", "dynamic");
   const PointResult* fixedStatic = find(results, "method", "static");
   const PointResult* hybrid = find(results, "method", "hybrid");
+  const PointResult* hybridLate = find(results, "method", "hybrid, handover 0");
+  const PointResult* static2k = find(results, "to 2 kN", "static");
+  const PointResult* dynamic2k = find(results, "to 2 kN", "dynamic");
   std::ostringstream t;
   t << "## The targets (issue 12, point 5)\n\n"
-    << "Benchmarks, not tests. Wall times are those of this study (runs side by side); the ratio is against the "
-       "explicit run at the default settings in the same study.\n\n";
-  if (fixedStatic) {
+    << "Benchmarks, not tests. Wall times are those of this study: the runs went side by side, --jobs at a time. "
+       "The targets ask for a run on 2 cores; with as many jobs as cores each run here had one, so a time marked "
+       "not met here may still be met by the same run alone on two threads (methods.md has such a sitting). Each "
+       "ratio is against the explicit run at the default settings to the same end, in this study.\n\n";
+  if (static2k) {
     double worst = 0;
-    t << "- **Static, CMOD at 500/1,000/1,500/2,000 N within 1 % of the reference, in under 5 s:**";
+    t << "- **Static to 2 kN, CMOD at 500/1,000/1,500/2,000 N within 1 % of the reference, in under 5 s:**";
     for (int m = 0; m < 4; ++m) {
-      const double e = fixedStatic->marks[m] / ref.marks[m] - 1;
+      const double e = static2k->marks[m] / ref.marks[m] - 1;
       worst = std::max(worst, std::abs(e));
       t << (m ? ", " : " ") << fixed("%+.2f %%", 100 * e);
     }
-    t << "; " << fixed("%.1f s", fixedStatic->wall);
-    if (dynamic) t << " (the explicit run to failure: " << fixed("%.1f s", dynamic->wall) << ")";
-    t << ". Accuracy " << (worst <= 0.01 ? "met" : "not met") << ", time " << (fixedStatic->wall < 5 ? "met" : "not met")
+    t << "; " << fixed("%.1f s", static2k->wall);
+    if (dynamic2k)
+      t << " (the explicit run to 2 kN: " << fixed("%.1f s", dynamic2k->wall) << ", "
+        << fixed("%.1fx", dynamic2k->wall / static2k->wall) << ")";
+    t << ". Accuracy " << (worst <= 0.01 ? "met" : "not met") << ", time " << (static2k->wall < 5 ? "met" : "not met")
       << ".\n";
   }
   auto toFailure = [&](const PointResult* x, const char* name) {
@@ -219,7 +227,8 @@ std::string targetsSection(const std::vector<PointResult>& results, double cellS
       << ".\n";
   };
   toFailure(fixedStatic, "Static");
-  toFailure(hybrid, "Hybrid");
+  toFailure(hybrid, "Hybrid (handover just before the first break, the default)");
+  toFailure(hybridLate, "Hybrid (handover where static equilibrium is lost)");
   return t.str();
 }
 
@@ -233,6 +242,10 @@ std::string adviceSection(const std::vector<PointResult>& results, double cellSi
     const Point& p = *x.point;
     if (p.series == "resolution (cells)" || p.series == "reference") continue;
     const std::string name = p.series + " " + p.value;
+    if (p.series == "to 2 kN") {  // no peak: answers the CMOD question only
+      if (std::abs(x.cmodError) <= 0.01 && x.wall < cmod.wall) cmod = {x.wall, name};
+      continue;
+    }
     if (std::abs(x.cmodError) <= 0.01 && x.wall < cmod.wall) cmod = {x.wall, name};
     if (std::abs(x.peakError) <= 0.05 && x.wall < peak.wall) peak = {x.wall, name};
     if (std::abs(x.peakError) <= 0.05 && sameCrackStart(x, ref, cellSize) && x.stop.rfind("failure", 0) == 0 &&
@@ -269,10 +282,11 @@ void writeStudyReport(const StudyReport& r) {
     csv << p.series << ',' << p.value << ',' << p.cells << ',' << csvNumber(x.wall) << ',' << csvNumber(x.cmod) << ','
         << csvNumber(x.peak) << ',' << csvNumber(x.cmodError) << ',' << csvNumber(x.peakError) << ','
         << csvNumber(x.crackStart) << ',' << x.stop << ',' << command << '\n';
-    char row[640];
-    std::snprintf(row, sizeof row, "| %s | %s | %.1f | %+.4g um | %+.2f %% | %.0f N | %+.2f %% | %.1f mm | `%s` |\n",
-                  p.series.c_str(), p.value.c_str(), x.wall, x.cmod * 1e6, 100 * x.cmodError, x.peak, 100 * x.peakError,
-                  1e3 * x.crackStart, command.c_str());
+    auto cell = [](const char* format, double v) { return std::isfinite(v) ? fixed(format, v) : std::string("-"); };
+    const std::string row = "| " + p.series + " | " + p.value + " | " + cell("%.1f", x.wall) + " | " +
+                            cell("%+.4g um", x.cmod * 1e6) + " | " + cell("%+.2f %%", 100 * x.cmodError) + " | " +
+                            cell("%.0f N", x.peak) + " | " + cell("%+.2f %%", 100 * x.peakError) + " | " +
+                            cell("%.1f mm", 1e3 * x.crackStart) + " | `" + command + "` |\n";
     table << row;
   }
   writeFileAtomically((r.out / "study.csv").string(), csv.str());
@@ -373,6 +387,11 @@ int studyCommand(const Args& argsIn) {
   add("method", "dynamic", {}, n);
   add("method", "static", {"--method", "static"}, n, 0.05);
   add("method", "hybrid", {"--method", "hybrid"}, n, 0.7);
+  add("method", "hybrid, handover 0", {"--method", "hybrid", "--handover-ratio", "0"}, n, 0.6);
+  // The CMOD at the marks needs no run to failure: the static method's first
+  // target is for a run to 2 kN, against the explicit run to the same load.
+  add("to 2 kN", "static", {"--method", "static", "--until-load", "2kN"}, n, 0.02);
+  add("to 2 kN", "dynamic", {"--until-load", "2kN"}, n, 0.45);
   for (double r : resolutions) add("resolution (cells)", exactText(r), {}, static_cast<int>(r));
 
   const std::string identity = materialFingerprint(loadMaterial(pool.material));

@@ -1,5 +1,5 @@
 // Where the explicit method actually fails, against where its guard stops it
-// (docs/speed-accuracy.md, issue 12 point 3). The guard refuses any dt above
+// (docs/methods.md, issue 12 point 3). The guard refuses any dt above
 // dt_crit = min over bodies of sqrt(2 / (K w)), a Gershgorin bound; this runs
 // the same disc to a target load with the guard off at multiples of dt_crit
 // and reports, per multiple, the CMOD at the marks, its drift from the run at

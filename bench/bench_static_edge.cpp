@@ -1,5 +1,5 @@
 // Where the quasi-static method stops being right or stops altogether
-// (docs/speed-accuracy.md, issue 12 point 3): the static counterpart of
+// (docs/methods.md, issue 12 point 3): the static counterpart of
 // bench_stability_edge.
 //
 // - Increment size: the same disc to a target load at platen closures per

@@ -1,5 +1,5 @@
 #pragma once
-// Bond strains and bond forces (DESIGN.md section 4; paper section on the DSEM
+// Bond strains and bond forces (docs/design.md section 4; paper section on the DSEM
 // cohesive model). For every intact bond, from the bodies' present state:
 //   p1, p2  the anchors (BondFactory.hpp) in world; at rest p2 - p1 = L0 n
 //   n       = (n1 - n2) / |n1 - n2|, world face normals: from body1 towards body2

@@ -1,5 +1,5 @@
 #pragma once
-// Crack mouth opening displacement (DESIGN.md section 6): the relative
+// Crack mouth opening displacement (docs/design.md section 6): the relative
 // displacement, along the notch normal, of two material points on opposite faces
 // of the notch at its centre; positive when the notch opens.
 //

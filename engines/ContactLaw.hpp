@@ -1,5 +1,5 @@
 #pragma once
-// Contact forces on every listed feature pair (DESIGN.md section 3):
+// Contact forces on every listed feature pair (docs/design.md section 3):
 //   normal      Fn = Kn delta - G (v_rel . n), never tensile;
 //   tangential  incremental spring xi += v_t dt, |Kt xi| <= mu Kn delta (Coulomb);
 //   damping     G chosen so that the body pair's total normal stiffness
@@ -7,7 +7,7 @@
 //               pair's effective mass has restitution e:
 //               G = 2 zeta sqrt(Kn m_eff / N).
 //               Dividing by sqrt(N) keeps e right when several feature pairs share
-//               one impact (face on face). zeta is not DESIGN.md's
+//               one impact (face on face). zeta is not the classical
 //               |ln e| / sqrt(pi^2 + ln^2 e): that holds for a dashpot that may
 //               pull, and with the no-tension clamp the bodies part early and
 //               rebound faster (e = 0.2 would come out as 0.32). zeta solves the
@@ -89,7 +89,7 @@ class ContactLaw : public Engine {
   // points of two nearly parallel segments jump from one end to the other
   // when the tilt changes sign, and the torque with them; the mean is
   // continuous. Off: the law the calibration was made with
-  // (docs/speed-accuracy.md measures the difference); `--edge-force-point mean`.
+  // (docs/methods.md measures the difference); `--edge-force-point mean`.
   bool segmentMeanForcePoint = false;
   // Listed feature pairs measured in the plane at the last run (planar mode).
   long planarPairs() const { return planarPairCount_; }

@@ -1,5 +1,5 @@
 #pragma once
-// Bond failure (DESIGN.md section 4; paper Eq. 1 and 2). Reads the strains that
+// Bond failure (docs/design.md section 4; paper Eq. 1 and 2). Reads the strains that
 // BondStrainUpdater stored this step, so it runs after it (checked at prepare()).
 // A bond over the criterion breaks for good; its faces then meet only through the
 // contact law. Each break is appended to scene.bonds.breaks, in bond index order
@@ -14,7 +14,7 @@
 // which is the same for eps_th > 0 and leaves no division to round.
 //
 // Compression: by default eps_n enters as |eps_n|, as paper Eq. 2 is written
-// (and DESIGN.md section 4): a bond can break under compression alone, at
+// (and docs/design.md section 4): a bond can break under compression alone, at
 // eps_n = -eps_th, although its bond force is zero in compression (the contact
 // law carries it). Such a break has eps_n < 0 <= eps_t and is recorded as mode II.
 // With compressionCountsTowardFailure = false, eps_n enters both criteria as

@@ -1,5 +1,5 @@
 #pragma once
-// Displacement-controlled loading by two rigid platens (DESIGN.md section 6): the
+// Displacement-controlled loading by two rigid platens (docs/design.md section 6): the
 // platens approach each other at a constant strain rate and the load is their
 // reaction along the loading axis, y.
 //

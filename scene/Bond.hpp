@@ -1,5 +1,5 @@
 #pragma once
-// Cohesive bonds across shared faces (DESIGN.md section 4). A bond joins face
+// Cohesive bonds across shared faces (docs/design.md section 4). A bond joins face
 // `face1` of body1 and face `face2` of body2, which at creation are parallel,
 // opposite and r1 + r2 apart. Everything a bond needs later is stored in the two
 // bodies' own frames, so it follows the bodies exactly.

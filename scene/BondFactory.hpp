@@ -1,5 +1,5 @@
 #pragma once
-// Creating cohesive bonds across shared faces (DESIGN.md section 4).
+// Creating cohesive bonds across shared faces (docs/design.md section 4).
 #include "scene/Body.hpp"
 #include "scene/Shape.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// The CCNBD specimen (DESIGN.md section 6): the disc mesh extruded by B, each
+// The CCNBD specimen (docs/design.md section 6): the disc mesh extruded by B, each
 // prism eroded by the sweep radius r (one body, one shape per triangle), and a
 // bond across every shared face. Adds bodies, shapes, one material and bonds to
 // the scene; no engines, no platens: the caller adds those.

@@ -1,5 +1,5 @@
 #pragma once
-// The whole CCNBD test as one scene (DESIGN.md section 6): the bonded specimen,
+// The whole CCNBD test as one scene (docs/design.md section 6): the bonded specimen,
 // two rigid platens touching it at +-y, and the engine list that loads it:
 //
 //   ForceResetter, Collider, ContactLaw, BondStrainUpdater, FailureChecker,
@@ -71,7 +71,7 @@ struct CcnbdTestOptions {
   // Hybrid: hand over to dynamics when the most strained bond reaches this
   // fraction of its criterion (1: just before the first break, the default:
   // its full-size peak came within 0.3 % of the explicit run's,
-  // docs/speed-accuracy.md); 0: static for as long as static equilibrium
+  // docs/methods.md); 0: static for as long as static equilibrium
   // holds (a burst of breaks, a solve that does not converge), then dynamics.
   double handoverRatio = 1.0;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// 2D mesh of a notched Brazilian disc (DESIGN.md section 6): a constrained
+// 2D mesh of a notched Brazilian disc (docs/design.md section 6): a constrained
 // Delaunay triangulation of the disc minus a straight through notch, refined to
 // about a target number of cells. The CCNBD specimen builder extrudes each
 // triangle into a prism. CGAL stays inside DiscMesh.cpp: this header is light.

@@ -1,4 +1,4 @@
-// Cohesive bonds (DESIGN.md section 4; paper Eq. 1 and 2) against hand calculations:
+// Cohesive bonds (docs/design.md section 4; paper Eq. 1 and 2) against hand calculations:
 //  - bondSharedFaces finds the face pair of two sphero-boxes placed face to face
 //    r1 + r2 apart, with A, L0 and anchors as defined, and refuses pairs that do
 //    not share a face;

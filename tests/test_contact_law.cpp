@@ -1,4 +1,4 @@
-// Contact law (DESIGN.md section 3, engines/ContactLaw.hpp) against closed forms:
+// Contact law (docs/design.md section 3, engines/ContactLaw.hpp) against closed forms:
 //  - restitution of head-on impacts equals the material's e;
 //  - a block on an incline sticks below atan(mu) and slides with
 //    a = g (sin theta - mu cos theta) above it;
@@ -71,7 +71,7 @@ double spheroBoxVolume(const Vec3& h, double r) {
   return 8 * a * b * c + 8 * (a * b + b * c + c * a) * r + 2 * kPi * (a + b + c) * r * r + 4.0 / 3.0 * kPi * r * r * r;
 }
 
-// Damping ratio of a linear spring-dashpot with restitution e (DESIGN.md section 3).
+// Damping ratio of a linear spring-dashpot with restitution e (docs/design.md section 3).
 double dampingRatioOf(double e) {
   const double l = std::log(e);
   return std::abs(l) / std::sqrt(kPi * kPi + l * l);

@@ -1,4 +1,4 @@
-// 1 and 2 OpenMP threads must give bit-identical trajectories (DESIGN.md section 1:
+// 1 and 2 OpenMP threads must give bit-identical trajectories (docs/design.md section 1:
 // forces are summed in a fixed order). Each scene is built twice from the same
 // seed, run under each thread count with contacts active throughout, and every
 // body's state is compared bit for bit.

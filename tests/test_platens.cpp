@@ -1,4 +1,4 @@
-// Platen loading and the CMOD gauge (DESIGN.md section 6) against hand figures:
+// Platen loading and the CMOD gauge (docs/design.md section 6) against hand figures:
 //  - a free sphero-cube squeezed between two fixed platens: the platens close at
 //    exactly strainRate * H * t; top and bottom loads agree; the load follows the
 //    two contact faces in series, load = (N Kn / 2) (closing - 2 gap) with N the

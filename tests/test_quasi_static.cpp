@@ -181,7 +181,7 @@ TEST(QuasiStatic, SmallDiscAgreesWithASlowExplicitRun) {
   // strain rate with the static method's force point for level-edge pairs
   // (ContactLaw::segmentMeanForcePoint: the same law), and explicit with the
   // calibrated law, whose end-point choice for nearly parallel edges is the
-  // difference (docs/speed-accuracy.md has the full-size figures).
+  // difference (docs/methods.md has the full-size figures).
   double cmod[3][3];
   for (int m = 0; m < 3; ++m) {
     Scene scene;
