@@ -77,23 +77,23 @@ import matplotlib.pyplot as plt
 d = sys.argv[1]
 rows = [r for r in csv.DictReader(open(os.path.join(d, "study.csv"))) if r["series"] != "reference"]
 fig, axes = plt.subplots(1, 2, figsize=(12, 5))
+series = []  # one colour per series in both panels
+for r in rows:
+    if r["series"] not in series: series.append(r["series"])
 for ax, key, title in ((axes[0], "cmod_2000N_error", "CMOD at 2 kN"), (axes[1], "peak_error", "peak load")):
-    series = []
-    for r in rows:
-        if r["series"] not in series: series.append(r["series"])
-    for s in series:
+    for i, s in enumerate(series):
         pts = [(float(r["wall_s"]), abs(float(r[key])), r["value"]) for r in rows
                if r["series"] == s and r[key] not in ("", "nan") and r["wall_s"] not in ("", "nan")]
         if not pts: continue
         pts.sort()
-        ax.plot([p[0] for p in pts], [max(p[1], 1e-5) for p in pts], "o-", ms=4, lw=0.9, label=s)
+        ax.plot([p[0] for p in pts], [max(p[1], 1e-5) for p in pts], "o-", ms=4, lw=0.9, label=s, color="C%d" % (i % 10))
         for p in pts: ax.annotate(p[2], (p[0], max(p[1], 1e-5)), fontsize=6, xytext=(3, 2), textcoords="offset points")
     ax.axhline(0.01, color="0.6", lw=0.6, ls=":")
     ax.set_xscale("log"); ax.set_yscale("log")
     ax.set_xlabel("wall time of the run (s)"); ax.set_ylabel("|error| against the reference (fraction; 1e-5: none)")
     ax.set_title(title); ax.grid(alpha=0.3, which="both")
 axes[0].legend(fontsize=7)
-fig.suptitle("speed against accuracy: each point one run to failure (resolution: against the finest)")
+fig.suptitle("speed against accuracy: each point one run, to failure or (series to 2 kN) to 2 kN; resolution against the finest")
 fig.tight_layout()
 fig.savefig(os.path.join(d, "speed_accuracy.tmp.png"), dpi=130)
 os.replace(os.path.join(d, "speed_accuracy.tmp.png"), os.path.join(d, "speed_accuracy.png"))
@@ -122,6 +122,14 @@ struct PointResult {
   double cmodError = NAN, peakError = NAN;
   std::string stop;
 };
+
+// A CSV field: quoted (RFC 4180) when it holds a comma, a quote or a line end.
+std::string csvText(const std::string& v) {
+  if (v.find_first_of(",\"\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
 
 std::string fixed(const char* format, double v) {
   char t[64];
@@ -279,9 +287,10 @@ void writeStudyReport(const StudyReport& r) {
   for (const PointResult& x : results) {
     const Point& p = *x.point;
     const std::string command = pointCommand(p);
-    csv << p.series << ',' << p.value << ',' << p.cells << ',' << csvNumber(x.wall) << ',' << csvNumber(x.cmod) << ','
-        << csvNumber(x.peak) << ',' << csvNumber(x.cmodError) << ',' << csvNumber(x.peakError) << ','
-        << csvNumber(x.crackStart) << ',' << x.stop << ',' << command << '\n';
+    csv << csvText(p.series) << ',' << csvText(p.value) << ',' << p.cells << ',' << csvNumber(x.wall) << ','
+        << csvNumber(x.cmod) << ',' << csvNumber(x.peak) << ',' << csvNumber(x.cmodError) << ','
+        << csvNumber(x.peakError) << ',' << csvNumber(x.crackStart) << ',' << csvText(x.stop) << ','
+        << csvText(command) << '\n';
     auto cell = [](const char* format, double v) { return std::isfinite(v) ? fixed(format, v) : std::string("-"); };
     const std::string row = "| " + p.series + " | " + p.value + " | " + cell("%.1f", x.wall) + " | " +
                             cell("%+.4g um", x.cmod * 1e6) + " | " + cell("%+.2f %%", 100 * x.cmodError) + " | " +
