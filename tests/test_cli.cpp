@@ -89,7 +89,8 @@ TEST(Cli, StudyChartsEveryKnobAgainstItsReferenceAndResumes) {
   // chart and the page; a second call reruns nothing.
   dsem::testing::TempDir dir;
   const std::string out = dir.file("study");
-  const std::string args = "study speed-accuracy --particles 60 --resolutions 60,100 --jobs 2 --out " + out + " -- --until-load 2kN";
+  const std::string args = "study speed-accuracy --particles 60 --resolutions 60,100 --jobs 2 --out " + out +
+                           " --docs " + dir.file("docs") + " -- --until-load 2kN";
   const CommandResult r = runDsem(args);
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string csv = dsem::testing::slurp(out + "/study.csv");
@@ -97,20 +98,31 @@ TEST(Cli, StudyChartsEveryKnobAgainstItsReferenceAndResumes) {
   std::istringstream lines(csv);
   std::string line;
   std::getline(lines, line);
-  EXPECT_EQ(line, "series,value,cells,wall_s,cmod_2000N_m,peak_load_N,cmod_2000N_error,peak_error,stop_reason,command");
+  EXPECT_EQ(line,
+            "series,value,cells,wall_s,cmod_2000N_m,peak_load_N,cmod_2000N_error,peak_error,first_break_to_notch_tip_m,"
+            "stop_reason,command");
   while (std::getline(lines, line)) {
     ++rows;
-    std::vector<std::string> f;
-    std::istringstream cells(line);
-    std::string c;
-    while (std::getline(cells, c, ',')) f.push_back(c);
-    ASSERT_GE(f.size(), 8u) << line;
+    std::vector<std::string> f(1);  // fields; a quoted one may hold commas
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) f.emplace_back();
+      else f.back() += c;
+    }
+    ASSERT_EQ(f.size(), 11u) << line;
     finite += !f[6].empty() ? 1 : 0;  // the CMOD error: every run reaches 2 kN
   }
-  EXPECT_EQ(rows, 22);  // the reference, 5 + 4 + 3 + 2 + 2 + 3 knob settings, 2 resolutions
+  // The reference, 5 + 4 + 3 + 2 + 2 + 4 knob settings, 2 runs to 2 kN, 2 resolutions.
+  EXPECT_EQ(rows, 25);
   EXPECT_EQ(finite, rows);
   EXPECT_TRUE(std::filesystem::exists(out + "/speed-accuracy.md"));
   EXPECT_NE(dsem::testing::slurp(out + "/speed-accuracy.md").find("| method | static |"), std::string::npos);
+  // --docs: the repository's copy, its picture beside it under img/.
+  const std::string docsPage = dsem::testing::slurp(dir.file("docs") + "/speed-accuracy.md");
+  EXPECT_NE(docsPage.find("](img/speed_accuracy.png)"), std::string::npos);
+  EXPECT_NE(docsPage.find("## The targets"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir.file("docs") + "/img/speed_accuracy.png"));
   // A second call finds every run finished and rewrites the same table.
   const CommandResult again = runDsem(args);
   ASSERT_EQ(again.status, 0) << again.output;
