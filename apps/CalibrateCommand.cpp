@@ -38,7 +38,9 @@ const char* kHelp =
     "Each grid point is its own dsem ccnbd run in DIR/points/; a rerun skips finished points and\n"
     "resumes interrupted ones, so a calibration survives Ctrl-C and crashes.\n\n"
     "  --out DIR               output folder (default calibration)\n"
-    "  --material NAME|FILE    the inputs held fixed (default " "brisbane-tuff" ")\n"
+    "  --material NAME|FILE    the inputs held fixed (default "
+    "brisbane-tuff"
+    ")\n"
     "  --kn-ratios LIST        Kn/Knr values (default 0.5,1,2,4,8)\n"
     "  --bt-ratios LIST        Bt/Btr values (default 0.03,0.1,0.3,1,3)\n"
     "  --target BETA:CMOD      a target, e.g. \"0:5um\"; repeat for each angle\n"
@@ -80,8 +82,15 @@ std::string pointName(double beta, double kn, double bt) {
 
 std::vector<std::string> runArgs(const Settings& s, double beta, double kn, double bt, long particles,
                                  const std::string& dir) {
-  std::vector<std::string> a = {"ccnbd", "--material", s.pool.material, "--beta", exactText(beta),
-                                "--kn", exactText(kn * kKnReference), "--bt", exactText(bt * kBtReference)};
+  std::vector<std::string> a = {"ccnbd",
+                                "--material",
+                                s.pool.material,
+                                "--beta",
+                                exactText(beta),
+                                "--kn",
+                                exactText(kn * kKnReference),
+                                "--bt",
+                                exactText(bt * kBtReference)};
   if (!s.ktFixed) a.insert(a.end(), {"--kt", exactText(kn * kKtReference)});
   if (particles > 0) a.insert(a.end(), {"--particles", std::to_string(particles)});
   a.insert(a.end(), {"--until-load", "2000", "--no-vtk", "--no-pictures", "--quiet", "--out", dir});
@@ -185,7 +194,9 @@ int calibrateCommand(const Args& args) {
   // every point sets itself (so a calibrated material, used as the base of the
   // same calibration, finds its own map finished).
   MaterialSet held = loadMaterial(s.pool.material);
-  std::erase_if(held.values, [&](const auto& kv) { return kv.first == "kn" || kv.first == "bt" || (kv.first == "kt" && !s.ktFixed); });
+  std::erase_if(held.values, [&](const auto& kv) {
+    return kv.first == "kn" || kv.first == "bt" || (kv.first == "kt" && !s.ktFixed);
+  });
   held.name = "held fixed";
   const std::string identity = materialFingerprint(held);
 
@@ -215,7 +226,8 @@ int calibrateCommand(const Args& args) {
   // The table, and the maps it makes.
   std::ostringstream csv;
   csv << "kn_ratio,bt_ratio,beta_deg,kn_N_per_m,kt_N_per_m,bt_Pa,particles,cmod_500N_m,cmod_1000N_m,cmod_1500N_m,"
-         "cmod_2000N_m,cmod_per_load_before_first_break_m_per_N,load_at_first_break_N,steps,wall_s,stop_reason,folder\n";
+         "cmod_2000N_m,cmod_per_load_before_first_break_m_per_N,load_at_first_break_N,steps,wall_s,stop_reason,"
+         "folder\n";
   std::vector<CmodMap> maps(s.targets.size());
   std::size_t k = 0;
   int excluded = 0;
@@ -233,21 +245,25 @@ int calibrateCommand(const Args& args) {
         const bool damaged = std::isfinite(summaryNumber(sum, "load_at_first_break_N"));
         maps[ti].cmod[i][j] = damaged && !s.includeDamaged ? NAN : c2;
         excluded += damaged && !s.includeDamaged && std::isfinite(c2) ? 1 : 0;
-        csv << csvNumber(s.knRatios[i]) << ',' << csvNumber(s.btRatios[j]) << ',' << csvNumber(s.targets[ti].beta) << ','
-            << csvNumber(summaryNumber(sum, "kn_N_per_m")) << ',' << csvNumber(summaryNumber(sum, "kt_N_per_m")) << ','
-            << csvNumber(summaryNumber(sum, "bt_Pa")) << ',' << csvNumber(summaryNumber(sum, "particles")) << ','
-            << csvNumber(summaryNumber(sum, "cmod_at_500N_m")) << ',' << csvNumber(summaryNumber(sum, "cmod_at_1000N_m")) << ','
+        csv << csvNumber(s.knRatios[i]) << ',' << csvNumber(s.btRatios[j]) << ',' << csvNumber(s.targets[ti].beta)
+            << ',' << csvNumber(summaryNumber(sum, "kn_N_per_m")) << ',' << csvNumber(summaryNumber(sum, "kt_N_per_m"))
+            << ',' << csvNumber(summaryNumber(sum, "bt_Pa")) << ',' << csvNumber(summaryNumber(sum, "particles")) << ','
+            << csvNumber(summaryNumber(sum, "cmod_at_500N_m")) << ','
+            << csvNumber(summaryNumber(sum, "cmod_at_1000N_m")) << ','
             << csvNumber(summaryNumber(sum, "cmod_at_1500N_m")) << ',' << csvNumber(c2) << ','
             << csvNumber(summaryNumber(sum, "cmod_per_load_before_damage_m_per_N")) << ','
-            << csvNumber(summaryNumber(sum, "load_at_first_break_N")) << ',' << csvNumber(summaryNumber(sum, "steps")) << ','
-            << csvNumber(summaryNumber(sum, "wall_s")) << ',' << (sum.count("stop_reason") ? sum.at("stop_reason") : "not run")
-            << ',' << fs::relative(points[k].dir, out).string() << '\n';
+            << csvNumber(summaryNumber(sum, "load_at_first_break_N")) << ',' << csvNumber(summaryNumber(sum, "steps"))
+            << ',' << csvNumber(summaryNumber(sum, "wall_s")) << ','
+            << (sum.count("stop_reason") ? sum.at("stop_reason") : "not run") << ','
+            << fs::relative(points[k].dir, out).string() << '\n';
       }
   }
   writeFileAtomically((out / "calibration.csv").string(), csv.str());
   if (excluded > 0)
-    std::printf("calibrate: %d grid point(s) broke a bond before 2 kN and are left out of the fit "
-                "(--include-damaged keeps them)\n", excluded);
+    std::printf(
+        "calibrate: %d grid point(s) broke a bond before 2 kN and are left out of the fit "
+        "(--include-damaged keeps them)\n",
+        excluded);
   if (mapped.failed > 0)
     std::printf("calibrate: %d grid point(s) failed; the fit uses the others (cells next to them are left out)\n",
                 mapped.failed);
@@ -278,25 +294,26 @@ int calibrateCommand(const Args& args) {
     }
     bool allClose = true;
     std::ostringstream line;
-    line << "{\"round\": " << round << ", \"kn_ratio\": " << csvNumber(fit.knRatio) << ", \"bt_ratio\": " << csvNumber(fit.btRatio)
-         << ", \"runs\": [";
+    line << "{\"round\": " << round << ", \"kn_ratio\": " << csvNumber(fit.knRatio)
+         << ", \"bt_ratio\": " << csvNumber(fit.btRatio) << ", \"runs\": [";
     for (std::size_t ti = 0; ti < s.targets.size(); ++ti) {
       const auto sum = readSummary((fs::path(confirm[ti].dir) / "summary.json").string());
       fullSize[ti] = summaryNumber(sum, "cmod_at_2000N_m");
       const double err = (fullSize[ti] - s.targets[ti].cmod) / s.targets[ti].cmod;
       if (std::isfinite(fullSize[ti]))
-        std::printf("calibrate:   beta %g: full size (%s cells) CMOD at 2 kN %+.4g um, target %+.4g um (%+.1f %%); the "
-                    "map said %+.4g um (full size / map %.4f)\n",
-                    s.targets[ti].beta, sum.count("particles") ? sum.at("particles").c_str() : "?", fullSize[ti] * 1e6,
-                    s.targets[ti].cmod * 1e6, 100 * err, fit.predicted[ti] * 1e6, fullSize[ti] / fit.predicted[ti]);
+        std::printf(
+            "calibrate:   beta %g: full size (%s cells) CMOD at 2 kN %+.4g um, target %+.4g um (%+.1f %%); the "
+            "map said %+.4g um (full size / map %.4f)\n",
+            s.targets[ti].beta, sum.count("particles") ? sum.at("particles").c_str() : "?", fullSize[ti] * 1e6,
+            s.targets[ti].cmod * 1e6, 100 * err, fit.predicted[ti] * 1e6, fullSize[ti] / fit.predicted[ti]);
       else
-        std::printf("calibrate:   beta %g: the full-size run did not reach 2 kN (%s, peak %.0f N)\n", s.targets[ti].beta,
-                    sum.count("stop_reason") ? sum.at("stop_reason").c_str() : "no result",
+        std::printf("calibrate:   beta %g: the full-size run did not reach 2 kN (%s, peak %.0f N)\n",
+                    s.targets[ti].beta, sum.count("stop_reason") ? sum.at("stop_reason").c_str() : "no result",
                     summaryNumber(sum, "peak_load_N"));
       allClose = allClose && std::abs(err) < 0.03;
       line << (ti ? ", " : "") << "{\"beta_deg\": " << csvNumber(s.targets[ti].beta)
-           << ", \"map_cmod_m\": " << csvNumber(fit.predicted[ti]) << ", \"full_size_cmod_m\": "
-           << (std::isfinite(fullSize[ti]) ? csvNumber(fullSize[ti]) : "null") << "}";
+           << ", \"map_cmod_m\": " << csvNumber(fit.predicted[ti])
+           << ", \"full_size_cmod_m\": " << (std::isfinite(fullSize[ti]) ? csvNumber(fullSize[ti]) : "null") << "}";
     }
     line << "]}";
     rounds += (rounds.empty() ? "" : ",\n    ") + line.str();
@@ -315,15 +332,18 @@ int calibrateCommand(const Args& args) {
 
   std::ostringstream json;
   json << "{\n  \"material\": \"" << s.pool.material << "\",\n  \"map_particles\": " << s.particles
-       << ",\n  \"kn_reference_N_per_m\": " << csvNumber(kKnReference) << ",\n  \"bt_reference_Pa\": " << csvNumber(kBtReference)
+       << ",\n  \"kn_reference_N_per_m\": " << csvNumber(kKnReference)
+       << ",\n  \"bt_reference_Pa\": " << csvNumber(kBtReference)
        << ",\n  \"fit\": {\"kn_ratio\": " << csvNumber(fit.knRatio) << ", \"bt_ratio\": " << csvNumber(fit.btRatio)
-       << ", \"kn_N_per_m\": " << csvNumber(fit.knRatio * kKnReference) << ", \"kt_N_per_m\": "
-       << (s.ktFixed ? "null" : csvNumber(fit.knRatio * kKtReference)) << ", \"bt_Pa\": " << csvNumber(fit.btRatio * kBtReference)
+       << ", \"kn_N_per_m\": " << csvNumber(fit.knRatio * kKnReference)
+       << ", \"kt_N_per_m\": " << (s.ktFixed ? "null" : csvNumber(fit.knRatio * kKtReference))
+       << ", \"bt_Pa\": " << csvNumber(fit.btRatio * kBtReference)
        << ", \"map_rms_relative_error\": " << csvNumber(std::sqrt(fit.misfit / static_cast<double>(s.targets.size())))
        << ", \"on_grid_edge\": " << (fit.onBoundary ? "true" : "false") << "},\n  \"targets\": [";
   for (std::size_t ti = 0; ti < s.targets.size(); ++ti)
-    json << (ti ? ", " : "") << "{\"beta_deg\": " << csvNumber(s.targets[ti].beta) << ", \"cmod_m\": " << csvNumber(s.targets[ti].cmod)
-         << ", \"map_aim_m\": " << csvNumber(aims[ti].cmod) << ", \"map_cmod_m\": " << csvNumber(fit.predicted[ti])
+    json << (ti ? ", " : "") << "{\"beta_deg\": " << csvNumber(s.targets[ti].beta)
+         << ", \"cmod_m\": " << csvNumber(s.targets[ti].cmod) << ", \"map_aim_m\": " << csvNumber(aims[ti].cmod)
+         << ", \"map_cmod_m\": " << csvNumber(fit.predicted[ti])
          << ", \"full_size_cmod_m\": " << (std::isfinite(fullSize[ti]) ? csvNumber(fullSize[ti]) : "null") << "}";
   json << "],\n  \"rounds\": [" << (rounds.empty() ? "" : "\n    " + rounds) << "]\n}\n";
   writeFileAtomically((out / "fit.json").string(), json.str());

@@ -64,7 +64,8 @@ CalibrationFit fitCalibration(const std::vector<CmodMap>& maps, const std::vecto
     if (m.knRatios.size() < 2 || m.btRatios.size() < 2 || m.cmod.size() != m.knRatios.size())
       throw std::invalid_argument("calibration fit: a map needs at least 2 values of each ratio");
   for (const auto& t : targets)
-    if (!(std::abs(t.cmod) > 0)) throw std::invalid_argument("calibration fit: a target CMOD of zero has no relative error");
+    if (!(std::abs(t.cmod) > 0))
+      throw std::invalid_argument("calibration fit: a target CMOD of zero has no relative error");
   auto misfit = [&](double lk, double lb) {
     double f = 0;
     for (std::size_t k = 0; k < maps.size(); ++k) {

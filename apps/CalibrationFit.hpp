@@ -18,15 +18,15 @@ struct CmodMap {
 };
 
 struct CalibrationTarget {
-  double beta = 0;   // deg
-  double cmod = 0;   // m, signed (+ opening)
+  double beta = 0;  // deg
+  double cmod = 0;  // m, signed (+ opening)
 };
 
 struct CalibrationFit {
   double knRatio = 0, btRatio = 0;
-  double misfit = 0;                 // sum over targets of ((cmod - target) / target)^2
-  std::vector<double> predicted;     // the map's CMOD at the fit, per target
-  bool onBoundary = false;           // the minimum lies on the edge of the grid box: not bracketed
+  double misfit = 0;              // sum over targets of ((cmod - target) / target)^2
+  std::vector<double> predicted;  // the map's CMOD at the fit, per target
+  bool onBoundary = false;        // the minimum lies on the edge of the grid box: not bracketed
 };
 
 // maps[k] belongs to targets[k]. Throws std::invalid_argument when the sizes

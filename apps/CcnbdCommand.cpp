@@ -41,12 +41,12 @@ std::string shortNumber(double v) {
 struct RunSettings {
   CcnbdTestOptions test;
   std::string out;
-  long historyEvery = 0;   // steps between history rows; 0 = automatic
+  long historyEvery = 0;  // steps between history rows; 0 = automatic
   // Platen closure / D at which an unfinished run stops: 0.3 % is 225 um on the
   // default disc, half again past the furthest any run here got without failing.
   double maxStrain = NAN;  // not given: SceneRunOptions::kDefaultMaxStrain
   long vtkEvery = SceneRunOptions::kVtkAutomatic, checkpointEvery = 0;
-  std::string sceneFile;   // -o: write the scene there instead of running it
+  std::string sceneFile;  // -o: write the scene there instead of running it
   bool quiet = false;
   bool pictures = true;
   int threads = 0;
@@ -76,12 +76,14 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
           "Builds a CCNBD specimen of bonded sphero-prisms between two rigid platens and loads it\n"
           "at a constant strain rate until it fails (the load falls below half its peak).\n";
   os << "Values are SI; a unit suffix converts (75mm, 50GPa, 2kN, 1e7N/m, 2.65g/cm3, 5ns).\n"
-        "Defaults shown are those of the material in use (" << material << ").\n\n";
+        "Defaults shown are those of the material in use ("
+     << material << ").\n\n";
   os << "  --material NAME|FILE      micro-parameters from a material (default " << kDefaultMaterial << "; built in:";
   for (const auto& n : builtInMaterialNames()) os << " " << n;
   os << ");\n"
         "                            flags given after it, or anywhere, override its values\n";
-  os << "  --out DIR                 output directory (default " << (brazilian ? "brazilian" : "ccnbd_beta<BETA>") << ")\n";
+  os << "  --out DIR                 output directory (default " << (brazilian ? "brazilian" : "ccnbd_beta<BETA>")
+     << ")\n";
   os << "  --particles N             target number of cells (default " << s.test.specimen.mesh.targetCells
      << "; the mesh lands within 3 %)\n";
   os << "  --seed N                  mesh seed (default " << s.test.specimen.mesh.seed << ")\n";
@@ -107,7 +109,8 @@ std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& 
         "                            for as long as static equilibrium holds)\n";
   os << "  --until-failure           stop when the load falls below half its peak (the default)\n";
   os << "  --until-load N            stop when the load reaches N newtons instead\n";
-  os << "  --max-strain -            stop unfinished at this platen closure / D (default " << SceneRunOptions::kDefaultMaxStrain << ")\n";
+  os << "  --max-strain -            stop unfinished at this platen closure / D (default "
+     << SceneRunOptions::kDefaultMaxStrain << ")\n";
   os << "  --history-every N         steps between history rows (default: 5,000 rows at the --max-strain cap)\n";
   os << "  --vtk-every N             VTK frames every N steps (default: about 50 to the stop, and the last)\n";
   os << "  --no-vtk                  no VTK frames (else DIR/vtk/*.vtu, listed by DIR/scene.pvd and scene.visit)\n";
@@ -154,7 +157,9 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
 
   const std::vector<QuantityFlag> flags = {
       {"beta", Quantity::Angle, "notch angle from the loading axis", &g.notchAngleDeg,
-       [](double v) { if (!(v >= -90 && v <= 180)) throw UsageError("--beta must be in [-90, 180] deg"); }},
+       [](double v) {
+         if (!(v >= -90 && v <= 180)) throw UsageError("--beta must be in [-90, 180] deg");
+       }},
       {"diameter", Quantity::Length, "disc diameter D", &g.diameter, [](double v) { positive("diameter", v); }},
       {"thickness", Quantity::Length, "disc thickness B", &g.thickness, [](double v) { positive("thickness", v); }},
       {"notch-width", Quantity::Length, "notch width w", &g.notchWidth, [](double v) { positive("notch-width", v); }},
@@ -167,22 +172,32 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
       {"kt", Quantity::Stiffness, "contact tangential stiffness per feature pair", &m.tangentialStiffness,
        [](double v) { positive("kt", v); }},
       {"restitution", Quantity::Dimensionless, "contact restitution e", &m.restitution,
-       [](double v) { if (!(v > 0 && v <= 1)) throw UsageError("--restitution must be in (0, 1]"); }},
-      {"mu", Quantity::Dimensionless, "contact friction coefficient", &m.friction, [](double v) { nonNegative("mu", v); }},
+       [](double v) {
+         if (!(v > 0 && v <= 1)) throw UsageError("--restitution must be in (0, 1]");
+       }},
+      {"mu", Quantity::Dimensionless, "contact friction coefficient", &m.friction,
+       [](double v) { nonNegative("mu", v); }},
       {"bn", Quantity::Pressure, "bond normal modulus Bn", &t.bondNormalModulus, [](double v) { positive("bn", v); }},
       {"bt", Quantity::Pressure, "bond tangential modulus Bt", &t.bondTangentialModulus,
        [](double v) { positive("bt", v); }},
       {"eps-th", Quantity::Dimensionless, "bond failure strain threshold", &t.strainThreshold,
-       [](double v) { if (!(v > 0 && v < 1)) throw UsageError("--eps-th must be in (0, 1)"); }},
+       [](double v) {
+         if (!(v > 0 && v < 1)) throw UsageError("--eps-th must be in (0, 1)");
+       }},
       {"density", Quantity::Density, "particle density", &m.density, [](double v) { positive("density", v); }},
       {"strain-rate", Quantity::Rate, "platen closing speed / D", &t.strainRate,
        [](double v) { positive("strain-rate", v); }},
       {"damping", Quantity::Dimensionless, "Cundall numerical damping in the integrator (0: none, the paper's model)",
-       &t.numericalDamping, [](double v) { if (!(v >= 0 && v < 1)) throw UsageError("--damping must be in [0, 1)"); }},
+       &t.numericalDamping,
+       [](double v) {
+         if (!(v >= 0 && v < 1)) throw UsageError("--damping must be in [0, 1)");
+       }},
       {"dt", Quantity::Time, "time step, 0 = automatic (--dt-safety x stability limit)", &t.timeStep,
        [](double v) { nonNegative("dt", v); }},
       {"dt-safety", Quantity::Dimensionless, "automatic time step / stability limit", &t.timeStepSafety,
-       [](double v) { if (!(v > 0 && v <= 1)) throw UsageError("--dt-safety must be in (0, 1]"); }},
+       [](double v) {
+         if (!(v > 0 && v <= 1)) throw UsageError("--dt-safety must be in (0, 1]");
+       }},
   };
 
   bool outGiven = false;
@@ -222,31 +237,47 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
     } else if (a == "--criterion") {
       if (i >= materialFlagCount) overridden.push_back("criterion");
       const std::string c = value();
-      if (c == "linear") t.criterion = FailureCriterion::Linear;
-      else if (c == "quadratic") t.criterion = FailureCriterion::Quadratic;
-      else throw UsageError("--criterion must be linear or quadratic, not '" + c + "'");
+      if (c == "linear")
+        t.criterion = FailureCriterion::Linear;
+      else if (c == "quadratic")
+        t.criterion = FailureCriterion::Quadratic;
+      else
+        throw UsageError("--criterion must be linear or quadratic, not '" + c + "'");
     } else if (a == "--compression-breaks") {
       if (i >= materialFlagCount) overridden.push_back("compression-breaks");
       const std::string c = value();
-      if (c == "yes") t.compressionCountsTowardFailure = true;
-      else if (c == "no") t.compressionCountsTowardFailure = false;
-      else throw UsageError("--compression-breaks must be yes or no, not '" + c + "'");
+      if (c == "yes")
+        t.compressionCountsTowardFailure = true;
+      else if (c == "no")
+        t.compressionCountsTowardFailure = false;
+      else
+        throw UsageError("--compression-breaks must be yes or no, not '" + c + "'");
     } else if (a == "--method") {
       const std::string c = value();
-      if (c == "dynamic") t.method = SolutionMethod::Dynamic;
-      else if (c == "static") t.method = SolutionMethod::Static;
-      else if (c == "hybrid") t.method = SolutionMethod::Hybrid;
-      else throw UsageError("--method must be dynamic, static or hybrid, not '" + c + "'");
+      if (c == "dynamic")
+        t.method = SolutionMethod::Dynamic;
+      else if (c == "static")
+        t.method = SolutionMethod::Static;
+      else if (c == "hybrid")
+        t.method = SolutionMethod::Hybrid;
+      else
+        throw UsageError("--method must be dynamic, static or hybrid, not '" + c + "'");
     } else if (a == "--edge-force-point") {
       const std::string c = value();
-      if (c == "closest") t.edgeMeanForcePoint = false;
-      else if (c == "mean") t.edgeMeanForcePoint = true;
-      else throw UsageError("--edge-force-point must be closest or mean, not '" + c + "'");
+      if (c == "closest")
+        t.edgeMeanForcePoint = false;
+      else if (c == "mean")
+        t.edgeMeanForcePoint = true;
+      else
+        throw UsageError("--edge-force-point must be closest or mean, not '" + c + "'");
     } else if (a == "--contact-kernels") {
       const std::string c = value();
-      if (c == "planar") t.planarContactKernels = true;
-      else if (c == "3d") t.planarContactKernels = false;
-      else throw UsageError("--contact-kernels must be planar or 3d, not '" + c + "'");
+      if (c == "planar")
+        t.planarContactKernels = true;
+      else if (c == "3d")
+        t.planarContactKernels = false;
+      else
+        throw UsageError("--contact-kernels must be planar or 3d, not '" + c + "'");
     } else if (a == "--static-increment") {
       t.staticIncrementStrain = parseQuantity(a, value(), Quantity::Dimensionless);
       if (!(t.staticIncrementStrain > 0 && t.staticIncrementStrain <= 1e-3))
@@ -334,8 +365,9 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
     std::printf("%s: beta %g deg, D %g mm, B %g mm, notch %g x %g mm, %zu particles, %d bonds, %d thread(s)\n", who,
                 g.notchAngleDeg, g.diameter * 1e3, g.thickness * 1e3, 2 * g.notchHalfLength * 1e3, g.notchWidth * 1e3,
                 sp.particleBodies.size(), sp.bondCount, omp_get_max_threads());
-  std::printf("%s: material %s%s%s%s\n", who, materialName.c_str(), overridden.empty() ? "" : " (overridden: ",
-              scene.info["material_overrides"].c_str(), overridden.empty() ? "" : ")");
+  std::printf("%s: material %s%s%s%s\n", who, materialName.c_str(),
+              overridden.empty() ? "" : " (overridden: ", scene.info["material_overrides"].c_str(),
+              overridden.empty() ? "" : ")");
   std::printf("%s: Kn %g N/m, Kt %g N/m, e %g, mu %g, Bn %g Pa, Bt %g Pa, eps_th %g (%s, compression %s), r %g m\n",
               who, m.normalStiffness, m.tangentialStiffness, m.restitution, m.friction, t.bondNormalModulus,
               t.bondTangentialModulus, t.strainThreshold, criterionName.c_str(),
@@ -353,7 +385,8 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
   }
   std::printf("%s: strain rate %g 1/s (platens close at %g m/s), %s, output in %s\n", who, t.strainRate,
               test.loader->closingSpeed(),
-              t.targetLoad > 0 ? ("until " + shortNumber(t.targetLoad) + " N").c_str() : "until failure", s.out.c_str());
+              t.targetLoad > 0 ? ("until " + shortNumber(t.targetLoad) + " N").c_str() : "until failure",
+              s.out.c_str());
   std::fflush(stdout);
 
   SceneRunOptions run;

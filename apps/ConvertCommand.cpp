@@ -11,8 +11,9 @@ namespace dsem::cli {
 
 int convertCommand(const Args& args) {
   if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
-    std::puts("usage: dsem convert FROM TO\nWrites the scene in FROM to TO, in the format TO's name says "
-              "(.xml, .xml.gz or .bin).\nTO is replaced only once FROM has been read and checked in full.");
+    std::puts(
+        "usage: dsem convert FROM TO\nWrites the scene in FROM to TO, in the format TO's name says "
+        "(.xml, .xml.gz or .bin).\nTO is replaced only once FROM has been read and checked in full.");
     return 0;
   }
   if (args.size() != 2) throw UsageError("usage: dsem convert FROM TO");

@@ -61,8 +61,7 @@ int demoCommand(const Args& args) {
   Scene scene;
   scene.log = &std::cout;
   const int plate = buildDropScene(scene, opt);
-  std::printf("demo: %d sphero-polyhedra dropped into a fixed bin, %d thread(s)\n", opt.bodies,
-              omp_get_max_threads());
+  std::printf("demo: %d sphero-polyhedra dropped into a fixed bin, %d thread(s)\n", opt.bodies, omp_get_max_threads());
   ProgressReporter* progress = quiet ? nullptr : &scene.addEngine<ProgressReporter>();
   scene.prepare();
   const double stepCount = std::ceil(duration / scene.clock.dt);
@@ -91,12 +90,14 @@ int demoCommand(const Args& args) {
   const auto* law = scene.findEngine<ContactLaw>();
   std::printf("summary:\n");
   std::printf("  bodies            %d falling, plate and 4 walls fixed\n", plate);
-  std::printf("  steps             %ld, dt = %.4e s, simulated %.4f s\n", scene.clock.step, scene.clock.dt, scene.clock.time);
+  std::printf("  steps             %ld, dt = %.4e s, simulated %.4f s\n", scene.clock.step, scene.clock.dt,
+              scene.clock.time);
   std::printf("  kinetic energy    %.4e J, max speed %.4e m/s\n", scene.kineticEnergy(), maxSpeed);
   std::printf("  body centres z    %.4f .. %.4f m (plate top at %.4f m), %d below the plate top\n", lowest, highest,
               plateTop, below);
   std::printf("  contacts          %zu body pairs and %zu feature pairs listed, %ld touching, %ld collider rebuilds\n",
-              scene.contacts.contacts.size(), scene.contacts.pairs.size(), law ? law->activePairs() : 0L, collider ? collider->rebuildCount() : 0L);
+              scene.contacts.contacts.size(), scene.contacts.pairs.size(), law ? law->activePairs() : 0L,
+              collider ? collider->rebuildCount() : 0L);
   std::printf("  wall time         %.2f s, %.3e particle-steps/s\n", wall,
               static_cast<double>(plate) * static_cast<double>(steps) / wall);
   return below == 0 ? 0 : 1;

@@ -11,8 +11,9 @@ namespace dsem::cli {
 
 int infoCommand(const Args& args) {
   if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
-    std::puts("usage: dsem info FILE\nPrints what a scene file (.xml, .xml.gz, .bin) holds: bodies, bonds intact and "
-              "broken,\nengines in order with their periods, time step, step and time.");
+    std::puts(
+        "usage: dsem info FILE\nPrints what a scene file (.xml, .xml.gz, .bin) holds: bodies, bonds intact and "
+        "broken,\nengines in order with their periods, time step, step and time.");
     return 0;
   }
   if (args.size() != 1 || args[0].empty() || args[0][0] == '-') throw UsageError("usage: dsem info FILE");
@@ -33,11 +34,14 @@ int infoCommand(const Args& args) {
               static_cast<std::uintmax_t>(std::filesystem::file_size(file)));
   std::printf("bodies      %zu (%ld moving, %ld fully fixed), %zu shapes, %zu materials\n", s.bodies.size(),
               static_cast<long>(s.bodies.size()) - fixed, fixed, s.shapes.size(), s.materials.size());
-  std::printf("bonds       %ld: %ld intact, %ld broken (%ld mode I, %ld mode II)\n", bonds, intact, bonds - intact, mode1,
-              static_cast<long>(s.bonds.breaks.size()) - mode1);
-  std::printf("contacts    %zu body pairs, %zu feature pairs listed\n", s.contacts.contacts.size(), s.contacts.pairs.size());
-  if (s.clock.dt > 0) std::printf("time step   %.6g s\n", s.clock.dt);
-  else std::printf("time step   automatic (chosen from the stability limit at the first step)\n");
+  std::printf("bonds       %ld: %ld intact, %ld broken (%ld mode I, %ld mode II)\n", bonds, intact, bonds - intact,
+              mode1, static_cast<long>(s.bonds.breaks.size()) - mode1);
+  std::printf("contacts    %zu body pairs, %zu feature pairs listed\n", s.contacts.contacts.size(),
+              s.contacts.pairs.size());
+  if (s.clock.dt > 0)
+    std::printf("time step   %.6g s\n", s.clock.dt);
+  else
+    std::printf("time step   automatic (chosen from the stability limit at the first step)\n");
   std::printf("clock       step %ld, time %.9g s\n", s.clock.step, s.clock.time);
   if (const auto* p = s.findEngine<PlatenLoader>())
     std::printf("platens     closure %.6g m, load %.6g N, peak %.6g N%s%s\n", p->platenDisplacement(), p->load(),

@@ -29,8 +29,8 @@ std::string trim(const std::string& s) {
 }  // namespace
 
 const std::vector<std::string>& materialKeys() {
-  static const std::vector<std::string> keys = {"kn", "kt", "restitution", "mu", "bn", "bt", "eps-th",
-                                                "criterion", "compression-breaks", "density"};
+  static const std::vector<std::string> keys = {"kn",     "kt",        "restitution",        "mu",     "bn", "bt",
+                                                "eps-th", "criterion", "compression-breaks", "density"};
   return keys;
 }
 
@@ -101,16 +101,26 @@ void applyMaterial(const MaterialSet& m, CcnbdTestOptions& o) {
   Material& mat = o.specimen.material;
   for (const auto& [key, v] : m.values) {
     const std::string flag = "--" + key;
-    if (key == "kn") mat.normalStiffness = parseQuantity(flag, v, Quantity::Stiffness);
-    else if (key == "kt") mat.tangentialStiffness = parseQuantity(flag, v, Quantity::Stiffness);
-    else if (key == "restitution") mat.restitution = parseQuantity(flag, v, Quantity::Dimensionless);
-    else if (key == "mu") mat.friction = parseQuantity(flag, v, Quantity::Dimensionless);
-    else if (key == "density") mat.density = parseQuantity(flag, v, Quantity::Density);
-    else if (key == "bn") o.bondNormalModulus = parseQuantity(flag, v, Quantity::Pressure);
-    else if (key == "bt") o.bondTangentialModulus = parseQuantity(flag, v, Quantity::Pressure);
-    else if (key == "eps-th") o.strainThreshold = parseQuantity(flag, v, Quantity::Dimensionless);
-    else if (key == "criterion") o.criterion = v == "quadratic" ? FailureCriterion::Quadratic : FailureCriterion::Linear;
-    else if (key == "compression-breaks") o.compressionCountsTowardFailure = v == "yes";
+    if (key == "kn")
+      mat.normalStiffness = parseQuantity(flag, v, Quantity::Stiffness);
+    else if (key == "kt")
+      mat.tangentialStiffness = parseQuantity(flag, v, Quantity::Stiffness);
+    else if (key == "restitution")
+      mat.restitution = parseQuantity(flag, v, Quantity::Dimensionless);
+    else if (key == "mu")
+      mat.friction = parseQuantity(flag, v, Quantity::Dimensionless);
+    else if (key == "density")
+      mat.density = parseQuantity(flag, v, Quantity::Density);
+    else if (key == "bn")
+      o.bondNormalModulus = parseQuantity(flag, v, Quantity::Pressure);
+    else if (key == "bt")
+      o.bondTangentialModulus = parseQuantity(flag, v, Quantity::Pressure);
+    else if (key == "eps-th")
+      o.strainThreshold = parseQuantity(flag, v, Quantity::Dimensionless);
+    else if (key == "criterion")
+      o.criterion = v == "quadratic" ? FailureCriterion::Quadratic : FailureCriterion::Linear;
+    else if (key == "compression-breaks")
+      o.compressionCountsTowardFailure = v == "yes";
   }
 }
 

@@ -8,12 +8,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fcntl.h>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -35,7 +35,9 @@ std::string joined(const std::vector<std::string>& args) {
 }
 
 // What point.args holds: the arguments, one a line, then the identity.
-std::string pointRecord(const PointRun& p) { return joined(p.args) + (p.identity.empty() ? "" : "# " + p.identity + "\n"); }
+std::string pointRecord(const PointRun& p) {
+  return joined(p.args) + (p.identity.empty() ? "" : "# " + p.identity + "\n");
+}
 
 std::string fileText(const fs::path& p) {
   std::ifstream f(p);
@@ -84,8 +86,10 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const 
 
 std::string minutes(double s) {
   char text[32];
-  if (s < 90) std::snprintf(text, sizeof text, "%.0f s", s);
-  else std::snprintf(text, sizeof text, "%.1f min", s / 60);
+  if (s < 90)
+    std::snprintf(text, sizeof text, "%.0f s", s);
+  else
+    std::snprintf(text, sizeof text, "%.1f min", s / 60);
   return text;
 }
 
@@ -202,8 +206,10 @@ PointPoolResult runPointPool(const std::vector<PointRun>& points, const PointPoo
 
   std::vector<std::size_t> todo;
   for (std::size_t k = 0; k < points.size(); ++k) {
-    if (pointFinished(points[k])) ++result.skipped;
-    else todo.push_back(k);
+    if (pointFinished(points[k]))
+      ++result.skipped;
+    else
+      todo.push_back(k);
   }
   if (!o.quiet)
     std::printf("%s: %zu %s, %d finished earlier, %zu to run, %d at a time (%d thread(s) each)\n", o.who.c_str(),
@@ -279,8 +285,7 @@ PointPoolResult runPointPool(const std::vector<PointRun>& points, const PointPoo
         std::fprintf(stderr, "%s: %s failed (exit %d): see %s/run.log\n", o.who.c_str(), p.label.c_str(),
                      WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), p.dir.c_str());
       }
-      if (!o.quiet && ok)
-        std::printf("%s: %s finished in %s\n", o.who.c_str(), p.label.c_str(), minutes(wall).c_str());
+      if (!o.quiet && ok) std::printf("%s: %s finished in %s\n", o.who.c_str(), p.label.c_str(), minutes(wall).c_str());
       progress(true);
       if (killAfterPoints >= 0 && result.finished >= killAfterPoints) std::raise(SIGKILL);
       continue;

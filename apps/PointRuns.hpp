@@ -30,8 +30,8 @@ struct PointRun {
 };
 
 struct PointPoolOptions {
-  int jobs = 0;             // points at a time; 0: one per core
-  int threadsPerPoint = 0;  // OpenMP threads of each point; 0: cores / jobs, at least 1
+  int jobs = 0;                 // points at a time; 0: one per core
+  int threadsPerPoint = 0;      // OpenMP threads of each point; 0: cores / jobs, at least 1
   std::string what = "points";  // progress lines: "calibrate: 3/50 points"...
   std::string who = "dsem";
   bool quiet = false;

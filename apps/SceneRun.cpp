@@ -43,7 +43,9 @@ extern "C" void requestStop(int sig) {
   std::signal(sig, SIG_DFL);
 }
 
-double seconds(WallClock::time_point a, WallClock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(WallClock::time_point a, WallClock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 std::string shortNumber(double v) {
   std::ostringstream os;
@@ -83,9 +85,9 @@ double distanceToNotchTip(const DiscGeometry& g, const Vec3& p) {
 // N); returns that folder, or "" when there was nothing to move.
 std::string moveEarlierResults(const std::string& dir) {
   namespace fs = std::filesystem;
-  static const char* kResults[] = {"history.csv", "history.csv.tmp", "cracks.csv", "summary.json", "final.bin",
-                                   "checkpoint.bin", "scene.pvd", "scene.visit", "vtk", "load_cmod.png",
-                                   "cracks.png", "plot_run.py"};
+  static const char* kResults[] = {"history.csv", "history.csv.tmp", "cracks.csv", "summary.json",
+                                   "final.bin",   "checkpoint.bin",  "scene.pvd",  "scene.visit",
+                                   "vtk",         "load_cmod.png",   "cracks.png", "plot_run.py"};
   std::vector<fs::path> found;
   for (const char* name : kResults)
     if (fs::exists(fs::path(dir) / name)) found.push_back(fs::path(dir) / name);
@@ -112,8 +114,8 @@ E& frontEngine(Scene& scene) {
 // static curve extrapolated along its last secant.
 struct HandoverWatch {
   static constexpr long kWindow = 2000;
-  long step = -1;  // the last static step; -1: no handover
-  double load = 0, closure = 0, kinetic = 0;   // the static state handed over (load on the static curve)
+  long step = -1;                                  // the last static step; -1: no handover
+  double load = 0, closure = 0, kinetic = 0;       // the static state handed over (load on the static curve)
   double rowLoad = 0, rowClosure = 0, secant = 0;  // the last static row and the curve's last secant (N/m)
   long seen = 0;
   double largestKinetic = 0, largestJump = 0;
@@ -141,7 +143,8 @@ void handOver(Scene& scene, HandoverWatch& watch) {
     watch.rowClosure = b.platen_disp_m;
     if (recorder->rows().size() >= 2) {
       const HistoryRow& a = recorder->rows()[recorder->rows().size() - 2];
-      watch.secant = b.platen_disp_m > a.platen_disp_m ? (b.load_N - a.load_N) / (b.platen_disp_m - a.platen_disp_m) : 0;
+      watch.secant =
+          b.platen_disp_m > a.platen_disp_m ? (b.load_N - a.load_N) / (b.platen_disp_m - a.platen_disp_m) : 0;
     }
   }
   handOverToDynamics(scene);
@@ -170,9 +173,9 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     // A new stop condition for a test that had stopped (loaded to 2 kN, now on to failure).
     if (loader->finished()) loader->reopen();
   }
-  const double maxStrain = std::isfinite(o.maxStrain)              ? o.maxStrain
+  const double maxStrain = std::isfinite(o.maxStrain)                           ? o.maxStrain
                            : std::isfinite(infoNumber(scene, "run_max_strain")) ? infoNumber(scene, "run_max_strain")
-                                                                               : SceneRunOptions::kDefaultMaxStrain;
+                                                                                : SceneRunOptions::kDefaultMaxStrain;
   if (loader) scene.info["run_max_strain"] = shortNumber(maxStrain);
   if (recorder && o.historyEvery > 0) recorder->rowEvery = o.historyEvery;
   const std::string checkpointPath = (std::filesystem::path(o.out) / "checkpoint.bin").string();
@@ -217,12 +220,12 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   long strainCapSteps = stepCap;
   if (loader && !startedStatic) {
     const double D = loader->specimenHeight;
-    const long strainCap =
-        static_cast<long>(std::min(4e9, std::ceil(maxStrain * D / (loader->closingSpeed() * dt))));
+    const long strainCap = static_cast<long>(std::min(4e9, std::ceil(maxStrain * D / (loader->closingSpeed() * dt))));
     stepCap = std::min(stepCap, strainCap);
     strainCapSteps = strainCap;
     // A fresh run whose row spacing was left automatic: about 5,000 rows to the cap.
-    if (recorder && recorder->rowEvery <= 0 && recorder->rows().empty()) recorder->rowEvery = std::max(1L, strainCap / 5000);
+    if (recorder && recorder->rowEvery <= 0 && recorder->rows().empty())
+      recorder->rowEvery = std::max(1L, strainCap / 5000);
   }
   // A static increment is a row.
   if (recorder && recorder->rowEvery <= 0 && solver) recorder->rowEvery = 1;
@@ -244,9 +247,10 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     const std::string moved = moveEarlierResults(o.out);
     if (!moved.empty()) std::printf("run: the earlier results in %s moved to %s\n", o.out.c_str(), moved.c_str());
   }
-  std::printf("run: %s, %ld moving bodies, %zu bonds (%ld intact), dt %.6g s, %d thread(s), %s step %ld, output in %s\n",
-              o.source.c_str(), particles, scene.bonds.bonds.size(), scene.bonds.intactCount(), dt,
-              omp_get_max_threads(), resumed ? "resuming at" : "from", startStep, o.out.c_str());
+  std::printf(
+      "run: %s, %ld moving bodies, %zu bonds (%ld intact), dt %.6g s, %d thread(s), %s step %ld, output in %s\n",
+      o.source.c_str(), particles, scene.bonds.bonds.size(), scene.bonds.intactCount(), dt, omp_get_max_threads(),
+      resumed ? "resuming at" : "from", startStep, o.out.c_str());
   std::fflush(stdout);
 
   std::unique_ptr<HistoryWriter> history;
@@ -292,9 +296,10 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
         // Rows and frames spaced for the dynamic part, as a dynamic run would.
         if (recorder && o.historyEvery <= 0) recorder->rowEvery = std::max(1L, stepsToCap() / 5000);
         if (vtkAutomatic && vtk) vtk->period = std::max(1L, stepsToCap() / 50);
-        std::printf("run: handed over to dynamics after step %ld (load %.1f N at the last static row, %zu bonds broken): %s; "
-                    "dt %.6g s, kinetic energy of the quasi-static velocity field %.4g J\n",
-                    watch.step, watch.rowLoad, scene.bonds.breaks.size(), watch.reason.c_str(), scene.clock.dt, watch.kinetic);
+        std::printf(
+            "run: handed over to dynamics after step %ld (load %.1f N at the last static row, %zu bonds broken): %s; "
+            "dt %.6g s, kinetic energy of the quasi-static velocity field %.4g J\n",
+            watch.step, watch.rowLoad, scene.bonds.breaks.size(), watch.reason.c_str(), scene.clock.dt, watch.kinetic);
         std::fflush(stdout);
       }
       watch.observe(scene, loader);
@@ -312,8 +317,9 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
         countBreaks(m1, m2);
         std::printf("  step %ld  t %.4g s", scene.clock.step, scene.clock.time);
         if (loader)
-          std::printf("  closure %.4g um  load %.1f N (top %.1f, bottom %.1f, peak %.1f)", loader->platenDisplacement() * 1e6,
-                      loader->load(), loader->loadTop(), loader->loadBottom(), loader->peakLoad());
+          std::printf("  closure %.4g um  load %.1f N (top %.1f, bottom %.1f, peak %.1f)",
+                      loader->platenDisplacement() * 1e6, loader->load(), loader->loadTop(), loader->loadBottom(),
+                      loader->peakLoad());
         if (gauge) std::printf("  CMOD %+.4g um", gauge->cmod() * 1e6);
         std::printf("  broken %ld I / %ld II", m1, m2);
         if (failure) std::printf(" (nearest intact bond at %.2f of its criterion)", failure->worstRatio(scene));
@@ -348,11 +354,16 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   const bool interrupted = !finished && !untilStepReached && !staticStop && stopRequested != 0;
   const std::string goal = loader ? (loader->targetLoad > 0 ? "the target load" : "failure") : "the last step";
   std::string reason;
-  if (loader && loader->finished()) reason = loader->stopReason();
-  else if (staticStop) reason = solver->stopReason();
-  else if (untilStepReached) reason = "reached --until-step " + std::to_string(o.untilStep);
-  else if (interrupted) reason = std::string("interrupted by ") + (stopRequested == SIGINT ? "SIGINT" : "SIGTERM") + " before " + goal;
-  else reason = "stopped at --max-strain " + shortNumber(maxStrain) + " before " + goal;
+  if (loader && loader->finished())
+    reason = loader->stopReason();
+  else if (staticStop)
+    reason = solver->stopReason();
+  else if (untilStepReached)
+    reason = "reached --until-step " + std::to_string(o.untilStep);
+  else if (interrupted)
+    reason = std::string("interrupted by ") + (stopRequested == SIGINT ? "SIGINT" : "SIGTERM") + " before " + goal;
+  else
+    reason = "stopped at --max-strain " + shortNumber(maxStrain) + " before " + goal;
 
   // Proportionality before damage: CMOD = k load through the origin, fitted by
   // least squares over the rows before the first break above 20 % of their
@@ -372,7 +383,8 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
       cmodPerLoad = slc / sll;
       linearityResidual = 0;
       for (const auto& e : elastic)
-        if (e[0] >= 0.2 * top) linearityResidual = std::max(linearityResidual, std::abs(e[1] - cmodPerLoad * e[0]) / cmax);
+        if (e[0] >= 0.2 * top)
+          linearityResidual = std::max(linearityResidual, std::abs(e[1] - cmodPerLoad * e[0]) / cmax);
     }
   }
   DiscGeometry g;
@@ -453,7 +465,8 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
       {"target_load_N", loader ? loader->targetLoad : 0.0},
       {"scene", o.source}};
   const auto methodInfo = scene.info.find("method");
-  summary.emplace_back("method", methodInfo != scene.info.end() ? methodInfo->second : std::string(solver ? "static" : "dynamic"));
+  summary.emplace_back(
+      "method", methodInfo != scene.info.end() ? methodInfo->second : std::string(solver ? "static" : "dynamic"));
   if (solver) {
     summary.emplace_back("static_newton_iterations", solver->iterations());
     summary.emplace_back("static_solves", solver->solves());
@@ -497,8 +510,10 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     const auto& marks = HistoryRecorder::markLoads;
     for (std::size_t k = 0; k < marks.size(); ++k) {
       const char* sep = k + 1 < marks.size() ? "," : "";
-      if (std::isfinite(mark(k))) std::printf(" %g N: %+.4g um%s", marks[k], mark(k) * 1e6, sep);
-      else std::printf(" %g N: not reached%s", marks[k], sep);
+      if (std::isfinite(mark(k)))
+        std::printf(" %g N: %+.4g um%s", marks[k], mark(k) * 1e6, sep);
+      else
+        std::printf(" %g N: not reached%s", marks[k], sep);
     }
     std::printf("\n");
   }
@@ -506,13 +521,15 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     std::printf("  before the first break %s = %.4g um/kN x load, largest misfit %.2g of it\n",
                 lateral ? "lateral extension" : "CMOD", cmodPerLoad * 1e9, linearityResidual);
   if (std::isfinite(tensileStrength))
-    std::printf("  tensile strength 2P/(pi D B) = %.4g MPa at the peak load; Young's modulus %.4g GPa (lateral "
-                "extension, nu = %g assumed); %.0f %% of the breaks within D/10 of the loaded diameter\n",
-                tensileStrength * 1e-6, youngsModulus * 1e-9, kAssumedPoissonRatio,
-                std::isfinite(nearLoadedDiameter) ? 100 * nearLoadedDiameter : 0.0);
+    std::printf(
+        "  tensile strength 2P/(pi D B) = %.4g MPa at the peak load; Young's modulus %.4g GPa (lateral "
+        "extension, nu = %g assumed); %.0f %% of the breaks within D/10 of the loaded diameter\n",
+        tensileStrength * 1e-6, youngsModulus * 1e-9, kAssumedPoissonRatio,
+        std::isfinite(nearLoadedDiameter) ? 100 * nearLoadedDiameter : 0.0);
   std::printf("  broken bonds %ld mode I, %ld mode II", m1, m2);
   if (std::isfinite(firstBreakTip)) std::printf("; first break %.3g mm from a notch tip", firstBreakTip * 1e3);
-  std::printf("\n  wall %.1f s for %ld steps, %.3e particle-steps/s\n", wall, stepsRun, wall > 0 ? particleSteps / wall : 0.0);
+  std::printf("\n  wall %.1f s for %ld steps, %.3e particle-steps/s\n", wall, stepsRun,
+              wall > 0 ? particleSteps / wall : 0.0);
 
   if (ccnbd && recorder && o.pictures) {
     PlotGeometry pg;
@@ -524,13 +541,18 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     pg.lateralGauge = lateral;
     pg.markLoad = HistoryRecorder::markLoads.back();
     std::ostringstream title;
-    if (lateral) title << "Brazilian disc, " << particles << " particles";
-    else title << "CCNBD beta = " << g.notchAngleDeg << " deg, " << particles << " particles";
-    if (failure) title << ", " << (failure->criterion == FailureCriterion::Linear ? "linear" : "quadratic") << " criterion";
+    if (lateral)
+      title << "Brazilian disc, " << particles << " particles";
+    else
+      title << "CCNBD beta = " << g.notchAngleDeg << " deg, " << particles << " particles";
+    if (failure)
+      title << ", " << (failure->criterion == FailureCriterion::Linear ? "linear" : "quadratic") << " criterion";
     if (loader) title << ", strain rate " << loader->strainRate << "/s";
     const std::string plotError = drawRunPlots(o.out, pg, title.str());
-    if (plotError.empty()) std::printf("  pictures: %s/load_cmod.png, %s/cracks.png\n", o.out.c_str(), o.out.c_str());
-    else std::fprintf(stderr, "dsem: warning: no pictures: %s\n", plotError.c_str());
+    if (plotError.empty())
+      std::printf("  pictures: %s/load_cmod.png, %s/cracks.png\n", o.out.c_str(), o.out.c_str());
+    else
+      std::fprintf(stderr, "dsem: warning: no pictures: %s\n", plotError.c_str());
   }
   return finished || untilStepReached ? 0 : (interrupted ? 130 : (staticStop ? 5 : 4));
 }

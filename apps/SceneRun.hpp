@@ -18,24 +18,24 @@ class Scene;
 namespace dsem::cli {
 
 struct SceneRunOptions {
-  std::string out;            // output directory (created after the scene has been checked)
-  std::string source;         // what the scene came from, for messages ("runs/s.xml", "dsem ccnbd")
-  long untilStep = 0;         // stop when clock.step reaches this (from the scene's step 0); 0 = no such limit
-  double targetLoad = -1;     // N: > 0 stop at this load, 0 run to failure, < 0 keep the scene's setting
+  std::string out;         // output directory (created after the scene has been checked)
+  std::string source;      // what the scene came from, for messages ("runs/s.xml", "dsem ccnbd")
+  long untilStep = 0;      // stop when clock.step reaches this (from the scene's step 0); 0 = no such limit
+  double targetLoad = -1;  // N: > 0 stop at this load, 0 run to failure, < 0 keep the scene's setting
   // Platen closure / D at which an unfinished platen test stops. NaN: the
   // scene's own (Scene::info "run_max_strain", kept for resumed runs), else 0.003.
   double maxStrain = std::numeric_limits<double>::quiet_NaN();
   static constexpr double kDefaultMaxStrain = 0.003;
-  long historyEvery = 0;      // steps between history rows; 0 = the scene's, or ~5,000 rows on a fresh run
+  long historyEvery = 0;  // steps between history rows; 0 = the scene's, or ~5,000 rows on a fresh run
   // Steps between VTK frames (DIR/vtk/, collections DIR/scene.pvd and .visit):
   // > 0 this; kVtkAutomatic: the scene's own VtkRecorder, or on a fresh run
   // about 50 frames to the stop; kVtkOff: none.
   long vtkEvery = kVtkAutomatic;
   static constexpr long kVtkAutomatic = -1, kVtkOff = 0;
-  long checkpointEvery = 0;   // steps between checkpoints; 0 = the scene's CheckpointWriter if any, else none
+  long checkpointEvery = 0;  // steps between checkpoints; 0 = the scene's CheckpointWriter if any, else none
   bool quiet = false;
-  bool pictures = true;       // load_cmod.png and cracks.png (off: the numbers only, ~1 s less per run)
-  double buildWall = 0;       // s spent building the scene, for the summary
+  bool pictures = true;  // load_cmod.png and cracks.png (off: the numbers only, ~1 s less per run)
+  double buildWall = 0;  // s spent building the scene, for the summary
 };
 
 // A fresh run (the scene at step 0) into a folder that holds an earlier run's

@@ -16,11 +16,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <sstream>
 #include <thread>
-#include <ctime>
 
 namespace dsem::cli {
 
@@ -223,11 +223,14 @@ std::string targetsSection(const std::vector<PointResult>& results, double cellS
   }
   auto toFailure = [&](const PointResult* x, const char* name) {
     if (!x) return;
-    t << "- **" << name << " to failure, the peak within 5 % and the crack starting in the same place, in under 60 s:** "
+    t << "- **" << name
+      << " to failure, the peak within 5 % and the crack starting in the same place, in under 60 s:** "
       << "peak " << fixed("%.0f N", x->peak) << " (" << fixed("%+.2f %%", 100 * x->peakError) << "), first break "
-      << fixed("%.1f mm", 1e3 * x->crackStart) << " from a notch tip (reference " << fixed("%.1f mm", 1e3 * ref.crackStart)
-      << "), " << fixed("%.1f s", x->wall);
-    if (dynamic) t << " (the explicit run " << fixed("%.1f s", dynamic->wall) << ": " << fixed("%.2fx", dynamic->wall / x->wall) << ")";
+      << fixed("%.1f mm", 1e3 * x->crackStart) << " from a notch tip (reference "
+      << fixed("%.1f mm", 1e3 * ref.crackStart) << "), " << fixed("%.1f s", x->wall);
+    if (dynamic)
+      t << " (the explicit run " << fixed("%.1f s", dynamic->wall) << ": " << fixed("%.2fx", dynamic->wall / x->wall)
+        << ")";
     t << "; stopped: " << x->stop;
     if (x == fixedStatic) t << " (the static run's peak is its last balanced state)";
     t << ". Peak " << (std::abs(x->peakError) <= 0.05 ? "met" : "not met") << ", place "
@@ -289,8 +292,8 @@ void writeStudyReport(const StudyReport& r) {
     const std::string command = pointCommand(p);
     csv << csvText(p.series) << ',' << csvText(p.value) << ',' << p.cells << ',' << csvNumber(x.wall) << ','
         << csvNumber(x.cmod) << ',' << csvNumber(x.peak) << ',' << csvNumber(x.cmodError) << ','
-        << csvNumber(x.peakError) << ',' << csvNumber(x.crackStart) << ',' << csvText(x.stop) << ','
-        << csvText(command) << '\n';
+        << csvNumber(x.peakError) << ',' << csvNumber(x.crackStart) << ',' << csvText(x.stop) << ',' << csvText(command)
+        << '\n';
     auto cell = [](const char* format, double v) { return std::isfinite(v) ? fixed(format, v) : std::string("-"); };
     const std::string row = "| " + p.series + " | " + p.value + " | " + cell("%.1f", x.wall) + " | " +
                             cell("%+.4g um", x.cmod * 1e6) + " | " + cell("%+.2f %%", 100 * x.cmodError) + " | " +
@@ -317,9 +320,11 @@ void writeStudyReport(const StudyReport& r) {
       << "- The resolution series is a model change and is drawn against its finest member.\n";
     if (!methodsLink.empty())
       o << "- How the methods work, and where each one fails (the explicit guard against the real edge, the static "
-           "increment and event limits): [" << methodsLink << "](" << methodsLink << ").\n";
+           "increment and event limits): ["
+        << methodsLink << "](" << methodsLink << ").\n";
     o << "\n![wall time against error](" << picture << ")\n\n"
-      << targetsSection(results, cellSize) << "\n" << adviceSection(results, cellSize) << "\n## Every point\n\n"
+      << targetsSection(results, cellSize) << "\n"
+      << adviceSection(results, cellSize) << "\n## Every point\n\n"
       << table.str();
     return o.str();
   };
@@ -328,7 +333,8 @@ void writeStudyReport(const StudyReport& r) {
     const fs::path docs = r.docs;
     fs::create_directories(docs / "img");
     if (plotError.empty())
-      fs::copy_file(r.out / "speed_accuracy.png", docs / "img" / "speed_accuracy.png", fs::copy_options::overwrite_existing);
+      fs::copy_file(r.out / "speed_accuracy.png", docs / "img" / "speed_accuracy.png",
+                    fs::copy_options::overwrite_existing);
     writeFileAtomically((docs / "speed-accuracy.md").string(), page("img/speed_accuracy.png", "methods.md"));
   }
   std::printf("study: wrote %s/study.csv, speed-accuracy.md%s%s\n", r.pool.out.c_str(),
@@ -367,14 +373,16 @@ int studyCommand(const Args& argsIn) {
     } else if (a == "--resolutions") {
       resolutions = parseList(a, value());
       for (double r : resolutions)
-        if (!(r >= 20 && r <= 2000000 && r == std::floor(r))) throw UsageError("--resolutions: whole numbers in [20, 2000000]");
+        if (!(r >= 20 && r <= 2000000 && r == std::floor(r)))
+          throw UsageError("--resolutions: whole numbers in [20, 2000000]");
     } else if (a == "--docs") {
       docs = value();
     } else if (a == "--beta") {
       beta = parseQuantity(a, value(), Quantity::Angle);
       if (!(beta >= -90 && beta <= 180)) throw UsageError("--beta must be in [-90, 180] deg");
     } else {
-      throw UsageError("unknown flag '" + a + "' (see dsem study speed-accuracy --help; flags for the runs go after --)");
+      throw UsageError("unknown flag '" + a +
+                       "' (see dsem study speed-accuracy --help; flags for the runs go after --)");
     }
   }
   const int n = static_cast<int>(cells);
@@ -384,10 +392,12 @@ int studyCommand(const Args& argsIn) {
     points.push_back({std::move(series), std::move(value), std::move(flags), c, "", cost});
   };
   add("reference", "0.25 /s, dt 0.3", {"--strain-rate", "0.25", "--dt-safety", "0.3"}, n, 4 * 0.7 / 0.3);
-  for (const char* r : {"4", "2", "1", "0.5", "0.25"}) add("strain rate (/s)", r, {"--strain-rate", r}, n, 1 / std::atof(r));
+  for (const char* r : {"4", "2", "1", "0.5", "0.25"})
+    add("strain rate (/s)", r, {"--strain-rate", r}, n, 1 / std::atof(r));
   for (const char* f : {"0.3", "0.5", "0.7", "0.9"}) add("dt safety", f, {"--dt-safety", f}, n, 0.7 / std::atof(f));
   for (const char* m : {"10", "100"})
-    add("density scaling", std::string("x") + m, {"--density", exactText(2650 * std::atof(m))}, n, 1 / std::sqrt(std::atof(m)));
+    add("density scaling", std::string("x") + m, {"--density", exactText(2650 * std::atof(m))}, n,
+        1 / std::sqrt(std::atof(m)));
   add("density scaling", "x1", {}, n);
   add("contact kernels", "planar", {}, n);
   add("contact kernels", "3d", {"--contact-kernels", "3d"}, n, 2);
@@ -414,8 +424,18 @@ int studyCommand(const Args& argsIn) {
     if (byFolder.count(p.folder)) continue;
     PointRun r;
     r.dir = (out / "points" / p.folder).string();
-    r.args = {"ccnbd", "--material", pool.material, "--beta", exactText(beta), "--particles", std::to_string(p.cells),
-              "--quiet", "--no-vtk", "--no-pictures", "--out", r.dir};
+    r.args = {"ccnbd",
+              "--material",
+              pool.material,
+              "--beta",
+              exactText(beta),
+              "--particles",
+              std::to_string(p.cells),
+              "--quiet",
+              "--no-vtk",
+              "--no-pictures",
+              "--out",
+              r.dir};
     r.args.insert(r.args.end(), p.flags.begin(), p.flags.end());
     r.args.insert(r.args.end(), pool.passThrough.begin(), pool.passThrough.end());
     r.label = p.series + " " + p.value;
@@ -426,7 +446,8 @@ int studyCommand(const Args& argsIn) {
   }
   std::vector<std::size_t> longestFirst(runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) longestFirst[i] = i;
-  std::stable_sort(longestFirst.begin(), longestFirst.end(), [&](std::size_t a, std::size_t b) { return runCost[a] > runCost[b]; });
+  std::stable_sort(longestFirst.begin(), longestFirst.end(),
+                   [&](std::size_t a, std::size_t b) { return runCost[a] > runCost[b]; });
   std::vector<PointRun> ordered;
   for (std::size_t i : longestFirst) ordered.push_back(runs[i]);
   PointPoolOptions options;

@@ -183,8 +183,8 @@ int sweepCommand(const Args& args) {
         name += exactText(seed);
         if (std::isfinite(a)) name += "_a" + exactText(a * 1e3) + "mm";
         p.dir = (out / "points" / name).string();
-        p.args = {"ccnbd", "--material", s.pool.material, "--beta", exactText(beta), "--seed", exactText(seed), "--quiet",
-                  "--out", p.dir};
+        p.args = {"ccnbd",  "--material",    s.pool.material, "--beta", exactText(beta),
+                  "--seed", exactText(seed), "--quiet",       "--out",  p.dir};
         if (std::isfinite(a)) p.args.insert(p.args.end(), {"--notch-half-length", exactText(a)});
         if (s.particles > 0) p.args.insert(p.args.end(), {"--particles", std::to_string(s.particles)});
         if (!s.vtk) p.args.push_back("--no-vtk");
@@ -218,7 +218,8 @@ int sweepCommand(const Args& args) {
     auto sum = readSummary((fs::path(p.dir) / "summary.json").string());
     const bool done = pointFinished(p);
     const double beta = summaryNumber(sum, "beta_deg"), a = summaryNumber(sum, "notch_half_length_m");
-    const auto along = done ? firstBreaksAlongNotch(fs::path(p.dir) / "cracks.csv", beta, a, 10) : std::vector<double>{};
+    const auto along =
+        done ? firstBreaksAlongNotch(fs::path(p.dir) / "cracks.csv", beta, a, 10) : std::vector<double>{};
     std::string alongText;
     double meanAbs = 0;
     for (double v : along) {
@@ -227,15 +228,16 @@ int sweepCommand(const Args& args) {
     }
     if (along.empty()) meanAbs = NAN;
     const double c2 = summaryNumber(sum, "cmod_at_2000N_m"), peak = summaryNumber(sum, "peak_load_N");
-    csv << csvNumber(beta) << ',' << sum["seed"] << ',' << csvNumber(a) << ',' << csvNumber(summaryNumber(sum, "diameter_m")) << ','
-        << csvNumber(summaryNumber(sum, "notch_width_m")) << ',' << csvNumber(summaryNumber(sum, "particles")) << ','
-        << csvNumber(summaryNumber(sum, "cmod_at_500N_m")) << ',' << csvNumber(summaryNumber(sum, "cmod_at_1000N_m")) << ','
-        << csvNumber(summaryNumber(sum, "cmod_at_1500N_m")) << ',' << csvNumber(c2) << ',' << csvNumber(peak) << ','
-        << csvNumber(summaryNumber(sum, "cmod_at_peak_m")) << ',' << csvNumber(summaryNumber(sum, "broken_mode1")) << ','
-        << csvNumber(summaryNumber(sum, "broken_mode2")) << ',' << csvNumber(summaryNumber(sum, "load_at_first_break_N")) << ','
-        << alongText << ',' << csvNumber(meanAbs) << ',' << csvNumber(summaryNumber(sum, "steps")) << ','
-        << csvNumber(summaryNumber(sum, "wall_s")) << ',' << csvNumber(summaryNumber(sum, "particle_steps_per_s")) << ','
-        << (done ? sum["stop_reason"] : "not finished") << ',' << fs::relative(p.dir, out).string() << '\n';
+    csv << csvNumber(beta) << ',' << sum["seed"] << ',' << csvNumber(a) << ','
+        << csvNumber(summaryNumber(sum, "diameter_m")) << ',' << csvNumber(summaryNumber(sum, "notch_width_m")) << ','
+        << csvNumber(summaryNumber(sum, "particles")) << ',' << csvNumber(summaryNumber(sum, "cmod_at_500N_m")) << ','
+        << csvNumber(summaryNumber(sum, "cmod_at_1000N_m")) << ',' << csvNumber(summaryNumber(sum, "cmod_at_1500N_m"))
+        << ',' << csvNumber(c2) << ',' << csvNumber(peak) << ',' << csvNumber(summaryNumber(sum, "cmod_at_peak_m"))
+        << ',' << csvNumber(summaryNumber(sum, "broken_mode1")) << ',' << csvNumber(summaryNumber(sum, "broken_mode2"))
+        << ',' << csvNumber(summaryNumber(sum, "load_at_first_break_N")) << ',' << alongText << ','
+        << csvNumber(meanAbs) << ',' << csvNumber(summaryNumber(sum, "steps")) << ','
+        << csvNumber(summaryNumber(sum, "wall_s")) << ',' << csvNumber(summaryNumber(sum, "particle_steps_per_s"))
+        << ',' << (done ? sum["stop_reason"] : "not finished") << ',' << fs::relative(p.dir, out).string() << '\n';
     if (done) {
       auto& st = byAngle[{a, beta}];
       st.cmod2.push_back(c2);
@@ -268,8 +270,9 @@ int sweepCommand(const Args& args) {
     double cm, cs, pm, ps;
     const int n = meanSd(st.cmod2, cm, cs);
     meanSd(st.peak, pm, ps);
-    agg << csvNumber(key.first) << ',' << csvNumber(key.second) << ',' << n << ',' << csvNumber(cm) << ',' << csvNumber(cs) << ','
-        << csvNumber(cs / std::abs(cm)) << ',' << csvNumber(pm) << ',' << csvNumber(ps) << ',' << csvNumber(ps / pm) << '\n';
+    agg << csvNumber(key.first) << ',' << csvNumber(key.second) << ',' << n << ',' << csvNumber(cm) << ','
+        << csvNumber(cs) << ',' << csvNumber(cs / std::abs(cm)) << ',' << csvNumber(pm) << ',' << csvNumber(ps) << ','
+        << csvNumber(ps / pm) << '\n';
     std::printf("  a %.4g mm, beta %g: %d run(s), CMOD %+.4g +- %.2g um (%.1f %%), peak %.0f +- %.0f N (%.1f %%)\n",
                 key.first * 1e3, key.second, n, cm * 1e6, std::isfinite(cs) ? cs * 1e6 : 0.0,
                 std::isfinite(cs) ? 100 * cs / std::abs(cm) : 0.0, pm, std::isfinite(ps) ? ps : 0.0,

@@ -25,15 +25,24 @@ const Suffixes& suffixesOf(Quantity q) {
   static const Suffixes angle{{"deg", 1}};
   static const Suffixes none{};
   switch (q) {
-    case Quantity::Length: return length;
-    case Quantity::Pressure: return pressure;
-    case Quantity::Force: return force;
-    case Quantity::Stiffness: return stiffness;
-    case Quantity::Density: return density;
-    case Quantity::Rate: return rate;
-    case Quantity::Time: return time;
-    case Quantity::Angle: return angle;
-    case Quantity::Dimensionless: break;
+    case Quantity::Length:
+      return length;
+    case Quantity::Pressure:
+      return pressure;
+    case Quantity::Force:
+      return force;
+    case Quantity::Stiffness:
+      return stiffness;
+    case Quantity::Density:
+      return density;
+    case Quantity::Rate:
+      return rate;
+    case Quantity::Time:
+      return time;
+    case Quantity::Angle:
+      return angle;
+    case Quantity::Dimensionless:
+      break;
   }
   return none;
 }
@@ -42,15 +51,24 @@ const Suffixes& suffixesOf(Quantity q) {
 
 const char* siUnit(Quantity q) {
   switch (q) {
-    case Quantity::Length: return "m";
-    case Quantity::Pressure: return "Pa";
-    case Quantity::Force: return "N";
-    case Quantity::Stiffness: return "N/m";
-    case Quantity::Density: return "kg/m^3";
-    case Quantity::Rate: return "1/s";
-    case Quantity::Time: return "s";
-    case Quantity::Angle: return "deg";
-    case Quantity::Dimensionless: return "-";
+    case Quantity::Length:
+      return "m";
+    case Quantity::Pressure:
+      return "Pa";
+    case Quantity::Force:
+      return "N";
+    case Quantity::Stiffness:
+      return "N/m";
+    case Quantity::Density:
+      return "kg/m^3";
+    case Quantity::Rate:
+      return "1/s";
+    case Quantity::Time:
+      return "s";
+    case Quantity::Angle:
+      return "deg";
+    case Quantity::Dimensionless:
+      return "-";
   }
   return "-";
 }

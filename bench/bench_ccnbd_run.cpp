@@ -27,10 +27,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--beta")) beta = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threads")) omp_set_num_threads(std::atoi(argv[i + 1]));
-    else if (!std::strcmp(argv[i], "--steps")) maxSteps = std::atol(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--particles")) cells = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--beta"))
+      beta = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads"))
+      omp_set_num_threads(std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--steps"))
+      maxSteps = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--particles"))
+      cells = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "usage: bench_ccnbd_run [--beta DEG] [--threads N] [--steps N] [--particles N]\n");
       return 2;

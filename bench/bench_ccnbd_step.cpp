@@ -25,8 +25,8 @@ void BM_CcnbdSpecimenStep(benchmark::State& state) {
   scene.run(20);
   for (auto _ : state) scene.step();
   const auto* law = scene.findEngine<dsem::ContactLaw>();
-  state.counters["particle_steps/s"] =
-      benchmark::Counter(static_cast<double>(specimen.particleBodies.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["particle_steps/s"] = benchmark::Counter(static_cast<double>(specimen.particleBodies.size()),
+                                                          benchmark::Counter::kIsIterationInvariantRate);
   state.counters["particles"] = static_cast<double>(specimen.particleBodies.size());
   state.counters["bonds"] = static_cast<double>(specimen.bondCount);
   state.counters["listed_pairs"] = static_cast<double>(scene.contacts.pairs.size());

@@ -38,8 +38,8 @@ void measure(const dsem::Scene& scene, const char* label, const std::string& dir
       save = std::min(save, t1 - t0);
       load = std::min(load, t2 - t1);
     }
-    std::printf("  %-8s %12ju %10.3f %10.3f\n", ext, static_cast<std::uintmax_t>(std::filesystem::file_size(path)), save,
-                load);
+    std::printf("  %-8s %12ju %10.3f %10.3f\n", ext, static_cast<std::uintmax_t>(std::filesystem::file_size(path)),
+                save, load);
     std::filesystem::remove(path);
   }
 }
@@ -51,10 +51,14 @@ int main(int argc, char** argv) {
   int repeat = 3, cells = 3164;
   std::string dir = "/tmp";
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--steps")) steps = std::atol(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--repeat")) repeat = std::max(1, std::atoi(argv[i + 1]));
-    else if (!std::strcmp(argv[i], "--dir")) dir = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--particles")) cells = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--steps"))
+      steps = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--repeat"))
+      repeat = std::max(1, std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--dir"))
+      dir = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--particles"))
+      cells = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "usage: bench_scene_files [--steps N] [--repeat N] [--dir DIR] [--particles N]\n");
       return 2;

@@ -32,8 +32,8 @@ void printFunnel(const dsem::Scene& scene) {
   long counts[3][4] = {};
   for (std::size_t c = 0; c < list.contacts.size(); ++c) {
     const dsem::Contact& ct = list.contacts[c];
-    const double reach = scene.shapes[scene.bodies[ct.body1].shape].sweepRadius +
-                         scene.shapes[scene.bodies[ct.body2].shape].sweepRadius;
+    const double reach =
+        scene.shapes[scene.bodies[ct.body1].shape].sweepRadius + scene.shapes[scene.bodies[ct.body2].shape].sweepRadius;
     const double slack = haveSlack ? list.slack[c] : INFINITY;
     for (int k = ct.firstPair; k < ct.firstPair + ct.pairCount; ++k) {
       const dsem::FeaturePair& fp = list.pairs[k];
@@ -58,17 +58,22 @@ void printFunnel(const dsem::Scene& scene) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || argc % 2 != 0 || argv[1][0] == '-') {
-    std::fprintf(stderr, "usage: bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1]\n");
+    std::fprintf(stderr,
+                 "usage: bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1]\n");
     return 2;
   }
   long steps = 2000;
   int repeat = 1;
   int planarKernels = -1;
   for (int i = 2; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--steps")) steps = std::atol(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threads")) omp_set_num_threads(std::atoi(argv[i + 1]));
-    else if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--planar-kernels")) planarKernels = std::atoi(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--steps"))
+      steps = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads"))
+      omp_set_num_threads(std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--repeat"))
+      repeat = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--planar-kernels"))
+      planarKernels = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "bench_scene_step: unknown option %s\n", argv[i]);
       return 2;
@@ -107,21 +112,25 @@ int main(int argc, char** argv) {
       scene->clock.time += scene->clock.dt;
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-    std::printf("bench_scene_step: %s from step %ld, %ld moving bodies, %d thread(s): %ld steps in %.2f s, "
-                "%.1f steps/s, %.4g particle-steps/s\n",
-                argv[1], start, moving, omp_get_max_threads(), steps, wall, steps / wall, moving * steps / wall);
+    std::printf(
+        "bench_scene_step: %s from step %ld, %ld moving bodies, %d thread(s): %ld steps in %.2f s, "
+        "%.1f steps/s, %.4g particle-steps/s\n",
+        argv[1], start, moving, omp_get_max_threads(), steps, wall, steps / wall, moving * steps / wall);
     if (collider)
-      std::printf("  collider: %ld rebuilds in the timed steps, skin %.3g m; at the start the fastest body moved at %.3g m/s"
-                  " (%.3g m per step), the fastest spin %.3g m/s at its core radius; %zu candidate body pairs at the last rebuild\n",
-                  collider->rebuildCount() - rebuildsBefore, collider->skin(), fastest, fastest * scene->clock.dt, fastestSpin,
-                  collider->candidates().size());
+      std::printf(
+          "  collider: %ld rebuilds in the timed steps, skin %.3g m; at the start the fastest body moved at %.3g m/s"
+          " (%.3g m per step), the fastest spin %.3g m/s at its core radius; %zu candidate body pairs at the last "
+          "rebuild\n",
+          collider->rebuildCount() - rebuildsBefore, collider->skin(), fastest, fastest * scene->clock.dt, fastestSpin,
+          collider->candidates().size());
     for (std::size_t k = 0; k < scene->engines.size(); ++k)
       std::printf("    %-18s %6.1f %%  %8.1f us/step\n", scene->engines[k]->name().c_str(), 100 * perEngine[k] / wall,
                   1e6 * perEngine[k] / steps);
     if (const auto* law = scene->findEngine<dsem::ContactLaw>())
-      std::printf("  contact law at the last step: %ld feature pairs touching, %ld past the Verlet test left out as quiet "
-                  "(measured apart, their bodies not moved enough since)\n",
-                  law->activePairs(), law->quietPairs());
+      std::printf(
+          "  contact law at the last step: %ld feature pairs touching, %ld past the Verlet test left out as quiet "
+          "(measured apart, their bodies not moved enough since)\n",
+          law->activePairs(), law->quietPairs());
     if (r == 0) printFunnel(*scene);
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); law && law->planar)
       std::printf("  planar kernels: %ld of %zu listed pairs measured in the plane\n", law->planarPairs(),

@@ -71,7 +71,8 @@ Outcome run(int cells, double load, const Knobs& k, double critical) {
     out.dt = scene.clock.dt;
     const double cap = 0.003 * o.specimen.geometry.diameter / (t.loader->closingSpeed() * scene.clock.dt);
     while (!t.loader->finished() && scene.clock.step < cap) scene.step();
-    if (!t.loader->finished()) out.blewUp = true, out.why = "never reached the load";
+    if (!t.loader->finished())
+      out.blewUp = true, out.why = "never reached the load";
     else if (t.loader->stopReason() != "target load reached")
       out.blewUp = true, out.why = "stopped by the loader before the load: " + t.loader->stopReason() + " at step " +
                                    std::to_string(scene.clock.step);
@@ -93,16 +94,19 @@ int main(int argc, char** argv) {
   int cells = 300;
   double load = 1500;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--particles")) cells = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--load")) load = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threads")) omp_set_num_threads(std::atoi(argv[i + 1]));
+    if (!std::strcmp(argv[i], "--particles"))
+      cells = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--load"))
+      load = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads"))
+      omp_set_num_threads(std::atoi(argv[i + 1]));
     else {
       std::fprintf(stderr, "usage: bench_stability_edge [--particles N] [--load N] [--threads N]\n");
       return 2;
     }
   }
-  std::printf("disc of %d cells to %.0f N, the calibrated material; CMOD at the last mark reached below %.0f N\n", cells,
-              load, load);
+  std::printf("disc of %d cells to %.0f N, the calibrated material; CMOD at the last mark reached below %.0f N\n",
+              cells, load, load);
   int last = 0;
   for (int m = 0; m < 4; ++m)
     if (dsem::HistoryRecorder::markLoads[m] < load) last = m;
@@ -124,8 +128,8 @@ int main(int argc, char** argv) {
     const Outcome o = run(cells, load, r.knobs, critical);
     const double c = o.cmod[last];
     if (std::isnan(reference) && !o.blewUp) reference = c;  // the first row: dt = 0.3 dt_crit
-    std::printf("%-26s %-10.4g %-12.4g %-12.3g %+-14.6g %+-8.3f%% %-8.1f %s\n", r.series.c_str(), std::atof(r.value.c_str()),
-                o.dt, o.dt / o.critical, c * 1e6, 100 * (c / reference - 1), o.wall,
+    std::printf("%-26s %-10.4g %-12.4g %-12.3g %+-14.6g %+-8.3f%% %-8.1f %s\n", r.series.c_str(),
+                std::atof(r.value.c_str()), o.dt, o.dt / o.critical, c * 1e6, 100 * (c / reference - 1), o.wall,
                 o.blewUp ? ("blew up: " + o.why.substr(0, 90)).c_str() : "ok");
     std::fflush(stdout);
   }

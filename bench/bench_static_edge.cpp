@@ -38,8 +38,8 @@ struct Knobs {
   bool dynamic = false;
   double increment = 4e-5;  // x D
   double tolerance = 1e-3;
-  int burstLimit = 0;       // 0: the solver's default
-  double load = 0;          // 0: to failure
+  int burstLimit = 0;  // 0: the solver's default
+  double load = 0;     // 0: to failure
 };
 
 struct Outcome {
@@ -75,9 +75,12 @@ Outcome run(int cells, const Knobs& k) {
     const double perStep = t.loader->closingSpeed() * (t.solver ? t.solver->incrementTime : scene.clock.dt);
     const double cap = 0.003 * o.specimen.geometry.diameter / perStep;
     while (!t.loader->finished() && !(t.solver && t.solver->stopped()) && scene.clock.step < cap) scene.step();
-    if (t.solver && t.solver->stopped()) out.outcome = "stopped: " + t.solver->stopReason();
-    else if (!t.loader->finished()) out.outcome = "never reached the load";
-    else out.outcome = t.loader->stopReason();
+    if (t.solver && t.solver->stopped())
+      out.outcome = "stopped: " + t.solver->stopReason();
+    else if (!t.loader->finished())
+      out.outcome = "never reached the load";
+    else
+      out.outcome = t.loader->stopReason();
   } catch (const std::exception& e) {
     out.outcome = std::string("error: ") + e.what();
   }
@@ -102,9 +105,12 @@ int main(int argc, char** argv) {
   int cells = 300;
   double load = 2000;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--particles")) cells = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--load")) load = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threads")) omp_set_num_threads(std::atoi(argv[i + 1]));
+    if (!std::strcmp(argv[i], "--particles"))
+      cells = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--load"))
+      load = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--threads"))
+      omp_set_num_threads(std::atoi(argv[i + 1]));
     else {
       std::fprintf(stderr, "usage: bench_static_edge [--particles N] [--load N] [--threads N]\n");
       return 2;
@@ -129,7 +135,8 @@ int main(int argc, char** argv) {
   };
   for (double inc : {1e-5, 2e-5, 4e-5, 1e-4, 2e-4, 5e-4, 1e-3})
     row("increment (x D)", inc, Knobs{false, inc, 1e-3, 0, load});
-  for (double tol : {1e-1, 1e-2, 1e-4, 1e-5, 1e-6}) row("tolerance (of reaction)", tol, Knobs{false, 4e-5, tol, 0, load});
+  for (double tol : {1e-1, 1e-2, 1e-4, 1e-5, 1e-6})
+    row("tolerance (of reaction)", tol, Knobs{false, 4e-5, tol, 0, load});
   std::printf("drift: against the first row (increment 1e-5 D, tolerance 1e-3)\n\n");
 
   std::printf("to failure (no target load)\n");

@@ -43,6 +43,16 @@ void BM_DensePackingRebuild(benchmark::State& state) {
 }
 
 // A fixed iteration count, so 1 and 2 threads time exactly the same 30 steps.
-BENCHMARK(BM_DensePackingStep)->Args({1, 3000})->Args({2, 3000})->ArgNames({"threads", "bodies"})->Iterations(30)->UseRealTime();
-BENCHMARK(BM_DensePackingRebuild)->Args({1, 3000})->Args({2, 3000})->ArgNames({"threads", "bodies"})->Iterations(10)->UseRealTime();
+BENCHMARK(BM_DensePackingStep)
+    ->Args({1, 3000})
+    ->Args({2, 3000})
+    ->ArgNames({"threads", "bodies"})
+    ->Iterations(30)
+    ->UseRealTime();
+BENCHMARK(BM_DensePackingRebuild)
+    ->Args({1, 3000})
+    ->Args({2, 3000})
+    ->ArgNames({"threads", "bodies"})
+    ->Iterations(10)
+    ->UseRealTime();
 BENCHMARK_MAIN();

@@ -9,8 +9,8 @@
 
 namespace dsem {
 
-BondState bondState(const Bond& bd, const Body& b1, const Body& b2, const Eigen::Matrix3d& R1, const Eigen::Matrix3d& R2,
-                    double bn, double bt) {
+BondState bondState(const Bond& bd, const Body& b1, const Body& b2, const Eigen::Matrix3d& R1,
+                    const Eigen::Matrix3d& R2, double bn, double bt) {
   const Vec3 n = (R1 * bd.normal1 - R2 * bd.normal2).normalized();
   const Vec3 p1 = b1.position + R1 * bd.anchor1;
   const Vec3 p2 = b2.position + R2 * bd.anchor2;
@@ -28,8 +28,7 @@ BondState bondState(const Bond& bd, const Body& b1, const Body& b2, const Eigen:
 
 void BondStrainUpdater::validate() const {
   if (!(normalModulus > 0)) throw std::invalid_argument("BondStrainUpdater: normalModulus (Bn) must be > 0 Pa");
-  if (!(tangentialModulus > 0))
-    throw std::invalid_argument("BondStrainUpdater: tangentialModulus (Bt) must be > 0 Pa");
+  if (!(tangentialModulus > 0)) throw std::invalid_argument("BondStrainUpdater: tangentialModulus (Bt) must be > 0 Pa");
 }
 
 void BondStrainUpdater::prepare(Scene& scene) {
@@ -81,7 +80,7 @@ void BondStrainUpdater::run(Scene& scene) {
 #pragma omp parallel for schedule(static) if (bodies >= parallelThresholds.bodies)
   for (long i = 0; i < bodies; ++i) rotation_[i] = scene.bodies[i].orientation.toRotationMatrix();
 
-  // Bonds are interactions like contacts: the same fork threshold applies.
+    // Bonds are interactions like contacts: the same fork threshold applies.
 #pragma omp parallel for schedule(static) if (nb >= parallelThresholds.contacts)
   for (long k = 0; k < nb; ++k) {
     Bond& bd = bonds[k];

@@ -37,8 +37,8 @@ struct BondState {
   Vec3 force1;  // on body1, N
   Vec3 point;   // where it acts, world
 };
-BondState bondState(const Bond& bond, const Body& b1, const Body& b2, const Eigen::Matrix3d& R1, const Eigen::Matrix3d& R2,
-                    double normalModulus, double tangentialModulus);
+BondState bondState(const Bond& bond, const Body& b1, const Body& b2, const Eigen::Matrix3d& R1,
+                    const Eigen::Matrix3d& R2, double normalModulus, double tangentialModulus);
 
 class BondStrainUpdater : public Engine {
  public:

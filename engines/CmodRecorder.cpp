@@ -8,8 +8,8 @@
 
 namespace dsem {
 
-void CmodRecorder::setPoints(const Scene& scene, int bodyA, const Vec3& worldPointA, int bodyB,
-                             const Vec3& worldPointB, const Vec3& notchNormalWorld) {
+void CmodRecorder::setPoints(const Scene& scene, int bodyA, const Vec3& worldPointA, int bodyB, const Vec3& worldPointB,
+                             const Vec3& notchNormalWorld) {
   const int n = static_cast<int>(scene.bodies.size());
   if (bodyA < 0 || bodyA >= n || bodyB < 0 || bodyB >= n || bodyA == bodyB) {
     std::ostringstream msg;
@@ -43,8 +43,7 @@ void CmodRecorder::setPoints(const Scene& scene, int bodyA, const Vec3& worldPoi
 
 void CmodRecorder::prepare(Scene& scene) {
   const int n = static_cast<int>(scene.bodies.size());
-  if (bodyA_ < 0 || bodyB_ < 0)
-    throw std::invalid_argument("CmodRecorder: call setPoints() before the first step");
+  if (bodyA_ < 0 || bodyB_ < 0) throw std::invalid_argument("CmodRecorder: call setPoints() before the first step");
   if (bodyA_ >= n || bodyB_ >= n)
     throw std::invalid_argument("CmodRecorder: its bodies " + std::to_string(bodyA_) + ", " + std::to_string(bodyB_) +
                                 " are not in the scene any more");

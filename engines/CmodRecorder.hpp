@@ -44,7 +44,7 @@ class CmodRecorder : public Engine {
   friend struct EngineSerializer;
   int bodyA_ = -1, bodyB_ = -1;
   Vec3 anchorA_ = Vec3::Zero(), anchorB_ = Vec3::Zero();  // body frames
-  Vec3 normal_ = Vec3::UnitX();                            // unit, world
+  Vec3 normal_ = Vec3::UnitX();                           // unit, world
   double separation0_ = 0;
   double cmod_ = 0;
 };

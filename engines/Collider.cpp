@@ -35,9 +35,15 @@ void listFeaturePairs(const WorldGeometry& g, int b1, int b2, const Vec3& c1, do
     int weight = 1;
     if (vertexSide) {
       switch (kind) {
-        case FeatureKind::VertexFace: weight = mirrorWeight(vertexSide[first], faceSide[second]); break;
-        case FeatureKind::FaceVertex: weight = mirrorWeight(faceSide[first], vertexSide[second]); break;
-        case FeatureKind::EdgeEdge: weight = mirrorWeight(edgeSide[first], edgeSide[second]); break;
+        case FeatureKind::VertexFace:
+          weight = mirrorWeight(vertexSide[first], faceSide[second]);
+          break;
+        case FeatureKind::FaceVertex:
+          weight = mirrorWeight(faceSide[first], vertexSide[second]);
+          break;
+        case FeatureKind::EdgeEdge:
+          weight = mirrorWeight(edgeSide[first], edgeSide[second]);
+          break;
       }
       if (weight == 0) return;
     }
@@ -53,7 +59,9 @@ void listFeaturePairs(const WorldGeometry& g, int b1, int b2, const Vec3& c1, do
   // plus the cutoff cannot come within the cutoff of its core: it is skipped
   // whole (in a disc most features of a neighbour face the other way).
   const double reach1 = R1 + cutoff, reach2 = R2 + cutoff;
-  auto vertexNear = [&](int v, const Vec3& c, double within) { return (g.vertex[v] - c).squaredNorm() <= within * within; };
+  auto vertexNear = [&](int v, const Vec3& c, double within) {
+    return (g.vertex[v] - c).squaredNorm() <= within * within;
+  };
   auto edgeNear = [&](int e, const Vec3& c, double within) {
     const Vec3 middle = 0.5 * (g.vertex[g.edge[e][0]] + g.vertex[g.edge[e][1]]);
     const double bound = within + g.edgeHalfLength[e];
@@ -131,7 +139,8 @@ void Collider::classifyMirrorSides(const Scene& scene) {
     for (int v = g.vertexBegin[b]; v < g.vertexBegin[b + 1]; ++v) {
       const Vec3 mirror(g.vertex[v].x(), g.vertex[v].y(), -g.vertex[v].z());
       bool found = false;
-      for (int u = g.vertexBegin[b]; u < g.vertexBegin[b + 1] && !found; ++u) found = (g.vertex[u] - mirror).norm() <= tol;
+      for (int u = g.vertexBegin[b]; u < g.vertexBegin[b + 1] && !found; ++u)
+        found = (g.vertex[u] - mirror).norm() <= tol;
       if (!found) refuse("has a vertex without a mirror image");
       vertexSide_[v] = g.vertex[v].z() > tol ? 1 : (g.vertex[v].z() < -tol ? -1 : 0);
     }
@@ -284,8 +293,8 @@ void Collider::broadPhase(const Scene& scene) {
           // The three cells x - 1 .. x + 1 are consecutive keys.
           const std::int64_t first = key(std::max<std::int64_t>(0, cx - 1), y, z);
           const std::int64_t last = key(std::min(axisCells - 1, cx + 1), y, z);
-          for (auto it = std::lower_bound(cellKeys_.begin(), cellKeys_.end(), first); it != cellKeys_.end() && *it <= last;
-               ++it) {
+          for (auto it = std::lower_bound(cellKeys_.begin(), cellKeys_.end(), first);
+               it != cellKeys_.end() && *it <= last; ++it) {
             const std::size_t c = static_cast<std::size_t>(it - cellKeys_.begin());
             for (int k = cellStart_[c]; k < cellStart_[c + 1]; ++k) {
               const int j = cellOfBody_[k].second;
@@ -343,8 +352,8 @@ void Collider::rebuild(Scene& scene) {
     auto& cs = contactsOf[t];
     for (long c = begin; c < end; ++c) {
       const auto [i, j] = candidates_[c];
-      const double reach = scene.shapes[scene.bodies[i].shape].sweepRadius +
-                           scene.shapes[scene.bodies[j].shape].sweepRadius;
+      const double reach =
+          scene.shapes[scene.bodies[i].shape].sweepRadius + scene.shapes[scene.bodies[j].shape].sweepRadius;
       const double cutoff = reach + skin_;
       const int before = static_cast<int>(pairs.size());
       const Body& bi = scene.bodies[i];
@@ -394,7 +403,7 @@ void Collider::rebuild(Scene& scene) {
   }
   fresh.revision = scene.contacts.revision + 1;
   std::swap(scene.contacts, fresh);  // fresh_ keeps the old lists' capacity for next time
-  scene.contacts.slack.clear();  // the bounds belonged to the old list; run() sets new ones
+  scene.contacts.slack.clear();      // the bounds belonged to the old list; run() sets new ones
   collectBodiesInContact(scene);
 
   refPosition_.resize(scene.bodies.size());

@@ -78,9 +78,9 @@ class Collider : public Engine {
   std::vector<double> sorted_;
   std::vector<std::vector<FeaturePair>> pairsOf_;
   std::vector<std::vector<Contact>> contactsOf_;
-  ContactList fresh_;  // geometry refreshed every step for these only
+  ContactList fresh_;                                     // geometry refreshed every step for these only
   std::vector<std::pair<std::int64_t, int>> cellOfBody_;  // (cell key, body), sorted
-  std::vector<std::int64_t> cellKeys_;                     // occupied cells, sorted
+  std::vector<std::int64_t> cellKeys_;                    // occupied cells, sorted
   std::vector<int> cellStart_, smallBodies_, largeBodies_;
   // Planar mirror mode: side of the mid-plane of each vertex, edge and face
   // (+1 above, -1 below, 0 across it).

@@ -1,10 +1,10 @@
 #include "engines/ContactLaw.hpp"
 
-#include "engines/Integrator.hpp"
 #include "engines/EquilibriumKernels.hpp"
+#include "engines/Integrator.hpp"
 #include "scene/FeatureDistance.hpp"
-#include "scene/PlanarDistance.hpp"
 #include "scene/Parallel.hpp"
+#include "scene/PlanarDistance.hpp"
 #include "scene/Scene.hpp"
 
 #include <algorithm>
@@ -65,7 +65,8 @@ void ContactLaw::prepare(Scene& scene) {
   materialCount_ = static_cast<int>(scene.materials.size());
   table_.resize(static_cast<std::size_t>(materialCount_) * materialCount_);
   for (int i = 0; i < materialCount_; ++i)
-    for (int j = 0; j < materialCount_; ++j) table_[i * materialCount_ + j] = combine(scene.materials[i], scene.materials[j]);
+    for (int j = 0; j < materialCount_; ++j)
+      table_[i * materialCount_ + j] = combine(scene.materials[i], scene.materials[j]);
   stiffest_.resize(table_.size());
   for (std::size_t k = 0; k < table_.size(); ++k) stiffest_[k] = stabilityStiffness(table_[k]);
   planarRevision_ = kNoRevision;  // reduce at the first run
@@ -77,7 +78,8 @@ void ContactLaw::prepare(Scene& scene) {
   if (planar) {
     const auto* integrator = scene.findEngine<Integrator>();
     if (!integrator || !integrator->planar)
-      throw std::invalid_argument("ContactLaw.planar needs a planar NewtonIntegrator or QuasiStaticSolver (motion in x, y and about z only)");
+      throw std::invalid_argument(
+          "ContactLaw.planar needs a planar NewtonIntegrator or QuasiStaticSolver (motion in x, y and about z only)");
     // A prescribed motion out of the plane would move the levels classified here.
     for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
       const Body& body = scene.bodies[b];
@@ -124,11 +126,14 @@ int faceToFaceTouchingPairs(const Shape& s) {
   for (const auto& v : s.vertices) other.push_back(c + R * (v - c) + shift);
   const double reach = 2.0 * s.sweepRadius;
   int count = 0;
-  auto vertexFaces = [&](const std::vector<Vec3>& verts, const std::vector<Vec3>& faceVerts, const Eigen::Matrix3d& rot) {
+  auto vertexFaces = [&](const std::vector<Vec3>& verts, const std::vector<Vec3>& faceVerts,
+                         const Eigen::Matrix3d& rot) {
     for (const auto& p : verts)
       for (const auto& face : s.faces) {
-        const double d = vertexFace(p, [&](int k) -> const Vec3& { return faceVerts[face.vertices[k]]; },
-                                    static_cast<int>(face.vertices.size()), rot * face.normal).distance;
+        const double d = vertexFace(
+                             p, [&](int k) -> const Vec3& { return faceVerts[face.vertices[k]]; },
+                             static_cast<int>(face.vertices.size()), rot* face.normal)
+                             .distance;
         if (d < reach) ++count;
       }
   };
@@ -151,8 +156,8 @@ double ContactLaw::stiffnessBound(const Scene& scene) const {
   std::vector<double> perBody(scene.bodies.size(), 0.0);
   const WorldGeometry& g = scene.geometry;
   for (const Contact& c : scene.contacts.contacts) {
-    const double reach = scene.shapes[scene.bodies[c.body1].shape].sweepRadius +
-                         scene.shapes[scene.bodies[c.body2].shape].sweepRadius;
+    const double reach =
+        scene.shapes[scene.bodies[c.body1].shape].sweepRadius + scene.shapes[scene.bodies[c.body2].shape].sweepRadius;
     int touching = 0;
     for (int k = c.firstPair; k < c.firstPair + c.pairCount; ++k) {
       const FeaturePair& p = scene.contacts.pairs[k];
@@ -191,7 +196,8 @@ struct PairSetting {
 };
 
 // One touching feature pair from its 3D closest points.
-[[gnu::always_inline]] inline void loadPair(const PairSetting& s, const ClosestPoints& cp, FeaturePair& fp, ContactLoads& out) {
+[[gnu::always_inline]] inline void loadPair(const PairSetting& s, const ClosestPoints& cp, FeaturePair& fp,
+                                            ContactLoads& out) {
   const Body& b1 = s.b1;
   const Body& b2 = s.b2;
   const double delta = s.r1 + s.r2 - cp.distance;
@@ -229,8 +235,9 @@ struct PairSetting {
 
 // The same for a pair measured in the plane (planar mode: velocities in x, y,
 // spins about z): loadPair with the z components, all zero, left out.
-[[gnu::always_inline]] inline void loadPlanarPair(const PairSetting& s, const ClosestPoints2& cp, double distance, FeaturePair& fp,
-                           int weight, ContactLoads& out, const Vec2* forceFirst = nullptr) {
+[[gnu::always_inline]] inline void loadPlanarPair(const PairSetting& s, const ClosestPoints2& cp, double distance,
+                                                  FeaturePair& fp, int weight, ContactLoads& out,
+                                                  const Vec2* forceFirst = nullptr) {
   const double delta = s.r1 + s.r2 - distance;
   if (distance < 0.5 * std::min(s.r1, s.r2)) out.deepest = std::max(out.deepest, delta / (s.r1 + s.r2));
   const Vec2 n = (cp.onSecond - cp.onFirst) / distance;
@@ -313,11 +320,13 @@ struct QuietPairs {
 // Only vertex-face pairs set a quiet threshold: an edge-edge distance of
 // nearly parallel edges can be too long by more than rounding (see
 // segmentSegmentLowerBound2), and the threshold must never be.
-inline bool touches(const WorldGeometry& g, const FeaturePair& fp, int k, double reach, ClosestPoints& cp, QuietPairs& quiet) {
+inline bool touches(const WorldGeometry& g, const FeaturePair& fp, int k, double reach, ClosestPoints& cp,
+                    QuietPairs& quiet) {
   if (!featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) return false;
   cp = featureClosestPoints(g, fp.kind, fp.first, fp.second);
   if (cp.distance < reach && cp.distance > 0) return true;
-  if (fp.kind != FeatureKind::EdgeEdge && cp.distance * cp.distance > quiet.worthWaiting2) quiet.apart(k, cp.distance, reach);
+  if (fp.kind != FeatureKind::EdgeEdge && cp.distance * cp.distance > quiet.worthWaiting2)
+    quiet.apart(k, cp.distance, reach);
   return false;
 }
 
@@ -391,12 +400,16 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
       } else {
         const ClosestPoints2 cp = planarClosestPoints(g, planar[k]);
         touched = cp.squaredDistance < reach2 && cp.squaredDistance > 0;
-        if (touched) touch2[count2++] = {k, cp};
-        else if (cp.squaredDistance > quiet.worthWaiting2) quiet.apart(k, quietDistance(g, planar[k], cp), reach);
+        if (touched)
+          touch2[count2++] = {k, cp};
+        else if (cp.squaredDistance > quiet.worthWaiting2)
+          quiet.apart(k, quietDistance(g, planar[k], cp), reach);
       }
     }
-    if (touched) touching += planar[k].weight;
-    else releaseSpring(fp);
+    if (touched)
+      touching += planar[k].weight;
+    else
+      releaseSpring(fp);
   }
   ContactLoads out;
   out.touching = touching;
@@ -408,7 +421,8 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
         auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
         equilibrium::Closest<double> c{touch2[j].cp.onFirst, touch2[j].cp.onSecond};
         const auto m = equilibrium::segmentForcePoints<double>(planar[k], xy, base.r1 + base.r2, c);
-        loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], planar[k].weight, out, &m.onFirst);
+        loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], planar[k].weight, out,
+                       &m.onFirst);
       } else {
         loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], planar[k].weight, out);
       }
@@ -504,23 +518,29 @@ void ContactLaw::run(Scene& scene) {
   const double dt = scene.clock.dt;
   if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
     throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
-  if (planar && (planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size()))
-    reducePairs(scene);
+  if (planar && (planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size())) reducePairs(scene);
   const PlanarPair* planarPairs = planar ? planarPairs_.data() : nullptr;
   if (orderRevision_ != list.revision || orderPlanar_ != planar || order_.size() != list.pairs.size() ||
       evaluable_.size() != list.contacts.size())
     buildOrder(scene);
 
   const bool haveSlack = list.slack.size() == list.contacts.size();  // else evaluate every pair
-  if (haveSlack) updateTravel(scene);
-  else travelRevision_ = kNoRevision;
+  if (haveSlack)
+    updateTravel(scene);
+  else
+    travelRevision_ = kNoRevision;
 #pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];
     const Body& b2 = scene.bodies[ct.body2];
-    const PairSetting base{b1, b2, scene.shapes[b1.shape].sweepRadius, scene.shapes[b2.shape].sweepRadius,
-                           table_[b1.material * materialCount_ + b2.material], 0.0, dt};
+    const PairSetting base{b1,
+                           b2,
+                           scene.shapes[b1.shape].sweepRadius,
+                           scene.shapes[b2.shape].sweepRadius,
+                           table_[b1.material * materialCount_ + b2.material],
+                           0.0,
+                           dt};
     FeaturePair* pairs = list.pairs.data() + ct.firstPair;
     const double slack = haveSlack ? list.slack[c] : INFINITY;
     QuietPairs quiet;
@@ -535,10 +555,9 @@ void ContactLaw::run(Scene& scene) {
       quiet.worthWaiting2 = waitBeyond * waitBeyond;
     }
     const VisitOrder visit{order_.data() + ct.firstPair, evaluable_[c]};
-    const ContactLoads loads = planarPairs
-                                   ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base, quiet, visit,
-                                                        segmentMeanForcePoint)
-                                   : contactLoads(g, ct, pairs, slack, base, quiet, visit);
+    const ContactLoads loads = planarPairs ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base,
+                                                                quiet, visit, segmentMeanForcePoint)
+                                           : contactLoads(g, ct, pairs, slack, base, quiet, visit);
     if (haveSlack) quietCount_[c] = quiet.skipped;
     force2_[c] = loads.force2;
     torque1_[c] = loads.torque1;
@@ -553,7 +572,8 @@ void ContactLaw::run(Scene& scene) {
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
     if (tooDeep_[c] > 0 && deepContact < 0) deepContact = c;
-    const double k = active_[c] * stiffest_[scene.bodies[ct.body1].material * materialCount_ + scene.bodies[ct.body2].material];
+    const double k =
+        active_[c] * stiffest_[scene.bodies[ct.body1].material * materialCount_ + scene.bodies[ct.body2].material];
     scene.stiffness[ct.body1] += k;
     scene.stiffness[ct.body2] += k;
     scene.force[ct.body1] -= force2_[c];

@@ -115,12 +115,12 @@ class ContactLaw : public Engine {
   // travel below which it cannot touch (0: measure it).
   std::vector<Vec3> lastPosition_;
   std::vector<Quat> lastOrientation_;
-  std::vector<Vec3> stepMove_;     // per body: translation since the last run
-  std::vector<double> stepTurn_;   // per body: bound on a core point's turn since the last run
+  std::vector<Vec3> stepMove_;           // per body: translation since the last run
+  std::vector<double> stepTurn_;         // per body: bound on a core point's turn since the last run
   std::vector<double> coordinateScale_;  // per body: |x| + core radius, the scale kernels round at
-  std::vector<double> travel_;     // per contact
-  std::vector<float> quietUntil_;  // per listed pair
-  std::vector<int> quietCount_;    // per contact, at the last run
+  std::vector<double> travel_;           // per contact
+  std::vector<float> quietUntil_;        // per listed pair
+  std::vector<int> quietCount_;          // per contact, at the last run
   PlanarFeatures planarFeatures_;
   std::vector<PlanarPair> planarPairs_;  // per listed feature pair
   static constexpr std::uint64_t kNoRevision = ~std::uint64_t{0};
@@ -132,7 +132,7 @@ class ContactLaw : public Engine {
   std::vector<int> order_;      // per listed pair: an index within its contact
   std::vector<int> evaluable_;  // per contact: pairs before the twins
   std::uint64_t orderRevision_ = kNoRevision;
-  bool orderPlanar_ = false;    // the planar setting order_ was built for
+  bool orderPlanar_ = false;  // the planar setting order_ was built for
   void buildOrder(const Scene& scene);
   void updateTravel(const Scene& scene);
   void reducePairs(Scene& scene);

@@ -148,8 +148,9 @@ Closest<S> planarClosest(const WorldGeometry& g, const PlanarPair& pl, const XY&
       const int face = capFirst ? pl.v[0] : pl.v[1];
       const int* corner = g.faceCorner.data() + g.faceCornerBegin[face];
       const int corners = g.faceCornerBegin[face + 1] - g.faceCornerBegin[face];
-      Closest<S> c = pointOnCapBoundary<S>(xy(capFirst ? pl.v[1] : pl.v[0]), [&](int k) { return xy(corner[k]); },
-                                           corners, g.normal[face].z() > 0 ? 1.0 : -1.0);
+      Closest<S> c = pointOnCapBoundary<S>(
+          xy(capFirst ? pl.v[1] : pl.v[0]), [&](int k) { return xy(corner[k]); }, corners,
+          g.normal[face].z() > 0 ? 1.0 : -1.0);
       if (capFirst) std::swap(c.onFirst, c.onSecond);
       return c;
     }
@@ -217,8 +218,10 @@ inline void addTerm(double& sum, double term, bool withValue) {
   if (withValue) sum += term;
 }
 inline void addTerm(Ad& sum, const Ad& term, bool withValue) {
-  if (withValue) sum += term;
-  else sum.derivatives() += term.derivatives();
+  if (withValue)
+    sum += term;
+  else
+    sum.derivatives() += term.derivatives();
 }
 
 // Where the force of two overlapping segments acts: the closest points of
@@ -260,7 +263,8 @@ bool addContactPair(const WorldGeometry& g, const PlanarPair& pl, const XY& xy, 
   const P2<S> gap = cp.onSecond - cp.onFirst;
   const S d2 = dot2(gap, gap);
   const double reach = cs.r1 + cs.r2, near = reach + cs.nearContact + 40 * cs.smoothing * reach;
-  const bool touching = cs.smoothing > 0 ? val(d2) < near * near && val(d2) > 0 : val(d2) < reach * reach && val(d2) > 0;
+  const bool touching =
+      cs.smoothing > 0 ? val(d2) < near * near && val(d2) > 0 : val(d2) < reach * reach && val(d2) > 0;
   if (!touching && !(val(d2) < near * near && val(d2) > 0)) return false;
   const S d = squareRoot(d2);
   const P2<S> n = gap / d;
@@ -306,8 +310,7 @@ using P3 = Eigen::Matrix<S, 3, 1>;
 // BondStrainUpdater's force, added to `out`; returns eps_n.
 template <class S>
 S addBond(const P3<S>& p1, const P3<S>& p2, const P3<S>& n1, const P3<S>& n2, const P2<S>& c1, const P2<S>& c2,
-          double length, double area, double bn, double bt, double nearTension, double smoothing,
-          PairLoads<S>& out) {
+          double length, double area, double bn, double bt, double nearTension, double smoothing, PairLoads<S>& out) {
   P3<S> n = n1 - n2;
   n /= squareRoot(n.x() * n.x() + n.y() * n.y() + n.z() * n.z());
   const P3<S> D = p2 - p1;
@@ -317,9 +320,12 @@ S addBond(const P3<S>& p1, const P3<S>& p2, const P3<S>& n1, const P3<S>& n2, co
   // Tension only; near zero strain the tangent takes the tension side (see ContactSetting).
   S normal = bn * area * (smoothing > 0 ? softRamp<S>(epsN, smoothing) : epsN);
   if (!(smoothing > 0) && !(val(epsN) > 0)) {
-    if constexpr (std::is_same_v<S, double>) normal = 0;
-    else if (val(epsN) > -nearTension) normal.value() = 0;
-    else normal = S(0.0);
+    if constexpr (std::is_same_v<S, double>)
+      normal = 0;
+    else if (val(epsN) > -nearTension)
+      normal.value() = 0;
+    else
+      normal = S(0.0);
   }
   const P3<S> f1 = normal * n + (bt * area / length) * td;
   const P2<S> x(0.5 * (p1.x() + p2.x()), 0.5 * (p1.y() + p2.y()));

@@ -43,7 +43,8 @@ void FailureChecker::prepare(Scene& scene) {
     if (updater < 0 && dynamic_cast<const BondStrainUpdater*>(scene.engines[k].get())) updater = k;
   }
   if (self >= 0 && (updater < 0 || updater > self))
-    throw std::invalid_argument("FailureChecker reads the bond strains: put a BondStrainUpdater before it in the engine list");
+    throw std::invalid_argument(
+        "FailureChecker reads the bond strains: put a BondStrainUpdater before it in the engine list");
 }
 
 void breakBond(Scene& scene, int k) {

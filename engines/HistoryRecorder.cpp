@@ -34,17 +34,20 @@ void HistoryRecorder::prepare(Scene& scene) {
   if (!loader_) throw std::invalid_argument("HistoryRecorder records a platen test: the scene has no PlatenLoader");
   if (self >= 0) {
     if (loaderAt > self || (cmod_ && cmodAt > self))
-      throw std::invalid_argument("HistoryRecorder reads this step's load and CMOD: put the PlatenLoader and the "
-                                  "CmodRecorder before it");
+      throw std::invalid_argument(
+          "HistoryRecorder reads this step's load and CMOD: put the PlatenLoader and the "
+          "CmodRecorder before it");
     if (integratorAt >= 0 && integratorAt < self)
-      throw std::invalid_argument("HistoryRecorder must run before the NewtonIntegrator (or QuasiStaticSolver), or a row would mix two "
-                                  "configurations");
+      throw std::invalid_argument(
+          "HistoryRecorder must run before the NewtonIntegrator (or QuasiStaticSolver), or a row would mix two "
+          "configurations");
   }
 }
 
 void HistoryRecorder::run(Scene& scene) {
   const auto& breaks = scene.bonds.breaks;
-  for (; breaksCounted_ < breaks.size(); ++breaksCounted_) (breaks[breaksCounted_].mode == BreakMode::ModeI ? mode1_ : mode2_)++;
+  for (; breaksCounted_ < breaks.size(); ++breaksCounted_)
+    (breaks[breaksCounted_].mode == BreakMode::ModeI ? mode1_ : mode2_)++;
   const double load = loader_->load();
   const double cmod = cmod_ ? cmod_->cmod() : 0.0;
   // Every step, so that the marks do not depend on the row spacing.

@@ -84,7 +84,8 @@ void NewtonIntegrator::prepare(Scene& scene) {
   if (!(safetyFactor > 0 && safetyFactor <= 1)) throw std::invalid_argument("safety factor must be in (0, 1]");
   if (!(damping >= 0 && damping < 1)) throw std::invalid_argument("global damping must be in [0, 1)");
   for (const auto& b : scene.bodies)
-    if (!(b.mass > 0) || !(b.inertia.minCoeff() > 0)) throw std::invalid_argument("every body needs mass and inertia > 0");
+    if (!(b.mass > 0) || !(b.inertia.minCoeff() > 0))
+      throw std::invalid_argument("every body needs mass and inertia > 0");
   const std::size_t n = scene.bodies.size();
   if (restored && inverseMass_.size() == n && planarInertia_.size() == n && scene.clock.dt > 0) {
     // From a checkpoint: the step, the limit and the planar inertias it was run
@@ -116,9 +117,9 @@ void NewtonIntegrator::prepare(Scene& scene) {
     scene.clock.dt = safetyFactor * critical_.dt;
   } else if (stabilityGuard && scene.clock.dt > critical_.dt) {
     std::ostringstream msg;
-    msg << "time step " << scene.clock.dt << " s is past the stability limit " << critical_.dt
-        << " s (stiffness " << critical_.stiffness << " N/m on body " << critical_.body
-        << "); use dt <= " << safetyFactor * critical_.dt << " s or let dsem choose it";
+    msg << "time step " << scene.clock.dt << " s is past the stability limit " << critical_.dt << " s (stiffness "
+        << critical_.stiffness << " N/m on body " << critical_.body << "); use dt <= " << safetyFactor * critical_.dt
+        << " s or let dsem choose it";
     throw StabilityError(msg.str());
   }
   if (scene.log) {
@@ -145,8 +146,7 @@ void NewtonIntegrator::run(Scene& scene) {
     if (damping > 0) {
       for (int k = 0; k < 3; ++k) {
         f[k] -= damping * std::abs(f[k]) * (b.velocity[k] > 0 ? 1.0 : (b.velocity[k] < 0 ? -1.0 : 0.0));
-        t[k] -= damping * std::abs(t[k]) *
-                (b.angularVelocity[k] > 0 ? 1.0 : (b.angularVelocity[k] < 0 ? -1.0 : 0.0));
+        t[k] -= damping * std::abs(t[k]) * (b.angularVelocity[k] > 0 ? 1.0 : (b.angularVelocity[k] < 0 ? -1.0 : 0.0));
       }
     }
     // Translation: kick then drift.
@@ -208,9 +208,9 @@ void NewtonIntegrator::run(Scene& scene) {
     const double k = scene.stiffness[overstiff];
     std::ostringstream msg;
     msg << "time step past the stability limit at step " << scene.clock.step << " (t = " << scene.clock.time
-        << " s): body " << overstiff << " now carries " << k << " N/m of interaction stiffness, which needs dt <= "
-        << std::sqrt(2.0 / (k * inverseMass_[overstiff])) << " s, but dt = " << dt
-        << " s — set a smaller time step (or lower the stiffness)";
+        << " s): body " << overstiff << " now carries " << k
+        << " N/m of interaction stiffness, which needs dt <= " << std::sqrt(2.0 / (k * inverseMass_[overstiff]))
+        << " s, but dt = " << dt << " s — set a smaller time step (or lower the stiffness)";
     throw StabilityError(msg.str());
   }
   if (unstable >= 0) {

@@ -13,16 +13,13 @@
 //   dt_crit = sqrt(2 / (K w)),  w = 1/m + R^2 / I_min,
 // w being its inverse mass at its bounding radius R (translation and rotation
 // together; in planar mode R is the in-plane radius and I_min the world I_zz,
-// which for a long extruded prism allows a far larger step). By Gershgorin's theorem no mode of the linearised system is faster,
-// so dt below it is stable; for two equal masses on one spring it is the exact
-// leapfrog limit. At prepare() K is each body's stiffness bound summed over the
-// engines (Engine::addStiffnessBounds; for contacts: the stiffest body of the
-// present network, at least a few springs, charged to every body; for bonds: the
-// body's own bonds), and dt_crit is the smallest over the moving bodies:
-// a zero clock.dt becomes safety * dt_crit, a larger dt than dt_crit is refused.
-// Every step, each body's stiffness of that step (Scene::stiffness) is checked
-// against the same limit, so a network that stiffens past dt stops the run with
-// a clear message before anything blows up.
+// which for a long extruded prism allows a far larger step). By Gershgorin's theorem no mode of the linearised system
+// is faster, so dt below it is stable; for two equal masses on one spring it is the exact leapfrog limit. At prepare()
+// K is each body's stiffness bound summed over the engines (Engine::addStiffnessBounds; for contacts: the stiffest body
+// of the present network, at least a few springs, charged to every body; for bonds: the body's own bonds), and dt_crit
+// is the smallest over the moving bodies: a zero clock.dt becomes safety * dt_crit, a larger dt than dt_crit is
+// refused. Every step, each body's stiffness of that step (Scene::stiffness) is checked against the same limit, so a
+// network that stiffens past dt stops the run with a clear message before anything blows up.
 #include "engines/Integrator.hpp"
 #include "scene/Body.hpp"
 

@@ -28,11 +28,14 @@ void PlatenLoader::prepare(Scene& scene) {
     bad("specimenHeight", specimenHeight, "must be finite and > 0 (m)");
   if (!(failureDropFraction > 0 && failureDropFraction < 1))
     bad("failureDropFraction", failureDropFraction, "must be in (0, 1)");
-  if (!(minimumPeak >= 0) || !std::isfinite(minimumPeak)) bad("minimumPeak", minimumPeak, "must be finite and >= 0 (N)");
-  if (!(targetLoad >= 0) || !std::isfinite(targetLoad)) bad("targetLoad", targetLoad, "must be finite and >= 0 (N, 0 = none)");
+  if (!(minimumPeak >= 0) || !std::isfinite(minimumPeak))
+    bad("minimumPeak", minimumPeak, "must be finite and >= 0 (N)");
+  if (!(targetLoad >= 0) || !std::isfinite(targetLoad))
+    bad("targetLoad", targetLoad, "must be finite and >= 0 (N, 0 = none)");
 
   const int n = static_cast<int>(scene.bodies.size());
-  for (const auto& [label, index] : {std::pair<const char*, int>{"topPlaten", topPlaten}, {"bottomPlaten", bottomPlaten}}) {
+  for (const auto& [label, index] :
+       {std::pair<const char*, int>{"topPlaten", topPlaten}, {"bottomPlaten", bottomPlaten}}) {
     if (index < 0 || index >= n)
       bad(label, index, "is not a body index (the scene has " + std::to_string(n) + " bodies)");
     // A partly free platen would be pushed around by the specimen and the
@@ -54,8 +57,9 @@ void PlatenLoader::prepare(Scene& scene) {
       if (force && k > self)
         throw std::invalid_argument("PlatenLoader reads this step's forces: put " + e->name() + " before it");
       if (dynamic_cast<const Integrator*>(e) && k < self)
-        throw std::invalid_argument("PlatenLoader must run before the NewtonIntegrator (or QuasiStaticSolver), or load and displacement "
-                                    "would belong to different steps");
+        throw std::invalid_argument(
+            "PlatenLoader must run before the NewtonIntegrator (or QuasiStaticSolver), or load and displacement "
+            "would belong to different steps");
     }
   }
 
@@ -92,7 +96,8 @@ void PlatenLoader::run(Scene& scene) {
   loadTop_ = scene.force[topPlaten].y();
   loadBottom_ = -scene.force[bottomPlaten].y();
   load_ = 0.5 * (loadTop_ + loadBottom_);
-  displacement_ = (topY0_ - scene.bodies[topPlaten].position.y()) + (scene.bodies[bottomPlaten].position.y() - bottomY0_);
+  displacement_ =
+      (topY0_ - scene.bodies[topPlaten].position.y()) + (scene.bodies[bottomPlaten].position.y() - bottomY0_);
   if (finished_) return;  // the reason and the peak stay as they were at the stop
 
   if (load_ > peak_) peak_ = load_;

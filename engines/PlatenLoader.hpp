@@ -52,11 +52,11 @@ class PlatenLoader : public Engine {
   double targetLoad = 0;                  // N, 0 = none
 
   double closingSpeed() const { return strainRate * specimenHeight; }  // m/s
-  double loadTop() const { return loadTop_; }        // N
-  double loadBottom() const { return loadBottom_; }  // N
-  double load() const { return load_; }              // N
-  double platenDisplacement() const { return displacement_; }  // m
-  double peakLoad() const { return peak_; }          // N
+  double loadTop() const { return loadTop_; }                          // N
+  double loadBottom() const { return loadBottom_; }                    // N
+  double load() const { return load_; }                                // N
+  double platenDisplacement() const { return displacement_; }          // m
+  double peakLoad() const { return peak_; }                            // N
   bool finished() const { return finished_; }
   const std::string& stopReason() const { return reason_; }
   long finishStep() const { return finishStep_; }

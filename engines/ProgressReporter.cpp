@@ -19,7 +19,8 @@ void ProgressReporter::run(Scene& scene) {
   const long done = scene.clock.step - startStep_;
   char eta[64] = "?";
   if (targetStep > scene.clock.step && done > 0)
-    std::snprintf(eta, sizeof eta, "%.1f s", wall / static_cast<double>(done) * static_cast<double>(targetStep - scene.clock.step));
+    std::snprintf(eta, sizeof eta, "%.1f s",
+                  wall / static_cast<double>(done) * static_cast<double>(targetStep - scene.clock.step));
   const ContactLaw* law = scene.findEngine<ContactLaw>();
   char line[256];
   std::snprintf(line, sizeof line, "step %ld%s%s  t = %.4e s  Ek = %.4e J  touching pairs = %ld  wall %.1f s  ETA %s\n",

@@ -10,9 +10,9 @@
 #include "scene/Scene.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -112,7 +112,8 @@ void QuasiStaticSolver::prepare(Scene& scene) {
   // From a checkpoint: the scales the run was solved with (recomputing them
   // from the present orientations would round differently, and the solves
   // with them), as the NewtonIntegrator keeps its planar inertias.
-  const bool keepScales = restored && inertiaOfUnknown_.size() == static_cast<std::size_t>(unknowns_) && lengthScale_ > 0;
+  const bool keepScales =
+      restored && inertiaOfUnknown_.size() == static_cast<std::size_t>(unknowns_) && lengthScale_ > 0;
   if (!keepScales) {
     // Rotations are solved as theta times this length, so that every unknown
     // is a length and every equation a force.
@@ -123,7 +124,8 @@ void QuasiStaticSolver::prepare(Scene& scene) {
       const Eigen::Matrix3d R = b.orientation.toRotationMatrix();
       const double izz = (R * b.inertia.asDiagonal() * R.transpose())(2, 2);
       for (int k = 0; k < 3; ++k)
-        if (dof_[3 * i + k] >= 0) inertiaOfUnknown_[dof_[3 * i + k]] = k < 2 ? b.mass : izz / (lengthScale_ * lengthScale_);
+        if (dof_[3 * i + k] >= 0)
+          inertiaOfUnknown_[dof_[3 * i + k]] = k < 2 ? b.mass : izz / (lengthScale_ * lengthScale_);
     }
   }
   if (rate_.size() != n || !restored) {
@@ -171,8 +173,7 @@ void QuasiStaticSolver::moveTo(Scene& scene, double fraction) {
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     Body& b = scene.bodies[i];
     Vec3 x = start_.position[i];
-    for (int k = 0; k < 2; ++k)
-      x[k] += h * ((b.fixedDofs & (kDofX << k)) ? b.prescribedVelocity[k] : rate_[i][k]);
+    for (int k = 0; k < 2; ++k) x[k] += h * ((b.fixedDofs & (kDofX << k)) ? b.prescribedVelocity[k] : rate_[i][k]);
     b.position = x;
     const double turn = h * ((b.fixedDofs & kDofRotZ) ? b.prescribedAngularVelocity.z() : turnRate_[i]);
     b.orientation = (turnAboutZ(turn) * start_.orientation[i]).normalized();
@@ -246,7 +247,8 @@ void QuasiStaticSolver::buildPattern(const Scene& scene) {
   for (std::size_t c = 0; c < list.contacts.size(); ++c)
     blockOffsets(list.contacts[c].body1, list.contacts[c].body2, contactOffsets_.data() + 36 * c);
   bondOffsets_.resize(36 * bonds.size());
-  for (std::size_t k = 0; k < bonds.size(); ++k) blockOffsets(bonds[k].body1, bonds[k].body2, bondOffsets_.data() + 36 * k);
+  for (std::size_t k = 0; k < bonds.size(); ++k)
+    blockOffsets(bonds[k].body1, bonds[k].body2, bondOffsets_.data() + 36 * k);
   diagonalOffsets_.resize(unknowns_);
   for (int u = 0; u < unknowns_; ++u) diagonalOffsets_[u] = offset(u, u);
   patternRevision_ = list.revision;
@@ -292,8 +294,9 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
     const Body& b2 = scene.bodies[ct.body2];
     const PairParameters& pp = table_[b1.material * materials + b2.material];
     const double r1 = scene.shapes[b1.shape].sweepRadius, r2 = scene.shapes[b2.shape].sweepRadius;
-    const equilibrium::ContactSetting cs{r1, r2, pp.kn, pp.kt, pp.friction,
-                                         std::is_same_v<S, double> || !nearKinks_ ? 0.0 : 1e-9 * (r1 + r2), smoothing_};
+    const equilibrium::ContactSetting cs{
+        r1,        r2, pp.kn, pp.kt, pp.friction, std::is_same_v<S, double> || !nearKinks_ ? 0.0 : 1e-9 * (r1 + r2),
+        smoothing_};
     const equilibrium::BodyMotion<S> m1 = motion(ct.body1, scalar, 0), m2 = motion(ct.body2, scalar, 3);
     auto xy = [&](int v) -> P2<S> {
       const Vec3& p = g.vertex[v];
@@ -314,7 +317,8 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
       const Vec3& s0 = list.pairs[index].shear;
       Eigen::Vector2d spring;
       double overlap = 0;
-      if (equilibrium::addContactPair<S>(g, pl, xy, m1, m2, cs, Eigen::Vector2d(s0.x(), s0.y()), spring, overlap, loads))
+      if (equilibrium::addContactPair<S>(g, pl, xy, m1, m2, cs, Eigen::Vector2d(s0.x(), s0.y()), spring, overlap,
+                                         loads))
         trialSprings_[index] = Vec3(spring.x(), spring.y(), 0.0);
     }
     for (int a = 0; a < 6; ++a) {
@@ -344,8 +348,8 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
       const P2<Ad> c1(Ad(b1.position.x(), 6, 0), Ad(b1.position.y(), 6, 1));
       const P2<Ad> c2(Ad(b2.position.x(), 6, 3), Ad(b2.position.y(), 6, 4));
       equilibrium::addBond<Ad>(adAnchor(p1, b1.position, 0), adAnchor(p2, b2.position, 3), adDirection(n1, 0),
-                               adDirection(n2, 3), c1, c2, bd.length, bd.area, bn, bt,
-                               nearKinks_ ? 1e-9 : 0.0, smoothing_, loads);
+                               adDirection(n2, 3), c1, c2, bd.length, bd.area, bn, bt, nearKinks_ ? 1e-9 : 0.0,
+                               smoothing_, loads);
     }
     for (int a = 0; a < 6; ++a) {
       bondLoads_[6 * k + a] = equilibrium::val(loads.f[a]);
@@ -356,15 +360,19 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
 
 #pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
   for (long c = 0; c < nc; ++c) {
-    if (tangent) contactKernel(c, Ad(0.0));
-    else contactKernel(c, 0.0);
+    if (tangent)
+      contactKernel(c, Ad(0.0));
+    else
+      contactKernel(c, 0.0);
   }
   if (bondEngine_) {
 #pragma omp parallel for schedule(static) if (nb >= parallelThresholds.contacts)
     for (long k = 0; k < nb; ++k) {
       if (bonds[k].broken) continue;
-      if (tangent) bondKernel(k, Ad(0.0));
-      else bondKernel(k, 0.0);
+      if (tangent)
+        bondKernel(k, Ad(0.0));
+      else
+        bondKernel(k, 0.0);
     }
   }
 
@@ -453,7 +461,7 @@ QuasiStaticSolver::Solve QuasiStaticSolver::solveOnList(Scene& scene) {
   turned_ = entryTurned;
   scene.geometry.updatePositions(scene);
   ++continuations_;
-  for (double w = 1e-5; ; w *= 0.1) {
+  for (double w = 1e-5;; w *= 0.1) {
     smoothing_ = std::max(w, kinkWidth);
     s = newton(scene, kPlainNewton);
     if (s == Solve::Singular || smoothing_ <= kinkWidth) break;
@@ -709,8 +717,10 @@ void handOverToDynamics(Scene& scene) {
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     Body& b = scene.bodies[i];
     const Vec3 rate = solver.rateOf(static_cast<int>(i));
-    for (int k = 0; k < 3; ++k) b.velocity[k] = (b.fixedDofs & (kDofX << k)) ? b.prescribedVelocity[k] : (k < 2 ? rate[k] : 0.0);
-    b.angularVelocity = Vec3(0, 0, (b.fixedDofs & kDofRotZ) ? b.prescribedAngularVelocity.z() : solver.turnRateOf(static_cast<int>(i)));
+    for (int k = 0; k < 3; ++k)
+      b.velocity[k] = (b.fixedDofs & (kDofX << k)) ? b.prescribedVelocity[k] : (k < 2 ? rate[k] : 0.0);
+    b.angularVelocity =
+        Vec3(0, 0, (b.fixedDofs & kDofRotZ) ? b.prescribedAngularVelocity.z() : solver.turnRateOf(static_cast<int>(i)));
   }
   auto integrator = std::make_unique<NewtonIntegrator>();
   integrator->planar = solver.planar;

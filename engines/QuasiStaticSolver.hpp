@@ -45,8 +45,8 @@
 // driver puts a NewtonIntegrator in its place (handOverToDynamics), with every
 // body moving at its rate over the last increment: the quasi-static velocity
 // field, so dynamics starts from equilibrium at the loading rate.
-#include "engines/Integrator.hpp"
 #include "engines/ContactLaw.hpp"
+#include "engines/Integrator.hpp"
 #include "scene/Body.hpp"
 #include "scene/PlanarFeatures.hpp"
 
@@ -74,12 +74,12 @@ class QuasiStaticSolver : public Integrator {
   // (prepare() and the scene-file check both call it).
   void validateParameters() const;
 
-  double incrementTime = 0;          // s per increment; clock.dt when it is 0 (> 0 required)
-  double relativeTolerance = 1e-3;   // of the largest reaction (at least 1 N): out-of-balance force allowed
-  int maxIterations = 60;            // Newton iterations per solve
-  int maxCuts = 6;                   // halvings of an increment that does not converge
-  bool locateEvents = true;          // shorten an increment to end at the first criterion crossing
-  double eventTolerance = 1e-3;      // criterion ratio window of a located event
+  double incrementTime = 0;         // s per increment; clock.dt when it is 0 (> 0 required)
+  double relativeTolerance = 1e-3;  // of the largest reaction (at least 1 N): out-of-balance force allowed
+  int maxIterations = 60;           // Newton iterations per solve
+  int maxCuts = 6;                  // halvings of an increment that does not converge
+  bool locateEvents = true;         // shorten an increment to end at the first criterion crossing
+  double eventTolerance = 1e-3;     // criterion ratio window of a located event
   long maxEventsPerIncrement = 200;
   // The law's kinks (a contact's onset, a bond's tension-only normal, the
   // Coulomb cap) are solved smoothed over this width, in strain (softRamp in
@@ -152,8 +152,8 @@ class QuasiStaticSolver : public Integrator {
   std::string stopReason_, handoverReason_;
   double residual_ = 0;
   long iterations_ = 0, solves_ = 0, events_ = 0, cuts_ = 0, continuations_ = 0;
-  std::vector<Vec3> rate_;       // per body, m/s
-  std::vector<double> turnRate_; // per body, rad/s
+  std::vector<Vec3> rate_;        // per body, m/s
+  std::vector<double> turnRate_;  // per body, rad/s
 
   // Scratch.
   Start start_;
@@ -164,7 +164,7 @@ class QuasiStaticSolver : public Integrator {
   std::vector<PlanarPair> reduced_;
   std::uint64_t reducedRevision_ = ~std::uint64_t{0};
   std::uint64_t patternRevision_ = ~std::uint64_t{0};
-  std::vector<Vec3> trialSprings_;  // per listed pair
+  std::vector<Vec3> trialSprings_;                     // per listed pair
   std::vector<double> contactLoads_, contactTangent_;  // per contact: 6, 36
   std::vector<double> bondLoads_, bondTangent_;        // per bond: 6, 36
   std::vector<long> contactOffsets_, bondOffsets_;     // per contact/bond: 36 offsets into the matrix values, -1 none
@@ -177,7 +177,7 @@ class QuasiStaticSolver : public Integrator {
   std::vector<Vec3> reaction_;             // per body: the interaction loads (Fx, Fy, Tz)
   std::vector<PairParameters> table_;      // materials x materials
   double reactionScale_ = 0;
-  static constexpr double kPlainNewton = 1e300;  // a pseudo time step so large that the damping vanishes
+  static constexpr double kPlainNewton = 1e300;     // a pseudo time step so large that the damping vanishes
   std::vector<double> inertiaOfUnknown_, scratch_;  // per unknown: mass, or I_zz / lengthScale^2
   // A spring on every unknown in the tangent only (not in the forces), this
   // fraction of the stiffest: a body or rigid turn nothing holds then takes a

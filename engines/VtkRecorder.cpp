@@ -2,7 +2,6 @@
 
 #include "scene/Scene.hpp"
 
-#include <Eigen/Dense>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
@@ -12,6 +11,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLUnstructuredGridWriter.h>
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -132,8 +132,8 @@ CellLayout layoutOf(const Shape& shape) {
     // (3, 4, 5) (its documented convention; its face list is then outward and
     // the cell's volume, by its own tetrahedra, positive). A face listed
     // counter-clockwise from outside is exactly that.
-    const auto tri = std::find_if(shape.faces.begin(), shape.faces.end(),
-                                  [](const Face& f) { return f.vertices.size() == 3; });
+    const auto tri =
+        std::find_if(shape.faces.begin(), shape.faces.end(), [](const Face& f) { return f.vertices.size() == 3; });
     if (extrude(nb, tri->vertices, layout.pointVertex)) {
       layout.type = VTK_WEDGE;
       return layout;

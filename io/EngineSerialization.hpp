@@ -114,9 +114,12 @@ struct EngineSerializer {
     std::string criterion = e.criterion == FailureCriterion::Linear ? "linear" : "quadratic";
     ar& make_nvp("criterion", criterion);
     if constexpr (Ar::is_loading::value) {
-      if (criterion == "linear") e.criterion = FailureCriterion::Linear;
-      else if (criterion == "quadratic") e.criterion = FailureCriterion::Quadratic;
-      else throw std::invalid_argument("FailureChecker: criterion '" + criterion + "' is neither linear nor quadratic");
+      if (criterion == "linear")
+        e.criterion = FailureCriterion::Linear;
+      else if (criterion == "quadratic")
+        e.criterion = FailureCriterion::Quadratic;
+      else
+        throw std::invalid_argument("FailureChecker: criterion '" + criterion + "' is neither linear nor quadratic");
     }
     ar& make_nvp("eps_th", e.strainThreshold) & make_nvp("compression_counts", e.compressionCountsTowardFailure);
   }
@@ -175,7 +178,8 @@ struct EngineSerializer {
     for (std::size_t k = 0; k < e.cmodAtMark_.size(); ++k)
       archive::maybeNonFinite(ar, ("cmod_at_mark" + std::to_string(k)).c_str(), e.cmodAtMark_[k]);
     ar& make_nvp("previous_load", e.previousLoad_) & make_nvp("previous_cmod", e.previousCmod_);
-    ar& make_nvp("peak_cmod", e.peakCmod_) & make_nvp("peak_closure", e.peakClosure_) & make_nvp("peak_step", e.peakStep_);
+    ar& make_nvp("peak_cmod", e.peakCmod_) & make_nvp("peak_closure", e.peakClosure_) &
+        make_nvp("peak_step", e.peakStep_);
     ar& make_nvp("mode1", e.mode1_) & make_nvp("mode2", e.mode2_) & make_nvp("breaks_counted", e.breaksCounted_);
   }
 
@@ -210,7 +214,8 @@ struct EngineSerializer {
     ar& make_nvp("dynamic_damping", e.dynamicDamping) & make_nvp("kink_width", e.kinkWidth);
     ar& make_nvp("handover_on_instability", e.handoverOnInstability) & make_nvp("handover_reason", e.handoverReason_);
     ar& make_nvp("length_scale", e.lengthScale_) & make_nvp("unknown_inertia", e.inertiaOfUnknown_);
-    ar& make_nvp("stopped", e.stopped_) & make_nvp("stop_reason", e.stopReason_) & make_nvp("handover_due", e.handoverDue_);
+    ar& make_nvp("stopped", e.stopped_) & make_nvp("stop_reason", e.stopReason_) &
+        make_nvp("handover_due", e.handoverDue_);
     ar& make_nvp("residual", e.residual_) & make_nvp("iterations", e.iterations_) & make_nvp("solves", e.solves_);
     ar& make_nvp("events", e.events_) & make_nvp("cuts", e.cuts_);
     ar& make_nvp("rates", e.rate_) & make_nvp("turn_rates", e.turnRate_);
@@ -261,9 +266,11 @@ void serialize(Ar& ar, dsem::CriticalTimeStep& c, unsigned version) {
   ar& make_nvp("stiffness", c.stiffness) & make_nvp("body", c.body);
 }
 
-#define DSEM_ENGINE_SERIALIZE(Type) \
-  template <class Ar>               \
-  void serialize(Ar& ar, dsem::Type& e, unsigned version) { dsem::EngineSerializer::serialize(ar, e, version); }
+#define DSEM_ENGINE_SERIALIZE(Type)                         \
+  template <class Ar>                                       \
+  void serialize(Ar& ar, dsem::Type& e, unsigned version) { \
+    dsem::EngineSerializer::serialize(ar, e, version);      \
+  }
 DSEM_ENGINE_SERIALIZE(ForceResetter)
 DSEM_ENGINE_SERIALIZE(Collider)
 DSEM_ENGINE_SERIALIZE(ContactLaw)

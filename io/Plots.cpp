@@ -1,11 +1,11 @@
 #include "io/Plots.hpp"
 
+#include <sys/wait.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 namespace dsem {
 namespace {
@@ -152,9 +152,13 @@ std::string drawRunPlots(const std::string& dir, const PlotGeometry& g, const st
     os << v;
     return os.str();
   };
-  return runPlotScript(dir, "plot_run.py", kScript,
-                       {dir, number(g.diameter), number(g.notchWidth), number(g.notchHalfLength),
-                        number(g.notchAngleDeg), g.notch ? "1" : g.lateralGauge ? "L" : "0", number(g.markLoad), title});
+  return runPlotScript(
+      dir, "plot_run.py", kScript,
+      {dir, number(g.diameter), number(g.notchWidth), number(g.notchHalfLength), number(g.notchAngleDeg),
+       g.notch          ? "1"
+       : g.lateralGauge ? "L"
+                        : "0",
+       number(g.markLoad), title});
 }
 
 }  // namespace dsem

@@ -17,7 +17,7 @@ struct PlotGeometry {
   double diameter = 0, notchWidth = 0, notchHalfLength = 0, notchAngleDeg = 0;
   bool notch = true;
   bool lateralGauge = false;  // no notch: the history's gauge column is the lateral extension
-  double markLoad = 2000;  // N, the load whose CMOD is marked
+  double markLoad = 2000;     // N, the load whose CMOD is marked
 };
 
 // Returns "" on success, otherwise why the pictures were not drawn.

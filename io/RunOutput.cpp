@@ -32,8 +32,7 @@ void requireFinite(double v, const char* column, const std::string& where) {
 void commit(const std::string& tmp, const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec)
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
+  if (ec) throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + ec.message());
 }
 
 }  // namespace
@@ -55,9 +54,7 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
 }
 
 HistoryWriter::HistoryWriter(const std::string& dir, int flushEvery)
-    : path_((std::filesystem::path(dir) / "history.csv").string()),
-      tmpPath_(path_ + ".tmp"),
-      flushEvery_(flushEvery) {
+    : path_((std::filesystem::path(dir) / "history.csv").string()), tmpPath_(path_ + ".tmp"), flushEvery_(flushEvery) {
   if (flushEvery < 1) throw std::runtime_error("HistoryWriter: flushEvery must be >= 1");
   file_ = std::fopen(tmpPath_.c_str(), "w");
   if (!file_) throw ioError("cannot open", tmpPath_, errno);
@@ -87,9 +84,9 @@ void HistoryWriter::append(const HistoryRow& r) {
   requireFinite(r.cmod_m, "cmod_m", where);
   requireFinite(r.kinetic_J, "kinetic_J", where);
   requireFinite(r.unbalanced_force_N, "unbalanced_force_N", where);
-  if (std::fprintf(file_, "%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%ld,%.17g,%.17g\n", r.step,
-                   r.time_s, r.platen_disp_m, r.load_N, r.load_top_N, r.load_bottom_N, r.cmod_m,
-                   r.broken_mode1, r.broken_mode2, r.kinetic_J, r.unbalanced_force_N) < 0)
+  if (std::fprintf(file_, "%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%ld,%.17g,%.17g\n", r.step, r.time_s,
+                   r.platen_disp_m, r.load_N, r.load_top_N, r.load_bottom_N, r.cmod_m, r.broken_mode1, r.broken_mode2,
+                   r.kinetic_J, r.unbalanced_force_N) < 0)
     throw ioError("cannot write", tmpPath_, errno);
   if (++rows_ % flushEvery_ == 0) flush();
 }
@@ -119,9 +116,9 @@ void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& break
     requireFinite(b.position.z(), "z_m", where);
     requireFinite(b.strainNormal, "eps_n", where);
     requireFinite(b.strainTangential, "eps_t", where);
-    out += std::to_string(b.step) + "," + num(b.time) + "," + num(b.position.x()) + "," +
-           num(b.position.y()) + "," + num(b.position.z()) + "," + num(b.strainNormal) + "," +
-           num(b.strainTangential) + "," + (b.mode == BreakMode::ModeI ? "I" : "II") + "\n";
+    out += std::to_string(b.step) + "," + num(b.time) + "," + num(b.position.x()) + "," + num(b.position.y()) + "," +
+           num(b.position.z()) + "," + num(b.strainNormal) + "," + num(b.strainTangential) + "," +
+           (b.mode == BreakMode::ModeI ? "I" : "II") + "\n";
   }
   writeFileAtomically(path, out);
 }
@@ -132,13 +129,27 @@ std::string jsonEscape(const std::string& s) {
   for (const char c : s) {
     const auto u = static_cast<unsigned char>(c);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\b': out += "\\b"; break;
-      case '\f': out += "\\f"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\b':
+        out += "\\b";
+        break;
+      case '\f':
+        out += "\\f";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (u < 0x20) {  // the other control characters have no short form
           char buf[8];
@@ -152,15 +163,13 @@ std::string jsonEscape(const std::string& s) {
   return out;
 }
 
-void writeSummaryJson(const std::string& path,
-                      const std::vector<std::pair<std::string, JsonValue>>& fields) {
+void writeSummaryJson(const std::string& path, const std::vector<std::pair<std::string, JsonValue>>& fields) {
   std::set<std::string> seen;
   std::string out = "{";
   bool first = true;
   for (const auto& [key, value] : fields) {
     // Duplicate keys are legal-ish JSON but readers disagree on which wins.
-    if (!seen.insert(key).second)
-      throw std::runtime_error("summary.json: key '" + key + "' given twice");
+    if (!seen.insert(key).second) throw std::runtime_error("summary.json: key '" + key + "' given twice");
     std::string v;
     if (const double* d = std::get_if<double>(&value)) {
       if (!std::isfinite(*d))

@@ -28,8 +28,7 @@ namespace dsem {
 
 struct HistoryRow {
   long step = 0;
-  double time_s = 0, platen_disp_m = 0, load_N = 0, load_top_N = 0, load_bottom_N = 0,
-         cmod_m = 0;
+  double time_s = 0, platen_disp_m = 0, load_N = 0, load_top_N = 0, load_bottom_N = 0, cmod_m = 0;
   long broken_mode1 = 0, broken_mode2 = 0;
   double kinetic_J = 0;
   // The largest net force on any free body (N): zero at an exact equilibrium,
@@ -85,8 +84,7 @@ using JsonValue = std::variant<double, long, std::string, bool, std::nullptr_t>;
 // A flat JSON object, one "key": value per line, in the given order. Keys and
 // strings are escaped per RFC 8259 (bytes >= 0x80 pass through as UTF-8).
 // Throws on a non-finite double (naming the key) or a repeated key.
-void writeSummaryJson(const std::string& path,
-                      const std::vector<std::pair<std::string, JsonValue>>& fields);
+void writeSummaryJson(const std::string& path, const std::vector<std::pair<std::string, JsonValue>>& fields);
 
 // Writes `content` to PATH.tmp and renames it over `path` once complete (the
 // second rule above), for any whole file. Throws std::runtime_error with the

@@ -77,7 +77,9 @@ void load(Ar& ar, dsem::Scene& s, unsigned version) {
     std::string type;
     ar >> make_nvp("engine_type", type);
     std::unique_ptr<dsem::Engine> e = dsem::EngineSerializer::make(type);
-    if (!e) throw std::invalid_argument("engine " + std::to_string(k) + ": unknown engine class '" + type.substr(0, 60) + "'");
+    if (!e)
+      throw std::invalid_argument("engine " + std::to_string(k) + ": unknown engine class '" + type.substr(0, 60) +
+                                  "'");
     dsem::EngineSerializer::dispatch(ar, *e);
     s.engines.push_back(std::move(e));
   }
@@ -134,7 +136,8 @@ void positive(const std::string& where, const char* field, double v) {
 }
 void inRange(const std::string& where, const char* field, long v, long size, const char* of) {
   if (v < 0 || v >= size)
-    wrong(where, std::string(field) + " = " + std::to_string(v) + " is not one of the " + std::to_string(size) + " " + of);
+    wrong(where,
+          std::string(field) + " = " + std::to_string(v) + " is not one of the " + std::to_string(size) + " " + of);
 }
 
 }  // namespace
@@ -145,8 +148,8 @@ void EngineSerializer::check(const Scene& scene, const Engine& engine) {
   if (engine.period < 1) wrong(where, "period = " + std::to_string(engine.period) + " must be >= 1");
   if (auto* c = dynamic_cast<const Collider*>(&engine)) {
     if (!(c->skin_ >= 0) || !std::isfinite(c->skin_)) wrong(where, "skin = " + number(c->skin_) + " must be >= 0");
-    if (!c->refPosition_.empty() && (static_cast<long>(c->refPosition_.size()) != bodies ||
-                                     c->refOrientation_.size() != c->refPosition_.size()))
+    if (!c->refPosition_.empty() &&
+        (static_cast<long>(c->refPosition_.size()) != bodies || c->refOrientation_.size() != c->refPosition_.size()))
       wrong(where, "its reference positions do not match the " + std::to_string(bodies) + " bodies");
     for (const Vec3& p : c->refPosition_) finite(where, "a reference position", p);
     for (const Quat& q : c->refOrientation_)
@@ -242,7 +245,8 @@ void checkSceneStructure(const Scene& s) {
   const long nBodies = static_cast<long>(s.bodies.size());
   if (!(s.clock.step >= 0)) wrong("clock", "step must be >= 0");
   finite("clock", "time", s.clock.time);
-  if (!(s.clock.dt >= 0) || !std::isfinite(s.clock.dt)) wrong("clock", "dt = " + number(s.clock.dt) + " must be >= 0 (0: automatic)");
+  if (!(s.clock.dt >= 0) || !std::isfinite(s.clock.dt))
+    wrong("clock", "dt = " + number(s.clock.dt) + " must be >= 0 (0: automatic)");
 
   for (long i = 0; i < nShapes; ++i) {
     const Shape& sh = s.shapes[i];
@@ -255,7 +259,8 @@ void checkSceneStructure(const Scene& s) {
     for (const Face& f : sh.faces) {
       if (f.vertices.size() < 3) wrong(where, "has a face with fewer than 3 vertices");
       for (int v : f.vertices) inRange(where, "a face's vertex", v, nv, "vertices of the shape");
-      if (!f.normal.allFinite() || std::abs(f.normal.norm() - 1) > 1e-6) wrong(where, "has a face normal that is not a unit vector");
+      if (!f.normal.allFinite() || std::abs(f.normal.norm() - 1) > 1e-6)
+        wrong(where, "has a face normal that is not a unit vector");
     }
     if (!(sh.sweepRadius >= 0) || !std::isfinite(sh.sweepRadius)) wrong(where, "sweep_radius must be >= 0");
     positive(where, "volume", sh.volume);
@@ -273,7 +278,8 @@ void checkSceneStructure(const Scene& s) {
     positive(where, "density", m.density);
     positive(where, "kn", m.normalStiffness);
     if (!(m.tangentialStiffness >= 0) || !std::isfinite(m.tangentialStiffness)) wrong(where, "kt must be >= 0");
-    if (!(m.restitution > 0 && m.restitution <= 1)) wrong(where, "restitution = " + number(m.restitution) + " must be in (0, 1]");
+    if (!(m.restitution > 0 && m.restitution <= 1))
+      wrong(where, "restitution = " + number(m.restitution) + " must be in (0, 1]");
     if (!(m.friction >= 0) || !std::isfinite(m.friction)) wrong(where, "friction must be >= 0");
   }
   std::vector<long> vertexBegin(nBodies + 1, 0), faceBegin(nBodies + 1, 0), edgeBegin(nBodies + 1, 0);
@@ -291,7 +297,8 @@ void checkSceneStructure(const Scene& s) {
       wrong(where, "orientation is not a unit quaternion");
     positive(where, "mass", b.mass);
     for (int k = 0; k < 3; ++k) positive(where, "inertia", b.inertia[k]);
-    if (b.fixedDofs > kDofAll) wrong(where, "fixed_dofs = " + std::to_string(b.fixedDofs) + " is not a set of the 6 DOF bits");
+    if (b.fixedDofs > kDofAll)
+      wrong(where, "fixed_dofs = " + std::to_string(b.fixedDofs) + " is not a set of the 6 DOF bits");
     const Shape& sh = s.shapes[b.shape];
     vertexBegin[i + 1] = vertexBegin[i] + static_cast<long>(sh.vertices.size());
     faceBegin[i + 1] = faceBegin[i] + static_cast<long>(sh.faces.size());
@@ -304,8 +311,10 @@ void checkSceneStructure(const Scene& s) {
     inRange(where, "body1", b.body1, nBodies, "bodies");
     inRange(where, "body2", b.body2, nBodies, "bodies");
     if (b.body1 == b.body2) wrong(where, "joins a body to itself");
-    inRange(where, "face1", b.face1, static_cast<long>(s.shapes[s.bodies[b.body1].shape].faces.size()), "faces of body1");
-    inRange(where, "face2", b.face2, static_cast<long>(s.shapes[s.bodies[b.body2].shape].faces.size()), "faces of body2");
+    inRange(where, "face1", b.face1, static_cast<long>(s.shapes[s.bodies[b.body1].shape].faces.size()),
+            "faces of body1");
+    inRange(where, "face2", b.face2, static_cast<long>(s.shapes[s.bodies[b.body2].shape].faces.size()),
+            "faces of body2");
     finite(where, "anchor1", b.anchor1);
     finite(where, "anchor2", b.anchor2);
     finite(where, "normal1", b.normal1);
@@ -365,7 +374,8 @@ void checkSceneStructure(const Scene& s) {
           feature(fp.first, edgeBegin, ct.body1, "edge");
           feature(fp.second, edgeBegin, ct.body2, "edge");
           break;
-        default: wrong(pw, "kind must be 0 (vertex-face), 1 (face-vertex) or 2 (edge-edge)");
+        default:
+          wrong(pw, "kind must be 0 (vertex-face), 1 (face-vertex) or 2 (edge-edge)");
       }
       if (fp.weight != 1 && fp.weight != 2) wrong(pw, "weight must be 1 or 2");
       if (!(fp.gap >= 0) || !std::isfinite(fp.gap)) wrong(pw, "gap must be >= 0");
@@ -439,18 +449,22 @@ std::string binaryBytes(const Scene& scene) {
 std::string explain(const boost::archive::archive_exception& e, SceneFormat format) {
   using boost::archive::archive_exception;
   switch (e.code) {
-    case archive_exception::invalid_signature: return "not a Boost.Serialization archive (bad signature)";
+    case archive_exception::invalid_signature:
+      return "not a Boost.Serialization archive (bad signature)";
     case archive_exception::unsupported_version:
       return "written by a newer Boost.Serialization than this build reads; use the dsem that wrote it, or a newer one";
     case archive_exception::unsupported_class_version:
       return std::string("written by a newer dsem (") + e.what() + ")";
     case archive_exception::input_stream_error:
-      return format == SceneFormat::Binary ? "truncated or unreadable (the archive ended early)"
-                                           : "unreadable XML: a value is not a number of its kind, or the file ends early";
+      return format == SceneFormat::Binary
+                 ? "truncated or unreadable (the archive ended early)"
+                 : "unreadable XML: a value is not a number of its kind, or the file ends early";
     case archive_exception::array_size_too_short:
     case archive_exception::invalid_class_name:
-    case archive_exception::unregistered_class: return std::string("corrupt: ") + e.what();
-    default: return std::string("corrupt or not a scene: ") + e.what();
+    case archive_exception::unregistered_class:
+      return std::string("corrupt: ") + e.what();
+    default:
+      return std::string("corrupt or not a scene: ") + e.what();
   }
 }
 
@@ -465,7 +479,8 @@ std::vector<std::pair<std::string, int>> elementNames(const std::string& text) {
     const char c = text[i + 1];
     if (c == '/' || c == '?' || c == '!') continue;
     std::size_t j = i + 1;
-    while (j < text.size() && text[j] != '>' && text[j] != '/' && !std::isspace(static_cast<unsigned char>(text[j]))) ++j;
+    while (j < text.size() && text[j] != '>' && text[j] != '/' && !std::isspace(static_cast<unsigned char>(text[j])))
+      ++j;
     names.emplace_back(text.substr(i + 1, j - i - 1), line);
   }
   return names;
@@ -489,23 +504,25 @@ std::unique_ptr<Scene> readXml(const std::string& text) {
     const char* name;
   };
   static constexpr AddedField addedLater[] = {
-      {"minimum_pairs_per_body", "planar"},          // ContactLaw version 2
-      {"planar", "segment_mean_force_point"},        // ContactLaw version 3
-      {"kinetic_J", "unbalanced_force_N"},           // HistoryRow version 2
+      {"minimum_pairs_per_body", "planar"},    // ContactLaw version 2
+      {"planar", "segment_mean_force_point"},  // ContactLaw version 3
+      {"kinetic_J", "unbalanced_force_N"},     // HistoryRow version 2
   };
   const auto read = elementNames(text), expected = elementNames(xmlText(*scene));
   // expected[e] is a field a later version added right after expected[e - 1]
   // (itself perhaps such a field): an older file goes on without it.
   auto addedField = [&](std::size_t e) {
-    return e > 0 && e < expected.size() && std::any_of(std::begin(addedLater), std::end(addedLater), [&](const AddedField& f) {
-      return expected[e].first == f.name && expected[e - 1].first == f.after;
-    });
+    return e > 0 && e < expected.size() &&
+           std::any_of(std::begin(addedLater), std::end(addedLater), [&](const AddedField& f) {
+             return expected[e].first == f.name && expected[e - 1].first == f.after;
+           });
   };
   std::size_t k = 0, e = 0;
   for (; k < read.size() || e < expected.size(); ++k, ++e) {
     while (k < read.size() && e < expected.size() && read[k].first != expected[e].first && addedField(e)) ++e;
     if (k < read.size() && e < expected.size() && read[k].first == expected[e].first) continue;
-    if (k >= read.size()) throw std::invalid_argument("malformed scene XML: it ends before <" + expected[e].first + ">");
+    if (k >= read.size())
+      throw std::invalid_argument("malformed scene XML: it ends before <" + expected[e].first + ">");
     throw std::invalid_argument("malformed scene XML: unknown field <" + read[k].first.substr(0, 60) + "> on line " +
                                 std::to_string(read[k].second) +
                                 (e < expected.size() ? ", where <" + expected[e].first + "> belongs" : std::string()));
@@ -554,18 +571,24 @@ SceneFormat sceneFormatOf(const std::string& path) {
 
 const char* sceneFormatName(SceneFormat f) {
   switch (f) {
-    case SceneFormat::Xml: return "xml";
-    case SceneFormat::XmlGz: return "xml.gz";
-    case SceneFormat::Binary: return "bin";
+    case SceneFormat::Xml:
+      return "xml";
+    case SceneFormat::XmlGz:
+      return "xml.gz";
+    case SceneFormat::Binary:
+      return "bin";
   }
   return "?";
 }
 
 std::string sceneToBytes(const Scene& scene, SceneFormat format) {
   switch (format) {
-    case SceneFormat::Xml: return xmlText(scene);
-    case SceneFormat::XmlGz: return gzip(xmlText(scene));
-    case SceneFormat::Binary: return binaryBytes(scene);
+    case SceneFormat::Xml:
+      return xmlText(scene);
+    case SceneFormat::XmlGz:
+      return gzip(xmlText(scene));
+    case SceneFormat::Binary:
+      return binaryBytes(scene);
   }
   throw std::logic_error("sceneToBytes: unknown format");
 }
@@ -574,10 +597,13 @@ std::unique_ptr<Scene> sceneFromBytes(const std::string& bytes, SceneFormat form
   auto fail = [&](const std::string& why) -> SceneFileError { return SceneFileError(name + ": " + why); };
   if (bytes.empty()) throw fail("the file is empty");
   const bool looksBinary = bytes.compare(0, kSceneSignature.size() + 1, kSceneSignature + " ") == 0;
-  const bool looksGzip = bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
-                         static_cast<unsigned char>(bytes[1]) == 0x8b;
+  const bool looksGzip =
+      bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f && static_cast<unsigned char>(bytes[1]) == 0x8b;
   const bool looksXml = bytes.compare(0, 5, "<?xml") == 0;
-  const char* holds = looksBinary ? "a binary (.bin) scene" : looksGzip ? "gzip data (.xml.gz)" : looksXml ? "XML" : nullptr;
+  const char* holds = looksBinary ? "a binary (.bin) scene"
+                      : looksGzip ? "gzip data (.xml.gz)"
+                      : looksXml  ? "XML"
+                                  : nullptr;
   const bool matches = (format == SceneFormat::Binary && looksBinary) || (format == SceneFormat::XmlGz && looksGzip) ||
                        (format == SceneFormat::Xml && looksXml);
   if (!matches) {
@@ -585,7 +611,9 @@ std::unique_ptr<Scene> sceneFromBytes(const std::string& bytes, SceneFormat form
       throw fail(std::string("the name says .") + sceneFormatName(format) + " but the file holds " + holds +
                  "; rename it or convert it");
     throw fail(std::string("not a dsem scene file: a .") + sceneFormatName(format) + " file starts with " +
-               (format == SceneFormat::Binary ? "'dsem-scene'" : format == SceneFormat::Xml ? "'<?xml'" : "the gzip magic bytes"));
+               (format == SceneFormat::Binary ? "'dsem-scene'"
+                : format == SceneFormat::Xml  ? "'<?xml'"
+                                              : "the gzip magic bytes"));
   }
   std::unique_ptr<Scene> scene;
   // Every list item takes at least 4 bytes of a binary payload and more of XML.

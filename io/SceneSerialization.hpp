@@ -23,6 +23,7 @@
 #include "scene/Scene.hpp"
 
 #include <boost/serialization/array.hpp>
+#include <boost/serialization/collection_size_type.hpp>
 #include <boost/serialization/level.hpp>
 #include <boost/serialization/map.hpp>
 #include <boost/serialization/nvp.hpp>
@@ -30,7 +31,6 @@
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/tracking.hpp>
 #include <boost/serialization/utility.hpp>
-#include <boost/serialization/collection_size_type.hpp>
 #include <boost/serialization/version.hpp>
 
 #include <cmath>
@@ -91,7 +91,8 @@ void smallInteger(Ar& ar, const char* name, T& value) {
   ar& boost::serialization::make_nvp(name, v);
   if constexpr (Ar::is_loading::value) {
     // A byte field: a larger number would wrap into a valid-looking one.
-    if (v < 0 || v > 255) throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) + " is out of range");
+    if (v < 0 || v > 255)
+      throw std::invalid_argument(std::string(name) + " = " + std::to_string(v) + " is out of range");
     value = static_cast<T>(v);
   }
 }
@@ -114,11 +115,20 @@ void maybeNonFinite(Ar& ar, const char* name, double& value) {
   ar& boost::serialization::make_nvp(name, finite);
   if constexpr (Ar::is_loading::value) {
     switch (kind) {
-      case 0: value = finite; break;
-      case 1: value = INFINITY; break;
-      case 2: value = -INFINITY; break;
-      case 3: value = NAN; break;
-      default: throw std::invalid_argument(std::string(name) + "_kind must be 0 (finite), 1 (inf), 2 (-inf) or 3 (nan)");
+      case 0:
+        value = finite;
+        break;
+      case 1:
+        value = INFINITY;
+        break;
+      case 2:
+        value = -INFINITY;
+        break;
+      case 3:
+        value = NAN;
+        break;
+      default:
+        throw std::invalid_argument(std::string(name) + "_kind must be 0 (finite), 1 (inf), 2 (-inf) or 3 (nan)");
     }
   }
 }
@@ -258,7 +268,8 @@ void serialize(Ar& ar, dsem::HistoryRow& r, unsigned version) {
   dsem::archive::knownVersion<dsem::HistoryRow>(ar, version, "HistoryRow");
   ar& make_nvp("step", r.step) & make_nvp("time_s", r.time_s) & make_nvp("platen_disp_m", r.platen_disp_m);
   ar& make_nvp("load_N", r.load_N) & make_nvp("load_top_N", r.load_top_N) & make_nvp("load_bottom_N", r.load_bottom_N);
-  ar& make_nvp("cmod_m", r.cmod_m) & make_nvp("broken_mode1", r.broken_mode1) & make_nvp("broken_mode2", r.broken_mode2);
+  ar& make_nvp("cmod_m", r.cmod_m) & make_nvp("broken_mode1", r.broken_mode1) &
+      make_nvp("broken_mode2", r.broken_mode2);
   ar& make_nvp("kinetic_J", r.kinetic_J);
   if (version >= 2) ar& make_nvp("unbalanced_force_N", r.unbalanced_force_N);  // version 1: not recorded, 0
 }

@@ -10,7 +10,12 @@ using Quat = Eigen::Quaterniond;
 
 // Degrees of freedom, as bit flags for Body::fixedDofs.
 enum Dof : std::uint8_t {
-  kDofX = 1, kDofY = 2, kDofZ = 4, kDofRotX = 8, kDofRotY = 16, kDofRotZ = 32,
+  kDofX = 1,
+  kDofY = 2,
+  kDofZ = 4,
+  kDofRotX = 8,
+  kDofRotY = 16,
+  kDofRotZ = 32,
   kDofTranslation = kDofX | kDofY | kDofZ,
   kDofRotation = kDofRotX | kDofRotY | kDofRotZ,
   kDofAll = kDofTranslation | kDofRotation,
@@ -47,11 +52,11 @@ inline double turnChord(const Quat& q, const Quat& q0, double radius) {
 }
 
 struct Material {
-  double density = 2650;       // kg/m^3
+  double density = 2650;             // kg/m^3
   double normalStiffness = 1e7;      // Kn, N/m per contacting feature pair
   double tangentialStiffness = 1e7;  // Kt, N/m
-  double restitution = 0.2;    // e in (0, 1]
-  double friction = 0.3;       // Coulomb mu
+  double restitution = 0.2;          // e in (0, 1]
+  double friction = 0.3;             // Coulomb mu
 };
 
 }  // namespace dsem

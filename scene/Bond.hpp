@@ -24,8 +24,8 @@ struct Bond {
   Vec3 anchor2 = Vec3::Zero();
   Vec3 normal1 = Vec3::Zero();  // outward normal of face1, body1 frame
   Vec3 normal2 = Vec3::Zero();  // outward normal of face2, body2 frame
-  double area = 0;    // A = (A1 + A2) / 2, m^2
-  double length = 0;  // L0 = n1 . (c2 - c1), m
+  double area = 0;              // A = (A1 + A2) / 2, m^2
+  double length = 0;            // L0 = n1 . (c2 - c1), m
   // State, refreshed by BondStrainUpdater each step.
   double strainNormal = 0;      // eps_n, tension positive
   double strainTangential = 0;  // eps_t >= 0

@@ -140,8 +140,9 @@ int bondSharedFaces(Scene& scene, int body1, int body2, double tolerance) {
   const Vec3 c2 = b2.position + b2.orientation * fa2.centroid;
   const double L0 = n1.dot(c2 - c1);
   if (!(L0 > 0))
-    throw std::invalid_argument("bondSharedFaces: the bond length L0 = n1.(c2 - c1) must be > 0; "
-                                "bonded bodies need a sweep radius > 0");
+    throw std::invalid_argument(
+        "bondSharedFaces: the bond length L0 = n1.(c2 - c1) must be > 0; "
+        "bonded bodies need a sweep radius > 0");
   const Vec3 n = (n1 - n2).normalized();
   const Vec3 V = 0.5 * (c1 + c2);
   Bond bond;

@@ -42,7 +42,10 @@ struct SceneRollback {
   Scene& scene;
   std::size_t shapes, materials, bodies, bonds;
   explicit SceneRollback(Scene& s)
-      : scene(s), shapes(s.shapes.size()), materials(s.materials.size()), bodies(s.bodies.size()),
+      : scene(s),
+        shapes(s.shapes.size()),
+        materials(s.materials.size()),
+        bodies(s.bodies.size()),
         bonds(s.bonds.bonds.size()) {}
   void undo() {
     scene.shapes.resize(shapes);
@@ -124,7 +127,8 @@ Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& o) {
   if (!(r <= 0.5 * sp.minInradius))
     throw std::invalid_argument("CCNBD specimen: sweep radius r = " + fmt(r) +
                                 " m is too large for this mesh: it must be at most half the smallest cell "
-                                "inradius (" + fmt(sp.minInradius) + " m); lower r or targetCells");
+                                "inradius (" +
+                                fmt(sp.minInradius) + " m); lower r or targetCells");
   if (!(r <= 0.25 * g.thickness))
     throw std::invalid_argument("CCNBD specimen: sweep radius r = " + fmt(r) +
                                 " m must be at most a quarter of the thickness B = " + fmt(g.thickness) + " m");
@@ -151,8 +155,10 @@ Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& o) {
     for (const auto& pair : m.neighbourPairs)
       bondSharedFaces(scene, sp.particleBodies[pair[0]], sp.particleBodies[pair[1]]);
     sp.bondCount = static_cast<int>(scene.bonds.bonds.size()) - sp.firstBond;
-    if (o.mesh.notch) findNotchGauge(g, sp);
-    else findLateralGauge(sp);
+    if (o.mesh.notch)
+      findNotchGauge(g, sp);
+    else
+      findLateralGauge(sp);
   } catch (...) {
     rollback.undo();
     throw;

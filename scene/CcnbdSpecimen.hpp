@@ -32,8 +32,8 @@ struct Specimen {
   TriangleMesh mesh;                // the 2D mesh the particles come from, disc frame
   std::vector<int> particleBodies;  // body of triangle i (one shape each, same index order)
   int material = -1;
-  int firstBond = 0;  // the specimen's bonds are scene.bonds.bonds[firstBond, firstBond + bondCount)
-  int bondCount = 0;  // one per interior mesh edge
+  int firstBond = 0;       // the specimen's bonds are scene.bonds.bonds[firstBond, firstBond + bondCount)
+  int bondCount = 0;       // one per interior mesh edge
   double minInradius = 0;  // smallest triangle inradius of the mesh, m
   double volume = 0;       // sum of the particles' volumes, m^3
   // CMOD gauge (notched specimens): on each notch face (index 0: the +normal side,

@@ -43,10 +43,13 @@ void validateCcnbdTestOptions(const CcnbdTestOptions& o) {
   require(std::isfinite(o.targetLoad) && o.targetLoad >= 0, "target load", o.targetLoad, "must be >= 0 N (0: none)");
   require(o.failureDropFraction > 0 && o.failureDropFraction < 1, "failure drop fraction", o.failureDropFraction,
           "must be in (0, 1)");
-  require(std::isfinite(o.platenSweepRadiusFactor) && o.platenSweepRadiusFactor >= 1 && o.platenSweepRadiusFactor <= 100,
-          "platen sweep radius factor", o.platenSweepRadiusFactor, "must be in [1, 100]");
-  require(o.timeStepSafety > 0 && o.timeStepSafety <= 1, "time step safety factor", o.timeStepSafety, "must be in (0, 1]");
-  require(o.numericalDamping >= 0 && o.numericalDamping < 1, "numerical damping", o.numericalDamping, "must be in [0, 1)");
+  require(
+      std::isfinite(o.platenSweepRadiusFactor) && o.platenSweepRadiusFactor >= 1 && o.platenSweepRadiusFactor <= 100,
+      "platen sweep radius factor", o.platenSweepRadiusFactor, "must be in [1, 100]");
+  require(o.timeStepSafety > 0 && o.timeStepSafety <= 1, "time step safety factor", o.timeStepSafety,
+          "must be in (0, 1]");
+  require(o.numericalDamping >= 0 && o.numericalDamping < 1, "numerical damping", o.numericalDamping,
+          "must be in [0, 1)");
   require(std::isfinite(o.timeStep) && o.timeStep >= 0, "time step", o.timeStep, "must be >= 0 s (0: automatic)");
   require(std::isfinite(o.staticIncrementStrain) && o.staticIncrementStrain > 0 && o.staticIncrementStrain <= 1e-3,
           "static increment (closure / D)", o.staticIncrementStrain, "must be in (0, 1e-3]");
@@ -77,8 +80,8 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
       yMin = std::min(yMin, y);
     }
   }
-  const double halfWidth = 0.3 * g.diameter;        // wider than any contact zone up to failure
-  const double halfHeight = 0.05 * g.diameter;      // stiff enough to be rigid, it is fixed anyway
+  const double halfWidth = 0.3 * g.diameter;           // wider than any contact zone up to failure
+  const double halfHeight = 0.05 * g.diameter;         // stiff enough to be rigid, it is fixed anyway
   const double halfThickness = 0.5 * g.thickness - r;  // the particles' core thickness
   const int platenShape = scene.addShape(boxShape(Vec3(halfWidth, halfHeight, halfThickness), rp));
   t.topPlaten = scene.addBody(platenShape, sp.material, Vec3(0, yMax + r + rp + halfHeight, 0));
@@ -170,7 +173,8 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   put("strain_rate_per_s", o.strainRate);
   put("numerical_damping", o.numericalDamping);
   // Dynamic scenes carry no method key, as before the static method existed.
-  if (o.method != SolutionMethod::Dynamic) scene.info["method"] = o.method == SolutionMethod::Static ? "static" : "hybrid";
+  if (o.method != SolutionMethod::Dynamic)
+    scene.info["method"] = o.method == SolutionMethod::Static ? "static" : "hybrid";
   if (o.method != SolutionMethod::Dynamic) put("static_increment_strain", o.staticIncrementStrain);
   if (o.edgeMeanForcePoint) scene.info["edge_force_point"] = "mean";
   if (o.method == SolutionMethod::Hybrid) put("handover_ratio", o.handoverRatio);

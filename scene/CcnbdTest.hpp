@@ -37,17 +37,17 @@ class QuasiStaticSolver;
 enum class SolutionMethod { Dynamic, Static, Hybrid };
 
 struct CcnbdTestOptions {
-  SpecimenOptions specimen;                  // geometry, mesh, sweep radius, contact material
-  double bondNormalModulus = 50e9;           // Bn, Pa (paper Table 4)
-  double bondTangentialModulus = 10e9;       // Bt, Pa
+  SpecimenOptions specimen;             // geometry, mesh, sweep radius, contact material
+  double bondNormalModulus = 50e9;      // Bn, Pa (paper Table 4)
+  double bondTangentialModulus = 10e9;  // Bt, Pa
   FailureCriterion criterion = FailureCriterion::Linear;
-  double strainThreshold = 0.015;            // eps_th
-  bool compressionCountsTowardFailure = true;   // paper Eq. 2 as written; see FailureChecker
-  double strainRate = 1.0;                   // 1/s: platen closing speed / D
-  double targetLoad = 0;                     // N; 0 = run to failure
-  double failureDropFraction = 0.5;          // failure: load below this fraction of the peak
-  double platenSweepRadiusFactor = 5;        // platen sweep radius / particle sweep radius
-  double timeStep = 0;                       // s; 0 = automatic (timeStepSafety x the stability limit)
+  double strainThreshold = 0.015;              // eps_th
+  bool compressionCountsTowardFailure = true;  // paper Eq. 2 as written; see FailureChecker
+  double strainRate = 1.0;                     // 1/s: platen closing speed / D
+  double targetLoad = 0;                       // N; 0 = run to failure
+  double failureDropFraction = 0.5;            // failure: load below this fraction of the peak
+  double platenSweepRadiusFactor = 5;          // platen sweep radius / particle sweep radius
+  double timeStep = 0;                         // s; 0 = automatic (timeStepSafety x the stability limit)
   // 0.7 of the Gershgorin limit: measured to change neither the CMOD nor the
   // peak load against 0.35 (docs/ccnbd.md), and twice as fast.
   double timeStepSafety = 0.7;
@@ -84,8 +84,8 @@ struct CcnbdTest {
   FailureChecker* failure = nullptr;
   BondStrainUpdater* bonds = nullptr;
   HistoryRecorder* history = nullptr;
-  NewtonIntegrator* integrator = nullptr;   // dynamic method
-  QuasiStaticSolver* solver = nullptr;      // static and hybrid methods
+  NewtonIntegrator* integrator = nullptr;  // dynamic method
+  QuasiStaticSolver* solver = nullptr;     // static and hybrid methods
 };
 
 // Builds everything into an empty scene, and records its inputs in scene.info

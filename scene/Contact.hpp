@@ -27,8 +27,8 @@ struct FeaturePair {
   // touching then): the pair cannot touch before its bodies have moved this
   // much relative to each other, so the contact law skips it until then.
   float gap = 0;
-  int first;   // feature of body1
-  int second;  // feature of body2
+  int first;                  // feature of body1
+  int second;                 // feature of body2
   Vec3 shear = Vec3::Zero();  // tangential spring elongation, world frame (m)
 
   auto key() const { return std::tuple(static_cast<int>(kind), first, second); }

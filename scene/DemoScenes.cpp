@@ -50,8 +50,7 @@ int buildDropScene(Scene& scene, const DropSceneOptions& o) {
     const int shape = scene.addShape(convexHullShape(pts, o.sweepRadius));
     const int ix = k % side, iy = (k / side) % side, iz = k / (side * side);
     const Vec3 pos((ix - 0.5 * (side - 1)) * spacing + 0.1 * spacing * u(rng),
-                   (iy - 0.5 * (side - 1)) * spacing + 0.1 * spacing * u(rng),
-                   plateTop + (iz + 1.0) * spacing);
+                   (iy - 0.5 * (side - 1)) * spacing + 0.1 * spacing * u(rng), plateTop + (iz + 1.0) * spacing);
     scene.addBody(shape, mat, pos, randomOrientation(rng));
   }
   // A bin: the plate and four low walls, all fixed, so nothing rolls off.
@@ -77,7 +76,7 @@ int buildDropScene(Scene& scene, const DropSceneOptions& o) {
 void buildDensePacking(Scene& scene, int n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
-  const double r = 0.0005, half = 0.0045;   // sphero-cube of 10 mm
+  const double r = 0.0005, half = 0.0045;        // sphero-cube of 10 mm
   const double spacing = 2 * (half + r) - 1e-7;  // 0.1 um overlap: in contact, near rest
   const int mat = scene.addMaterial(Material{2650, 1e7, 1e7, 0.2, 0.3});
   const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(n))));

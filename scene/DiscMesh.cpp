@@ -174,8 +174,7 @@ Attempt meshAtSpacing(const DiscGeometry& g, const DiscMeshOptions& o, double s,
   // reachable from the seeds without crossing a constraint are not meshed).
   std::vector<CgalPoint> holeSeeds;
   if (o.notch) holeSeeds.emplace_back(0.0, 0.0);
-  CGAL::refine_Delaunay_mesh_2(cdt, holeSeeds.begin(), holeSeeds.end(), Criteria(kShapeBound, kSizeFactor * s),
-                               false);
+  CGAL::refine_Delaunay_mesh_2(cdt, holeSeeds.begin(), holeSeeds.end(), Criteria(kShapeBound, kSizeFactor * s), false);
 
   Attempt out;
   out.mesh.rimSegments = nRim;
@@ -243,7 +242,8 @@ void validateDiscInputs(const DiscGeometry& g, const DiscMeshOptions& o) {
     throw std::invalid_argument("disc: the notch (half-length a = " + fmt(g.notchHalfLength) +
                                 " m, width w = " + fmt(g.notchWidth) + " m; its corners " + fmt(corner) +
                                 " m from the centre) does not fit inside the disc of radius " + fmt(R) +
-                                " m with one cell (" + fmt(cell) + " m) to spare: shorten or narrow the notch, "
+                                " m with one cell (" + fmt(cell) +
+                                " m) to spare: shorten or narrow the notch, "
                                 "or raise targetCells");
 }
 
@@ -279,8 +279,10 @@ TriangleMesh meshDisc(const DiscGeometry& user, const DiscMeshOptions& o) {
         best = std::move(at);
       }
       if (std::abs(err) <= 0.25 * kCountTolerance) break;
-      if (err > 0) sLo = std::max(sLo, s);
-      else sHi = std::min(sHi, s);
+      if (err > 0)
+        sLo = std::max(sLo, s);
+      else
+        sHi = std::min(sHi, s);
       if (sHi < sLo * (1 + 1e-6)) break;  // the bracket closed on a step
       double next = s * std::sqrt(1 + err);
       if (sLo > 0 && std::isfinite(sHi) && !(next > sLo && next < sHi)) next = std::sqrt(sLo * sHi);
@@ -290,8 +292,8 @@ TriangleMesh meshDisc(const DiscGeometry& user, const DiscMeshOptions& o) {
   if (bestError > kCountTolerance) {
     const bool thinNotch = o.notch && g.notchWidth < 0.5 * nominalCellSize(g, o);
     throw std::invalid_argument(
-        "disc mesh: could not reach " + std::to_string(o.targetCells) + " cells within 3 % (closest: " +
-        std::to_string(best.cells) + "); " +
+        "disc mesh: could not reach " + std::to_string(o.targetCells) +
+        " cells within 3 % (closest: " + std::to_string(best.cells) + "); " +
         (thinNotch ? "a notch much narrower than the cells forces extra small cells near it: raise targetCells or "
                      "widen the notch"
                    : "at this size the count moves in steps larger than 3 %: choose another targetCells or seed"));

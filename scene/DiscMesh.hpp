@@ -17,8 +17,8 @@ struct DiscGeometry {
   double thickness = 0.030;  // B, m (used by the specimen builder, validated here)
   // The notch is a rectangular slot (flat ends, no rounding) of width w and
   // length 2a centred at the origin: area 2 a w exactly.
-  double notchWidth = 0.0015;                  // w, m
-  double notchHalfLength = 0.65 * 0.075 / 2;   // a, m (a/R = 0.65, the ISRM face length)
+  double notchWidth = 0.0015;                 // w, m
+  double notchHalfLength = 0.65 * 0.075 / 2;  // a, m (a/R = 0.65, the ISRM face length)
   // beta: angle from the loading axis (+y) to the notch's long axis, counter-
   // clockwise about +z. beta = 0: notch parallel to the load (pure mode I).
   double notchAngleDeg = 0;
@@ -34,8 +34,8 @@ struct DiscMeshOptions {
 
 struct TriangleMesh {
   std::vector<Eigen::Vector2d> points;
-  std::vector<std::array<int, 3>> triangles;         // counter-clockwise
-  std::vector<std::array<int, 2>> neighbourPairs;    // triangle indices sharing an edge, first < second
+  std::vector<std::array<int, 3>> triangles;       // counter-clockwise
+  std::vector<std::array<int, 2>> neighbourPairs;  // triangle indices sharing an edge, first < second
   // The domain that was meshed: the rim is the regular polygon of this many
   // segments inscribed in the circle of diameter D (one vertex at polar angle
   // 90 deg + beta), so the meshed area is (n/2) R^2 sin(2 pi / n) - 2 a w.

@@ -14,7 +14,8 @@ inline ClosestPoints vertexFaceClosest(const WorldGeometry& g, int vertex, int f
   const int c0 = g.faceCornerBegin[face];
   const int count = g.faceCornerBegin[face + 1] - c0;
   const int* corner = g.faceCorner.data() + c0;
-  return vertexFace(g.vertex[vertex], [&](int k) -> const Vec3& { return g.vertex[corner[k]]; }, count, g.normal[face]);
+  return vertexFace(
+      g.vertex[vertex], [&](int k) -> const Vec3& { return g.vertex[corner[k]]; }, count, g.normal[face]);
 }
 
 // Cheap lower bounds of the feature distance: false means "cannot be closer than
@@ -23,9 +24,11 @@ inline ClosestPoints vertexFaceClosest(const WorldGeometry& g, int vertex, int f
 inline bool featuresMayTouch(const WorldGeometry& g, FeatureKind kind, int first, int second, double reach) {
   switch (kind) {
     case FeatureKind::VertexFace:
-      return std::abs((g.vertex[first] - g.vertex[g.faceCorner[g.faceCornerBegin[second]]]).dot(g.normal[second])) < reach;
+      return std::abs((g.vertex[first] - g.vertex[g.faceCorner[g.faceCornerBegin[second]]]).dot(g.normal[second])) <
+             reach;
     case FeatureKind::FaceVertex:
-      return std::abs((g.vertex[second] - g.vertex[g.faceCorner[g.faceCornerBegin[first]]]).dot(g.normal[first])) < reach;
+      return std::abs((g.vertex[second] - g.vertex[g.faceCorner[g.faceCornerBegin[first]]]).dot(g.normal[first])) <
+             reach;
     case FeatureKind::EdgeEdge:
     default: {
       const auto& a = g.edge[first];

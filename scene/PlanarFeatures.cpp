@@ -73,7 +73,8 @@ void PlanarFeatures::classify(const Scene& scene) {
       auto over = [&](int a, int c) {
         return std::hypot(g.vertex[a].x() - g.vertex[c].x(), g.vertex[a].y() - g.vertex[c].y()) <= tol;
       };
-      extruded = (over(top[0], bottom[0]) && over(top[1], bottom[1])) || (over(top[0], bottom[1]) && over(top[1], bottom[0]));
+      extruded =
+          (over(top[0], bottom[0]) && over(top[1], bottom[1])) || (over(top[0], bottom[1]) && over(top[1], bottom[0]));
       sideCorners_[f] = {top[0], top[1]};
     }
     bodyExtruded_[b] = extruded ? 1 : 0;
@@ -100,11 +101,23 @@ int PlanarFeatures::mergeTwins(const FeaturePair* pairs, PlanarPair* reduced, in
     };
     k = {p.kind, {0, 0, 0, 0}};
     switch (p.kind) {
-      case PlanarKind::PointSegment: k.c[0] = col(p.v[0]); segment(k.c + 1, p.v[1], p.v[2]); return true;
-      case PlanarKind::SegmentPoint: segment(k.c, p.v[0], p.v[1]); k.c[2] = col(p.v[2]); return true;
-      case PlanarKind::PointPoint: k.c[0] = col(p.v[0]), k.c[1] = col(p.v[1]); return true;
-      case PlanarKind::SegmentSegment: segment(k.c, p.v[0], p.v[1]); segment(k.c + 2, p.v[2], p.v[3]); return true;
-      default: return false;
+      case PlanarKind::PointSegment:
+        k.c[0] = col(p.v[0]);
+        segment(k.c + 1, p.v[1], p.v[2]);
+        return true;
+      case PlanarKind::SegmentPoint:
+        segment(k.c, p.v[0], p.v[1]);
+        k.c[2] = col(p.v[2]);
+        return true;
+      case PlanarKind::PointPoint:
+        k.c[0] = col(p.v[0]), k.c[1] = col(p.v[1]);
+        return true;
+      case PlanarKind::SegmentSegment:
+        segment(k.c, p.v[0], p.v[1]);
+        segment(k.c + 2, p.v[2], p.v[3]);
+        return true;
+      default:
+        return false;
     }
   };
   for (int k = 0; k < count; ++k) reduced[k].weight = pairs[k].weight;
@@ -133,9 +146,15 @@ PlanarPair PlanarFeatures::reduce(const WorldGeometry& g, const FeaturePair& pai
   PlanarPair r;
   int b1 = 0, b2 = 0;
   switch (pair.kind) {
-    case FeatureKind::VertexFace: b1 = g.bodyOfVertex[pair.first], b2 = g.bodyOfFace[pair.second]; break;
-    case FeatureKind::FaceVertex: b1 = g.bodyOfFace[pair.first], b2 = g.bodyOfVertex[pair.second]; break;
-    case FeatureKind::EdgeEdge: b1 = g.bodyOfEdge[pair.first], b2 = g.bodyOfEdge[pair.second]; break;
+    case FeatureKind::VertexFace:
+      b1 = g.bodyOfVertex[pair.first], b2 = g.bodyOfFace[pair.second];
+      break;
+    case FeatureKind::FaceVertex:
+      b1 = g.bodyOfFace[pair.first], b2 = g.bodyOfVertex[pair.second];
+      break;
+    case FeatureKind::EdgeEdge:
+      b1 = g.bodyOfEdge[pair.first], b2 = g.bodyOfEdge[pair.second];
+      break;
   }
   if (!bodyExtruded_[b1] || !bodyExtruded_[b2]) return r;
   const double tol = std::max(tolerance_[b1], tolerance_[b2]);
@@ -149,15 +168,19 @@ PlanarPair PlanarFeatures::reduce(const WorldGeometry& g, const FeaturePair& pai
     case FeatureKind::VertexFace: {
       const int v = pair.first, f = pair.second;
       if (!within(g.vertex[v].z(), faceZ_[f])) break;
-      if (isCap(f)) set(PlanarKind::PointCap, v, f);
-      else set(PlanarKind::PointSegment, v, sideCorners_[f][0], sideCorners_[f][1]);
+      if (isCap(f))
+        set(PlanarKind::PointCap, v, f);
+      else
+        set(PlanarKind::PointSegment, v, sideCorners_[f][0], sideCorners_[f][1]);
       break;
     }
     case FeatureKind::FaceVertex: {
       const int f = pair.first, v = pair.second;
       if (!within(g.vertex[v].z(), faceZ_[f])) break;
-      if (isCap(f)) set(PlanarKind::CapPoint, f, v);
-      else set(PlanarKind::SegmentPoint, sideCorners_[f][0], sideCorners_[f][1], v);
+      if (isCap(f))
+        set(PlanarKind::CapPoint, f, v);
+      else
+        set(PlanarKind::SegmentPoint, sideCorners_[f][0], sideCorners_[f][1], v);
       break;
     }
     case FeatureKind::EdgeEdge: {
@@ -166,7 +189,8 @@ PlanarPair PlanarFeatures::reduce(const WorldGeometry& g, const FeaturePair& pai
       const Range& z2 = edgeZ_[e2];
       const bool vertical1 = edgeVertical_[e1], vertical2 = edgeVertical_[e2];
       if (vertical1 && vertical2) {
-        if (z1.low <= z2.high + tol && z2.low <= z1.high + tol) set(PlanarKind::PointPoint, g.edge[e1][0], g.edge[e2][0]);
+        if (z1.low <= z2.high + tol && z2.low <= z1.high + tol)
+          set(PlanarKind::PointPoint, g.edge[e1][0], g.edge[e2][0]);
       } else if (vertical2) {
         if (within(z1.low, z2)) set(PlanarKind::SegmentPoint, g.edge[e1][0], g.edge[e1][1], g.edge[e2][0]);
       } else if (vertical1) {

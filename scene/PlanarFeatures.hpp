@@ -78,12 +78,12 @@ class PlanarFeatures {
     double low, high;
   };
   std::vector<char> bodyExtruded_;
-  std::vector<Range> edgeZ_;                    // per edge: z range
-  std::vector<char> edgeVertical_;              // per edge
-  std::vector<Range> faceZ_;                    // per face: z range
-  std::vector<std::array<int, 2>> sideCorners_; // per side face: its two top corners, in face order
-  std::vector<double> tolerance_;               // per body
-  std::vector<int> column_;                     // per vertex: the lower vertex index of its vertical edge, else itself
+  std::vector<Range> edgeZ_;                     // per edge: z range
+  std::vector<char> edgeVertical_;               // per edge
+  std::vector<Range> faceZ_;                     // per face: z range
+  std::vector<std::array<int, 2>> sideCorners_;  // per side face: its two top corners, in face order
+  std::vector<double> tolerance_;                // per body
+  std::vector<int> column_;                      // per vertex: the lower vertex index of its vertical edge, else itself
   int extrudedBodies_ = 0;
 };
 
@@ -122,8 +122,9 @@ void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, C
       const int face = capFirst ? pl.v[0] : pl.v[1];
       const int* corner = g.faceCorner.data() + g.faceCornerBegin[face];
       const int corners = g.faceCornerBegin[face + 1] - g.faceCornerBegin[face];
-      cp = pointOnLevelFace2(xy(capFirst ? pl.v[1] : pl.v[0]), [&](int c) -> Vec2 { return xy(corner[c]); }, corners,
-                             g.normal[face].z() > 0 ? 1.0 : -1.0);
+      cp = pointOnLevelFace2(
+          xy(capFirst ? pl.v[1] : pl.v[0]), [&](int c) -> Vec2 { return xy(corner[c]); }, corners,
+          g.normal[face].z() > 0 ? 1.0 : -1.0);
       if (capFirst) std::swap(cp.onFirst, cp.onSecond);
       return cp;
     }

@@ -27,8 +27,8 @@ struct Moments {
     const Vec3 s = a + b + c + d;
     m0 += v;
     m1 += v * s / 4.0;
-    m2 += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + d * d.transpose() +
-                      s * s.transpose());
+    m2 +=
+        v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + d * d.transpose() + s * s.transpose());
   }
   // Triangular prism with bottom (a,b,c) and top (a,b,c) + h, as three tetrahedra.
   void addPrism(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& h) {
@@ -74,7 +74,7 @@ void sphericalTriangleMoments(const Vec3& a, const Vec3& b, const Vec3& c, Vec3&
   const double twiceArea = nPlane.norm();
   if (twiceArea <= 0) return;
   const double h = std::abs(a.dot(nPlane)) / twiceArea;  // distance of the flat plane from 0
-  constexpr int levels = 16;                              // sub-divisions per side
+  constexpr int levels = 16;                             // sub-divisions per side
   const Vec3 da = (b - a) / levels, db = (c - a) / levels;
   const double subArea = 0.5 * twiceArea / (levels * levels);
   auto integrate = [&](const Vec3& p0, const Vec3& p1, const Vec3& p2) {
@@ -86,8 +86,12 @@ void sphericalTriangleMoments(const Vec3& a, const Vec3& b, const Vec3& c, Vec3&
       first += jw * u;
       second += jw * u * u.transpose();
     };
-    at(1 - 2 * pA, pA, pA, wA); at(pA, 1 - 2 * pA, pA, wA); at(pA, pA, 1 - 2 * pA, wA);
-    at(1 - 2 * pB, pB, pB, wB); at(pB, 1 - 2 * pB, pB, wB); at(pB, pB, 1 - 2 * pB, wB);
+    at(1 - 2 * pA, pA, pA, wA);
+    at(pA, 1 - 2 * pA, pA, wA);
+    at(pA, pA, 1 - 2 * pA, wA);
+    at(1 - 2 * pB, pB, pB, wB);
+    at(pB, 1 - 2 * pB, pB, wB);
+    at(pB, pB, 1 - 2 * pB, wB);
   };
   for (int i = 0; i < levels; ++i)
     for (int j = 0; i + j < levels; ++j) {
@@ -99,9 +103,7 @@ void sphericalTriangleMoments(const Vec3& a, const Vec3& b, const Vec3& c, Vec3&
 
 }  // namespace
 
-Mat3 UnitMassProperties::inertiaTensor() const {
-  return secondMoment.trace() * Mat3::Identity() - secondMoment;
-}
+Mat3 UnitMassProperties::inertiaTensor() const { return secondMoment.trace() * Mat3::Identity() - secondMoment; }
 
 void Shape::rebuildTopology() {
   if (vertices.size() < 4 || faces.size() < 4)
@@ -205,8 +207,8 @@ UnitMassProperties spheroMassProperties(const Shape& s) {
     const double area = alpha * r * r / 2;
     mo.m0 += len * area;
     mo.m1 += len * (area * mbar + r * r * r / 3 * g1);
-    mo.m2 += len * (area * mm + r * r * r / 3 * (mbar * g1.transpose() + g1 * mbar.transpose()) +
-                    r * r * r * r / 4 * g2);
+    mo.m2 +=
+        len * (area * mm + r * r * r / 3 * (mbar * g1.transpose() + g1 * mbar.transpose()) + r * r * r * r / 4 * g2);
   }
   // Vertex sectors: the ball of radius r restricted to the vertex's normal cone.
   for (std::size_t vi = 0; vi < V.size(); ++vi) {

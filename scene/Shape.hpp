@@ -60,8 +60,7 @@ double steinerVolume(const Shape& s);
 UnitMassProperties spheroMassProperties(const Shape& s);
 
 // Mass properties of the core polyhedron alone (divergence theorem, exact).
-UnitMassProperties polyhedronMassProperties(const std::vector<Vec3>& vertices,
-                                            const std::vector<Face>& faces);
+UnitMassProperties polyhedronMassProperties(const std::vector<Vec3>& vertices, const std::vector<Face>& faces);
 
 // Moves the shape into its principal frame (origin at the centroid, axes along the
 // principal axes) and fills volume, unitInertia, coreRadius. Returns the rigid

@@ -45,7 +45,11 @@ void hullPolyhedron(const std::vector<Vec3>& points, std::vector<Vec3>& outVerti
   }
   const double tol = 1e-9 * extentOf(hv);
   // Group hull triangles by their plane: a convex polyhedron has one face per normal.
-  struct Group { Vec3 normal; double offset; std::vector<int> verts; };
+  struct Group {
+    Vec3 normal;
+    double offset;
+    std::vector<int> verts;
+  };
   std::vector<Group> groups;
   for (auto f : mesh.faces()) {
     std::vector<int> tri;
@@ -55,8 +59,10 @@ void hullPolyhedron(const std::vector<Vec3>& points, std::vector<Vec3>& outVerti
     auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& q) {
       return (q.normal - n).norm() < 1e-7 && std::abs(q.offset - d) < tol * 10;
     });
-    if (g == groups.end()) groups.push_back({n, d, tri});
-    else g->verts.insert(g->verts.end(), tri.begin(), tri.end());
+    if (g == groups.end())
+      groups.push_back({n, d, tri});
+    else
+      g->verts.insert(g->verts.end(), tri.begin(), tri.end());
   }
   std::vector<int> remap(hv.size(), -1);
   outVertices.clear();
@@ -70,7 +76,8 @@ void hullPolyhedron(const std::vector<Vec3>& points, std::vector<Vec3>& outVerti
     const Vec3 ex = (hv[g.verts[0]] - c).normalized();
     const Vec3 ey = g.normal.cross(ex);
     std::sort(g.verts.begin(), g.verts.end(), [&](int a, int b) {
-      return std::atan2((hv[a] - c).dot(ey), (hv[a] - c).dot(ex)) < std::atan2((hv[b] - c).dot(ey), (hv[b] - c).dot(ex));
+      return std::atan2((hv[a] - c).dot(ey), (hv[a] - c).dot(ex)) <
+             std::atan2((hv[b] - c).dot(ey), (hv[b] - c).dot(ex));
     });
     // Drop vertices that lie on a straight edge of the merged polygon.
     std::vector<int> poly;
@@ -137,7 +144,8 @@ Shape erodedCellShape(const std::vector<Vec3>& cellVertices, double sweepRadius,
         bool inside = true;
         for (std::size_t q = 0; q < m && inside; ++q) inside = n[q].dot(x) <= d[q] + tol;
         if (!inside) continue;
-        const bool dup = std::any_of(eroded.begin(), eroded.end(), [&](const Vec3& e) { return (e - x).norm() < 1e3 * tol; });
+        const bool dup =
+            std::any_of(eroded.begin(), eroded.end(), [&](const Vec3& e) { return (e - x).norm() < 1e3 * tol; });
         if (!dup) eroded.push_back(x);
       }
   if (eroded.size() < 4)

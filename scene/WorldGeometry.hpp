@@ -19,10 +19,10 @@ using Quat = Eigen::Quaterniond;
 struct WorldGeometry {
   // Per body (size bodies + 1): ranges into the global arrays below.
   std::vector<int> vertexBegin, faceBegin, edgeBegin;
-  std::vector<Vec3> vertex;  // world positions of core vertices
-  std::vector<Vec3> normal;  // world outward face normals
-  std::vector<int> faceCornerBegin;  // per face (size faces + 1), into faceCorner
-  std::vector<int> faceCorner;       // global vertex index, counter-clockwise
+  std::vector<Vec3> vertex;              // world positions of core vertices
+  std::vector<Vec3> normal;              // world outward face normals
+  std::vector<int> faceCornerBegin;      // per face (size faces + 1), into faceCorner
+  std::vector<int> faceCorner;           // global vertex index, counter-clockwise
   std::vector<std::array<int, 2>> edge;  // global vertex indices
   std::vector<double> edgeHalfLength;
   std::vector<int> bodyOfVertex, bodyOfFace, bodyOfEdge;
@@ -33,7 +33,7 @@ struct WorldGeometry {
 
   std::size_t bodyCount() const { return vertexBegin.empty() ? 0 : vertexBegin.size() - 1; }
   void buildTopology(const Scene& scene);
-  void updatePositions(const Scene& scene);  // every body, parallel over bodies
+  void updatePositions(const Scene& scene);                                  // every body, parallel over bodies
   void updatePositions(const Scene& scene, const std::vector<int>& bodies);  // only these
   void updateBody(const Scene& scene, int body);
 };

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the tests: run the `dsem` binary and capture its output,
 // a scratch directory removed at the end of a test, a whole file as a string.
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -8,12 +9,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace dsem::testing {
 
 struct CommandResult {
-  int status;  // exit status, -1 when the command did not exit normally
+  int status;          // exit status, -1 when the command did not exit normally
   std::string output;  // stdout and stderr together
 };
 

@@ -386,9 +386,10 @@ TEST(BondBar, EndLoadedBarStretchesByTheSeriesCompliance) {
   omp_set_num_threads(saved);
   const double elongation = scene.bodies[kN - 1].position.x() - x0;
   const double want = force * compliance;
-  std::printf("[ figures  ] bar of %d: elongation %.10g m, F sum L0/(Bn A) = %.10g m, rel err %.2e, "
-              "%ld steps of %.3g s, residual %.2e N\n",
-              kN, elongation, want, elongation / want - 1, steps + 100, scene.clock.dt, residual);
+  std::printf(
+      "[ figures  ] bar of %d: elongation %.10g m, F sum L0/(Bn A) = %.10g m, rel err %.2e, "
+      "%ld steps of %.3g s, residual %.2e N\n",
+      kN, elongation, want, elongation / want - 1, steps + 100, scene.clock.dt, residual);
   EXPECT_LT(residual, 1e-6 * force);
   EXPECT_NEAR(elongation / want, 1.0, 1e-3);
   for (const Bond& b : scene.bonds.bonds) EXPECT_NEAR(b.strainNormal * kBn * b.area, force, 1e-3 * force);
@@ -397,7 +398,7 @@ TEST(BondBar, EndLoadedBarStretchesByTheSeriesCompliance) {
 // ---------------------------------------------------------------- FailureChecker
 
 TEST(FailureChecker, LinearCriterionAtTheExactThreshold) {
-  FailureChecker fc;  // Linear, eps_th = 0.015
+  FailureChecker fc;               // Linear, eps_th = 0.015
   ASSERT_EQ(0.01 + 0.005, 0.015);  // the sum is exact in binary: a true boundary point
   EXPECT_FALSE(fc.exceeds(0.01, 0.005));
   EXPECT_TRUE(fc.exceeds(0.01 + 1e-9, 0.005));
@@ -659,7 +660,8 @@ TEST(BondDeterminism, OneAndTwoThreadsGiveIdenticalBondForces) {
   EXPECT_EQ(std::memcmp(one.data(), two.data(), one.size() * sizeof(double)), 0);
   // Not a vacuous comparison: the bonds carry force.
   double maxForce = 0;
-  for (std::size_t i = 0; i < 729; ++i) maxForce = std::max(maxForce, Vec3(one[7 * i], one[7 * i + 1], one[7 * i + 2]).norm());
+  for (std::size_t i = 0; i < 729; ++i)
+    maxForce = std::max(maxForce, Vec3(one[7 * i], one[7 * i + 1], one[7 * i + 2]).norm());
   EXPECT_GT(maxForce, 100.0);
   std::printf("[ figures  ] 1944 bonds: 1 vs 2 threads bit-identical, largest body force %.4g N\n", maxForce);
 }

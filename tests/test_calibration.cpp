@@ -68,7 +68,8 @@ TEST(Materials, TheDefaultIsTheCalibratedSetAndFlagsOverrideIt) {
   }
   EXPECT_EQ(checked, 3);
   // An explicit flag wins over the material, before or after --material.
-  ASSERT_EQ(runDsem("ccnbd --kn 3.5e7 --material paper-table4 --beta 30 --particles 100 -o " + dir.file("b.xml")).status, 0);
+  ASSERT_EQ(
+      runDsem("ccnbd --kn 3.5e7 --material paper-table4 --beta 30 --particles 100 -o " + dir.file("b.xml")).status, 0);
   const auto b = dsem::loadScene(dir.file("b.xml"));
   EXPECT_EQ(infoNumber(*b, "kn_N_per_m"), 3.5e7);
   EXPECT_EQ(infoNumber(*b, "kt_N_per_m"), 1e7);
@@ -125,7 +126,9 @@ TEST(Materials, BadMaterialFilesGiveOneClearError) {
 // that made the targets.
 TEST(CalibrationFit, RecoversThePointOfAPowerLawMap) {
   const std::vector<double> kn{0.5, 1, 2, 4, 8}, bt{0.03, 0.1, 0.3, 1, 3};
-  auto law = [](double c, double p, double q) { return [=](double k, double b) { return c * std::pow(k, p) * std::pow(b, q); }; };
+  auto law = [](double c, double p, double q) {
+    return [=](double k, double b) { return c * std::pow(k, p) * std::pow(b, q); };
+  };
   const auto open = law(12.8e-6, -0.9, -0.05), close = law(-21.8e-6, -0.8, -0.2);
   std::vector<dsem::cli::CmodMap> maps(2);
   for (int m = 0; m < 2; ++m) {
@@ -133,7 +136,8 @@ TEST(CalibrationFit, RecoversThePointOfAPowerLawMap) {
     maps[m].btRatios = bt;
     maps[m].cmod.assign(kn.size(), std::vector<double>(bt.size()));
     for (std::size_t i = 0; i < kn.size(); ++i)
-      for (std::size_t j = 0; j < bt.size(); ++j) maps[m].cmod[i][j] = m == 0 ? open(kn[i], bt[j]) : close(kn[i], bt[j]);
+      for (std::size_t j = 0; j < bt.size(); ++j)
+        maps[m].cmod[i][j] = m == 0 ? open(kn[i], bt[j]) : close(kn[i], bt[j]);
   }
   const double kTrue = 2.9, bTrue = 0.37;
   const std::vector<dsem::cli::CalibrationTarget> targets{{0, open(kTrue, bTrue)}, {70, close(kTrue, bTrue)}};
@@ -241,8 +245,8 @@ TEST(Calibrate, ResumesAfterAKillAndReproducesTheTable) {
 TEST(Sweep, ResumesAfterAKillAndWritesTheTable) {
   TempDir dir;
   // One at a time: the pool dies between two runs.
-  const std::string args = "sweep --betas 0,70 --seeds 1,2 --particles 60 --jobs 1 --out " + dir.file("s") +
-                           " -- --strain-rate 20";
+  const std::string args =
+      "sweep --betas 0,70 --seeds 1,2 --particles 60 --jobs 1 --out " + dir.file("s") + " -- --strain-rate 20";
   const CommandResult killed = runDsem(args, "DSEM_TEST_KILL_POOL_AFTER=1");
   EXPECT_EQ(killed.status, -1) << killed.output;
   const CommandResult resumed = runDsem(args);

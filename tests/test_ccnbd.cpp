@@ -2,18 +2,19 @@
 // zero overlap, planar-mirror listing and per-pair skipping against the plain
 // evaluation, a small notched disc broken to failure with complete, finite
 // output files, and bad input refused before anything is written.
-#include "engines/Collider.hpp"
+#include "TestSupport.hpp"
+#include "TestThreads.hpp"
 #include "engines/CmodRecorder.hpp"
+#include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "io/RunOutput.hpp"
 #include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
-#include "TestSupport.hpp"
-#include "TestThreads.hpp"
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -23,7 +24,6 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 namespace {
@@ -55,9 +55,9 @@ TEST(CcnbdTest, PlatensStartTouchingAtZeroOverlapAndEnginesAreInOrder) {
   EXPECT_LT(t.loader->load(), 1.0);
   std::vector<std::string> names;
   for (const auto& e : scene.engines) names.push_back(e->name());
-  const std::vector<std::string> expected = {"ForceResetter",  "Collider",     "ContactLaw",
-                                             "BondStrainUpdater", "FailureChecker", "PlatenLoader",
-                                             "CmodRecorder",   "HistoryRecorder", "NewtonIntegrator"};
+  const std::vector<std::string> expected = {"ForceResetter",     "Collider",        "ContactLaw",
+                                             "BondStrainUpdater", "FailureChecker",  "PlatenLoader",
+                                             "CmodRecorder",      "HistoryRecorder", "NewtonIntegrator"};
   EXPECT_EQ(names, expected);
   ASSERT_NE(t.cmod, nullptr);
   EXPECT_GT(t.specimen.bondCount, 150);
@@ -125,9 +125,10 @@ TEST(CcnbdTest, PlanarMirrorHalvesThePairsAndKeepsTheDeformation) {
     worst = std::max(worst, std::abs(displacement[1][i] - displacement[0][i]));
     scale = std::max(scale, std::abs(displacement[0][i]));
   }
-  std::printf("[ figures ] mirror listing: %zu vs %zu feature pairs; load %.7g vs %.7g N; CMOD %.7g vs %.7g m; "
-              "worst displacement difference %.3g of the largest displacement\n",
-              pairs[1], pairs[0], load[1], load[0], cmod[1], cmod[0], worst / scale);
+  std::printf(
+      "[ figures ] mirror listing: %zu vs %zu feature pairs; load %.7g vs %.7g N; CMOD %.7g vs %.7g m; "
+      "worst displacement difference %.3g of the largest displacement\n",
+      pairs[1], pairs[0], load[1], load[0], cmod[1], cmod[0], worst / scale);
   EXPECT_GT(load[0], 20.0);  // really loaded
   EXPECT_NEAR(load[1], load[0], 1e-2 * load[0]);
   EXPECT_NEAR(cmod[1], cmod[0], 1e-2 * std::abs(cmod[0]));
@@ -182,16 +183,19 @@ TEST(CcnbdTest, SkippingDistantPairsIsBitIdentical) {
         for (std::size_t c = 0; c < list.contacts.size(); ++c)
           for (int k = 0; k < list.contacts[c].pairCount; ++k)
             skipped += list.pairs[list.contacts[c].firstPair + k].gap > list.slack[c];
-        EXPECT_GT(skipped, static_cast<long>(list.pairs.size() / 10)) << v.name << ": " << skipped << " of " << list.pairs.size();
+        EXPECT_GT(skipped, static_cast<long>(list.pairs.size() / 10))
+            << v.name << ": " << skipped << " of " << list.pairs.size();
         // And pairs found apart wait out their bodies' motion (ContactLaw's quiet pairs).
         const long quiet = scene.findEngine<ContactLaw>()->quietPairs();
-        std::printf("[ figures ] %s, %d thread(s): %ld of %zu listed pairs skipped by the Verlet test, %ld more as quiet\n",
-                    v.name, v.threads, skipped, list.pairs.size(), quiet);
+        std::printf(
+            "[ figures ] %s, %d thread(s): %ld of %zu listed pairs skipped by the Verlet test, %ld more as quiet\n",
+            v.name, v.threads, skipped, list.pairs.size(), quiet);
         EXPECT_GT(quiet, static_cast<long>(list.pairs.size() / 100)) << v.name;
       }
     }
     ASSERT_EQ(with.size(), without.size()) << v.name;
-    EXPECT_EQ(std::memcmp(with.data(), without.data(), with.size() * sizeof(double)), 0) << v.name << ", " << v.threads << " threads";
+    EXPECT_EQ(std::memcmp(with.data(), without.data(), with.size() * sizeof(double)), 0)
+        << v.name << ", " << v.threads << " threads";
   }
 }
 
@@ -214,7 +218,6 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path, std::stri
   }
   return rows;
 }
-
 
 TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
   TempDir dir;
@@ -258,8 +261,8 @@ TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
   EXPECT_EQ(static_cast<long>(cracks.size()), std::stol(last[7]) + std::stol(last[8]));
 
   const std::string summary = slurp(dir.file("summary.json"));
-  for (const char* key : {"\"particles\"", "\"bonds\"", "\"dt_s\"", "\"steps\"", "\"peak_load_N\"", "\"cmod_at_2000N_m\"",
-                          "\"wall_s\"", "\"particle_steps_per_s\""})
+  for (const char* key : {"\"particles\"", "\"bonds\"", "\"dt_s\"", "\"steps\"", "\"peak_load_N\"",
+                          "\"cmod_at_2000N_m\"", "\"wall_s\"", "\"particle_steps_per_s\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   // The last row describes the configuration the last step started from.
   EXPECT_NE(summary.find("\"steps\": " + std::to_string(std::stol(last[0]) + 1) + ","), std::string::npos) << summary;
@@ -273,7 +276,8 @@ TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
 
 TEST(CcnbdCli, UntilLoadStopsAtTheTarget) {
   TempDir dir;
-  const CommandResult r = runDsem("ccnbd --particles 120 --strain-rate 4 --until-load 0.2kN --quiet --out " + dir.path.string());
+  const CommandResult r =
+      runDsem("ccnbd --particles 120 --strain-rate 4 --until-load 0.2kN --quiet --out " + dir.path.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("target load reached"), std::string::npos) << r.output;
   std::string header;
@@ -287,8 +291,9 @@ TEST(CcnbdCli, UntilLoadStopsAtTheTarget) {
 // file, marked as interrupted, with exit status 130.
 TEST(CcnbdCli, SigtermStopsTheRunAndKeepsItsFiles) {
   TempDir dir;
-  const CommandResult r = runDsem("ccnbd --particles 200 --strain-rate 0.05 --history-every 5 --quiet --out " + dir.path.string() +
-                           " & PID=$!; sleep 5; kill -TERM $PID; wait $PID; echo \"status $?\"");
+  const CommandResult r =
+      runDsem("ccnbd --particles 200 --strain-rate 0.05 --history-every 5 --quiet --out " + dir.path.string() +
+              " & PID=$!; sleep 5; kill -TERM $PID; wait $PID; echo \"status $?\"");
   EXPECT_NE(r.output.find("status 130"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("interrupted by SIGTERM before failure"), std::string::npos) << r.output;
   std::string header;
@@ -303,10 +308,28 @@ TEST(CcnbdCli, SigtermStopsTheRunAndKeepsItsFiles) {
 TEST(CcnbdCli, HelpListsEveryFlagWithUnitAndDefault) {
   const CommandResult r = runDsem("ccnbd --help");
   EXPECT_EQ(r.status, 0);
-  for (const char* flag : {"--beta deg", "--out", "--particles", "--seed", "--criterion", "--diameter m", "--thickness m",
-                           "--notch-width m", "--notch-half-length m", "--sweep-radius m", "--kn N/m", "--kt N/m",
-                           "--restitution", "--mu", "--bn Pa", "--bt Pa", "--eps-th", "--density kg/m^3",
-                           "--strain-rate 1/s", "--until-failure", "--until-load", "--threads"})
+  for (const char* flag : {"--beta deg",
+                           "--out",
+                           "--particles",
+                           "--seed",
+                           "--criterion",
+                           "--diameter m",
+                           "--thickness m",
+                           "--notch-width m",
+                           "--notch-half-length m",
+                           "--sweep-radius m",
+                           "--kn N/m",
+                           "--kt N/m",
+                           "--restitution",
+                           "--mu",
+                           "--bn Pa",
+                           "--bt Pa",
+                           "--eps-th",
+                           "--density kg/m^3",
+                           "--strain-rate 1/s",
+                           "--until-failure",
+                           "--until-load",
+                           "--threads"})
     EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
   EXPECT_NE(r.output.find("--material NAME|FILE"), std::string::npos);
   EXPECT_NE(r.output.find("(default 5e+10)"), std::string::npos);  // Bn

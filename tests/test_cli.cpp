@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -23,7 +23,7 @@ TEST(Cli, DemoRunsAndSummarises) {
   const CommandResult r = runDsem("demo --bodies 24 --time 0.05 --threads 2");
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("time step: dt ="), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("ETA"), std::string::npos) << r.output;      // progress line
+  EXPECT_NE(r.output.find("ETA"), std::string::npos) << r.output;  // progress line
   EXPECT_NE(r.output.find("summary:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("0 below the plate top"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("nan"), std::string::npos) << r.output;
@@ -106,9 +106,12 @@ TEST(Cli, StudyChartsEveryKnobAgainstItsReferenceAndResumes) {
     std::vector<std::string> f(1);  // fields; a quoted one may hold commas
     bool quoted = false;
     for (char c : line) {
-      if (c == '"') quoted = !quoted;
-      else if (c == ',' && !quoted) f.emplace_back();
-      else f.back() += c;
+      if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted)
+        f.emplace_back();
+      else
+        f.back() += c;
     }
     ASSERT_EQ(f.size(), 11u) << line;
     finite += !f[6].empty() ? 1 : 0;  // the CMOD error: every run reaches 2 kN

@@ -41,8 +41,10 @@ std::set<Key> bruteForceContacts(const Scene& s) {
           for (std::size_t f = 0; f < sf.faces.size(); ++f) {
             const auto& corners = sf.faces[f].vertices;
             const Vec3 n = s.bodies[bf].orientation * sf.faces[f].normal;
-            const double d = vertexFace(world[bv][v], [&](int k) -> const Vec3& { return world[bf][corners[k]]; },
-                                        static_cast<int>(corners.size()), n).distance;
+            const double d = vertexFace(
+                                 world[bv][v], [&](int k) -> const Vec3& { return world[bf][corners[k]]; },
+                                 static_cast<int>(corners.size()), n)
+                                 .distance;
             if (d < reach && d > 0) {
               const int gv = g.vertexBegin[bv] + static_cast<int>(v), gf = g.faceBegin[bf] + static_cast<int>(f);
               out.insert(kind == 0 ? Key{i, j, 0, gv, gf} : Key{i, j, 1, gf, gv});
@@ -54,7 +56,8 @@ std::set<Key> bruteForceContacts(const Scene& s) {
       for (std::size_t e = 0; e < a.edges.size(); ++e)
         for (std::size_t f = 0; f < b.edges.size(); ++f) {
           const double d = segmentSegment(world[i][a.edges[e][0]], world[i][a.edges[e][1]], world[j][b.edges[f][0]],
-                                          world[j][b.edges[f][1]]).distance;
+                                          world[j][b.edges[f][1]])
+                               .distance;
           if (d < reach && d > 0)
             out.insert(Key{i, j, 2, g.edgeBegin[i] + static_cast<int>(e), g.edgeBegin[j] + static_cast<int>(f)});
         }
@@ -72,12 +75,17 @@ std::set<Key> colliderContacts(const Scene& s) {
       const auto& g = s.geometry;
       const Body& b1 = s.bodies[c.body1];
       const Body& b2 = s.bodies[c.body2];
-      auto w1 = [&](int gv) -> Vec3 { return b1.position + b1.orientation * s.shapes[b1.shape].vertices[gv - g.vertexBegin[c.body1]]; };
-      auto w2 = [&](int gv) -> Vec3 { return b2.position + b2.orientation * s.shapes[b2.shape].vertices[gv - g.vertexBegin[c.body2]]; };
+      auto w1 = [&](int gv) -> Vec3 {
+        return b1.position + b1.orientation * s.shapes[b1.shape].vertices[gv - g.vertexBegin[c.body1]];
+      };
+      auto w2 = [&](int gv) -> Vec3 {
+        return b2.position + b2.orientation * s.shapes[b2.shape].vertices[gv - g.vertexBegin[c.body2]];
+      };
       double d = 0;
       if (p.kind == FeatureKind::EdgeEdge) {
         d = segmentSegment(w1(g.edge[p.first][0]), w1(g.edge[p.first][1]), w2(g.edge[p.second][0]),
-                           w2(g.edge[p.second][1])).distance;
+                           w2(g.edge[p.second][1]))
+                .distance;
       } else {
         const bool vfKind = p.kind == FeatureKind::VertexFace;
         const int face = vfKind ? p.second : p.first, vert = vfKind ? p.first : p.second;
@@ -109,11 +117,11 @@ TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
           if (p.norm() < 1 && p.norm() > 0.6) pts.push_back((0.5 * size - r) * p);
         }
         const int sh = scene.addShape(convexHullShape(pts, r));
-        const int b = scene.addBody(sh, mat, Vec3(ix, iy, iz) * 1.0 * size,
-                                    Quat(u(rng), u(rng), u(rng), u(rng)).normalized());
+        const int b =
+            scene.addBody(sh, mat, Vec3(ix, iy, iz) * 1.0 * size, Quat(u(rng), u(rng), u(rng), u(rng)).normalized());
         // Converge on the centre and spin: plenty of making and breaking contacts.
-        scene.bodies[b].velocity = -0.5 * (scene.bodies[b].position - Vec3::Constant(3 * size)) / 0.004 +
-                                   0.05 * Vec3(u(rng), u(rng), u(rng));
+        scene.bodies[b].velocity =
+            -0.5 * (scene.bodies[b].position - Vec3::Constant(3 * size)) / 0.004 + 0.05 * Vec3(u(rng), u(rng), u(rng));
         scene.bodies[b].angularVelocity = 20 * Vec3(u(rng), u(rng), u(rng));
       }
   scene.addEngine<ForceResetter>();
@@ -131,10 +139,12 @@ TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
     // Compare at the same configuration the contact law sees: after the collider ran.
     scene.engines[0]->run(scene);
     collider.run(scene);
-    if (collider.rebuildCount() != seenRebuilds) seenRebuilds = collider.rebuildCount(), staleCheckedThisInterval = false;
+    if (collider.rebuildCount() != seenRebuilds)
+      seenRebuilds = collider.rebuildCount(), staleCheckedThisInterval = false;
     // Besides regular samples, once per rebuild interval when the list is most
     // stale: bodies have used up 90 % of the half skin the rebuild rule allows.
-    const bool stale = !staleCheckedThisInterval && collider.maxDisplacementSinceRebuild(scene) > 0.45 * collider.skin();
+    const bool stale =
+        !staleCheckedThisInterval && collider.maxDisplacementSinceRebuild(scene) > 0.45 * collider.skin();
     if (s % every == 0 || stale) {
       if (stale) staleCheckedThisInterval = true, ++staleChecks;
       const auto expected = bruteForceContacts(scene);
@@ -144,12 +154,13 @@ TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
     }
     scene.step();
   }
-  EXPECT_GT(maxContacts, 200u);                 // the packing really is in contact
-  EXPECT_GT(collider.rebuildCount(), 3);        // the Verlet list was rebuilt
+  EXPECT_GT(maxContacts, 200u);                         // the packing really is in contact
+  EXPECT_GT(collider.rebuildCount(), 3);                // the Verlet list was rebuilt
   EXPECT_GT(staleChecks, collider.rebuildCount() / 2);  // and checked when stalest
-  EXPECT_LT(collider.rebuildCount(), steps / 2);  // ...but not every step
+  EXPECT_LT(collider.rebuildCount(), steps / 2);        // ...but not every step
   std::cout << "[ figures  ] " << steps << " steps, " << staleChecks << " checks at >= 90 % of the skin budget, dt "
-            << scene.clock.dt << ", max touching feature pairs " << maxContacts << ", rebuilds " << collider.rebuildCount() << "\n";
+            << scene.clock.dt << ", max touching feature pairs " << maxContacts << ", rebuilds "
+            << collider.rebuildCount() << "\n";
 }
 
 // The broad phase's other paths: a large plate (tested against every body by its
@@ -169,14 +180,16 @@ TEST(Collider, LargeFarAndNegativeBodiesAreFoundLikeBruteForce) {
       const Vec3 p(u(rng), u(rng), u(rng));
       if (p.norm() < 1 && p.norm() > 0.6) pts.push_back((0.5 * size - r) * p);
     }
-    const int b = scene.addBody(scene.addShape(convexHullShape(pts, r)), mat, at, Quat(u(rng), u(rng), u(rng), u(rng)).normalized());
+    const int b = scene.addBody(scene.addShape(convexHullShape(pts, r)), mat, at,
+                                Quat(u(rng), u(rng), u(rng), u(rng)).normalized());
     scene.bodies[b].velocity = velocity;
     scene.bodies[b].angularVelocity = 30 * Vec3(u(rng), u(rng), u(rng));
   };
   for (int ix = -4; ix < 4; ++ix)
     for (int iy = -4; iy < 4; ++iy)
-      hull(Vec3(ix * 1.1 * size, iy * 1.1 * size, 0.002 + 0.004 * (u(rng) + 1)), Vec3(0.2 * u(rng), 0.2 * u(rng), -1.0 - u(rng)));
-  hull(Vec3(1e5, 0, 0), Vec3(-1, 0, 0));       // past the last cell along x
+      hull(Vec3(ix * 1.1 * size, iy * 1.1 * size, 0.002 + 0.004 * (u(rng) + 1)),
+           Vec3(0.2 * u(rng), 0.2 * u(rng), -1.0 - u(rng)));
+  hull(Vec3(1e5, 0, 0), Vec3(-1, 0, 0));                          // past the last cell along x
   hull(Vec3(1e5 + 0.5 * size, 0.3 * size, 0), Vec3(-1.5, 0, 0));  // and a neighbour there, to meet it
   scene.addEngine<ForceResetter>();
   auto& collider = scene.addEngine<Collider>();

@@ -19,8 +19,8 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <ostream>
 #include <string>
@@ -94,9 +94,13 @@ enum class ImpactKind { SmallOnLargeFree, SmallOnLargeFixed, EqualFaceToFace };
 
 std::string impactName(ImpactKind k) {
   switch (k) {
-    case ImpactKind::SmallOnLargeFree: return "SmallOnLargeFree";
-    case ImpactKind::SmallOnLargeFixed: return "SmallOnLargeFixed";
-    case ImpactKind::EqualFaceToFace: default: return "EqualFaceToFace";
+    case ImpactKind::SmallOnLargeFree:
+      return "SmallOnLargeFree";
+    case ImpactKind::SmallOnLargeFixed:
+      return "SmallOnLargeFixed";
+    case ImpactKind::EqualFaceToFace:
+    default:
+      return "EqualFaceToFace";
   }
 }
 
@@ -248,12 +252,13 @@ TEST_P(ContactLawRestitution, HeadOnImpactHasMaterialRestitution) {
 
 INSTANTIATE_TEST_SUITE_P(
     ContactLawImpacts, ContactLawRestitution,
-    ::testing::Values(RestitutionCase{ImpactKind::SmallOnLargeFree, 0.2}, RestitutionCase{ImpactKind::SmallOnLargeFree, 0.5},
-                      RestitutionCase{ImpactKind::SmallOnLargeFree, 0.9}, RestitutionCase{ImpactKind::SmallOnLargeFree, 1.0},
-                      RestitutionCase{ImpactKind::SmallOnLargeFixed, 0.2}, RestitutionCase{ImpactKind::SmallOnLargeFixed, 0.5},
-                      RestitutionCase{ImpactKind::SmallOnLargeFixed, 0.9}, RestitutionCase{ImpactKind::EqualFaceToFace, 0.2},
-                      RestitutionCase{ImpactKind::EqualFaceToFace, 0.5}, RestitutionCase{ImpactKind::EqualFaceToFace, 0.9},
-                      RestitutionCase{ImpactKind::EqualFaceToFace, 1.0}),
+    ::testing::Values(
+        RestitutionCase{ImpactKind::SmallOnLargeFree, 0.2}, RestitutionCase{ImpactKind::SmallOnLargeFree, 0.5},
+        RestitutionCase{ImpactKind::SmallOnLargeFree, 0.9}, RestitutionCase{ImpactKind::SmallOnLargeFree, 1.0},
+        RestitutionCase{ImpactKind::SmallOnLargeFixed, 0.2}, RestitutionCase{ImpactKind::SmallOnLargeFixed, 0.5},
+        RestitutionCase{ImpactKind::SmallOnLargeFixed, 0.9}, RestitutionCase{ImpactKind::EqualFaceToFace, 0.2},
+        RestitutionCase{ImpactKind::EqualFaceToFace, 0.5}, RestitutionCase{ImpactKind::EqualFaceToFace, 0.9},
+        RestitutionCase{ImpactKind::EqualFaceToFace, 1.0}),
     [](const ::testing::TestParamInfo<RestitutionCase>& info) {
       return impactName(info.param.kind) + "_e" + std::to_string(static_cast<int>(std::lround(100 * info.param.e)));
     });
@@ -295,8 +300,10 @@ TEST_F(ContactLawContactTime, AutomaticTimeStepResolvesImpact) {
         t.scene.step();
         const long active = t.eng.law->activePairs();
         pairs = std::max(pairs, active);
-        if (active > 0) ++contactSteps;
-        else if (contactSteps > 0) break;
+        if (active > 0)
+          ++contactSteps;
+        else if (contactSteps > 0)
+          break;
       }
       t.scene.run(10);
     } catch (const StabilityError& ex) {
@@ -306,8 +313,8 @@ TEST_F(ContactLawContactTime, AutomaticTimeStepResolvesImpact) {
     }
     ASSERT_EQ(t.eng.law->activePairs(), 0);
     const double measured = -normalVelocity(t) / before;
-    std::printf("[ figures  ] automatic dt, %s: e = %.2f, measured %.4f in %ld contact steps\n", impactName(kind).c_str(), e,
-                measured, contactSteps);
+    std::printf("[ figures  ] automatic dt, %s: e = %.2f, measured %.4f in %ld contact steps\n",
+                impactName(kind).c_str(), e, measured, contactSteps);
     const double contactTime =
         kPi * std::sqrt(t.effectiveMass / (static_cast<double>(pairs) * impactMaterial(e).normalStiffness));
     EXPECT_NEAR(measured, e, 0.02 * e) << impactName(kind) << ": automatic dt = " << t.scene.clock.dt
@@ -474,8 +481,8 @@ TEST_P(ContactLawIncline, SticksBelowFrictionAngleSlidesAbove) {
   const Quat tilt(Eigen::AngleAxisd(theta, Vec3::UnitY()));
   const int plate = scene.addBody(scene.addShape(boxShape(plateCore, r)), m, Vec3::Zero(), tilt);
   scene.bodies[plate].fixedDofs = kDofAll;
-  const Vec3 up = tilt * Vec3::UnitZ();         // plate normal
-  const Vec3 downhill = tilt * Vec3::UnitX();   // (cos theta, 0, -sin theta)
+  const Vec3 up = tilt * Vec3::UnitZ();        // plate normal
+  const Vec3 downhill = tilt * Vec3::UnitX();  // (cos theta, 0, -sin theta)
   ASSERT_LT(downhill.z(), 0);
   const double mass = mat.density * spheroBoxVolume(blockCore, r);
   const int N = 4;  // the block's four bottom core vertices against the plate's top face
@@ -511,17 +518,16 @@ TEST_P(ContactLawIncline, SticksBelowFrictionAngleSlidesAbove) {
   const double freeSlide = 0.5 * g * std::sin(theta) * t * t;
   if (!slides) {
     const double deflection = mass * g * std::sin(theta) / kt;  // elastic tangential deflection
-    std::printf("[ figures  ] incline %.0f deg, mu %.2f (sticks): max slip %.3g m = %.2f x elastic deflection\n", thetaDeg, mu,
-                maxSlope, maxSlope / deflection);
-    EXPECT_LT(maxSlope, 4 * deflection) << "theta " << thetaDeg << " deg below atan(mu) = "
-                                        << std::atan(mu) * 180 / kPi << " deg; frictionless slide would be "
-                                        << freeSlide << " m";
+    std::printf("[ figures  ] incline %.0f deg, mu %.2f (sticks): max slip %.3g m = %.2f x elastic deflection\n",
+                thetaDeg, mu, maxSlope, maxSlope / deflection);
+    EXPECT_LT(maxSlope, 4 * deflection) << "theta " << thetaDeg << " deg below atan(mu) = " << std::atan(mu) * 180 / kPi
+                                        << " deg; frictionless slide would be " << freeSlide << " m";
     EXPECT_LT(std::abs(b.velocity.dot(downhill)), 1e-3);
   } else {
     const double expected = g * (std::sin(theta) - mu * std::cos(theta));
     const double measured = (b.velocity.dot(downhill) - vAtWindow) / (t - tAtWindow);
-    std::printf("[ figures  ] incline %.0f deg, mu %.2f (slides): a = %.6f m/s^2 vs g(sin - mu cos) = %.6f\n", thetaDeg, mu,
-                measured, expected);
+    std::printf("[ figures  ] incline %.0f deg, mu %.2f (slides): a = %.6f m/s^2 vs g(sin - mu cos) = %.6f\n", thetaDeg,
+                mu, measured, expected);
     EXPECT_NEAR(measured, expected, 0.02 * expected) << "theta " << thetaDeg << " deg, mu " << mu;
     // And the block has moved as a sliding body does, not as a stuck one.
     EXPECT_GT(maxSlope, 0.5 * 0.5 * expected * t * t);
@@ -601,7 +607,8 @@ struct BlockOnPlate {
   double mass = 0;
   double surfaceGap() const {  // between the two sphero-boxes; negative = overlap
     const Vec3 blockCore(0.01, 0.01, 0.003), plateCore(0.04, 0.04, 0.005);
-    return scene.bodies[block].position.z() - blockCore.z() - kSweep - (scene.bodies[plate].position.z() + plateCore.z() + kSweep);
+    return scene.bodies[block].position.z() - blockCore.z() - kSweep -
+           (scene.bodies[plate].position.z() + plateCore.z() + kSweep);
   }
 };
 

@@ -7,8 +7,8 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "scene/DemoScenes.hpp"
 #include "scene/Parallel.hpp"
-#include "tests/TestThreads.hpp"
 #include "scene/Scene.hpp"
+#include "tests/TestThreads.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -160,9 +160,10 @@ TEST(Determinism, CagedDensePackingOneAndTwoThreadsBitIdentical) {
   ASSERT_EQ(two.threadsSeen, 2);
   ASSERT_EQ(one.activePairs.size(), static_cast<std::size_t>(steps));
   const auto [lo, hi] = std::minmax_element(one.activePairs.begin(), one.activePairs.end());
-  std::printf("[ figures  ] caged packing: 125 bodies (27 free), %ld steps of %.3g s, active feature pairs "
-              "%ld..%ld, max KE %.3g J\n",
-              steps, one.dt, *lo, *hi, one.maxKineticEnergy);
+  std::printf(
+      "[ figures  ] caged packing: 125 bodies (27 free), %ld steps of %.3g s, active feature pairs "
+      "%ld..%ld, max KE %.3g J\n",
+      steps, one.dt, *lo, *hi, one.maxKineticEnergy);
   // Contacts carry the forces at every step: a reordered reduction would show.
   ASSERT_GT(*lo, 27 * 6);  // every free cube keeps touching its neighbours
   EXPECT_EQ(one.dt, two.dt);
@@ -182,9 +183,10 @@ TEST(Determinism, ThrownDensePackingOneAndTwoThreadsBitIdentical) {
   const auto [lo, hi] = std::minmax_element(one.activePairs.begin(), one.activePairs.end());
   long changes = 0;
   for (std::size_t n = 1; n < one.activePairs.size(); ++n) changes += one.activePairs[n] != one.activePairs[n - 1];
-  std::printf("[ figures  ] thrown packing: 64 bodies, %ld steps of %.3g s, active feature pairs %ld..%ld, "
-              "changing on %ld steps\n",
-              steps, one.dt, *lo, *hi, changes);
+  std::printf(
+      "[ figures  ] thrown packing: 64 bodies, %ld steps of %.3g s, active feature pairs %ld..%ld, "
+      "changing on %ld steps\n",
+      steps, one.dt, *lo, *hi, changes);
   // Contacts open and close (0.1 um overlaps) but some are pressed at every step.
   ASSERT_GT(*lo, 8);
   ASSERT_GT(*hi, 1000);
@@ -217,9 +219,10 @@ TEST(Determinism, OneUlpPerturbationChangesTheBits) {
   const int free = (kCagedSide - 2) * (kCagedSide - 2) * (kCagedSide - 2);
   for (std::size_t i = 0; i < ref.state.size(); i += 19)
     if (std::memcmp(&ref.state[i], &perturbed.state[i], 13 * sizeof(double)) != 0) ++differing;
-  std::printf("[ figures  ] 1-ulp shift of the centre body: %d of %d free bodies end in different bits after %ld "
-              "steps\n",
-              differing, free, steps);
+  std::printf(
+      "[ figures  ] 1-ulp shift of the centre body: %d of %d free bodies end in different bits after %ld "
+      "steps\n",
+      differing, free, steps);
   EXPECT_GE(differing, free / 2);
 }
 

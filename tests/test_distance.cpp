@@ -192,7 +192,8 @@ TEST(DistanceSegmentSegment, TouchingEndpoints) {
     for (const auto& e : ends) {
       const ClosestPoints r = dsem::segmentSegment(e[0], e[1], e[2], e[3]);
       EXPECT_LE(r.distance, 1e-13);
-      EXPECT_LE((r.onFirst - b).norm(), 1e-12 / std::max(1e-3, (a - b).normalized().cross((c - b).normalized()).norm()));
+      EXPECT_LE((r.onFirst - b).norm(),
+                1e-12 / std::max(1e-3, (a - b).normalized().cross((c - b).normalized()).norm()));
     }
     // An endpoint of one segment in the interior of the other (a "T").
     const double s = uniform(rng, 0.1, 0.9);
@@ -240,7 +241,10 @@ TEST(DistanceSegmentSegment, ParallelSegmentsClosedForm) {
 
 TEST(DistanceSegmentSegment, ExplicitParallelCases) {
   const Vec3 p0(0, 0, 0), p1(2, 0, 0);
-  struct Case { Vec3 q0, q1; double expected; };
+  struct Case {
+    Vec3 q0, q1;
+    double expected;
+  };
   const Case cases[] = {
       {{0.5, 0, 0}, {1.5, 0, 0}, 0.0},                     // collinear, Q inside P
       {{1.5, 0, 0}, {3, 0, 0}, 0.0},                       // collinear, partial overlap
@@ -386,8 +390,9 @@ double sampledPolygonDistance(const Polygon& poly, const Vec3& pLocal, int n) {
 }
 
 ClosestPoints callVertexFace(const Polygon& poly, const Vec3& p, bool* inside) {
-  return dsem::vertexFace(p, [&](int k) -> const Vec3& { return poly.world[k]; }, static_cast<int>(poly.world.size()),
-                          poly.normal(), inside);
+  return dsem::vertexFace(
+      p, [&](int k) -> const Vec3& { return poly.world[k]; }, static_cast<int>(poly.world.size()), poly.normal(),
+      inside);
 }
 
 TEST(DistanceVertexFace, RandomPolygonsAgainstBruteForce) {

@@ -167,9 +167,10 @@ TEST_F(IntegratorRotation, TorqueFreeAsymmetricBodyConservesEnergyAndAngularMome
     maxQ = std::max(maxQ, std::abs(c.orientation.norm() - 1));
     maxWb0Change = std::max(maxWb0Change, ((c.orientation.conjugate() * c.angularVelocity) - wBody).norm());
   }
-  std::printf("[ figures  ] torque-free: %.0f s (%.1f turns), max |dE|/E = %.3g, max |dL|/|L| = %.3g, "
-              "max | |q|-1 | = %.3g\n",
-              scene.clock.time, scene.clock.time / period, maxE, maxL, maxQ);
+  std::printf(
+      "[ figures  ] torque-free: %.0f s (%.1f turns), max |dE|/E = %.3g, max |dL|/|L| = %.3g, "
+      "max | |q|-1 | = %.3g\n",
+      scene.clock.time, scene.clock.time / period, maxE, maxL, maxQ);
   EXPECT_LT(maxE, 1e-6);
   EXPECT_LT(maxL, 1e-6);
   EXPECT_LT(maxQ, 1e-12);
@@ -223,9 +224,10 @@ TEST_F(IntegratorRotation, SymmetricTopPrecessesAtAnalyticRate) {
     maxAmp = std::max(maxAmp, std::abs(std::hypot(wb[j], wb[k]) - 3.0));
   }
   const double turns = std::abs(Omega) * scene.clock.time / (2 * kPi);
-  std::printf("[ figures  ] symmetric top: Omega = %.6g rad/s, %.2f precession turns, max phase error %.3g rad, "
-              "max |dw3| = %.3g, max |d|w_perp|| = %.3g rad/s\n",
-              Omega, turns, maxPhase, maxW3, maxAmp);
+  std::printf(
+      "[ figures  ] symmetric top: Omega = %.6g rad/s, %.2f precession turns, max phase error %.3g rad, "
+      "max |dw3| = %.3g, max |d|w_perp|| = %.3g rad/s\n",
+      Omega, turns, maxPhase, maxW3, maxAmp);
   ASSERT_GT(turns, 2.0);
   EXPECT_LT(maxPhase, 1e-5);
   // The splitting keeps |L| exactly but w3 and |w_perp| only to O(dt^2).
@@ -248,10 +250,10 @@ TEST_F(IntegratorSpring, TwoBodyPeriodMatchesReducedMass) {
   ASSERT_GE(crossings, 15);
   // Leapfrog's own closed form: sin(omega_h dt / 2) = omega dt / 2.
   const double leapfrog = kPi * dt / std::asin(0.5 * omega * dt);
-  std::printf("[ figures  ] two-body spring: omega dt = %.3f, %d crossings, period error %.4f %% "
-              "(leapfrog dispersion predicts %.4f %%, measured vs it %.2g %%)\n",
-              omega * dt, crossings, 100 * (measured / T - 1), 100 * (leapfrog / T - 1),
-              100 * (measured / leapfrog - 1));
+  std::printf(
+      "[ figures  ] two-body spring: omega dt = %.3f, %d crossings, period error %.4f %% "
+      "(leapfrog dispersion predicts %.4f %%, measured vs it %.2g %%)\n",
+      omega * dt, crossings, 100 * (measured / T - 1), 100 * (leapfrog / T - 1), 100 * (measured / leapfrog - 1));
   EXPECT_NEAR(measured / T, 1.0, 0.005);
   EXPECT_NEAR(measured / leapfrog, 1.0, 2e-4);
   // Momentum: the spring force is internal, so the centre of mass stays put.
@@ -270,9 +272,10 @@ TEST_F(IntegratorSpring, AnchoredBodyPeriodMatchesMass) {
   const double measured = measuredPeriod(p.scene, *p.spring, static_cast<long>(8.3 * T / dt), &crossings);
   ASSERT_GE(crossings, 15);
   const double leapfrog = kPi * dt / std::asin(0.5 * omega * dt);
-  std::printf("[ figures  ] anchored spring: omega dt = %.3f, %d crossings, period error %.4f %% "
-              "(leapfrog predicts %.4f %%)\n",
-              omega * dt, crossings, 100 * (measured / T - 1), 100 * (leapfrog / T - 1));
+  std::printf(
+      "[ figures  ] anchored spring: omega dt = %.3f, %d crossings, period error %.4f %% "
+      "(leapfrog predicts %.4f %%)\n",
+      omega * dt, crossings, 100 * (measured / T - 1), 100 * (leapfrog / T - 1));
   EXPECT_NEAR(measured / T, 1.0, 0.005);
   EXPECT_NEAR(measured / leapfrog, 1.0, 2e-4);
   // The anchor never moves.
@@ -290,7 +293,7 @@ TEST_F(IntegratorSpring, GlobalErrorIsSecondOrder) {
     const double dt = 2 * kPi / omega / stepsPerPeriod;
     p.scene.clock.dt = dt;
     p.scene.bodies[1].velocity.x() = p.e0 * omega * std::sin(0.5 * omega * dt);  // v(-dt/2)
-    const long steps = static_cast<long>(std::lround(3.25 * stepsPerPeriod));     // near a zero crossing
+    const long steps = static_cast<long>(std::lround(3.25 * stepsPerPeriod));    // near a zero crossing
     p.scene.run(steps);
     return std::abs(elongation(p.scene, *p.spring) - p.e0 * std::cos(omega * steps * dt)) / p.e0;
   };
@@ -359,8 +362,7 @@ TEST_F(IntegratorFixity, FixedInXKeepsXAndFallsInZ) {
     maxY = std::max(maxY, std::abs(b.position.y() - (x0.y() + 0.5 * t)));
     ASSERT_NEAR(b.position.z() - (x0.z() - 0.5 * g * t * t), -0.5 * g * dt * t, 1e-11);
   }
-  std::printf("[ figures  ] fixed-X fall: max |z - z_discrete| = %.3g m, max |y - (y0 + vy t)| = %.3g m\n", maxZ,
-              maxY);
+  std::printf("[ figures  ] fixed-X fall: max |z - z_discrete| = %.3g m, max |y - (y0 + vy t)| = %.3g m\n", maxZ, maxY);
   EXPECT_LT(maxZ, 1e-12);
   EXPECT_LT(maxY, 1e-12);
 }
@@ -484,11 +486,13 @@ TEST_F(IntegratorDamping, CundallDampingDissipatesAtClosedFormRate) {
   ASSERT_GE(peaks.size(), 20u);
   const double ratio = std::sqrt((1 - lambda) / (1 + lambda));
   double maxErr = 0;
-  for (std::size_t i = 1; i < peaks.size(); ++i) maxErr = std::max(maxErr, std::abs(peaks[i] / peaks[i - 1] / ratio - 1));
+  for (std::size_t i = 1; i < peaks.size(); ++i)
+    maxErr = std::max(maxErr, std::abs(peaks[i] / peaks[i - 1] / ratio - 1));
   const double overall = std::pow(peaks.back() / p.e0, 1.0 / static_cast<double>(peaks.size()));
-  std::printf("[ figures  ] Cundall lambda = %.2f: %zu swings, amplitude ratio per swing %.6f vs closed form %.6f, "
-              "max per-swing error %.3g\n",
-              lambda, peaks.size(), overall, ratio, maxErr);
+  std::printf(
+      "[ figures  ] Cundall lambda = %.2f: %zu swings, amplitude ratio per swing %.6f vs closed form %.6f, "
+      "max per-swing error %.3g\n",
+      lambda, peaks.size(), overall, ratio, maxErr);
   EXPECT_LT(maxErr, 5e-3);
   EXPECT_NEAR(overall / ratio, 1.0, 2e-3);
   EXPECT_LT(peaks.back(), 0.5 * p.e0);  // it really dissipates
@@ -647,13 +651,12 @@ TEST(IntegratorStabilityNetwork, AutomaticDtKeepsCagedDensePackingEnergyBounded)
   } catch (const StabilityError&) {
     reported = true;
   }
-  std::printf("[ figures  ] caged dense packing at automatic dt %.3g s (k_max %.3g N/m, %ld touching pairs): "
-              "max KE %.4g J at step %ld, stored elastic energy E0 %.4g J (ratio %.3g), StabilityError: %s\n",
-              s.clock.dt, criticalTimeStep(s).stiffness, touching, maxKE, maxStep, E0, maxKE / E0,
-              reported ? "yes" : "no");
-  EXPECT_TRUE(reported || maxKE <= 1.25 * E0)
-      << "the automatic time step created energy (max KE " << maxKE << " J > stored elastic energy " << E0
-      << " J) without a StabilityError";
+  std::printf(
+      "[ figures  ] caged dense packing at automatic dt %.3g s (k_max %.3g N/m, %ld touching pairs): "
+      "max KE %.4g J at step %ld, stored elastic energy E0 %.4g J (ratio %.3g), StabilityError: %s\n",
+      s.clock.dt, criticalTimeStep(s).stiffness, touching, maxKE, maxStep, E0, maxKE / E0, reported ? "yes" : "no");
+  EXPECT_TRUE(reported || maxKE <= 1.25 * E0) << "the automatic time step created energy (max KE " << maxKE
+                                              << " J > stored elastic energy " << E0 << " J) without a StabilityError";
 }
 
 }  // namespace

@@ -22,12 +22,12 @@
 //    overlap, rounding even decides whether the first step already touches
 //    (the k = 3 copy touched one step earlier: 39 % of the peak load apart at
 //    step 1), so these runs start the platens a small gap away (kPlatenGap).
+#include "TestThreads.hpp"
 #include "engines/CmodRecorder.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "scene/CcnbdTest.hpp"
 #include "scene/DiscMesh.hpp"
 #include "scene/Scene.hpp"
-#include "TestThreads.hpp"
 
 #include <gtest/gtest.h>
 
@@ -62,9 +62,10 @@ TEST(DiscMesh, ScaledDiscGetsTheScaledMesh) {
   double worst = 0;
   for (std::size_t i = 0; i < a.points.size(); ++i)
     worst = std::max(worst, (b.points[i] - 3 * a.points[i]).norm() / (0.5 * large.diameter));
-  std::printf("[ figures ] 1,200-cell target: %zu cells at D = 75 mm and %zu at D = 225 mm; worst |p(225) - 3 p(75)| / R "
-              "= %.3g\n",
-              a.triangles.size(), b.triangles.size(), worst);
+  std::printf(
+      "[ figures ] 1,200-cell target: %zu cells at D = 75 mm and %zu at D = 225 mm; worst |p(225) - 3 p(75)| / R "
+      "= %.3g\n",
+      a.triangles.size(), b.triangles.size(), worst);
   EXPECT_LE(worst, 1e-12);
   EXPECT_NEAR(b.spacing, 3 * a.spacing, 1e-12 * b.spacing);
 }
@@ -175,17 +176,18 @@ TEST(PiGroups, ScalingAllDimensionalInputsKeepsCmodOverRCurve) {
   const double tiny = 1 + 0x1.0p-50;
   const Trace c = run(scaledBy(smallDisc(), tiny), kSteps, tiny * tiny);
   const Difference d = compare(a, b, 3), dc = compare(a, c, tiny);
-  std::printf("[ figures ] %ld steps, dt %.6g s and %.6g s (ratio / 3 - 1 = %.2g); first load at step %ld and %ld (gap "
-              "%.2f steps of travel); first break at step %ld and %ld; %ld and %ld bonds broken; failure at step %ld and "
-              "%ld; peak load %.6g N, peak CMOD %.4g m\n",
-              kSteps, a.dt, b.dt, b.dt / (3 * a.dt) - 1, a.firstLoaded, b.firstLoaded, a.gapInSteps, a.firstBreak,
-              b.firstBreak, a.breaks.back(), b.breaks.back(), a.finishStep, b.finishStep, peakAbs(a.load),
-              peakAbs(a.cmod));
+  std::printf(
+      "[ figures ] %ld steps, dt %.6g s and %.6g s (ratio / 3 - 1 = %.2g); first load at step %ld and %ld (gap "
+      "%.2f steps of travel); first break at step %ld and %ld; %ld and %ld bonds broken; failure at step %ld and "
+      "%ld; peak load %.6g N, peak CMOD %.4g m\n",
+      kSteps, a.dt, b.dt, b.dt / (3 * a.dt) - 1, a.firstLoaded, b.firstLoaded, a.gapInSteps, a.firstBreak, b.firstBreak,
+      a.breaks.back(), b.breaks.back(), a.finishStep, b.finishStep, peakAbs(a.load), peakAbs(a.cmod));
   auto show = [](const char* what, const Difference& x) {
-    std::printf("[ figures ] %s: worst difference at the same step, as a fraction of the peak, of load / k^2 and CMOD "
-                "/ k: before the first break %.2g and %.2g; up to the peak load (step %ld) %.2g and %.2g; whole run %.2g "
-                "and %.2g; peak loads %.2g apart; break counts at most %ld apart\n",
-                what, x.loadBefore, x.cmodBefore, x.peakStep, x.loadToPeak, x.cmodToPeak, x.load, x.cmod, x.peak, x.breaks);
+    std::printf(
+        "[ figures ] %s: worst difference at the same step, as a fraction of the peak, of load / k^2 and CMOD "
+        "/ k: before the first break %.2g and %.2g; up to the peak load (step %ld) %.2g and %.2g; whole run %.2g "
+        "and %.2g; peak loads %.2g apart; break counts at most %ld apart\n",
+        what, x.loadBefore, x.cmodBefore, x.peakStep, x.loadToPeak, x.cmodToPeak, x.load, x.cmod, x.peak, x.breaks);
   };
   show("x3 copy", d);
   show("control, all inputs x (1 + 2^-50)", dc);
@@ -257,9 +259,10 @@ TEST(PiGroups, ChangingOneGroupMovesTheCmod) {
   stiffer.specimen.material.normalStiffness *= 2;
   stiffer.specimen.material.tangentialStiffness *= 2;
   const double c0 = compliance(base), c2 = compliance(stiffer), c3 = compliance(scaledBy(base, 3));
-  std::printf("[ figures ] dimensionless CMOD compliance (dCMOD/dF) Bn R before damage: %.6g; Kn/(Bn R) x 2: %.6g (%+.1f "
-              "%%); every length x3 (groups kept): %.6g (%+.2g %%)\n",
-              c0, c2, 100 * (c2 / c0 - 1), c3, 100 * (c3 / c0 - 1));
+  std::printf(
+      "[ figures ] dimensionless CMOD compliance (dCMOD/dF) Bn R before damage: %.6g; Kn/(Bn R) x 2: %.6g (%+.1f "
+      "%%); every length x3 (groups kept): %.6g (%+.2g %%)\n",
+      c0, c2, 100 * (c2 / c0 - 1), c3, 100 * (c3 / c0 - 1));
   // Measured: -49.6 % and -1e-4 % (up to 4e-3 % with other platen gaps).
   EXPECT_LT(c2, 0.9 * c0);
   EXPECT_NEAR(c3, c0, 1e-3 * c0);

@@ -7,8 +7,9 @@
 //  - the forces on a squeezed disc equal those of the 3D kernels; a loaded run
 //    follows the 3D run; 1 and 2 threads give the same bits;
 //  - planar mode without planar motion is refused.
-#include "engines/Collider.hpp"
+#include "TestThreads.hpp"
 #include "engines/CmodRecorder.hpp"
+#include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
@@ -18,7 +19,6 @@
 #include "scene/PlanarFeatures.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
-#include "TestThreads.hpp"
 
 #include <gtest/gtest.h>
 
@@ -56,8 +56,8 @@ long compareReducedPairs(const Scene& scene, const PlanarFeatures& planar, doubl
     const ClosestPoints c3 = featureClosestPoints(g, fp.kind, fp.first, fp.second);
     const ClosestPoints2 c2 = planarClosestPoints(g, pl);
     const double d2 = std::sqrt(c2.squaredDistance);
-    EXPECT_NEAR(d2, c3.distance, tolerance) << "kind " << static_cast<int>(pl.kind) << " pair " << fp.first << "-"
-                                             << fp.second;
+    EXPECT_NEAR(d2, c3.distance, tolerance)
+        << "kind " << static_cast<int>(pl.kind) << " pair " << fp.first << "-" << fp.second;
     if (c3.distance > 1e3 * tolerance) {  // closest points are unique away from zero distance
       EXPECT_NEAR(c2.onFirst.x(), c3.onFirst.x(), tolerance);
       EXPECT_NEAR(c2.onFirst.y(), c3.onFirst.y(), tolerance);
@@ -93,9 +93,10 @@ TEST(PlanarFeatures, EveryPairOfAShakenDiscReducesToThe3DAnswer) {
   const long reduced = compareReducedPairs(scene, planar, 1e-9 * r, &general, perKind);
   // Every reduction occurs, so each kernel was compared.
   for (int k = 1; k < 7; ++k) EXPECT_GT(perKind[k], 0) << "planar kind " << k;
-  std::printf("[ figures ] point-segment %ld, segment-point %ld, point-point %ld, segment-segment %ld, "
-              "point-cap %ld, cap-point %ld\n",
-              perKind[1], perKind[2], perKind[3], perKind[4], perKind[5], perKind[6]);
+  std::printf(
+      "[ figures ] point-segment %ld, segment-point %ld, point-point %ld, segment-segment %ld, "
+      "point-cap %ld, cap-point %ld\n",
+      perKind[1], perKind[2], perKind[3], perKind[4], perKind[5], perKind[6]);
   long touching = 0;
   for (const FeaturePair& fp : scene.contacts.pairs)
     touching += featureClosestPoints(scene.geometry, fp.kind, fp.first, fp.second).distance < 2 * r;
@@ -138,8 +139,10 @@ TEST(PlanarDistance, SegmentLowerBoundIsBelowTheDistanceAndTightWhenNearlyParall
     worstTooHigh = std::max(worstTooHigh, bound - exact);
     if (nearlyParallel) worstLoose = std::max(worstLoose, (exact - bound) / exact);
   }
-  std::printf("[ figures ] lower bound above the brute-force distance by at most %.3g m; nearly parallel, at most %.3g "
-              "below it (relative)\n", worstTooHigh, worstLoose);
+  std::printf(
+      "[ figures ] lower bound above the brute-force distance by at most %.3g m; nearly parallel, at most %.3g "
+      "below it (relative)\n",
+      worstTooHigh, worstLoose);
   EXPECT_LE(worstTooHigh, 1e-16);  // rounding at coordinates of 0.04 m; the quiet margin is 1e-13 m
   EXPECT_LT(worstLoose, 1e-3);
 }
@@ -154,7 +157,8 @@ TEST(PlanarFeatures, OtherShapesAndOtherLevelsKeepThe3DKernel) {
   Material m;
   const int mat = scene.addMaterial(m);
   PrincipalFrame f1, f2;
-  const int thick = scene.addShape(triangularPrismShape(Vec3(0, 0, -h), Vec3(0.01, 0, -h), Vec3(0, 0.01, -h), 2 * h - 2 * r, r, &f1));
+  const int thick =
+      scene.addShape(triangularPrismShape(Vec3(0, 0, -h), Vec3(0.01, 0, -h), Vec3(0, 0.01, -h), 2 * h - 2 * r, r, &f1));
   const int thin =
       scene.addShape(triangularPrismShape(Vec3(0.0102, 0, -h + 0.5 * r), Vec3(0.0002, 0.0102, -h + 0.5 * r),
                                           Vec3(0.0102, 0.0102, -h + 0.5 * r), 2 * h - 3 * r, r, &f2));
@@ -251,10 +255,11 @@ TEST(PlanarContactLaw, ForcesOnASqueezedDiscEqualThe3DKernels) {
       worstF = std::max(worstF, (force[mode][i] - force[0][i]).head<2>().norm());
       worstT = std::max(worstT, std::abs(torque[mode][i].z() - torque[0][i].z()));
     }
-    std::printf("[ figures ] %s: %ld vs %ld touching pairs; largest in-plane force %.4g N, worst difference %.3g of it; "
-                "torque about z %.3g of the largest\n",
-                mode == 1 ? "planar" : "planar, twins merged", active[mode], active[0], scaleF, worstF / scaleF,
-                worstT / scaleT);
+    std::printf(
+        "[ figures ] %s: %ld vs %ld touching pairs; largest in-plane force %.4g N, worst difference %.3g of it; "
+        "torque about z %.3g of the largest\n",
+        mode == 1 ? "planar" : "planar, twins merged", active[mode], active[0], scaleF, worstF / scaleF,
+        worstT / scaleT);
     EXPECT_EQ(active[mode], active[0]);
     EXPECT_LT(worstF, 1e-9 * scaleF);
     EXPECT_LT(worstT, 1e-9 * scaleT);
@@ -275,8 +280,8 @@ TEST(PlanarContactLaw, ALoadedRunFollowsThe3DRunAndIsThreadCountIndependent) {
     load[planar] = t.loader->load();
     cmod[planar] = t.cmod->cmod();
   }
-  std::printf("[ figures ] after 3,000 steps: load %.9g (planar) vs %.9g N (3D), CMOD %.9g vs %.9g m\n", load[1], load[0],
-              cmod[1], cmod[0]);
+  std::printf("[ figures ] after 3,000 steps: load %.9g (planar) vs %.9g N (3D), CMOD %.9g vs %.9g m\n", load[1],
+              load[0], cmod[1], cmod[0]);
   EXPECT_GT(load[0], 20.0);
   EXPECT_NEAR(load[1], load[0], 2e-5 * load[0]);
   EXPECT_NEAR(cmod[1], cmod[0], 2e-5 * std::abs(cmod[0]));
@@ -292,7 +297,8 @@ TEST(PlanarContactLaw, ALoadedRunFollowsThe3DRunAndIsThreadCountIndependent) {
     scene.run(1500);
     EXPECT_GT(scene.findEngine<ContactLaw>()->planarPairs(), 0);
     for (const Body& b : scene.bodies)
-      for (int k = 0; k < 3; ++k) state[threads - 1].push_back(b.position[k]), state[threads - 1].push_back(b.velocity[k]);
+      for (int k = 0; k < 3; ++k)
+        state[threads - 1].push_back(b.position[k]), state[threads - 1].push_back(b.velocity[k]);
   }
   ASSERT_EQ(state[0].size(), state[1].size());
   EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
@@ -377,8 +383,10 @@ TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
       EXPECT_EQ(law.twinPairs(), 0);
     }
   }
-  std::printf("[ figures ] after 3,000 steps: load %.12g (twins merged) vs %.12g N, CMOD %.12g vs %.12g m, "
-              "touching %ld vs %ld\n", load[1], load[0], cmod[1], cmod[0], active[1], active[0]);
+  std::printf(
+      "[ figures ] after 3,000 steps: load %.12g (twins merged) vs %.12g N, CMOD %.12g vs %.12g m, "
+      "touching %ld vs %ld\n",
+      load[1], load[0], cmod[1], cmod[0], active[1], active[0]);
   EXPECT_GT(load[0], 20.0);
   EXPECT_NEAR(load[1], load[0], 2e-5 * load[0]);
   EXPECT_NEAR(cmod[1], cmod[0], 2e-5 * std::abs(cmod[0]));
@@ -422,7 +430,8 @@ TEST(PlanarContactLaw, PlanarModeWithoutPlanarMotionIsRefused) {
     scene.prepare();
     FAIL() << "prepared";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ContactLaw.planar needs a planar NewtonIntegrator"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ContactLaw.planar needs a planar NewtonIntegrator"), std::string::npos)
+        << e.what();
   }
   // A platen driven out of the plane would carry its levels away.
   Scene driven;

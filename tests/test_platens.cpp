@@ -125,9 +125,10 @@ TEST(PlatenLoader, SqueezedBlockFollowsClosedFormDisplacementAndSeriesStiffness)
   RecordProperty("expected_load_N", std::to_string(2 * kKn * closing));
   RecordProperty("worst_balance", std::to_string(worstBalance));
   RecordProperty("worst_stiffness_error", std::to_string(worstStiffness));
-  std::printf("[ figures  ] dt %.3g s, %ld steps, load %.4f N (series stiffness %.4f N), worst |top-bottom|/load %.2e, "
-              "worst stiffness error %.2e\n",
-              s.clock.dt, steps, p.loader->load(), 2 * kKn * closing, worstBalance, worstStiffness);
+  std::printf(
+      "[ figures  ] dt %.3g s, %ld steps, load %.4f N (series stiffness %.4f N), worst |top-bottom|/load %.2e, "
+      "worst stiffness error %.2e\n",
+      s.clock.dt, steps, p.loader->load(), 2 * kKn * closing, worstBalance, worstStiffness);
   // Settled midway between the platens, which started 0.3 and 0.7 um away: at
   // (0.3 - 0.7) / 2 = -0.2 um.
   EXPECT_NEAR(s.bodies[kBlock].position.y(), (kGapTop - kGapBottom) / 2, 1e-9);
@@ -199,7 +200,8 @@ TEST(PlatenLoader, FailureIsFlaggedAtTheFirstStepBelowHalfThePeak) {
   // (exactly half, not below) at step 150, 490 N at step 151.
   Scene s;
   PlatenLoader* L = nullptr;
-  syntheticScene(s, [](long k) { return k <= 100 ? 10.0 * k : 1000.0 - 10.0 * (k - 100); }, L);
+  syntheticScene(
+      s, [](long k) { return k <= 100 ? 10.0 * k : 1000.0 - 10.0 * (k - 100); }, L);
   for (long k = 0; k <= 150; ++k) {
     s.step();
     ASSERT_FALSE(L->finished()) << "step " << k << ": " << L->stopReason();
@@ -222,7 +224,8 @@ TEST(PlatenLoader, SmallPeakIsNotAFailure) {
   // Contact chatter: up to 8 N and back to zero, under minimumPeak = 10 N.
   Scene s;
   PlatenLoader* L = nullptr;
-  syntheticScene(s, [](long k) { return k <= 8 ? double(k) : std::max(0.0, 16.0 - k); }, L);
+  syntheticScene(
+      s, [](long k) { return k <= 8 ? double(k) : std::max(0.0, 16.0 - k); }, L);
   s.run(40);
   EXPECT_FALSE(L->finished()) << L->stopReason();
   EXPECT_DOUBLE_EQ(L->peakLoad(), 8);
@@ -231,7 +234,8 @@ TEST(PlatenLoader, SmallPeakIsNotAFailure) {
 std::string prepareError(const std::function<void(Scene&, PlatenLoader&)>& spoil) {
   Scene s;
   PlatenLoader* L = nullptr;
-  syntheticScene(s, [](long) { return 0.0; }, L);
+  syntheticScene(
+      s, [](long) { return 0.0; }, L);
   spoil(s, *L);
   try {
     s.prepare();
@@ -243,8 +247,9 @@ std::string prepareError(const std::function<void(Scene&, PlatenLoader&)>& spoil
 
 TEST(PlatenLoader, RejectsBadParametersBodiesAndOrder) {
   auto has = [](const std::string& msg, const std::string& part) {
-    return msg.find(part) != std::string::npos ? ::testing::AssertionSuccess()
-                                               : ::testing::AssertionFailure() << "\"" << msg << "\" lacks \"" << part << "\"";
+    return msg.find(part) != std::string::npos
+               ? ::testing::AssertionSuccess()
+               : ::testing::AssertionFailure() << "\"" << msg << "\" lacks \"" << part << "\"";
   };
   EXPECT_TRUE(has(prepareError([](Scene&, PlatenLoader& L) { L.strainRate = 0; }), "strainRate = 0"));
   EXPECT_TRUE(has(prepareError([](Scene&, PlatenLoader& L) { L.strainRate = NAN; }), "strainRate = nan"));
@@ -255,9 +260,10 @@ TEST(PlatenLoader, RejectsBadParametersBodiesAndOrder) {
   EXPECT_TRUE(has(prepareError([](Scene&, PlatenLoader& L) { L.bottomPlaten = -1; }), "bottomPlaten = -1"));
   EXPECT_TRUE(has(prepareError([](Scene& s, PlatenLoader&) { s.bodies[kTop].fixedDofs = kDofTranslation; }),
                   "topPlaten = 1 must have all its degrees of freedom fixed"));
-  EXPECT_TRUE(has(prepareError([](Scene&, PlatenLoader& L) { std::swap(L.topPlaten, L.bottomPlaten); }),
-                  "must lie above"));
-  EXPECT_TRUE(has(prepareError([](Scene& s, PlatenLoader&) { s.addEngine<ContactLaw>(); }), "put ContactLaw before it"));
+  EXPECT_TRUE(
+      has(prepareError([](Scene&, PlatenLoader& L) { std::swap(L.topPlaten, L.bottomPlaten); }), "must lie above"));
+  EXPECT_TRUE(
+      has(prepareError([](Scene& s, PlatenLoader&) { s.addEngine<ContactLaw>(); }), "put ContactLaw before it"));
   EXPECT_TRUE(has(prepareError([](Scene& s, PlatenLoader&) {
                     s.engines.insert(s.engines.begin(), std::make_unique<NewtonIntegrator>());
                   }),
@@ -321,10 +327,11 @@ TEST(CmodRecorder, OpeningAndClosingAlongTheNormal) {
 TEST(CmodRecorder, TangentialSlideReadsZero) {
   Gauge g;
   buildGauge(g);
-  EXPECT_NEAR(measureAfter(g, [&](Scene& s) {
-                s.bodies[1].position += 5e-6 * g.t + 2e-6 * Vec3::UnitZ();
-                s.bodies[0].position -= 3e-6 * g.t;
-              }),
+  EXPECT_NEAR(measureAfter(g,
+                           [&](Scene& s) {
+                             s.bodies[1].position += 5e-6 * g.t + 2e-6 * Vec3::UnitZ();
+                             s.bodies[0].position -= 3e-6 * g.t;
+                           }),
               0, 1e-18);
 }
 
@@ -344,7 +351,7 @@ TEST(CmodRecorder, RigidRotationOfThePairIsSecondOrder) {
   });
   const double s0 = 1.5e-3;
   EXPECT_NEAR(got, s0 * (std::cos(theta) - 1), 1e-17);  // -7.5e-10 m
-  EXPECT_LT(std::abs(got), s0 * theta * theta);  // far below the first-order s0 theta = 1.5e-6 m
+  EXPECT_LT(std::abs(got), s0 * theta * theta);         // far below the first-order s0 theta = 1.5e-6 m
 }
 
 TEST(CmodRecorder, RejectsPointsOnTheWrongSidesAndBadInput) {
@@ -353,8 +360,8 @@ TEST(CmodRecorder, RejectsPointsOnTheWrongSidesAndBadInput) {
   Scene& s = g.scene;
   const Vec3 a = g.c - 0.75e-3 * g.n, b = g.c + 0.75e-3 * g.n;
   CmodRecorder r;
-  EXPECT_THROW(r.setPoints(s, 0, b, 1, a, g.n), std::invalid_argument);   // swapped sides
-  EXPECT_THROW(r.setPoints(s, 0, a, 1, b, -g.n), std::invalid_argument);  // normal reversed
+  EXPECT_THROW(r.setPoints(s, 0, b, 1, a, g.n), std::invalid_argument);               // swapped sides
+  EXPECT_THROW(r.setPoints(s, 0, a, 1, b, -g.n), std::invalid_argument);              // normal reversed
   EXPECT_THROW(r.setPoints(s, 0, a, 1, a + 1e-3 * g.t, g.n), std::invalid_argument);  // (pB - pA) . n = 0
   EXPECT_THROW(r.setPoints(s, 0, a, 1, b, Vec3::Zero()), std::invalid_argument);
   EXPECT_THROW(r.setPoints(s, 0, a, 0, b, g.n), std::invalid_argument);

@@ -2,12 +2,14 @@
 // bonded prisms in tension and in compression, a small CCNBD against a slow
 // explicit run of the same disc, bonds breaking one event at a time, the
 // hybrid handover, restart from a saved scene, and the bad inputs it refuses.
+#include "TestSupport.hpp"
+#include "TestThreads.hpp"
 #include "engines/BondStrainUpdater.hpp"
+#include "engines/CmodRecorder.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/FailureChecker.hpp"
 #include "engines/ForceResetter.hpp"
-#include "engines/CmodRecorder.hpp"
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
@@ -17,17 +19,15 @@
 #include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
-#include "TestSupport.hpp"
-#include "TestThreads.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
-#include <vector>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -108,13 +108,15 @@ TEST(QuasiStatic, ChainInTensionStretchesEveryBondAlikeAsSpringsInSeries) {
   }
   EXPECT_LT(worst, 1e-5);
   evaluateForces(scene);
-  for (const Bond& b : scene.bonds.bonds) EXPECT_NEAR(b.strainNormal * bn * c.area, expectedForce, 1e-5 * expectedForce);
+  for (const Bond& b : scene.bonds.bonds)
+    EXPECT_NEAR(b.strainNormal * bn * c.area, expectedForce, 1e-5 * expectedForce);
   EXPECT_NEAR(-scene.force[n - 1].x(), expectedForce, 1e-5 * expectedForce);
   for (int i = 1; i < n - 1; ++i) EXPECT_LT(scene.force[i].norm(), 1e-5 * expectedForce);
   EXPECT_EQ(scene.findEngine<ContactLaw>()->activePairs(), 0);
-  std::printf("[ figures  ] chain of %d in tension, pull %.4g m: bond force %.10g N (closed form %.10g), worst "
-              "position error %.2g of a bond's stretch, %ld Newton iterations\n",
-              n, pull, -scene.force[n - 1].x(), expectedForce, worst, c.solver->iterations());
+  std::printf(
+      "[ figures  ] chain of %d in tension, pull %.4g m: bond force %.10g N (closed form %.10g), worst "
+      "position error %.2g of a bond's stretch, %ld Newton iterations\n",
+      n, pull, -scene.force[n - 1].x(), expectedForce, worst, c.solver->iterations());
 }
 
 TEST(QuasiStatic, ChainInCompressionSharesTheShorteningAndTheForceAlongItsContacts) {
@@ -147,9 +149,10 @@ TEST(QuasiStatic, ChainInCompressionSharesTheShorteningAndTheForceAlongItsContac
   double unbalanced = 0;
   for (int i = 1; i < n - 1; ++i) unbalanced = std::max(unbalanced, scene.force[i].norm() / endForce);
   EXPECT_LT(unbalanced, 1e-3);
-  std::printf("[ figures  ] chain of %d in compression, push %.4g m: end force %.6g N, worst position error %.2g of "
-              "an interface's overlap, largest out-of-balance force on a free body %.2g of it\n",
-              n, push, endForce, worst, unbalanced);
+  std::printf(
+      "[ figures  ] chain of %d in compression, push %.4g m: end force %.6g N, worst position error %.2g of "
+      "an interface's overlap, largest out-of-balance force on a free body %.2g of it\n",
+      n, push, endForce, worst, unbalanced);
 }
 
 CcnbdTestOptions smallDisc(SolutionMethod method, int cells) {
@@ -199,10 +202,11 @@ TEST(QuasiStatic, SmallDiscAgreesWithASlowExplicitRun) {
     EXPECT_NEAR(cmod[0][k], cmod[1][k], (k == 0 ? 0.03 : 0.01) * std::abs(cmod[1][k]))
         << "at " << HistoryRecorder::markLoads[k] << " N";
     EXPECT_NEAR(cmod[0][k], cmod[2][k], 0.08 * std::abs(cmod[2][k])) << "at " << HistoryRecorder::markLoads[k] << " N";
-    std::printf("[ figures  ] 150 cells, CMOD at %g N: static %+.5g um, explicit at 0.5/s with the same force point "
-                "%+.5g um (%+.2f %%), with the calibrated law %+.5g um (%+.2f %%)\n",
-                HistoryRecorder::markLoads[k], cmod[0][k] * 1e6, cmod[1][k] * 1e6, 100 * (cmod[0][k] / cmod[1][k] - 1),
-                cmod[2][k] * 1e6, 100 * (cmod[0][k] / cmod[2][k] - 1));
+    std::printf(
+        "[ figures  ] 150 cells, CMOD at %g N: static %+.5g um, explicit at 0.5/s with the same force point "
+        "%+.5g um (%+.2f %%), with the calibrated law %+.5g um (%+.2f %%)\n",
+        HistoryRecorder::markLoads[k], cmod[0][k] * 1e6, cmod[1][k] * 1e6, 100 * (cmod[0][k] / cmod[1][k] - 1),
+        cmod[2][k] * 1e6, 100 * (cmod[0][k] / cmod[2][k] - 1));
   }
 }
 
@@ -254,13 +258,15 @@ TEST(QuasiStatic, BondsBreakOneEventAtATimeAtTheirCriterion) {
   }
   // The first break of an increment is located; breaks of a burst that
   // follow at the same platen position may be further past.
-  EXPECT_LE(f.ratio(scene.bonds.breaks.front().strainNormal, scene.bonds.breaks.front().strainTangential), 1.0 + window);
+  EXPECT_LE(f.ratio(scene.bonds.breaks.front().strainNormal, scene.bonds.breaks.front().strainTangential),
+            1.0 + window);
   EXPECT_EQ(t.solver->events(), static_cast<long>(scene.bonds.breaks.size()));
   EXPECT_TRUE(t.loader->finished() || t.solver->stopped());
-  std::printf("[ figures  ] 150 cells to failure statically: %zu breaks (%ld within %.0e of the criterion), peak %.1f "
-              "N, stop: %s\n",
-              scene.bonds.breaks.size(), inWindow, window, t.loader->peakLoad(),
-              t.loader->finished() ? t.loader->stopReason().c_str() : t.solver->stopReason().c_str());
+  std::printf(
+      "[ figures  ] 150 cells to failure statically: %zu breaks (%ld within %.0e of the criterion), peak %.1f "
+      "N, stop: %s\n",
+      scene.bonds.breaks.size(), inWindow, window, t.loader->peakLoad(),
+      t.loader->finished() ? t.loader->stopReason().c_str() : t.solver->stopReason().c_str());
 }
 
 TEST(QuasiStatic, HybridHandsOverJustBeforeTheFirstBreakWithTheQuasiStaticVelocities) {
@@ -294,7 +300,8 @@ TEST(QuasiStatic, HybridHandsOverJustBeforeTheFirstBreakWithTheQuasiStaticVeloci
   for (int k = 0; k < 200; ++k) scene.step();
   EXPECT_GT(t.loader->load(), 0.5 * load0);
   EXPECT_TRUE(std::isfinite(scene.kineticEnergy()));
-  std::printf("[ figures  ] hybrid handover after step %ld at %.1f N, kinetic energy %.3g J\n", handover, load0, kinetic);
+  std::printf("[ figures  ] hybrid handover after step %ld at %.1f N, kinetic energy %.3g J\n", handover, load0,
+              kinetic);
 }
 
 TEST(QuasiStatic, ASavedStaticRunResumesExactly) {

@@ -4,11 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -77,8 +77,7 @@ dsem::BondBreak sampleBreak(dsem::BreakMode mode) {
   return b;
 }
 
-const double kBad[] = {std::numeric_limits<double>::quiet_NaN(),
-                       std::numeric_limits<double>::infinity(),
+const double kBad[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                        -std::numeric_limits<double>::infinity()};
 
 }  // namespace
@@ -118,13 +117,12 @@ TEST(RunOutput, HistoryHeaderAndRowRoundTrip) {
 }
 
 TEST(RunOutput, HistoryRefusesNonFiniteInEveryColumn) {
-  double dsem::HistoryRow::*columns[] = {
-      &dsem::HistoryRow::time_s,        &dsem::HistoryRow::platen_disp_m,
-      &dsem::HistoryRow::load_N,        &dsem::HistoryRow::load_top_N,
-      &dsem::HistoryRow::load_bottom_N, &dsem::HistoryRow::cmod_m,
-      &dsem::HistoryRow::kinetic_J,     &dsem::HistoryRow::unbalanced_force_N};
-  const char* names[] = {"time_s", "platen_disp_m", "load_N",   "load_top_N",
-                         "load_bottom_N", "cmod_m", "kinetic_J", "unbalanced_force_N"};
+  double dsem::HistoryRow::*columns[] = {&dsem::HistoryRow::time_s,        &dsem::HistoryRow::platen_disp_m,
+                                         &dsem::HistoryRow::load_N,        &dsem::HistoryRow::load_top_N,
+                                         &dsem::HistoryRow::load_bottom_N, &dsem::HistoryRow::cmod_m,
+                                         &dsem::HistoryRow::kinetic_J,     &dsem::HistoryRow::unbalanced_force_N};
+  const char* names[] = {"time_s",        "platen_disp_m", "load_N",    "load_top_N",
+                         "load_bottom_N", "cmod_m",        "kinetic_J", "unbalanced_force_N"};
   TempDir dir;
   dsem::HistoryWriter w(dir.path.string(), 1);
   w.append(sampleRow());
@@ -278,8 +276,8 @@ TEST(RunOutput, UnwritableDirectoryThrowsWithPath) {
   const std::string missing = dir.file("no_such_dir");
   std::ofstream(dir.file("plain_file")) << "x";
   const std::string notDir = dir.file("plain_file");
-  const std::pair<std::string, std::string> cases[] = {
-      {missing, std::strerror(ENOENT)}, {notDir, std::strerror(ENOTDIR)}};
+  const std::pair<std::string, std::string> cases[] = {{missing, std::strerror(ENOENT)},
+                                                       {notDir, std::strerror(ENOTDIR)}};
   for (const auto& [d, reason] : cases) {
     auto expectPath = [&](auto&& write) {
       try {

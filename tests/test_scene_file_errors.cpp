@@ -2,10 +2,10 @@
 // copies of a real scene file (truncations, flipped bytes, edited XML, files
 // of the wrong kind) must each give one clear error that names the file and
 // the problem, a non-zero exit, no crash, and leave earlier good output alone.
+#include "TestSupport.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
-#include "TestSupport.hpp"
 
 #include <gtest/gtest.h>
 
@@ -173,7 +173,8 @@ std::vector<Edit> edits() {
       {"unknown engine", "engine_type", "Gravity", "unknown engine class 'Gravity'"},
       {"implausible engine count", "engine_count", "99999999", "engine_count 99999999 is not plausible"},
       {"another archive's root", "format", "yade-scene", "not a dsem scene"},
-      {"huge body count", nullptr, "<bodies class_id=\"14\" tracking_level=\"0\" version=\"0\">\n\t\t<count>30000000</count>",
+      {"huge body count", nullptr,
+       "<bodies class_id=\"14\" tracking_level=\"0\" version=\"0\">\n\t\t<count>30000000</count>",
        "a list says it holds 30000000 items, more than the file can hold",
        "<bodies class_id=\"14\" tracking_level=\"0\" version=\"0\">\n\t\t<count>"},
       {"a byte field past 255", "fixed_dofs", "256", "fixed_dofs = 256 is out of range"},
@@ -182,8 +183,8 @@ std::vector<Edit> edits() {
       {"renamed field, both tags", nullptr, "<sweep_radiuz>5e-05</sweep_radiuz>", "malformed scene XML",
        "<sweep_radius>5.00000000000000024e-05</sweep_radius>"},
       {"an extra field", nullptr, "<colour>red</colour><restitution>", "XML", "<restitution>"},
-      {"newer scene version", nullptr, "<scene class_id=\"0\" tracking_level=\"0\" version=\"7\">", "written by a newer dsem",
-       "<scene class_id=\"0\" tracking_level=\"0\" version=\"1\">"},
+      {"newer scene version", nullptr, "<scene class_id=\"0\" tracking_level=\"0\" version=\"7\">",
+       "written by a newer dsem", "<scene class_id=\"0\" tracking_level=\"0\" version=\"1\">"},
   };
 }
 
@@ -278,14 +279,15 @@ TEST(SceneFileErrors, CommandsExitCleanlyAndKeepEarlierOutput) {
   for (const auto& [name, bytes] : bad) {
     const std::string path = dir.file(name);
     { std::ofstream(path, std::ios::binary) << bytes; }
-    for (const std::string& command : {"info " + path, "run " + path + " --out " + out + " --quiet",
-                                       "convert " + path + " " + converted}) {
+    for (const std::string& command :
+         {"info " + path, "run " + path + " --out " + out + " --quiet", "convert " + path + " " + converted}) {
       r = runDsem(command);
       EXPECT_GT(r.status, 0) << command << "\n" << r.output;  // -1 would be a crash
       EXPECT_NE(r.output.find(path + ": "), std::string::npos) << command << "\n" << r.output;
       EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << command << "\n" << r.output;
     }
-    for (std::size_t k = 0; k < kept.size(); ++k) EXPECT_EQ(slurp(out + "/" + kept[k]), before[k]) << name << ": " << kept[k];
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      EXPECT_EQ(slurp(out + "/" + kept[k]), before[k]) << name << ": " << kept[k];
     EXPECT_EQ(slurp(converted), convertedBytes) << name;
   }
   r = runDsem("info " + dir.file("missing.xml"));

@@ -6,6 +6,8 @@
 //    history and final scene byte-identical to a run never interrupted;
 //  - xml -> bin -> xml and xml -> xml.gz -> xml give back the first file;
 //  - a file from a newer dsem, or naming an unknown engine, is refused by name.
+#include "TestSupport.hpp"
+#include "TestThreads.hpp"
 #include "engines/CheckpointWriter.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
@@ -15,8 +17,6 @@
 #include "io/SceneArchive.hpp"
 #include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
-#include "TestSupport.hpp"
-#include "TestThreads.hpp"
 
 #include <gtest/gtest.h>
 
@@ -74,7 +74,8 @@ void expectSameScene(const Scene& a, const Scene& b) {
       ASSERT_EQ(a.shapes[i].faces[f].vertices, b.shapes[i].faces[f].vertices);
       ASSERT_TRUE(sameBits(a.shapes[i].faces[f].normal, b.shapes[i].faces[f].normal));
     }
-    ASSERT_TRUE(sameBits(a.shapes[i].sweepRadius, b.shapes[i].sweepRadius) && sameBits(a.shapes[i].volume, b.shapes[i].volume));
+    ASSERT_TRUE(sameBits(a.shapes[i].sweepRadius, b.shapes[i].sweepRadius) &&
+                sameBits(a.shapes[i].volume, b.shapes[i].volume));
   }
   ASSERT_EQ(a.bonds.bonds.size(), b.bonds.bonds.size());
   for (std::size_t k = 0; k < a.bonds.bonds.size(); ++k) {
@@ -141,11 +142,11 @@ TEST_P(SceneFormats, EveryFieldOfABrokenLoadedDiscComesBackBitIdentical) {
   EXPECT_EQ(sceneToBytes(*loaded, GetParam()), bytes);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllFormats, SceneFormats,
-                         ::testing::Values(SceneFormat::Xml, SceneFormat::XmlGz, SceneFormat::Binary),
-                         [](const auto& info) { return std::string(info.param == SceneFormat::Xml     ? "xml"
-                                                                   : info.param == SceneFormat::XmlGz ? "xml_gz"
-                                                                                                      : "bin"); });
+INSTANTIATE_TEST_SUITE_P(
+    AllFormats, SceneFormats, ::testing::Values(SceneFormat::Xml, SceneFormat::XmlGz, SceneFormat::Binary),
+    [](const auto& info) {
+      return std::string(info.param == SceneFormat::Xml ? "xml" : info.param == SceneFormat::XmlGz ? "xml_gz" : "bin");
+    });
 
 // The loaded copy must go on exactly as the original: the Collider keeps its
 // reference positions (no rebuild at load), the integrator its time step and
@@ -205,11 +206,13 @@ TEST(SceneFiles, ANewerClassVersionOrAnUnknownEngineIsRefusedByName) {
   };
   // The scene's own class version, one past this build's.
   std::string newer = xml;
-  const std::string tag = "<scene class_id=\"0\" tracking_level=\"0\" version=\"" + std::to_string(kSceneFileVersion) + "\">";
+  const std::string tag =
+      "<scene class_id=\"0\" tracking_level=\"0\" version=\"" + std::to_string(kSceneFileVersion) + "\">";
   const auto at = newer.find(tag);
   ASSERT_NE(at, std::string::npos) << xml.substr(0, 400);
-  newer.replace(at, tag.size(),
-                "<scene class_id=\"0\" tracking_level=\"0\" version=\"" + std::to_string(kSceneFileVersion + 1) + "\">");
+  newer.replace(
+      at, tag.size(),
+      "<scene class_id=\"0\" tracking_level=\"0\" version=\"" + std::to_string(kSceneFileVersion + 1) + "\">");
   EXPECT_NE(error(newer).find("edited.xml: written by a newer dsem"), std::string::npos) << error(newer);
   // An engine's class version (the Collider's), one past.
   std::string newerEngine = xml;
@@ -272,9 +275,9 @@ TEST(SceneCli, CcnbdWritesASceneThatInfoDescribesAndConvertRoundTrips) {
   ASSERT_EQ(r.status, 0) << r.output;
   r = runDsem("info " + dir.file("s.xml"));
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* want : {"moving, 2 fully fixed), ", "intact, 0 broken", "engines     9, in order:",
-                           "1  ForceResetter        every 1 step", "9  NewtonIntegrator", "clock       step 0",
-                           "beta_deg               30", "time step   automatic"})
+  for (const char* want : {"moving, 2 fully fixed), ", "intact, 0 broken",
+                           "engines     9, in order:", "1  ForceResetter        every 1 step", "9  NewtonIntegrator",
+                           "clock       step 0", "beta_deg               30", "time step   automatic"})
     EXPECT_NE(r.output.find(want), std::string::npos) << want << "\n" << r.output;
   for (const char* other : {"s.bin", "s.xml.gz"}) {
     ASSERT_EQ(runDsem("convert " + dir.file("s.xml") + " " + dir.file(other)).status, 0);
@@ -351,10 +354,11 @@ TEST(SceneCli, AFreshRunKeepsTheEarlierResultsOfItsFolder) {
   TempDir dir;
   const std::string scene = dir.file("s.xml"), out = dir.file("run");
   ASSERT_EQ(runDsem(std::string("ccnbd ") + kBreakingDiscFlags + " -o " + scene).status, 0);
-  auto r = runDsem("run " + scene + " --out " + out + " --until-step 300 --vtk-every 100 --checkpoint-every 100 --quiet");
+  auto r =
+      runDsem("run " + scene + " --out " + out + " --until-step 300 --vtk-every 100 --checkpoint-every 100 --quiet");
   ASSERT_EQ(r.status, 0) << r.output;
-  const std::vector<std::string> files = {"history.csv", "summary.json", "final.bin", "checkpoint.bin", "scene.pvd",
-                                          "vtk/particles_000000000.vtu"};
+  const std::vector<std::string> files = {"history.csv",    "summary.json", "final.bin",
+                                          "checkpoint.bin", "scene.pvd",    "vtk/particles_000000000.vtu"};
   std::vector<std::string> before;
   for (const auto& f : files) before.push_back(slurp(out + "/" + f));
   std::string xml = slurp(scene);

@@ -52,12 +52,14 @@ Mat3 inputFrameInertia(const Shape& s, const PrincipalFrame& f) {
 }
 
 void expectVecNear(const Vec3& a, const Vec3& b, double tol) {
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], tol) << "component " << i << ": " << a.transpose() << " vs " << b.transpose();
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(a[i], b[i], tol) << "component " << i << ": " << a.transpose() << " vs " << b.transpose();
 }
 
 void expectMatNear(const Mat3& a, const Mat3& b, double tol) {
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(a(i, j), b(i, j), tol) << "(" << i << "," << j << ")\n" << a << "\nvs\n" << b;
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(a(i, j), b(i, j), tol) << "(" << i << "," << j << ")\n" << a << "\nvs\n" << b;
 }
 
 // Every expected point is matched by one of the actual points, and the counts agree.
@@ -89,7 +91,8 @@ Reference tetrahedronReference(const Vec3& v0, const Vec3& v1, const Vec3& v2, c
   Reference r;
   r.volume = J / 6.0;
   const Vec3 first = J * (v0 / 6.0 + a1 / 24.0);
-  const Mat3 second = J * (v0 * v0.transpose() / 6.0 + (v0 * a1.transpose() + a1 * v0.transpose()) / 24.0 + A * M * A.transpose());
+  const Mat3 second =
+      J * (v0 * v0.transpose() / 6.0 + (v0 * a1.transpose() + a1 * v0.transpose()) / 24.0 + A * M * A.transpose());
   r.centroid = first / r.volume;
   r.inertia = inertiaFromSecondMoment(second - r.volume * r.centroid * r.centroid.transpose());
   return r;
@@ -187,8 +190,8 @@ double pointSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
 // (all three edge tests), otherwise the nearest of the three edges.
 double pointTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& n) {
   const Vec3 q = p - (p - a).dot(n) * n;
-  const bool inside = (b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 &&
-                      (a - c).cross(q - c).dot(n) >= 0;
+  const bool inside =
+      (b - a).cross(q - a).dot(n) >= 0 && (c - b).cross(q - b).dot(n) >= 0 && (a - c).cross(q - c).dot(n) >= 0;
   if (inside) return std::abs((p - a).dot(n));
   return std::min({pointSegment(p, a, b), pointSegment(p, b, c), pointSegment(p, c, a)});
 }
@@ -227,8 +230,10 @@ Reference bruteForceSphero(const TestPolyhedron& P, double r, int n) {
       double a = lo.z(), b = hi.z();
       double z1 = b - g * (b - a), z2 = a + g * (b - a), f1 = f(z1), f2 = f(z2);
       while (f1 > r && f2 > r && b - a > 1e-9) {
-        if (f1 < f2) b = z2, z2 = z1, f2 = f1, z1 = b - g * (b - a), f1 = f(z1);
-        else a = z1, z1 = z2, f1 = f2, z2 = a + g * (b - a), f2 = f(z2);
+        if (f1 < f2)
+          b = z2, z2 = z1, f2 = f1, z1 = b - g * (b - a), f1 = f(z1);
+        else
+          a = z1, z1 = z2, f1 = f2, z2 = a + g * (b - a), f2 = f(z2);
       }
       if (std::min(f1, f2) > r) continue;
       const double zm = f1 < f2 ? z1 : z2;
@@ -365,7 +370,10 @@ TEST(ShapeMass, GeneralTetrahedronClosedForm) {
 }
 
 TEST(ShapeMass, TriangularPrismClosedForm) {
-  struct Case { Eigen::Vector2d a, b, c; double h; };
+  struct Case {
+    Eigen::Vector2d a, b, c;
+    double h;
+  };
   const Case cases[] = {
       {{0, 0}, {1, 0}, {0, 1}, 0.5},
       {{0.3, -0.2}, {1.9, 0.4}, {0.6, 1.3}, 2.2},
@@ -658,7 +666,7 @@ TEST(ShapeBadInput, DegenerateHullsThrow) {
   EXPECT_THROW(dsem::convexHullShape(V{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, 0.1), std::invalid_argument);
   EXPECT_THROW(dsem::convexHullShape(V{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 0}}, 0.0), std::invalid_argument);
   EXPECT_THROW(dsem::convexHullShape(V{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}, {0.5, 0.5, 0.5}}, 0.1),
-               std::invalid_argument);  // collinear
+               std::invalid_argument);                                                   // collinear
   EXPECT_THROW(dsem::convexHullShape(V(6, Vec3(1, 2, 3)), 0.1), std::invalid_argument);  // one point
   // Many points in a tilted plane.
   const Mat3 R = Eigen::AngleAxisd(0.9, Vec3(1, 1, 0).normalized()).toRotationMatrix();

@@ -149,10 +149,10 @@ TEST(DiscMesh, AreaIsDiscMinusNotch) {
       const double chordLoss = kPi * R * R * (1 - std::sin(x) / x);
       EXPECT_LE(exact - area, 1.01 * chordLoss);
       EXPECT_GE(exact - area, 0.99 * chordLoss);
-      std::printf("  notch %d, %4zu cells: area %.9g m^2, polygon %.9g, exact circle %.9g (rel. %.2e, "
-                  "chord loss x^2/6 = %.2e, %d rim segments)\n",
-                  notch, m.triangles.size(), area, poly, exact, (exact - area) / exact, chordLoss / exact,
-                  m.rimSegments);
+      std::printf(
+          "  notch %d, %4zu cells: area %.9g m^2, polygon %.9g, exact circle %.9g (rel. %.2e, "
+          "chord loss x^2/6 = %.2e, %d rim segments)\n",
+          notch, m.triangles.size(), area, poly, exact, (exact - area) / exact, chordLoss / exact, m.rimSegments);
       for (const auto& p : m.points) EXPECT_LE(p.norm(), R * (1 + 1e-12)) << "point outside the disc";
     }
 }
@@ -173,10 +173,11 @@ TEST(DiscMesh, CellCountWithinThreePercentOfTarget) {
           minAngle = std::min(minAngle, std::acos(d1.dot(d2) / (d1.norm() * d2.norm())) * 180 / kPi);
         }
       EXPECT_GE(minAngle, std::asin(std::sqrt(0.125)) * 180 / kPi - 1e-9);
-      std::printf("  target %5d seed %llu: %5zu cells (%+.2f %%), %5zu points, spacing %.3f mm, smallest angle "
-                  "%.1f deg, %.0f ms\n",
-                  target, static_cast<unsigned long long>(seed), m.triangles.size(), 100 * (n / target - 1),
-                  m.points.size(), 1e3 * m.spacing, minAngle, ms);
+      std::printf(
+          "  target %5d seed %llu: %5zu cells (%+.2f %%), %5zu points, spacing %.3f mm, smallest angle "
+          "%.1f deg, %.0f ms\n",
+          target, static_cast<unsigned long long>(seed), m.triangles.size(), 100 * (n / target - 1), m.points.size(),
+          1e3 * m.spacing, minAngle, ms);
     }
 }
 
@@ -197,9 +198,10 @@ TEST(DiscMesh, NoTriangleInTheNotchNorOutsideTheDisc) {
     EXPECT_EQ(centroidInside, 0) << "beta " << beta;
     EXPECT_EQ(overlapping, 0) << "beta " << beta << ": triangles overlapping the slot (separating-axis test)";
     EXPECT_EQ(outside, 0) << "beta " << beta;
-    std::printf("  beta %4.0f: %zu triangles, 0 expected / %d centroids in the slot, %d overlapping it, %d "
-                "vertices outside the disc\n",
-                beta, m.triangles.size(), centroidInside, overlapping, outside);
+    std::printf(
+        "  beta %4.0f: %zu triangles, 0 expected / %d centroids in the slot, %d overlapping it, %d "
+        "vertices outside the disc\n",
+        beta, m.triangles.size(), centroidInside, overlapping, outside);
   }
 }
 
@@ -216,7 +218,8 @@ TEST(DiscMesh, EdgesManifoldAndNeighbourPairsConsistent) {
       ++interior;
       // Consistently oriented: one triangle runs lo -> hi, the other hi -> lo.
       EXPECT_EQ(use.forward, 1);
-      expectedPairs.insert({std::min(use.triangles[0], use.triangles[1]), std::max(use.triangles[0], use.triangles[1])});
+      expectedPairs.insert(
+          {std::min(use.triangles[0], use.triangles[1]), std::max(use.triangles[0], use.triangles[1])});
     } else if (use.count == 1) {
       ++boundary;
       // A boundary edge lies on the rim polygon or on the slot's outline.
@@ -268,8 +271,8 @@ TEST(DiscMesh, SameSeedSameMeshOtherSeedOtherMesh) {
   for (std::size_t k = 0; !differ && k < a.points.size(); ++k) differ = a.points[k] != c.points[k];
   EXPECT_TRUE(differ);
   EXPECT_NEAR(static_cast<double>(c.triangles.size()) / 1000, 1.0, 0.03);
-  std::printf("  seed 42 twice: %zu / %zu cells, identical; seed 43: %zu cells, different points\n",
-              a.triangles.size(), b.triangles.size(), c.triangles.size());
+  std::printf("  seed 42 twice: %zu / %zu cells, identical; seed 43: %zu cells, different points\n", a.triangles.size(),
+              b.triangles.size(), c.triangles.size());
 }
 
 TEST(DiscMesh, NotchRotationRotatesTheWholeMesh) {
@@ -293,8 +296,7 @@ TEST(DiscMesh, NotchRotationRotatesTheWholeMesh) {
     for (const auto& p : m->points)
       if (std::abs(std::abs(p.dot(n)) - hw) <= 1e-12 * R && std::abs(p.dot(u)) <= a * (1 + 1e-12)) ++onFaces;
     EXPECT_GE(onFaces, 2 * static_cast<int>(2 * a / m->spacing)) << "beta " << beta;
-    std::printf("  beta %2.0f: %d points on the notch's long faces along (%.3f, %.3f)\n", beta, onFaces, u.x(),
-                u.y());
+    std::printf("  beta %2.0f: %d points on the notch's long faces along (%.3f, %.3f)\n", beta, onFaces, u.x(), u.y());
   }
   EXPECT_EQ(m30.triangles, m0.triangles);
   std::printf("  beta 90 vs 0: same %zu triangles, points rotated to %.1e m\n", m0.triangles.size(), worst);
@@ -436,10 +438,11 @@ TEST(CcnbdSpecimen, VolumeIsDiscMinusNotchLessTheEdgeRounding) {
   // triangles, so ~ 2 B r^2 N = 0.4 % of the disc here; allow up to 1 %.
   EXPECT_GT(sumLoss / polygonVolume, 0);
   EXPECT_LT(sumLoss / polygonVolume, 0.01);
-  std::printf("  %zu cells: sum of sphero-prism volumes %.9g m^3, Steiner expectation %.9g (rel. %.1e); "
-              "polygon volume %.9g, rounding loss %.3f %%; exact disc minus notch %.9g (%.3f %% more)\n",
-              m.triangles.size(), sumShapes, sumExpected, std::abs(sumShapes / sumExpected - 1), polygonVolume,
-              100 * sumLoss / polygonVolume, exactVolume, 100 * (exactVolume / sumShapes - 1));
+  std::printf(
+      "  %zu cells: sum of sphero-prism volumes %.9g m^3, Steiner expectation %.9g (rel. %.1e); "
+      "polygon volume %.9g, rounding loss %.3f %%; exact disc minus notch %.9g (%.3f %% more)\n",
+      m.triangles.size(), sumShapes, sumExpected, std::abs(sumShapes / sumExpected - 1), polygonVolume,
+      100 * sumLoss / polygonVolume, exactVolume, 100 * (exactVolume / sumShapes - 1));
 }
 
 TEST(CcnbdSpecimen, OneBondPerInteriorEdgeWithTheDerivedGeometry) {
@@ -455,7 +458,8 @@ TEST(CcnbdSpecimen, OneBondPerInteriorEdgeWithTheDerivedGeometry) {
   EXPECT_EQ(b->sp.bondCount, static_cast<int>(edgeOfPair.size()));
   EXPECT_EQ(static_cast<int>(s.bonds.bonds.size()), b->sp.firstBond + b->sp.bondCount);
   std::vector<int> triangleOfBody(s.bodies.size(), -1);
-  for (std::size_t t = 0; t < b->sp.particleBodies.size(); ++t) triangleOfBody[b->sp.particleBodies[t]] = static_cast<int>(t);
+  for (std::size_t t = 0; t < b->sp.particleBodies.size(); ++t)
+    triangleOfBody[b->sp.particleBodies[t]] = static_cast<int>(t);
 
   double worstL0 = 0, worstArea = 0, worstNormal = 0, worstPoint = 0, worstGap = 0;
   std::set<std::pair<int, int>> seen;
@@ -506,10 +510,11 @@ TEST(CcnbdSpecimen, OneBondPerInteriorEdgeWithTheDerivedGeometry) {
   EXPECT_LE(worstNormal, 1e-12);
   EXPECT_LE(worstPoint, 1e-12);
   EXPECT_LE(worstGap, 1e-9 * r);
-  std::printf("  %d bonds = %zu interior edges; worst: |L0/2r - 1| %.1e, |A/A_exp - 1| %.1e "
-              "(A = len (1 - r(1/rho1 + 1/rho2)/2)(B - 2r)), normals %.1e, bond points %.1e m, "
-              "face-plane gap - 2r %.1e m\n",
-              b->sp.bondCount, edgeOfPair.size(), worstL0, worstArea, worstNormal, worstPoint, worstGap);
+  std::printf(
+      "  %d bonds = %zu interior edges; worst: |L0/2r - 1| %.1e, |A/A_exp - 1| %.1e "
+      "(A = len (1 - r(1/rho1 + 1/rho2)/2)(B - 2r)), normals %.1e, bond points %.1e m, "
+      "face-plane gap - 2r %.1e m\n",
+      b->sp.bondCount, edgeOfPair.size(), worstL0, worstArea, worstNormal, worstPoint, worstGap);
 }
 
 TEST(CcnbdSpecimen, CellsTouchAcrossSharedFacesAndOverlapNowhere) {
@@ -545,8 +550,10 @@ TEST(CcnbdSpecimen, CellsTouchAcrossSharedFacesAndOverlapNowhere) {
           gap = std::max(gap, outMin - inMax);
         }
       }
-      if (bonded.count({i, j})) worstBonded = std::max(worstBonded, std::abs(gap - 2 * r));
-      else minOther = std::min(minOther, gap);
+      if (bonded.count({i, j}))
+        worstBonded = std::max(worstBonded, std::abs(gap - 2 * r));
+      else
+        minOther = std::min(minOther, gap);
     }
   EXPECT_LE(worstBonded, 1e-9 * r);
   EXPECT_GE(minOther, 2 * r * (1 - 1e-9));
@@ -641,10 +648,11 @@ TEST(CcnbdSpecimen, FullSizeSpecimenBuildTime) {
     minFraction = std::min(minFraction, f);
   }
   EXPECT_GT(minFraction, 0.4);
-  std::printf("  %zu bodies, %d bonds, smallest inradius %.3f mm (r = %.3f mm), built in %.2f s;\n"
-              "  volume lost to the rounding %.3f %%, bond area / (len B): mean %.3f, smallest %.3f\n",
-              b->scene.bodies.size(), b->sp.bondCount, 1e3 * b->sp.minInradius, 1e3 * b->opt.sweepRadius, sec,
-              100 * (1 - b->sp.volume / polygonVolume), fraction, minFraction);
+  std::printf(
+      "  %zu bodies, %d bonds, smallest inradius %.3f mm (r = %.3f mm), built in %.2f s;\n"
+      "  volume lost to the rounding %.3f %%, bond area / (len B): mean %.3f, smallest %.3f\n",
+      b->scene.bodies.size(), b->sp.bondCount, 1e3 * b->sp.minInradius, 1e3 * b->opt.sweepRadius, sec,
+      100 * (1 - b->sp.volume / polygonVolume), fraction, minFraction);
 }
 
 }  // namespace

@@ -4,11 +4,11 @@
 // wedges are the meshed prisms again), the crack polygons, the .pvd and .visit
 // collections, the compressed appended encoding, the restart rule (a frame at
 // an earlier step drops the later ones) and the errors.
+#include "TestSupport.hpp"
 #include "engines/VtkRecorder.hpp"
 #include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
-#include "TestSupport.hpp"
 
 #include <gtest/gtest.h>
 
@@ -267,7 +267,8 @@ TEST_F(VtkRecorderRun, ParticlesAreTheFreeBodiesWithTheirState) {
   EXPECT_EQ(brokenSum, 6);
   // The hand-set velocities really are in the file, and the bodies did move.
   const int fast = test.specimen.particleBodies[80];
-  const auto fastCell = static_cast<vtkIdType>(std::find(freeBodies.begin(), freeBodies.end(), fast) - freeBodies.begin());
+  const auto fastCell =
+      static_cast<vtkIdType>(std::find(freeBodies.begin(), freeBodies.end(), fast) - freeBodies.begin());
   EXPECT_EQ(tuple3(velocity, fastCell), Vec3(1.5, -2.5, 0.25) * 3e-3);
   EXPECT_EQ(tuple3(angular, fastCell), Vec3(0, 0, 9.0));
   double moved = 0;
@@ -305,7 +306,8 @@ TEST_F(VtkRecorderRun, WedgesAreTheMeshedPrisms) {
   double worst = 0;
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
     const auto& tri = mesh.triangles[triangleOf.at(static_cast<int>(id->GetTuple1(c)))];
-    const double area = 0.5 * cross2(mesh.points[tri[1]] - mesh.points[tri[0]], mesh.points[tri[2]] - mesh.points[tri[0]]);
+    const double area =
+        0.5 * cross2(mesh.points[tri[1]] - mesh.points[tri[0]], mesh.points[tri[2]] - mesh.points[tri[0]]);
     const double expected = area * B;
     vtkCell* cell = grid->GetCell(c);
     ASSERT_EQ(cell->GetCellType(), VTK_WEDGE);
@@ -490,8 +492,7 @@ void expectCollectionsList(const VtkRecorder& recorder, const std::vector<long>&
     const std::string& timeLine = visit[1 + 5 * k];
     ASSERT_EQ(timeLine.rfind("!TIME ", 0), 0u) << timeLine;
     EXPECT_EQ(std::stod(timeLine.substr(6)), recorder.frames()[k].time);
-    for (int part = 0; part < 4; ++part)
-      EXPECT_EQ(visit[2 + 5 * k + part], VtkRecorder::partFileName(part, steps[k]));
+    for (int part = 0; part < 4; ++part) EXPECT_EQ(visit[2 + 5 * k + part], VtkRecorder::partFileName(part, steps[k]));
   }
 }
 
@@ -499,7 +500,8 @@ TEST_F(VtkRecorderRun, CollectionsListEveryFrameInStepOrder) {
   expectCollectionsList(*recorder, {0, 5, 10, 15});
   for (const auto& [step, time] : frameTimes) {
     const auto& frames = recorder->frames();
-    const auto f = std::find_if(frames.begin(), frames.end(), [&](const VtkRecorder::Frame& x) { return x.step == step; });
+    const auto f =
+        std::find_if(frames.begin(), frames.end(), [&](const VtkRecorder::Frame& x) { return x.step == step; });
     ASSERT_NE(f, frames.end()) << step;
     EXPECT_EQ(f->time, time);
   }
