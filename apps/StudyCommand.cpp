@@ -117,7 +117,7 @@ struct StudyReport {
 
 struct PointResult {
   const Point* point = nullptr;
-  double wall = NAN, cmod = NAN, peak = NAN, crackStart = NAN;
+  double wall = NAN, cmod = NAN, peak = NAN, crackStart = NAN, diameter = NAN;
   double marks[4] = {NAN, NAN, NAN, NAN};
   double cmodError = NAN, peakError = NAN;
   std::string stop;
@@ -154,6 +154,7 @@ std::vector<PointResult> readResults(const StudyReport& r) {
     x.cmod = summaryNumber(s, "cmod_at_2000N_m");
     x.peak = summaryNumber(s, "peak_load_N");
     x.crackStart = summaryNumber(s, "first_break_distance_to_notch_tip_m");
+    x.diameter = summaryNumber(s, "diameter_m");
     const char* keys[4] = {"cmod_at_500N_m", "cmod_at_1000N_m", "cmod_at_1500N_m", "cmod_at_2000N_m"};
     for (int m = 0; m < 4; ++m) x.marks[m] = summaryNumber(s, keys[m]);
     x.stop = s.count("stop_reason") ? s.at("stop_reason") : std::string("not finished");
@@ -281,7 +282,8 @@ std::string adviceSection(const std::vector<PointResult>& results, double cellSi
 void writeStudyReport(const StudyReport& r) {
   const std::vector<PointResult> results = readResults(r);
   const PointResult& ref = results.front();
-  const double cellSize = 0.075 * std::sqrt(3.14159265358979 / 4 / r.cells);  // D 75 mm: area / cells
+  // The mean cell size: sqrt(disc area / cells), the disc as the reference run built it.
+  const double cellSize = ref.diameter * std::sqrt(3.14159265358979 / 4 / r.cells);
   std::ostringstream csv, table;
   csv << "series,value,cells,wall_s,cmod_2000N_m,peak_load_N,cmod_2000N_error,peak_error,first_break_to_notch_tip_m,"
          "stop_reason,command\n";
