@@ -29,11 +29,14 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-# Everything but main(): the data (scene/), the verbs (engines/) and files (io/).
+# Everything but the command line, in its layers from the bottom up: the data
+# (scene/), the verbs (engines/), files (io/) and the specimens built from them
+# (specimens/). Each layer includes only those below it.
 file(GLOB DSEM_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/scene/*.cpp
   ${CMAKE_SOURCE_DIR}/engines/*.cpp
-  ${CMAKE_SOURCE_DIR}/io/*.cpp)
+  ${CMAKE_SOURCE_DIR}/io/*.cpp
+  ${CMAKE_SOURCE_DIR}/specimens/*.cpp)
 add_library(dsem_core STATIC ${DSEM_CORE_SOURCES})
 target_include_directories(dsem_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(dsem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX Boost::serialization Boost::iostreams

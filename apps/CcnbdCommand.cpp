@@ -9,8 +9,8 @@
 #include "engines/HistoryRecorder.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "io/SceneArchive.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <omp.h>
 
@@ -39,7 +39,7 @@ std::string shortNumber(double v) {
 }
 
 struct RunSettings {
-  CcnbdTestOptions test;
+  CcnbdSceneOptions test;
   std::string out;
   long historyEvery = 0;  // steps between history rows; 0 = automatic
   // Platen closure / D at which an unfinished run stops: 0.3 % is 225 um on the
@@ -150,7 +150,7 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
   const Args args = expandMaterial(userArgs, materialName, materialFlagCount);
   std::vector<std::string> overridden;
   RunSettings s;
-  CcnbdTestOptions& t = s.test;
+  CcnbdSceneOptions& t = s.test;
   DiscGeometry& g = t.specimen.geometry;
   Material& m = t.specimen.material;
   // Material's defaults are the paper's Table 4 and the tuff's density.
@@ -331,7 +331,7 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
   // Every input is checked before anything is built or written.
   try {
     validateDiscInputs(g, t.specimen.mesh);
-    validateCcnbdTestOptions(t);
+    validateCcnbdSceneOptions(t);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -339,9 +339,9 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
   Scene scene;
   scene.log = s.quiet ? nullptr : &std::cout;
   const auto tBuild = Clock::now();
-  CcnbdTest test;
+  CcnbdScene test;
   try {
-    test = buildCcnbdTest(scene, t);
+    test = buildCcnbdScene(scene, t);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }

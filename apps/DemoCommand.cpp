@@ -5,7 +5,7 @@
 #include "engines/ContactLaw.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/ProgressReporter.hpp"
-#include "scene/DemoScenes.hpp"
+#include "specimens/DemoScenes.hpp"
 
 #include <omp.h>
 

@@ -2,7 +2,7 @@
 
 #include "apps/Commands.hpp"
 #include "apps/Units.hpp"
-#include "scene/CcnbdTest.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -97,7 +97,7 @@ MaterialSet loadMaterial(const std::string& nameOrPath) {
   throw UsageError("--material '" + nameOrPath + "': no such file, and not a built-in material (" + names + ")");
 }
 
-void applyMaterial(const MaterialSet& m, CcnbdTestOptions& o) {
+void applyMaterial(const MaterialSet& m, CcnbdSceneOptions& o) {
   Material& mat = o.specimen.material;
   for (const auto& [key, v] : m.values) {
     const std::string flag = "--" + key;

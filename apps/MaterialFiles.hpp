@@ -17,7 +17,7 @@
 #include <vector>
 
 namespace dsem {
-struct CcnbdTestOptions;
+struct CcnbdSceneOptions;
 }
 
 namespace dsem::cli {
@@ -46,9 +46,9 @@ std::vector<std::string> builtInMaterialNames();
 
 // Sets the options a material names, for programs that build the test
 // without the command line (bench_ccnbd_run); values are not range-checked
-// here (buildCcnbdTest checks them). Throws UsageError for a value that does
+// here (buildCcnbdScene checks them). Throws UsageError for a value that does
 // not parse.
-void applyMaterial(const MaterialSet& m, CcnbdTestOptions& options);
+void applyMaterial(const MaterialSet& m, CcnbdSceneOptions& options);
 
 // One line naming every value, for records ("kn=2.5e7N/m bt=...").
 std::string materialFingerprint(const MaterialSet& m);

@@ -1,19 +1,19 @@
 #include "apps/SceneRun.hpp"
 
-#include "engines/CheckpointWriter.hpp"
 #include "engines/CmodRecorder.hpp"
 #include "engines/FailureChecker.hpp"
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
-#include "engines/VtkRecorder.hpp"
+#include "io/VtkRecorder.hpp"
+#include "io/CheckpointWriter.hpp"
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
 #include "io/SceneArchive.hpp"
-#include "scene/BrazilianDisc.hpp"
-#include "scene/DiscMesh.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/BrazilianDisc.hpp"
+#include "specimens/DiscMesh.hpp"
 
 #include <omp.h>
 
@@ -404,7 +404,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
       if (r.step <= breakStep && r.broken_mode1 + r.broken_mode2 == 0) firstBreakLoad = r.load_N;
   }
   // A plain Brazilian disc: tensile strength at the peak, Young's modulus from
-  // the lateral extension before damage (scene/BrazilianDisc.hpp), and how many
+  // the lateral extension before damage (specimens/BrazilianDisc.hpp), and how many
   // breaks lie near the loaded diameter (|x| < D/10: a split along it).
   const auto gaugeInfo = scene.info.find("gauge");
   const bool lateral = gaugeInfo != scene.info.end() && gaugeInfo->second == "lateral";

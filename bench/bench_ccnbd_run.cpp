@@ -6,8 +6,8 @@
 //   bench_ccnbd_run [--beta DEG] [--threads N] [--steps N] [--particles N]
 #include "apps/MaterialFiles.hpp"
 #include "engines/PlatenLoader.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <omp.h>
 
@@ -42,12 +42,12 @@ int main(int argc, char** argv) {
   }
   using Clock = std::chrono::steady_clock;
   dsem::Scene scene;
-  dsem::CcnbdTestOptions options;  // the command's defaults: its default material
+  dsem::CcnbdSceneOptions options;  // the command's defaults: its default material
   dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), options);
   options.specimen.mesh.targetCells = cells;
   options.specimen.geometry.notchAngleDeg = beta;
   const auto tb = Clock::now();
-  const dsem::CcnbdTest test = dsem::buildCcnbdTest(scene, options);
+  const dsem::CcnbdScene test = dsem::buildCcnbdScene(scene, options);
   scene.prepare();
   const double build = std::chrono::duration<double>(Clock::now() - tb).count();
   const long particles = static_cast<long>(test.specimen.particleBodies.size());

@@ -1,9 +1,9 @@
 // One time step of the default 3,164-particle CCNBD test, the scene `dsem ccnbd`
-// builds (buildCcnbdTest: specimen, platens, engine list, planar mirror listing),
+// builds (buildCcnbdScene: specimen, platens, engine list, planar mirror listing),
 // on 1 and 2 threads. bench_ccnbd_run times whole runs.
 #include "engines/ContactLaw.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -15,8 +15,8 @@ namespace {
 void BM_CcnbdSpecimenStep(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   dsem::Scene scene;
-  dsem::CcnbdTestOptions options;  // the command's defaults: D 75 mm, B 30 mm, 3,164 cells
-  const dsem::Specimen specimen = dsem::buildCcnbdTest(scene, options).specimen;
+  dsem::CcnbdSceneOptions options;  // the command's defaults: D 75 mm, B 30 mm, 3,164 cells
+  const dsem::Specimen specimen = dsem::buildCcnbdScene(scene, options).specimen;
   // A small random in-plane velocity field, so bonds and contacts carry load.
   std::mt19937_64 rng(3);
   std::normal_distribution<double> g(0, 1e-4);

@@ -7,8 +7,8 @@
 //
 //   bench_scene_files [--steps N] [--repeat N] [--dir DIR] [--particles N]
 #include "io/SceneArchive.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -65,9 +65,9 @@ int main(int argc, char** argv) {
     }
   }
   dsem::Scene scene;
-  dsem::CcnbdTestOptions o;
+  dsem::CcnbdSceneOptions o;
   o.specimen.mesh.targetCells = cells;
-  dsem::buildCcnbdTest(scene, o);
+  dsem::buildCcnbdScene(scene, o);
   measure(scene, "as built (dsem ccnbd -o)", dir, repeat);
   scene.run(steps);
   char label[64];

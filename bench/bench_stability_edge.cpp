@@ -13,8 +13,8 @@
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <omp.h>
 
@@ -43,17 +43,17 @@ struct Knobs {
 
 double criticalStep(int cells) {
   dsem::Scene scene;
-  dsem::CcnbdTestOptions o;
+  dsem::CcnbdSceneOptions o;
   dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), o);
   o.specimen.mesh.targetCells = cells;
-  const dsem::CcnbdTest t = dsem::buildCcnbdTest(scene, o);
+  const dsem::CcnbdScene t = dsem::buildCcnbdScene(scene, o);
   scene.prepare();
   return t.integrator->critical().dt;
 }
 
 Outcome run(int cells, double load, const Knobs& k, double critical) {
   dsem::Scene scene;
-  dsem::CcnbdTestOptions o;
+  dsem::CcnbdSceneOptions o;
   dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), o);
   o.specimen.mesh.targetCells = cells;
   o.targetLoad = load;
@@ -61,7 +61,7 @@ Outcome run(int cells, double load, const Knobs& k, double critical) {
   o.numericalDamping = k.damping;
   o.specimen.material.density *= k.densityScale;
   if (k.dtFactor > 0) o.timeStep = k.dtFactor * critical;  // the same mesh, so the same dt_crit
-  const dsem::CcnbdTest t = dsem::buildCcnbdTest(scene, o);
+  const dsem::CcnbdScene t = dsem::buildCcnbdScene(scene, o);
   Outcome out;
   if (k.dtFactor > 0) t.integrator->stabilityGuard = false;
   const auto t0 = std::chrono::steady_clock::now();

@@ -19,8 +19,8 @@
 #include "engines/HistoryRecorder.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <omp.h>
 
@@ -51,16 +51,16 @@ struct Outcome {
 
 Outcome run(int cells, const Knobs& k) {
   dsem::Scene scene;
-  dsem::CcnbdTestOptions o;
+  dsem::CcnbdSceneOptions o;
   dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), o);
   o.specimen.mesh.targetCells = cells;
   o.targetLoad = k.load;
   o.method = k.dynamic ? dsem::SolutionMethod::Dynamic : dsem::SolutionMethod::Static;
   o.staticIncrementStrain = k.increment;
   Outcome out;
-  dsem::CcnbdTest t;
+  dsem::CcnbdScene t;
   try {
-    t = dsem::buildCcnbdTest(scene, o);
+    t = dsem::buildCcnbdScene(scene, o);
   } catch (const std::exception& e) {
     out.outcome = std::string("refused: ") + e.what();
     return out;

@@ -3,7 +3,7 @@
 // Reports particle-steps per second as the "particle_steps/s" counter.
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
-#include "scene/DemoScenes.hpp"
+#include "specimens/DemoScenes.hpp"
 
 #include <benchmark/benchmark.h>
 #include <omp.h>

@@ -20,8 +20,8 @@
 //
 // Bond forces go into per-bond slots in parallel, then one thread adds them to
 // the bodies in bond order: the same bits for any thread count.
-#include "engines/Engine.hpp"
 #include "scene/Body.hpp"
+#include "scene/Engine.hpp"
 
 #include <vector>
 

@@ -16,8 +16,8 @@
 //
 // The measure needs only the bodies' present state, so the engine may sit
 // anywhere in the list; after the NewtonIntegrator it reports the new positions.
-#include "engines/Engine.hpp"
 #include "scene/Body.hpp"
+#include "scene/Engine.hpp"
 
 namespace dsem {
 

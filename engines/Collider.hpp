@@ -19,9 +19,9 @@
 // that are their own mirror (vertical edge on vertical edge) keep weight 1. This
 // halves the feature pairs of a CCNBD disc. prepare() checks the symmetry and
 // refuses a scene without it.
-#include "engines/Engine.hpp"
 #include "scene/Body.hpp"
 #include "scene/Contact.hpp"
+#include "scene/Engine.hpp"
 
 #include <cstdint>
 #include <utility>

@@ -41,8 +41,8 @@
 // Forces are computed per contact in parallel into per-contact slots, then added
 // to the bodies in contact order by one thread: the sum, and so the trajectory,
 // is bit-identical for any number of threads.
-#include "engines/Engine.hpp"
 #include "scene/Body.hpp"
+#include "scene/Engine.hpp"
 #include "scene/PlanarFeatures.hpp"
 #include "scene/Shape.hpp"
 

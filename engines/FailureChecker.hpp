@@ -26,11 +26,26 @@
 // strained bond at 6 % of the criterion at 3.8 kN), while the paper's Eq. 2
 // crushes bonds between the notch tips and the platens and fails at 1.9 kN
 // (docs/ccnbd.md).
-#include "engines/Engine.hpp"
+#include "scene/Engine.hpp"
+
+#include <string>
 
 namespace dsem {
 
 enum class FailureCriterion { Linear, Quadratic };
+
+// The criterion's name in scene files, material files, flags and reports.
+inline const char* criterionName(FailureCriterion c) { return c == FailureCriterion::Linear ? "linear" : "quadratic"; }
+// The criterion a name means; false, leaving `c` alone, for any other name.
+inline bool criterionFromName(const std::string& name, FailureCriterion& c) {
+  if (name == "linear")
+    c = FailureCriterion::Linear;
+  else if (name == "quadratic")
+    c = FailureCriterion::Quadratic;
+  else
+    return false;
+  return true;
+}
 
 class Scene;
 // Breaks bond k for good and appends the break to scene.bonds.breaks (with the

@@ -1,5 +1,5 @@
 #pragma once
-#include "engines/Engine.hpp"
+#include "scene/Engine.hpp"
 
 namespace dsem {
 

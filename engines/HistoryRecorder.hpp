@@ -1,7 +1,7 @@
 #pragma once
 // The loading history of a platen test, kept in the scene (so a checkpoint
 // carries it and a resumed run continues it exactly):
-//  - a HistoryRow (io/RunOutput.hpp: step, time, closure, loads, CMOD, breaks by
+//  - a HistoryRow (below: step, time, closure, loads, CMOD, breaks by
 //    mode, kinetic energy of the specimen) every `rowEvery` steps;
 //  - read every step, so that nothing depends on the row spacing: the CMOD where
 //    the load first reaches each of `markLoads` (interpolated between steps)
@@ -11,14 +11,24 @@
 // comes after both and before the NewtonIntegrator (checked at prepare()): a
 // row then describes one configuration, the one at the start of the step it is
 // labelled with. Without a CmodRecorder (a plain Brazilian disc) the CMOD reads 0.
-#include "engines/Engine.hpp"
-#include "io/RunOutput.hpp"
+#include "scene/Engine.hpp"
 
 #include <array>
 #include <limits>
 #include <vector>
 
 namespace dsem {
+
+// One row of history.csv (io/RunOutput.hpp writes it).
+struct HistoryRow {
+  long step = 0;
+  double time_s = 0, platen_disp_m = 0, load_N = 0, load_top_N = 0, load_bottom_N = 0, cmod_m = 0;
+  long broken_mode1 = 0, broken_mode2 = 0;
+  double kinetic_J = 0;
+  // The largest net force on any free body (N): zero at an exact equilibrium,
+  // the static method's residual; in a dynamic run the inertial force m a.
+  double unbalanced_force_N = 0;
+};
 
 class PlatenLoader;
 class CmodRecorder;

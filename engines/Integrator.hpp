@@ -4,7 +4,7 @@
 // load increment). Engines that must see a configuration before it moves
 // (PlatenLoader, HistoryRecorder) and the planar contact kernels (ContactLaw)
 // ask for this base, so either method fits the same engine list.
-#include "engines/Engine.hpp"
+#include "scene/Engine.hpp"
 
 namespace dsem {
 

@@ -31,8 +31,8 @@
 // On finishing, the platens are halted (prescribed velocity zero) from that step
 // on, so a driver that runs a few steps more does not keep crushing the specimen;
 // the loads are still measured. The driver checks finished() to end its loop.
-#include "engines/Engine.hpp"
 #include "scene/Body.hpp"
+#include "scene/Engine.hpp"
 
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Prints one progress line every `period` steps: step, simulated time, kinetic
 // energy, contacts in touch and the estimated wall time left.
-#include "engines/Engine.hpp"
+#include "scene/Engine.hpp"
 
 #include <chrono>
 

@@ -11,7 +11,6 @@
 // through makeEngine(): a name this build does not know is refused by name.
 // Included only by io/SceneArchive.cpp.
 #include "engines/BondStrainUpdater.hpp"
-#include "engines/CheckpointWriter.hpp"
 #include "engines/CmodRecorder.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
@@ -22,7 +21,8 @@
 #include "engines/PlatenLoader.hpp"
 #include "engines/ProgressReporter.hpp"
 #include "engines/QuasiStaticSolver.hpp"
-#include "engines/VtkRecorder.hpp"
+#include "io/VtkRecorder.hpp"
+#include "io/CheckpointWriter.hpp"
 #include "io/SceneSerialization.hpp"
 
 #include <memory>

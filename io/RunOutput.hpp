@@ -22,19 +22,10 @@
 #include <variant>
 #include <vector>
 
+#include "engines/HistoryRecorder.hpp"
 #include "scene/Bond.hpp"
 
 namespace dsem {
-
-struct HistoryRow {
-  long step = 0;
-  double time_s = 0, platen_disp_m = 0, load_N = 0, load_top_N = 0, load_bottom_N = 0, cmod_m = 0;
-  long broken_mode1 = 0, broken_mode2 = 0;
-  double kinetic_J = 0;
-  // The largest net force on any free body (N): zero at an exact equilibrium,
-  // the static method's residual; in a dynamic run the inertial force m a.
-  double unbalanced_force_N = 0;
-};
 
 // The exact header lines, exposed so readers and tests need not repeat them.
 inline constexpr const char* kHistoryHeader =

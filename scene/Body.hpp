@@ -2,11 +2,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include "scene/Types.hpp"
 
 namespace dsem {
-
-using Vec3 = Eigen::Vector3d;
-using Quat = Eigen::Quaterniond;
 
 // Degrees of freedom, as bit flags for Body::fixedDofs.
 enum Dof : std::uint8_t {

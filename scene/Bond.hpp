@@ -6,10 +6,9 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
+#include "scene/Types.hpp"
 
 namespace dsem {
-
-using Vec3 = Eigen::Vector3d;
 
 enum class BreakMode : std::uint8_t { ModeI = 1, ModeII = 2 };  // tensile, shear
 

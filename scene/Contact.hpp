@@ -7,10 +7,9 @@
 #include <cstdint>
 #include <tuple>
 #include <vector>
+#include "scene/Types.hpp"
 
 namespace dsem {
-
-using Vec3 = Eigen::Vector3d;
 
 enum class FeatureKind : std::uint8_t {
   VertexFace = 0,  // vertex of body1, face of body2

@@ -5,10 +5,9 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include "scene/Types.hpp"
 
 namespace dsem {
-
-using Vec3 = Eigen::Vector3d;
 
 struct ClosestPoints {
   Vec3 onFirst;   // closest point on the first feature

@@ -1,10 +1,10 @@
 #pragma once
 // A Scene is a whole simulation: shapes, materials, bodies, contacts, the clock
 // and the ordered engine list. Scene::step() runs the listed engines and nothing else.
-#include "engines/Engine.hpp"
 #include "scene/Body.hpp"
 #include "scene/Bond.hpp"
 #include "scene/Contact.hpp"
+#include "scene/Engine.hpp"
 #include "scene/Shape.hpp"
 #include "scene/WorldGeometry.hpp"
 

@@ -7,11 +7,9 @@
 #include <array>
 #include <cstdint>
 #include <vector>
+#include "scene/Types.hpp"
 
 namespace dsem {
-
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
 
 struct Face {
   std::vector<int> vertices;  // counter-clockwise seen from outside

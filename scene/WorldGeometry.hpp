@@ -9,12 +9,11 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <vector>
+#include "scene/Types.hpp"
 
 namespace dsem {
 
 class Scene;
-using Vec3 = Eigen::Vector3d;
-using Quat = Eigen::Quaterniond;
 
 struct WorldGeometry {
   // Per body (size bodies + 1): ranges into the global arrays below.

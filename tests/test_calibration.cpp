@@ -7,9 +7,9 @@
 #include "apps/PointRuns.hpp"
 #include "apps/Units.hpp"
 #include "io/SceneArchive.hpp"
-#include "scene/BrazilianDisc.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/BrazilianDisc.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -83,10 +83,10 @@ TEST(Materials, ApplyingTheDefaultMaterialBuildsTheCommandsDisc) {
   ASSERT_EQ(runDsem("ccnbd --particles 100 -o " + dir.file("c.xml")).status, 0);
   const auto command = dsem::loadScene(dir.file("c.xml"));
   dsem::Scene built;
-  dsem::CcnbdTestOptions o;
+  dsem::CcnbdSceneOptions o;
   o.specimen.mesh.targetCells = 100;
   dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), o);
-  dsem::buildCcnbdTest(built, o);
+  dsem::buildCcnbdScene(built, o);
   for (const char* key : {"kn_N_per_m", "kt_N_per_m", "restitution", "mu", "density_kg_per_m3", "bn_Pa", "bt_Pa",
                           "eps_th", "criterion", "compression_breaks"})
     EXPECT_EQ(built.info.at(key), command->info.at(key)) << key;

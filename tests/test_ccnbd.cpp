@@ -1,4 +1,4 @@
-// The CCNBD test end to end (scene/CcnbdTest, `dsem ccnbd`): platens placed at
+// The CCNBD test end to end (specimens/CcnbdScene, `dsem ccnbd`): platens placed at
 // zero overlap, planar-mirror listing and per-pair skipping against the plain
 // evaluation, a small notched disc broken to failure with complete, finite
 // output files, and bad input refused before anything is written.
@@ -9,8 +9,8 @@
 #include "engines/ContactLaw.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "io/RunOutput.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,8 +30,8 @@ namespace {
 
 using namespace dsem;
 
-CcnbdTestOptions smallDisc(int cells = 150) {
-  CcnbdTestOptions o;
+CcnbdSceneOptions smallDisc(int cells = 150) {
+  CcnbdSceneOptions o;
   o.specimen.mesh.targetCells = cells;
   o.strainRate = 4;
   return o;
@@ -48,7 +48,7 @@ std::vector<double> stateAfter(Scene& scene, long steps) {
 
 TEST(CcnbdTest, PlatensStartTouchingAtZeroOverlapAndEnginesAreInOrder) {
   Scene scene;
-  const CcnbdTest t = buildCcnbdTest(scene, smallDisc());
+  const CcnbdScene t = buildCcnbdScene(scene, smallDisc());
   scene.prepare();
   scene.step();
   // Zero overlap: after one step of closing at v/2 the load is tiny (Kn v dt / 2 per pair).
@@ -61,21 +61,21 @@ TEST(CcnbdTest, PlatensStartTouchingAtZeroOverlapAndEnginesAreInOrder) {
   EXPECT_EQ(names, expected);
   ASSERT_NE(t.cmod, nullptr);
   EXPECT_GT(t.specimen.bondCount, 150);
-  EXPECT_THROW(buildCcnbdTest(scene, smallDisc()), std::invalid_argument);  // not empty any more
+  EXPECT_THROW(buildCcnbdScene(scene, smallDisc()), std::invalid_argument);  // not empty any more
 }
 
 TEST(CcnbdTest, BadOptionsAreRefusedWithTheirName) {
-  auto refused = [](CcnbdTestOptions o, const char* word) {
+  auto refused = [](CcnbdSceneOptions o, const char* word) {
     Scene scene;
     try {
-      buildCcnbdTest(scene, o);
+      buildCcnbdScene(scene, o);
       ADD_FAILURE() << word << " accepted";
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(word), std::string::npos) << e.what();
     }
     EXPECT_TRUE(scene.bodies.empty());
   };
-  CcnbdTestOptions o = smallDisc();
+  CcnbdSceneOptions o = smallDisc();
   o.bondNormalModulus = -1;
   refused(o, "Bn");
   o = smallDisc();
@@ -105,9 +105,9 @@ TEST(CcnbdTest, PlanarMirrorHalvesThePairsAndKeepsTheDeformation) {
   double load[2] = {0, 0}, cmod[2] = {0, 0};
   for (int mirror : {1, 0}) {
     Scene scene;
-    CcnbdTestOptions o = smallDisc();
+    CcnbdSceneOptions o = smallDisc();
     o.compressionCountsTowardFailure = false;  // no breaks: a smooth comparison
-    const CcnbdTest t = buildCcnbdTest(scene, o);
+    const CcnbdScene t = buildCcnbdScene(scene, o);
     scene.findEngine<Collider>()->planarMirror = mirror == 1;
     std::vector<Vec3> start;
     for (const Body& b : scene.bodies) start.push_back(b.position);
@@ -160,10 +160,10 @@ TEST(CcnbdTest, SkippingDistantPairsIsBitIdentical) {
     std::vector<double> with, without;
     for (bool skip : {true, false}) {
       Scene scene;
-      CcnbdTestOptions o = smallDisc();
+      CcnbdSceneOptions o = smallDisc();
       o.strainRate = 60;  // fast, so that bodies move through their gaps and rebuilds happen
       o.planarContactKernels = v.planarKernels;
-      buildCcnbdTest(scene, o);
+      buildCcnbdScene(scene, o);
       Collider& collider = *scene.findEngine<Collider>();
       collider.skipDistantPairs = skip;
       collider.planarMirror = v.mirror;

@@ -5,9 +5,9 @@
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/NewtonIntegrator.hpp"
-#include "scene/DemoScenes.hpp"
 #include "scene/Parallel.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/DemoScenes.hpp"
 #include "tests/TestThreads.hpp"
 
 #include <gtest/gtest.h>

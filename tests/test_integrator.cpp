@@ -4,10 +4,10 @@
 #include "engines/ContactLaw.hpp"
 #include "engines/ForceResetter.hpp"
 #include "engines/NewtonIntegrator.hpp"
-#include "scene/DemoScenes.hpp"
 #include "scene/FeatureDistance.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
+#include "specimens/DemoScenes.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>

@@ -25,9 +25,9 @@
 #include "TestThreads.hpp"
 #include "engines/CmodRecorder.hpp"
 #include "engines/PlatenLoader.hpp"
-#include "scene/CcnbdTest.hpp"
-#include "scene/DiscMesh.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
+#include "specimens/DiscMesh.hpp"
 
 #include <gtest/gtest.h>
 
@@ -74,8 +74,8 @@ TEST(DiscMesh, ScaledDiscGetsTheScaledMesh) {
 
 // A small notched disc loaded fast, with a low threshold so that bonds break,
 // the load peaks and the specimen fails within 3,000 steps.
-CcnbdTestOptions smallDisc() {
-  CcnbdTestOptions o;
+CcnbdSceneOptions smallDisc() {
+  CcnbdSceneOptions o;
   o.specimen.mesh.targetCells = 150;
   o.strainRate = 20;
   o.strainThreshold = 0.004;
@@ -84,7 +84,7 @@ CcnbdTestOptions smallDisc() {
 
 // Every length x k, Kn and Kt x k, strain rate / k; moduli, eps_th, density,
 // restitution and friction kept.
-CcnbdTestOptions scaledBy(CcnbdTestOptions o, double k) {
+CcnbdSceneOptions scaledBy(CcnbdSceneOptions o, double k) {
   DiscGeometry& g = o.specimen.geometry;
   g.diameter *= k;
   g.thickness *= k;
@@ -110,9 +110,9 @@ struct Trace {
   double gapInSteps = 0;  // the platen gap over one step's travel of a platen
 };
 
-Trace run(const CcnbdTestOptions& o, long steps, double loadScale = 1) {
+Trace run(const CcnbdSceneOptions& o, long steps, double loadScale = 1) {
   Scene scene;
-  const CcnbdTest t = buildCcnbdTest(scene, o);
+  const CcnbdScene t = buildCcnbdScene(scene, o);
   // The only force constant in the loop, a floor under the peak before the
   // failure test applies: scaled with the loads.
   t.loader->minimumPeak *= loadScale;
@@ -237,7 +237,7 @@ TEST(PiGroups, ScalingByFourIsBitExact) {
 // least-squares slope of CMOD on load over the second half of the first 4,000
 // steps of a slower run (4 /s and the paper's eps_th, as the other small-disc
 // tests: the first break comes after ~4,500 steps). A function of the groups.
-double compliance(const CcnbdTestOptions& o) {
+double compliance(const CcnbdSceneOptions& o) {
   constexpr long steps = 4000;
   const Trace t = run(o, steps);
   EXPECT_EQ(t.firstBreak, -1) << "damage before the end of the window";
@@ -252,10 +252,10 @@ double compliance(const CcnbdTestOptions& o) {
 
 TEST(PiGroups, ChangingOneGroupMovesTheCmod) {
   dsem::testing::ScopedThreads one(1);
-  CcnbdTestOptions base = smallDisc();
+  CcnbdSceneOptions base = smallDisc();
   base.strainRate = 4;
   base.strainThreshold = 0.015;
-  CcnbdTestOptions stiffer = base;  // Kn / (Bn R) x 2, nothing else
+  CcnbdSceneOptions stiffer = base;  // Kn / (Bn R) x 2, nothing else
   stiffer.specimen.material.normalStiffness *= 2;
   stiffer.specimen.material.tangentialStiffness *= 2;
   const double c0 = compliance(base), c2 = compliance(stiffer), c3 = compliance(scaledBy(base, 3));

@@ -14,11 +14,11 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "io/SceneArchive.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/FeatureDistance.hpp"
 #include "scene/PlanarFeatures.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,8 +32,8 @@ namespace {
 
 using namespace dsem;
 
-CcnbdTestOptions smallDisc(int cells = 150) {
-  CcnbdTestOptions o;
+CcnbdSceneOptions smallDisc(int cells = 150) {
+  CcnbdSceneOptions o;
   o.specimen.mesh.targetCells = cells;
   o.strainRate = 4;
   return o;
@@ -71,8 +71,8 @@ long compareReducedPairs(const Scene& scene, const PlanarFeatures& planar, doubl
 
 TEST(PlanarFeatures, EveryPairOfAShakenDiscReducesToThe3DAnswer) {
   Scene scene;
-  CcnbdTestOptions o = smallDisc();
-  const CcnbdTest t = buildCcnbdTest(scene, o);
+  CcnbdSceneOptions o = smallDisc();
+  const CcnbdScene t = buildCcnbdScene(scene, o);
   scene.prepare();
   const double r = o.specimen.sweepRadius;
   // Shake every particle in the plane by up to 0.4 r and turn it by up to 0.3 r
@@ -218,9 +218,9 @@ void contactForcesOnly(Scene& scene) {
 
 TEST(PlanarContactLaw, ForcesOnASqueezedDiscEqualThe3DKernels) {
   Scene loaded;
-  CcnbdTestOptions o = smallDisc();
+  CcnbdSceneOptions o = smallDisc();
   o.strainRate = 40;
-  buildCcnbdTest(loaded, o);
+  buildCcnbdScene(loaded, o);
   loaded.run(1500);
   const std::string bytes = sceneToBytes(loaded, SceneFormat::Binary);
   // 0: the 3D kernels; 1: planar, each pair measured; 2: planar, twins merged.
@@ -272,10 +272,10 @@ TEST(PlanarContactLaw, ALoadedRunFollowsThe3DRunAndIsThreadCountIndependent) {
   for (int planar : {0, 1}) {
     dsem::testing::ScopedThreads one(1);
     Scene scene;
-    CcnbdTestOptions o = smallDisc();
+    CcnbdSceneOptions o = smallDisc();
     o.compressionCountsTowardFailure = false;  // no breaks: a smooth comparison
     o.planarContactKernels = planar == 1;
-    const CcnbdTest t = buildCcnbdTest(scene, o);
+    const CcnbdScene t = buildCcnbdScene(scene, o);
     scene.run(3000);
     load[planar] = t.loader->load();
     cmod[planar] = t.cmod->cmod();
@@ -291,9 +291,9 @@ TEST(PlanarContactLaw, ALoadedRunFollowsThe3DRunAndIsThreadCountIndependent) {
   for (int threads : {1, 2}) {
     dsem::testing::ScopedThreads n(threads);
     Scene scene;
-    CcnbdTestOptions o = smallDisc();
+    CcnbdSceneOptions o = smallDisc();
     o.strainRate = 60;  // breaks and rebuilds within the steps
-    buildCcnbdTest(scene, o);
+    buildCcnbdScene(scene, o);
     scene.run(1500);
     EXPECT_GT(scene.findEngine<ContactLaw>()->planarPairs(), 0);
     for (const Body& b : scene.bodies)
@@ -312,8 +312,8 @@ TEST(PlanarContactLaw, ALoadedRunFollowsThe3DRunAndIsThreadCountIndependent) {
 TEST(PlanarFeatures, TwinsAreTheSameProblemInThePlane) {
   for (bool mirror : {true, false}) {
     Scene scene;
-    CcnbdTestOptions o = smallDisc();
-    const CcnbdTest t = buildCcnbdTest(scene, o);
+    CcnbdSceneOptions o = smallDisc();
+    const CcnbdScene t = buildCcnbdScene(scene, o);
     scene.findEngine<Collider>()->planarMirror = mirror;
     scene.prepare();
     const double r = o.specimen.sweepRadius;
@@ -368,9 +368,9 @@ TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
   for (int merge : {0, 1}) {
     dsem::testing::ScopedThreads one(1);
     Scene scene;
-    CcnbdTestOptions o = smallDisc();
+    CcnbdSceneOptions o = smallDisc();
     o.compressionCountsTowardFailure = false;
-    const CcnbdTest t = buildCcnbdTest(scene, o);
+    const CcnbdScene t = buildCcnbdScene(scene, o);
     scene.findEngine<ContactLaw>()->mergeTwins = merge == 1;
     scene.run(3000);
     const ContactLaw& law = *scene.findEngine<ContactLaw>();
@@ -395,9 +395,9 @@ TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
   // merged into, so a pair keeps the right spring whichever of a set is first
   // after the next rebuild, and a scene saved from a planar run is complete.
   Scene scene;
-  CcnbdTestOptions o = smallDisc();
+  CcnbdSceneOptions o = smallDisc();
   o.strainRate = 60;
-  buildCcnbdTest(scene, o);
+  buildCcnbdScene(scene, o);
   scene.run(1500);
   EXPECT_GE(scene.findEngine<Collider>()->rebuildCount(), 2);
   EXPECT_FALSE(scene.bonds.breaks.empty());
@@ -422,8 +422,8 @@ TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
 
 TEST(PlanarContactLaw, PlanarModeWithoutPlanarMotionIsRefused) {
   Scene scene;
-  CcnbdTestOptions o = smallDisc(60);
-  buildCcnbdTest(scene, o);
+  CcnbdSceneOptions o = smallDisc(60);
+  buildCcnbdScene(scene, o);
   scene.findEngine<NewtonIntegrator>()->planar = false;
   scene.findEngine<Collider>()->planarMirror = false;
   try {
@@ -435,7 +435,7 @@ TEST(PlanarContactLaw, PlanarModeWithoutPlanarMotionIsRefused) {
   }
   // A platen driven out of the plane would carry its levels away.
   Scene driven;
-  const CcnbdTest t = buildCcnbdTest(driven, o);
+  const CcnbdScene t = buildCcnbdScene(driven, o);
   driven.bodies[t.topPlaten].prescribedVelocity.z() = 1e-3;
   try {
     driven.prepare();

@@ -9,8 +9,8 @@
 #include "engines/FailureChecker.hpp"
 #include "engines/ForceResetter.hpp"
 #include "engines/NewtonIntegrator.hpp"
-#include "scene/CcnbdSpecimen.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdSpecimen.hpp"
 
 #include <gtest/gtest.h>
 

@@ -16,9 +16,9 @@
 #include "engines/QuasiStaticSolver.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/BondFactory.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -155,8 +155,8 @@ TEST(QuasiStatic, ChainInCompressionSharesTheShorteningAndTheForceAlongItsContac
       n, push, endForce, worst, unbalanced);
 }
 
-CcnbdTestOptions smallDisc(SolutionMethod method, int cells) {
-  CcnbdTestOptions o;
+CcnbdSceneOptions smallDisc(SolutionMethod method, int cells) {
+  CcnbdSceneOptions o;
   o.specimen.mesh.targetCells = cells;
   // The calibrated tuff (materials/brisbane-tuff.material).
   o.specimen.material.normalStiffness = o.specimen.material.tangentialStiffness = 2.831e7;
@@ -168,7 +168,7 @@ CcnbdTestOptions smallDisc(SolutionMethod method, int cells) {
 }
 
 // Runs until the loader stops (or the solver does); returns the history recorder.
-const HistoryRecorder& runToStop(Scene& scene, const CcnbdTest& t, long cap) {
+const HistoryRecorder& runToStop(Scene& scene, const CcnbdScene& t, long cap) {
   for (long k = 0; k < cap && !t.loader->finished() && !(t.solver && t.solver->stopped()); ++k) {
     scene.step();
     if (t.solver && t.solver->handoverDue()) {
@@ -188,10 +188,10 @@ TEST(QuasiStatic, SmallDiscAgreesWithASlowExplicitRun) {
   double cmod[3][3];
   for (int m = 0; m < 3; ++m) {
     Scene scene;
-    CcnbdTestOptions o = smallDisc(m == 0 ? SolutionMethod::Static : SolutionMethod::Dynamic, 150);
+    CcnbdSceneOptions o = smallDisc(m == 0 ? SolutionMethod::Static : SolutionMethod::Dynamic, 150);
     o.targetLoad = 1500;
     if (m > 0) o.strainRate = 0.5;
-    const CcnbdTest t = buildCcnbdTest(scene, o);
+    const CcnbdScene t = buildCcnbdScene(scene, o);
     scene.findEngine<ContactLaw>()->segmentMeanForcePoint = m == 1;
     const HistoryRecorder& h = runToStop(scene, t, m == 0 ? 1000 : 5000000);
     ASSERT_TRUE(t.loader->finished()) << (t.solver ? t.solver->stopReason() : "");
@@ -219,9 +219,9 @@ TEST(QuasiStatic, OneLargeIncrementFromRestReachesTheSameStateAsManySmallOnes) {
   double load[2], cmod[2];
   for (int m = 0; m < 2; ++m) {
     Scene scene;
-    CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
+    CcnbdSceneOptions o = smallDisc(SolutionMethod::Static, 150);
     o.staticIncrementStrain = m == 0 ? 5e-4 : 1e-5;
-    const CcnbdTest t = buildCcnbdTest(scene, o);
+    const CcnbdScene t = buildCcnbdScene(scene, o);
     scene.prepare();
     const long increments = m == 0 ? 1 : 50;
     for (long k = 0; k < increments; ++k) scene.step();
@@ -244,8 +244,8 @@ TEST(QuasiStatic, BondsBreakOneEventAtATimeAtTheirCriterion) {
   // the solver has balanced, within the event window of its criterion, and
   // after each the disc re-equilibrates before the next is judged.
   Scene scene;
-  CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
-  const CcnbdTest t = buildCcnbdTest(scene, o);
+  CcnbdSceneOptions o = smallDisc(SolutionMethod::Static, 150);
+  const CcnbdScene t = buildCcnbdScene(scene, o);
   runToStop(scene, t, 2000);
   ASSERT_FALSE(scene.bonds.breaks.empty());
   const FailureChecker& f = *scene.findEngine<FailureChecker>();
@@ -271,9 +271,9 @@ TEST(QuasiStatic, BondsBreakOneEventAtATimeAtTheirCriterion) {
 
 TEST(QuasiStatic, HybridHandsOverJustBeforeTheFirstBreakWithTheQuasiStaticVelocities) {
   Scene scene;
-  CcnbdTestOptions o = smallDisc(SolutionMethod::Hybrid, 150);
+  CcnbdSceneOptions o = smallDisc(SolutionMethod::Hybrid, 150);
   o.handoverRatio = 1;
-  const CcnbdTest t = buildCcnbdTest(scene, o);
+  const CcnbdScene t = buildCcnbdScene(scene, o);
   long handover = -1;
   double kinetic = 0;
   for (long k = 0; k < 1000 && handover < 0; ++k) {
@@ -306,9 +306,9 @@ TEST(QuasiStatic, HybridHandsOverJustBeforeTheFirstBreakWithTheQuasiStaticVeloci
 
 TEST(QuasiStatic, ASavedStaticRunResumesExactly) {
   Scene a;
-  CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
+  CcnbdSceneOptions o = smallDisc(SolutionMethod::Static, 150);
   o.targetLoad = 800;
-  buildCcnbdTest(a, o);
+  buildCcnbdScene(a, o);
   a.run(6);
   const std::string bytes = sceneToBytes(a, SceneFormat::Binary);
   a.run(6);
@@ -330,8 +330,8 @@ TEST(QuasiStatic, OneAndTwoThreadsGiveTheSameBits) {
     dsem::testing::ScopedThreads scoped(threads);
     dsem::testing::ScopedForceParallel forced;
     Scene scene;
-    CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
-    buildCcnbdTest(scene, o);
+    CcnbdSceneOptions o = smallDisc(SolutionMethod::Static, 150);
+    buildCcnbdScene(scene, o);
     scene.run(8);
     for (const Body& b : scene.bodies)
       for (int k = 0; k < 3; ++k) state[threads - 1].push_back(b.position[k]);
@@ -345,23 +345,23 @@ TEST(QuasiStatic, OneAndTwoThreadsGiveTheSameBits) {
 TEST(QuasiStatic, RefusesWhatItCannotSolve) {
   {
     Scene scene;
-    CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
-    buildCcnbdTest(scene, o);
+    CcnbdSceneOptions o = smallDisc(SolutionMethod::Static, 150);
+    buildCcnbdScene(scene, o);
     scene.findEngine<QuasiStaticSolver>()->incrementTime = -1;
     EXPECT_THROW_MESSAGE(scene.prepare(), std::invalid_argument, "incrementTime");
   }
   {
     Scene scene;
-    CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
-    buildCcnbdTest(scene, o);
+    CcnbdSceneOptions o = smallDisc(SolutionMethod::Static, 150);
+    buildCcnbdScene(scene, o);
     scene.addEngine<NewtonIntegrator>().planar = true;
     EXPECT_THROW_MESSAGE(scene.prepare(), std::invalid_argument, "NewtonIntegrator's place");
   }
   {
-    CcnbdTestOptions o = smallDisc(SolutionMethod::Static, 150);
+    CcnbdSceneOptions o = smallDisc(SolutionMethod::Static, 150);
     o.planar = false;
     Scene scene;
-    EXPECT_THROW_MESSAGE(buildCcnbdTest(scene, o), std::invalid_argument, "planar");
+    EXPECT_THROW_MESSAGE(buildCcnbdScene(scene, o), std::invalid_argument, "planar");
   }
 }
 

@@ -4,8 +4,8 @@
 // the problem, a non-zero exit, no crash, and leave earlier good output alone.
 #include "TestSupport.hpp"
 #include "io/SceneArchive.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,11 +28,11 @@ using dsem::testing::TempDir;
 const Scene& referenceScene() {
   static Scene* scene = [] {
     auto* s = new Scene;
-    CcnbdTestOptions o;
+    CcnbdSceneOptions o;
     o.specimen.mesh.targetCells = 60;
     o.strainThreshold = 0.004;
     o.strainRate = 10;
-    buildCcnbdTest(*s, o);
+    buildCcnbdScene(*s, o);
     s->run(800);
     return s;
   }();

@@ -8,15 +8,15 @@
 //  - a file from a newer dsem, or naming an unknown engine, is refused by name.
 #include "TestSupport.hpp"
 #include "TestThreads.hpp"
-#include "engines/CheckpointWriter.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
+#include "io/CheckpointWriter.hpp"
 #include "io/SceneArchive.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -37,8 +37,8 @@ using dsem::testing::TempDir;
 
 // A small disc that breaks early and fails within ~2,800 steps: strains and
 // breaks, rebuilt contact lists with springs, a peak and a fall.
-CcnbdTestOptions breakingDisc() {
-  CcnbdTestOptions o;
+CcnbdSceneOptions breakingDisc() {
+  CcnbdSceneOptions o;
   o.specimen.mesh.targetCells = 150;
   o.strainThreshold = 0.004;
   o.strainRate = 10;
@@ -128,7 +128,7 @@ class SceneFormats : public ::testing::TestWithParam<SceneFormat> {};
 
 TEST_P(SceneFormats, EveryFieldOfABrokenLoadedDiscComesBackBitIdentical) {
   Scene scene;
-  buildCcnbdTest(scene, breakingDisc());
+  buildCcnbdScene(scene, breakingDisc());
   scene.run(1200);  // past the first breaks and several rebuilds
   ASSERT_GT(scene.bonds.breaks.size(), 5u);
   ASSERT_GT(scene.contacts.pairs.size(), 1000u);
@@ -156,7 +156,7 @@ TEST(SceneRestart, ALoadedSceneStepsOnBitIdenticallyThroughFailure) {
     dsem::testing::ScopedThreads use(threads);
     dsem::testing::ScopedForceParallel parallel;
     Scene original;
-    buildCcnbdTest(original, breakingDisc());
+    buildCcnbdScene(original, breakingDisc());
     original.run(700);
     const auto copy = sceneFromBytes(sceneToBytes(original, SceneFormat::Binary), SceneFormat::Binary, "memory");
     const long rebuildsBefore = original.findEngine<Collider>()->rebuildCount();
@@ -179,7 +179,7 @@ TEST(SceneRestart, ALoadedSceneStepsOnBitIdenticallyThroughFailure) {
 TEST(SceneFiles, SavingIsAtomicAndAFailedSaveKeepsTheOldFile) {
   TempDir dir;
   Scene scene;
-  buildCcnbdTest(scene, breakingDisc());
+  buildCcnbdScene(scene, breakingDisc());
   const std::string path = dir.file("s.bin");
   saveScene(scene, path);
   const std::string good = slurp(path);
@@ -194,7 +194,7 @@ TEST(SceneFiles, SavingIsAtomicAndAFailedSaveKeepsTheOldFile) {
 
 TEST(SceneFiles, ANewerClassVersionOrAnUnknownEngineIsRefusedByName) {
   Scene scene;
-  buildCcnbdTest(scene, breakingDisc());
+  buildCcnbdScene(scene, breakingDisc());
   const std::string xml = sceneToBytes(scene, SceneFormat::Xml);
   auto error = [](const std::string& bytes) {
     try {
@@ -235,7 +235,7 @@ TEST(SceneFiles, AnOlderContactLawVersionLoadsWithItsOwnDefaults) {
   // kernels they were written for, and an edit that drops the fields from a
   // version 3 file is still refused.
   Scene scene;
-  buildCcnbdTest(scene, breakingDisc());
+  buildCcnbdScene(scene, breakingDisc());
   ASSERT_TRUE(scene.findEngine<ContactLaw>()->planar);
   const std::string xml = sceneToBytes(scene, SceneFormat::Xml);
   const auto c = xml.find("<ContactLaw class_id=");

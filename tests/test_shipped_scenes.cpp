@@ -6,8 +6,8 @@
 #include "engines/FailureChecker.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "io/SceneArchive.hpp"
-#include "scene/CcnbdTest.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -64,12 +64,12 @@ TEST(ShippedScenes, TheDemoDiscIsWhatMakeScenesWrites) {
 TEST(ShippedScenes, TheDemoDiscIsWhatItsRecipeBuilds) {
   const auto scene = loadScene(shipped("demo_small_disc.xml"));
   Scene fresh;
-  CcnbdTestOptions o;
+  CcnbdSceneOptions o;
   dsem::cli::applyMaterial(dsem::cli::loadMaterial("brisbane-tuff"), o);
   o.specimen.mesh.targetCells = 60;
   o.strainThreshold = 0.001;
   o.strainRate = 10;
-  buildCcnbdTest(fresh, o);
+  buildCcnbdScene(fresh, o);
   // What the command adds: the material's name and the value the recipe overrides.
   fresh.info["material"] = "brisbane-tuff";
   fresh.info["material_overrides"] = "eps-th";

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "scene/CcnbdSpecimen.hpp"
-#include "scene/DiscMesh.hpp"
 #include "scene/Scene.hpp"
+#include "specimens/CcnbdSpecimen.hpp"
+#include "specimens/DiscMesh.hpp"
 
 namespace {
 

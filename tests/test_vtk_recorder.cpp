@@ -5,10 +5,10 @@
 // collections, the compressed appended encoding, the restart rule (a frame at
 // an earlier step drops the later ones) and the errors.
 #include "TestSupport.hpp"
-#include "engines/VtkRecorder.hpp"
-#include "scene/CcnbdTest.hpp"
+#include "io/VtkRecorder.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -137,7 +137,7 @@ class VtkRecorderRun : public ::testing::Test {
   void SetUp() override {
     options.specimen.mesh.targetCells = 150;
     options.strainRate = 4;
-    test = buildCcnbdTest(scene, options);
+    test = buildCcnbdScene(scene, options);
     auto engine = std::make_unique<VtkRecorder>();
     engine->directory = dir.file("vtk");
     engine->baseName = "run";
@@ -192,9 +192,9 @@ class VtkRecorderRun : public ::testing::Test {
   }
 
   TempDir dir;
-  CcnbdTestOptions options;
+  CcnbdSceneOptions options;
   Scene scene;
-  CcnbdTest test;
+  CcnbdScene test;
   VtkRecorder* recorder = nullptr;
   std::array<int, 3> brokenBonds{};
   std::map<long, double> frameTimes;  // step -> clock time when its frame was due

@@ -11,7 +11,7 @@
 // The write is atomic (io/SceneArchive.hpp: a temporary file renamed over the
 // old one), so a crash while writing leaves the previous checkpoint intact.
 // The format follows the name; .bin is fast and carries a checksum.
-#include "engines/Engine.hpp"
+#include "scene/Engine.hpp"
 
 #include <string>
 

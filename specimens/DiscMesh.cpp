@@ -1,4 +1,5 @@
-#include "scene/DiscMesh.hpp"
+#include "specimens/DiscMesh.hpp"
+#include "scene/Format.hpp"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
@@ -41,13 +42,6 @@ constexpr double kShapeBound = 0.125;
 // Delaunay edges shorter than 2 s; 1.6 s refines the larger holes and the badly
 // shaped cells only: at 3,164 cells about two thirds of the points are darts.
 constexpr double kSizeFactor = 1.6;
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 double domainArea(const DiscGeometry& g, bool notch) {
   const double R = 0.5 * g.diameter;
@@ -221,7 +215,8 @@ NotchFrame notchFrame(const DiscGeometry& g) {
 void validateDiscInputs(const DiscGeometry& g, const DiscMeshOptions& o) {
   auto positive = [](double v, const char* what) {
     if (!(v > 0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("disc: ") + what + " must be a finite number > 0 (got " + fmt(v) + ")");
+      throw std::invalid_argument(std::string("disc: ") + what + " must be a finite number > 0 (got " +
+                                  formatNumber(v) + ")");
   };
   positive(g.diameter, "diameter D");
   positive(g.thickness, "thickness B");
@@ -232,17 +227,17 @@ void validateDiscInputs(const DiscGeometry& g, const DiscMeshOptions& o) {
   positive(g.notchWidth, "notch width w");
   positive(g.notchHalfLength, "notch half-length a");
   if (!std::isfinite(g.notchAngleDeg))
-    throw std::invalid_argument("disc: notch angle beta must be finite (got " + fmt(g.notchAngleDeg) + ")");
+    throw std::invalid_argument("disc: notch angle beta must be finite (got " + formatNumber(g.notchAngleDeg) + ")");
   // The slot's corners must stay at least one cell inside the rim, so the
   // ligament between notch tip and rim is meshed, not pinched to a sliver.
   const double R = 0.5 * g.diameter;
   const double corner = std::hypot(g.notchHalfLength, 0.5 * g.notchWidth);
   const double cell = nominalCellSize(g, o);
   if (!(corner <= R - cell))
-    throw std::invalid_argument("disc: the notch (half-length a = " + fmt(g.notchHalfLength) +
-                                " m, width w = " + fmt(g.notchWidth) + " m; its corners " + fmt(corner) +
-                                " m from the centre) does not fit inside the disc of radius " + fmt(R) +
-                                " m with one cell (" + fmt(cell) +
+    throw std::invalid_argument("disc: the notch (half-length a = " + formatNumber(g.notchHalfLength) +
+                                " m, width w = " + formatNumber(g.notchWidth) + " m; its corners " +
+                                formatNumber(corner) + " m from the centre) does not fit inside the disc of radius " +
+                                formatNumber(R) + " m with one cell (" + formatNumber(cell) +
                                 " m) to spare: shorten or narrow the notch, "
                                 "or raise targetCells");
 }

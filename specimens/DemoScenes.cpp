@@ -1,4 +1,4 @@
-#include "scene/DemoScenes.hpp"
+#include "specimens/DemoScenes.hpp"
 
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"

@@ -1,4 +1,4 @@
-#include "scene/CcnbdTest.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include "engines/BondStrainUpdater.hpp"
 #include "engines/CmodRecorder.hpp"
@@ -9,6 +9,7 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
+#include "scene/Format.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
 
@@ -23,15 +24,12 @@ namespace {
 
 void require(bool ok, const std::string& what, double value, const std::string& rule) {
   if (ok) return;
-  std::ostringstream os;
-  os.precision(6);
-  os << what << " = " << value << ": " << rule;
-  throw std::invalid_argument(os.str());
+  throw std::invalid_argument(what + " = " + formatNumber(value) + ": " + rule);
 }
 
 }  // namespace
 
-void validateCcnbdTestOptions(const CcnbdTestOptions& o) {
+void validateCcnbdSceneOptions(const CcnbdSceneOptions& o) {
   require(std::isfinite(o.bondNormalModulus) && o.bondNormalModulus > 0, "bond normal modulus Bn", o.bondNormalModulus,
           "must be > 0 Pa");
   require(std::isfinite(o.bondTangentialModulus) && o.bondTangentialModulus > 0, "bond tangential modulus Bt",
@@ -59,11 +57,11 @@ void validateCcnbdTestOptions(const CcnbdTestOptions& o) {
           "static and hybrid need planar motion (the solver is planar)");
 }
 
-CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
+CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   if (!scene.bodies.empty() || !scene.engines.empty())
-    throw std::invalid_argument("buildCcnbdTest: the scene must be empty");
-  validateCcnbdTestOptions(o);
-  CcnbdTest t;
+    throw std::invalid_argument("buildCcnbdScene: the scene must be empty");
+  validateCcnbdSceneOptions(o);
+  CcnbdScene t;
   t.specimen = buildCcnbdSpecimen(scene, o.specimen);
   const Specimen& sp = t.specimen;
   const DiscGeometry& g = o.specimen.geometry;
@@ -168,7 +166,7 @@ CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& o) {
   put("bn_Pa", o.bondNormalModulus);
   put("bt_Pa", o.bondTangentialModulus);
   put("eps_th", o.strainThreshold);
-  scene.info["criterion"] = o.criterion == FailureCriterion::Linear ? "linear" : "quadratic";
+  scene.info["criterion"] = criterionName(o.criterion);
   scene.info["compression_breaks"] = o.compressionCountsTowardFailure ? "yes" : "no";
   put("strain_rate_per_s", o.strainRate);
   put("numerical_damping", o.numericalDamping);

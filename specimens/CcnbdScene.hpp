@@ -19,7 +19,7 @@
 // tens of micrometres. They use the specimen's material, so the pair stiffness is
 // the particles' Kn (harmonic mean of equal values).
 #include "engines/FailureChecker.hpp"
-#include "scene/CcnbdSpecimen.hpp"
+#include "specimens/CcnbdSpecimen.hpp"
 
 namespace dsem {
 
@@ -36,7 +36,7 @@ class QuasiStaticSolver;
 // first break and dynamics from there (hybrid).
 enum class SolutionMethod { Dynamic, Static, Hybrid };
 
-struct CcnbdTestOptions {
+struct CcnbdSceneOptions {
   SpecimenOptions specimen;             // geometry, mesh, sweep radius, contact material
   double bondNormalModulus = 50e9;      // Bn, Pa (paper Table 4)
   double bondTangentialModulus = 10e9;  // Bt, Pa
@@ -76,7 +76,7 @@ struct CcnbdTestOptions {
   double handoverRatio = 1.0;
 };
 
-struct CcnbdTest {
+struct CcnbdScene {
   Specimen specimen;
   int topPlaten = -1, bottomPlaten = -1;
   PlatenLoader* loader = nullptr;
@@ -92,9 +92,9 @@ struct CcnbdTest {
 // (beta_deg, diameter_m, ...: what a run from a saved copy reports) (it throws std::invalid_argument, naming
 // the input, for anything out of range: the specimen's checks plus the moduli,
 // threshold, rate and platen factor here). The scene is not prepared.
-CcnbdTest buildCcnbdTest(Scene& scene, const CcnbdTestOptions& options);
+CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& options);
 
 // Checks every option without building anything.
-void validateCcnbdTestOptions(const CcnbdTestOptions& options);
+void validateCcnbdSceneOptions(const CcnbdSceneOptions& options);
 
 }  // namespace dsem

@@ -1,5 +1,6 @@
 #pragma once
-// An engine is one verb of the simulation loop. A Scene runs its engines in list
+// The interface of an engine, one verb of the simulation loop (the verbs
+// themselves are in engines/). A Scene runs its engines in list
 // order once per step; an engine with period N runs on steps that are multiples of N.
 #include <string>
 #include <vector>

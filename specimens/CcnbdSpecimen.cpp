@@ -1,6 +1,7 @@
-#include "scene/CcnbdSpecimen.hpp"
+#include "specimens/CcnbdSpecimen.hpp"
 
 #include "scene/BondFactory.hpp"
+#include "scene/Format.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
 
@@ -27,13 +28,6 @@ double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 d = b - a;
   const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
   return (a + t * d - p).norm();
-}
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
 }
 
 // Undoes everything buildCcnbdSpecimen added, so a failed build leaves the scene
@@ -114,7 +108,8 @@ Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& o) {
   const DiscGeometry& g = o.geometry;
   const double r = o.sweepRadius;
   if (!(r > 0) || !std::isfinite(r))
-    throw std::invalid_argument("CCNBD specimen: sweep radius r must be a finite number > 0 (got " + fmt(r) + ")");
+    throw std::invalid_argument("CCNBD specimen: sweep radius r must be a finite number > 0 (got " + formatNumber(r) +
+                                ")");
   Specimen sp;
   sp.mesh = meshDisc(g, o.mesh);  // validates geometry and mesh options
   const TriangleMesh& m = sp.mesh;
@@ -125,13 +120,14 @@ Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& o) {
   // (1 - r / rho): r <= rho / 2 keeps at least half of every bonded face's length,
   // r <= B / 4 at least half its height.
   if (!(r <= 0.5 * sp.minInradius))
-    throw std::invalid_argument("CCNBD specimen: sweep radius r = " + fmt(r) +
+    throw std::invalid_argument("CCNBD specimen: sweep radius r = " + formatNumber(r) +
                                 " m is too large for this mesh: it must be at most half the smallest cell "
                                 "inradius (" +
-                                fmt(sp.minInradius) + " m); lower r or targetCells");
+                                formatNumber(sp.minInradius) + " m); lower r or targetCells");
   if (!(r <= 0.25 * g.thickness))
-    throw std::invalid_argument("CCNBD specimen: sweep radius r = " + fmt(r) +
-                                " m must be at most a quarter of the thickness B = " + fmt(g.thickness) + " m");
+    throw std::invalid_argument("CCNBD specimen: sweep radius r = " + formatNumber(r) +
+                                " m must be at most a quarter of the thickness B = " + formatNumber(g.thickness) +
+                                " m");
 
   SceneRollback rollback(scene);
   try {

@@ -1,4 +1,4 @@
-#include "engines/VtkRecorder.hpp"
+#include "io/VtkRecorder.hpp"
 
 #include "scene/Scene.hpp"
 

@@ -27,8 +27,8 @@
 // run wrote after it are not listed, and those at the steps the series reaches
 // again are overwritten. A frame written at or before a listed step replaces
 // the listed frames from that step on.
-#include "engines/Engine.hpp"
 #include "scene/Body.hpp"
+#include "scene/Engine.hpp"
 
 #include <string>
 #include <vector>

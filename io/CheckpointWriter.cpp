@@ -1,4 +1,4 @@
-#include "engines/CheckpointWriter.hpp"
+#include "io/CheckpointWriter.hpp"
 
 #include "io/SceneArchive.hpp"
 #include "scene/Scene.hpp"

@@ -4,7 +4,7 @@
 // bond across every shared face. Adds bodies, shapes, one material and bonds to
 // the scene; no engines, no platens: the caller adds those.
 #include "scene/Body.hpp"
-#include "scene/DiscMesh.hpp"
+#include "specimens/DiscMesh.hpp"
 
 #include <array>
 #include <vector>
@@ -47,7 +47,7 @@ struct Specimen {
   // furthest along -x (index 0) and +x (index 1), the ends of the diameter
   // across the load, and those rim points (z = 0). Their separation change is
   // the lateral extension, from which the disc's Young's modulus follows
-  // (scene/BrazilianDisc.hpp).
+  // (specimens/BrazilianDisc.hpp).
   std::array<int, 2> lateralBodies{-1, -1};
   std::array<Vec3, 2> lateralPoints{Vec3::Zero(), Vec3::Zero()};
 };

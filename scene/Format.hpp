@@ -1,0 +1,24 @@
+#pragma once
+// Numbers in messages and reports, formatted the same way everywhere.
+#include <cstdio>
+#include <sstream>
+#include <string>
+
+namespace dsem {
+
+// Six significant digits, as an ostream prints by default: "0.075", "1e+10", "nan".
+inline std::string formatNumber(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+// One number through a printf format: formatWith("%+.2f %%", 1.234) is "+1.23 %".
+inline std::string formatWith(const char* format, double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+}  // namespace dsem
