@@ -1,13 +1,49 @@
 // `dsem info FILE`: what a scene file holds, without running it.
 #include "apps/Commands.hpp"
+#include "apps/SceneRun.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/Scene.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
 namespace dsem::cli {
+
+namespace {
+
+// What `dsem run FILE` adds to or takes from the list at its default flags
+// (apps/SceneRun.hpp), so that nothing runs that this listing does not show.
+void printEnginesAsRun(Scene& s) {
+  std::vector<std::string> inFile;
+  for (const auto& e : s.engines) inFile.push_back(e->name());
+  SceneRunOptions defaults;
+  defaults.out = ".";
+  addRunOutputEngines(s, defaults);
+  std::vector<std::string> asRun;
+  for (const auto& e : s.engines) asRun.push_back(e->name());
+  if (asRun == inFile) {
+    std::printf(
+        "as run      dsem run FILE runs these engines as listed (--vtk-every N or --checkpoint-every N "
+        "would add a recorder in front)\n");
+    return;
+  }
+  std::printf("as run      dsem run FILE (default flags) runs %zu:", asRun.size());
+  for (std::size_t k = 0; k < asRun.size(); ++k) std::printf("%s %s", k ? "," : "", asRun[k].c_str());
+  std::printf("\n");
+  for (const auto& name : asRun)
+    if (std::find(inFile.begin(), inFile.end(), name) == inFile.end())
+      std::printf("            %s is added in front%s\n", name.c_str(),
+                  name == "VtkRecorder" ? ": VTK frames, about 50 to the stop (--vtk-every N sets the period, "
+                                          "--no-vtk leaves it out)"
+                                        : "");
+  for (const auto& name : inFile)
+    if (std::find(asRun.begin(), asRun.end(), name) == asRun.end())
+      std::printf("            %s is left out\n", name.c_str());
+}
+
+}  // namespace
 
 int infoCommand(const Args& args) {
   if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
@@ -24,7 +60,7 @@ int infoCommand(const Args& args) {
     throw UsageError(e.what());
   }
   const std::unique_ptr<Scene> scene = loadScene(file);
-  const Scene& s = *scene;
+  Scene& s = *scene;
   long fixed = 0;
   for (const Body& b : s.bodies) fixed += b.isFixed(kDofAll) ? 1 : 0;
   const long bonds = static_cast<long>(s.bonds.bonds.size()), intact = s.bonds.intactCount();
@@ -50,6 +86,7 @@ int infoCommand(const Args& args) {
   for (std::size_t k = 0; k < s.engines.size(); ++k)
     std::printf("  %2zu  %-20s every %ld step%s\n", k + 1, s.engines[k]->name().c_str(), s.engines[k]->period,
                 s.engines[k]->period == 1 ? "" : "s");
+  printEnginesAsRun(s);
   if (!s.info.empty()) {
     std::printf("built from\n");
     for (const auto& [key, value] : s.info) std::printf("  %-22s %s\n", key.c_str(), value.c_str());

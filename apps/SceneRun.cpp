@@ -6,11 +6,12 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
-#include "io/VtkRecorder.hpp"
 #include "io/CheckpointWriter.hpp"
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
 #include "io/SceneArchive.hpp"
+#include "io/VtkRecorder.hpp"
+#include "scene/Format.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/BrazilianDisc.hpp"
 #include "specimens/DiscMesh.hpp"
@@ -45,13 +46,6 @@ extern "C" void requestStop(int sig) {
 
 double seconds(WallClock::time_point a, WallClock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
-}
-
-std::string shortNumber(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
 }
 
 // A build input from Scene::info as a number, NaN when absent.
@@ -154,120 +148,207 @@ void handOver(Scene& scene, HandoverWatch& watch) {
   scene.info["handover_reason"] = watch.reason;
 }
 
-}  // namespace
+// The engines a run reads its measures from (any of them may be absent).
+struct RunEngines {
+  PlatenLoader* loader = nullptr;
+  HistoryRecorder* recorder = nullptr;
+  const CmodRecorder* gauge = nullptr;
+  const FailureChecker* failure = nullptr;
+  const NewtonIntegrator* integrator = nullptr;
+  QuasiStaticSolver* solver = nullptr;
+  explicit RunEngines(Scene& scene)
+      : loader(scene.findEngine<PlatenLoader>()),
+        recorder(scene.findEngine<HistoryRecorder>()),
+        gauge(scene.findEngine<CmodRecorder>()),
+        failure(scene.findEngine<FailureChecker>()),
+        integrator(scene.findEngine<NewtonIntegrator>()),
+        solver(scene.findEngine<QuasiStaticSolver>()) {}
+};
 
-int runScene(Scene& scene, const SceneRunOptions& o) {
-  PlatenLoader* loader = scene.findEngine<PlatenLoader>();
-  HistoryRecorder* recorder = scene.findEngine<HistoryRecorder>();
-  const CmodRecorder* gauge = scene.findEngine<CmodRecorder>();
-  const FailureChecker* failure = scene.findEngine<FailureChecker>();
-  const NewtonIntegrator* integrator = scene.findEngine<NewtonIntegrator>();
-  QuasiStaticSolver* solver = scene.findEngine<QuasiStaticSolver>();
-  // A run that began static (or hybrid) stops at its closure cap by closure:
-  // its increments have no fixed length.
-  const bool startedStatic = solver != nullptr || scene.info.count("handover_step") > 0;
-  if (!loader && o.untilStep <= 0)
+// The platen closure / D at which an unfinished run stops: the flag, else the
+// scene's own (kept for resumed runs), else the default.
+double maxStrainOf(const Scene& scene, const SceneRunOptions& o) {
+  if (std::isfinite(o.maxStrain)) return o.maxStrain;
+  const double kept = infoNumber(scene, "run_max_strain");
+  return std::isfinite(kept) ? kept : SceneRunOptions::kDefaultMaxStrain;
+}
+
+// The run's stop conditions and row spacing, written into the scene's engines.
+void applyStopConditions(Scene& scene, const SceneRunOptions& o, const RunEngines& e, double maxStrain) {
+  if (!e.loader && o.untilStep <= 0)
     throw std::runtime_error(o.source + ": the scene has no PlatenLoader to stop it: give --until-step N");
-  if (loader && o.targetLoad >= 0) {
-    loader->targetLoad = o.targetLoad;
+  if (e.loader && o.targetLoad >= 0) {
+    e.loader->targetLoad = o.targetLoad;
     // A new stop condition for a test that had stopped (loaded to 2 kN, now on to failure).
-    if (loader->finished()) loader->reopen();
+    if (e.loader->finished()) e.loader->reopen();
   }
-  const double maxStrain = std::isfinite(o.maxStrain)                           ? o.maxStrain
-                           : std::isfinite(infoNumber(scene, "run_max_strain")) ? infoNumber(scene, "run_max_strain")
-                                                                                : SceneRunOptions::kDefaultMaxStrain;
-  if (loader) scene.info["run_max_strain"] = shortNumber(maxStrain);
-  if (recorder && o.historyEvery > 0) recorder->rowEvery = o.historyEvery;
-  const std::string checkpointPath = (std::filesystem::path(o.out) / "checkpoint.bin").string();
+  if (e.loader) scene.info["run_max_strain"] = formatNumber(maxStrain);
+  if (e.recorder && o.historyEvery > 0) e.recorder->rowEvery = o.historyEvery;
+}
+
+// The output engines, as the next run will have them.
+struct RunOutputs {
+  VtkRecorder* vtk = nullptr;
+  bool vtkAutomatic = false;  // its period is set once the time step is known
+};
+
+RunOutputs setUpOutputEngines(Scene& scene, const SceneRunOptions& o) {
+  RunOutputs out;
   // Both go first in the list: they see the state between two steps.
-  bool vtkAutomatic = false;
   if (o.vtkEvery > 0) {
     frontEngine<VtkRecorder>(scene).period = o.vtkEvery;
   } else if (o.vtkEvery == SceneRunOptions::kVtkOff) {
     std::erase_if(scene.engines, [](const auto& e) { return dynamic_cast<const VtkRecorder*>(e.get()) != nullptr; });
     scene.invalidate();
   } else if (scene.clock.step == 0 && !scene.findEngine<VtkRecorder>()) {
-    frontEngine<VtkRecorder>(scene);  // its period is set below, once the time step is known
-    vtkAutomatic = true;
+    frontEngine<VtkRecorder>(scene);
+    out.vtkAutomatic = true;
   }
-  VtkRecorder* vtk = scene.findEngine<VtkRecorder>();
-  if (vtk) {
+  out.vtk = scene.findEngine<VtkRecorder>();
+  if (out.vtk) {
     const std::string frames = (std::filesystem::path(o.out) / "vtk").string();
-    if (vtk->directory != frames) vtk->clearFrames();  // the listed frames are not in the new folder
-    vtk->directory = frames;
-    vtk->collectionDirectory = o.out;
-    vtk->baseName = "scene";
+    if (out.vtk->directory != frames) out.vtk->clearFrames();  // the listed frames are not in the new folder
+    out.vtk->directory = frames;
+    out.vtk->collectionDirectory = o.out;
+    out.vtk->baseName = "scene";
   }
   if (o.checkpointEvery > 0) frontEngine<CheckpointWriter>(scene).period = o.checkpointEvery;
-  if (auto* writer = scene.findEngine<CheckpointWriter>()) writer->path = checkpointPath;
+  if (auto* writer = scene.findEngine<CheckpointWriter>())
+    writer->path = (std::filesystem::path(o.out) / "checkpoint.bin").string();
+  return out;
+}
 
-  const long startStep = scene.clock.step;
-  const bool resumed = startStep > 0;
+void prepareOrExplain(Scene& scene, const std::string& source) {
   try {
     scene.prepare();
   } catch (const StabilityError& e) {
-    throw StabilityError(o.source + ": " + e.what());
+    throw StabilityError(source + ": " + e.what());
   } catch (const std::exception& e) {
-    throw std::runtime_error(o.source + ": " + e.what());
+    throw std::runtime_error(source + ": " + e.what());
   }
-  const double dt = scene.clock.dt;
+}
+
+long movingBodies(const Scene& scene) {
   long particles = 0;
   for (const Body& b : scene.bodies) particles += b.isFixed(kDofAll) ? 0 : 1;
+  return particles;
+}
 
-  // The platen test's own cap, counted from step 0 like --until-step, so a
-  // resumed run stops where the uninterrupted one would.
+// Steps to the closure cap at the present time step, for the spacing of rows
+// and frames; without platens, `fallback`.
+long stepsToClosureCap(const Scene& scene, const PlatenLoader* loader, double maxStrain, long fallback) {
+  if (!loader) return fallback;
+  const double left = maxStrain * loader->specimenHeight - loader->platenDisplacement();
+  return static_cast<long>(std::min(4e9, std::ceil(std::max(left, 0.0) / (loader->closingSpeed() * scene.clock.dt))));
+}
+
+// The step at which the run stops unfinished, counted from step 0 like
+// --until-step so that a resumed run stops where the uninterrupted one would;
+// and the spacing of history rows and automatic VTK frames it implies.
+long setStepCap(const SceneRunOptions& o, const RunEngines& e, const RunOutputs& out, const Scene& scene,
+                double maxStrain, bool startedStatic) {
   long stepCap = o.untilStep > 0 ? o.untilStep : std::numeric_limits<long>::max();
   long strainCapSteps = stepCap;
-  if (loader && !startedStatic) {
-    const double D = loader->specimenHeight;
-    const long strainCap = static_cast<long>(std::min(4e9, std::ceil(maxStrain * D / (loader->closingSpeed() * dt))));
+  if (e.loader && !startedStatic) {
+    const double D = e.loader->specimenHeight;
+    const long strainCap =
+        static_cast<long>(std::min(4e9, std::ceil(maxStrain * D / (e.loader->closingSpeed() * scene.clock.dt))));
     stepCap = std::min(stepCap, strainCap);
     strainCapSteps = strainCap;
     // A fresh run whose row spacing was left automatic: about 5,000 rows to the cap.
-    if (recorder && recorder->rowEvery <= 0 && recorder->rows().empty())
-      recorder->rowEvery = std::max(1L, strainCap / 5000);
+    if (e.recorder && e.recorder->rowEvery <= 0 && e.recorder->rows().empty())
+      e.recorder->rowEvery = std::max(1L, strainCap / 5000);
   }
   // A static increment is a row.
-  if (recorder && recorder->rowEvery <= 0 && solver) recorder->rowEvery = 1;
-  if (recorder && recorder->rowEvery <= 0) recorder->rowEvery = HistoryRecorder::kDefaultRowEvery;
-  // About 50 frames to the stop (a frame of the full disc is ~0.5 MB), and one at the end.
-  // From the closure cap, not --until-step, so that a run made of segments has
-  // the frames of a run made at once.
-  // Steps to the closure cap at the present time step, for the spacing of rows and frames.
-  auto stepsToCap = [&] {
-    if (!loader) return stepCap;
-    const double left = maxStrain * loader->specimenHeight - loader->platenDisplacement();
-    return static_cast<long>(std::min(4e9, std::ceil(std::max(left, 0.0) / (loader->closingSpeed() * scene.clock.dt))));
-  };
-  if (startedStatic && solver && loader) strainCapSteps = stepsToCap();
-  if (vtkAutomatic) vtk->period = std::max(1L, (loader ? strainCapSteps : stepCap) / 50);
+  if (e.recorder && e.recorder->rowEvery <= 0 && e.solver) e.recorder->rowEvery = 1;
+  if (e.recorder && e.recorder->rowEvery <= 0) e.recorder->rowEvery = HistoryRecorder::kDefaultRowEvery;
+  // About 50 frames to the stop (a frame of the full disc is ~0.5 MB), and one
+  // at the end. From the closure cap, not --until-step, so that a run made of
+  // segments has the frames of a run made at once.
+  if (startedStatic && e.solver && e.loader) strainCapSteps = stepsToClosureCap(scene, e.loader, maxStrain, stepCap);
+  if (out.vtkAutomatic) out.vtk->period = std::max(1L, (e.loader ? strainCapSteps : stepCap) / 50);
+  return stepCap;
+}
 
+// "ForceResetter, Collider, ..., VtkRecorder every 120 steps": the list as it runs.
+std::string engineList(const Scene& scene) {
+  std::string list;
+  for (const auto& e : scene.engines) {
+    if (!list.empty()) list += ", ";
+    list += e->name();
+    if (e->period != 1) list += " every " + std::to_string(e->period) + " steps";
+  }
+  return list;
+}
+
+void announceRun(const Scene& scene, const SceneRunOptions& o, long particles, long startStep) {
   std::filesystem::create_directories(o.out);
+  const bool resumed = startStep > 0;
   if (!resumed) {
     const std::string moved = moveEarlierResults(o.out);
     if (!moved.empty()) std::printf("run: the earlier results in %s moved to %s\n", o.out.c_str(), moved.c_str());
   }
   std::printf(
       "run: %s, %ld moving bodies, %zu bonds (%ld intact), dt %.6g s, %d thread(s), %s step %ld, output in %s\n",
-      o.source.c_str(), particles, scene.bonds.bonds.size(), scene.bonds.intactCount(), dt, omp_get_max_threads(),
-      resumed ? "resuming at" : "from", startStep, o.out.c_str());
+      o.source.c_str(), particles, scene.bonds.bonds.size(), scene.bonds.intactCount(), scene.clock.dt,
+      omp_get_max_threads(), resumed ? "resuming at" : "from", startStep, o.out.c_str());
+  std::printf("run: engines, in order: %s\n", engineList(scene).c_str());
   std::fflush(stdout);
+}
 
-  std::unique_ptr<HistoryWriter> history;
-  std::size_t rowsWritten = 0;
-  auto streamRows = [&] {
-    if (!history) return;
-    for (; rowsWritten < recorder->rows().size(); ++rowsWritten) history->append(recorder->rows()[rowsWritten]);
-  };
-  if (recorder) {
-    history = std::make_unique<HistoryWriter>(o.out);
-    streamRows();  // a resumed run's history so far, from the checkpoint
+void countBreaks(const Scene& scene, long& m1, long& m2) {
+  m1 = m2 = 0;
+  for (const auto& b : scene.bonds.breaks) (b.mode == BreakMode::ModeI ? m1 : m2)++;
+}
+
+void printProgress(const Scene& scene, const RunEngines& e, long startStep, long stepCap, double wall) {
+  const double rate = static_cast<double>(scene.clock.step - startStep) / wall;
+  long m1, m2;
+  countBreaks(scene, m1, m2);
+  std::printf("  step %ld  t %.4g s", scene.clock.step, scene.clock.time);
+  if (e.loader)
+    std::printf("  closure %.4g um  load %.1f N (top %.1f, bottom %.1f, peak %.1f)",
+                e.loader->platenDisplacement() * 1e6, e.loader->load(), e.loader->loadTop(), e.loader->loadBottom(),
+                e.loader->peakLoad());
+  if (e.gauge) std::printf("  CMOD %+.4g um", e.gauge->cmod() * 1e6);
+  std::printf("  broken %ld I / %ld II", m1, m2);
+  if (e.failure) std::printf(" (nearest intact bond at %.2f of its criterion)", e.failure->worstRatio(scene));
+  std::printf("  %.0f steps/s  %.0f s elapsed", rate, wall);
+  if (stepCap < std::numeric_limits<long>::max())
+    std::printf(", at most %.0f s left", static_cast<double>(stepCap - scene.clock.step) / rate);
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
+// history.csv, streamed as the recorder adds rows (a resumed run first
+// rewrites the rows it carries from the checkpoint).
+class HistoryStream {
+ public:
+  HistoryStream(const HistoryRecorder* recorder, const std::string& dir) : recorder_(recorder) {
+    if (recorder_) {
+      writer_ = std::make_unique<HistoryWriter>(dir);
+      flush();
+    }
   }
-  auto countBreaks = [&](long& m1, long& m2) {
-    m1 = m2 = 0;
-    for (const auto& b : scene.bonds.breaks) (b.mode == BreakMode::ModeI ? m1 : m2)++;
-  };
+  void flush() {
+    if (!writer_) return;
+    for (; written_ < recorder_->rows().size(); ++written_) writer_->append(recorder_->rows()[written_]);
+  }
+  void close() {
+    if (writer_) writer_->close();
+  }
 
+ private:
+  const HistoryRecorder* recorder_;
+  std::unique_ptr<HistoryWriter> writer_;
+  std::size_t written_ = 0;
+};
+
+// Steps the scene until a stop condition holds, streaming history rows,
+// printing progress and making a hybrid run's handover. Returns the wall time.
+double stepUntilStopped(Scene& scene, const SceneRunOptions& o, RunEngines& e, RunOutputs& out, HistoryStream& rows,
+                        HandoverWatch& watch, double maxStrain, long stepCap, bool startedStatic) {
+  const long startStep = scene.clock.step;
   const auto t0 = WallClock::now();
   auto lastPrint = t0;
   stopRequested = 0;
@@ -277,166 +358,179 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   // as a crash or `kill -9` would) when it is about to run this step.
   const char* killAt = std::getenv("DSEM_TEST_KILL_AT_STEP");
   const long killAtStep = killAt ? std::atol(killAt) : -1;
+  // A run that began static (or hybrid) stops at its closure cap by closure:
+  // its increments have no fixed length.
   auto closureCapReached = [&] {
-    return startedStatic && loader && loader->platenDisplacement() >= maxStrain * loader->specimenHeight;
+    return startedStatic && e.loader && e.loader->platenDisplacement() >= maxStrain * e.loader->specimenHeight;
   };
-  HandoverWatch watch;
-  if (scene.info.count("handover_step")) watch.step = std::atol(scene.info["handover_step"].c_str());
-  while ((!loader || !loader->finished()) && scene.clock.step < stepCap && !stopRequested && !closureCapReached() &&
-         !(solver && solver->stopped())) {
+  while ((!e.loader || !e.loader->finished()) && scene.clock.step < stepCap && !stopRequested && !closureCapReached() &&
+         !(e.solver && e.solver->stopped())) {
     if (scene.clock.step == killAtStep) std::raise(SIGKILL);
     try {
       scene.step();
-      if (solver && solver->handoverDue()) {
-        watch.reason = solver->handoverReason();
+      if (e.solver && e.solver->handoverDue()) {
+        watch.reason = e.solver->handoverReason();
         handOver(scene, watch);
-        solver = nullptr;
+        e.solver = nullptr;
         scene.prepare();
-        integrator = scene.findEngine<NewtonIntegrator>();
+        e.integrator = scene.findEngine<NewtonIntegrator>();
         // Rows and frames spaced for the dynamic part, as a dynamic run would.
-        if (recorder && o.historyEvery <= 0) recorder->rowEvery = std::max(1L, stepsToCap() / 5000);
-        if (vtkAutomatic && vtk) vtk->period = std::max(1L, stepsToCap() / 50);
+        const long left = stepsToClosureCap(scene, e.loader, maxStrain, stepCap);
+        if (e.recorder && o.historyEvery <= 0) e.recorder->rowEvery = std::max(1L, left / 5000);
+        if (out.vtkAutomatic && out.vtk) out.vtk->period = std::max(1L, left / 50);
         std::printf(
             "run: handed over to dynamics after step %ld (load %.1f N at the last static row, %zu bonds broken): %s; "
             "dt %.6g s, kinetic energy of the quasi-static velocity field %.4g J\n",
             watch.step, watch.rowLoad, scene.bonds.breaks.size(), watch.reason.c_str(), scene.clock.dt, watch.kinetic);
         std::fflush(stdout);
       }
-      watch.observe(scene, loader);
-    } catch (const StabilityError& e) {
-      throw StabilityError(o.source + ": " + e.what());
+      watch.observe(scene, e.loader);
+    } catch (const StabilityError& err) {
+      throw StabilityError(o.source + ": " + err.what());
     }
-    streamRows();
-    if (!o.quiet && (solver || (scene.clock.step & 255) == 0)) {
+    rows.flush();
+    if (!o.quiet && (e.solver || (scene.clock.step & 255) == 0)) {
       const auto now = WallClock::now();
       if (seconds(lastPrint, now) >= 2.0) {
         lastPrint = now;
-        const double wall = seconds(t0, now);
-        const double rate = static_cast<double>(scene.clock.step - startStep) / wall;
-        long m1, m2;
-        countBreaks(m1, m2);
-        std::printf("  step %ld  t %.4g s", scene.clock.step, scene.clock.time);
-        if (loader)
-          std::printf("  closure %.4g um  load %.1f N (top %.1f, bottom %.1f, peak %.1f)",
-                      loader->platenDisplacement() * 1e6, loader->load(), loader->loadTop(), loader->loadBottom(),
-                      loader->peakLoad());
-        if (gauge) std::printf("  CMOD %+.4g um", gauge->cmod() * 1e6);
-        std::printf("  broken %ld I / %ld II", m1, m2);
-        if (failure) std::printf(" (nearest intact bond at %.2f of its criterion)", failure->worstRatio(scene));
-        std::printf("  %.0f steps/s  %.0f s elapsed", rate, wall);
-        if (stepCap < std::numeric_limits<long>::max())
-          std::printf(", at most %.0f s left", static_cast<double>(stepCap - scene.clock.step) / rate);
-        std::printf("\n");
-        std::fflush(stdout);
+        printProgress(scene, e, startStep, stepCap, seconds(t0, now));
       }
     }
   }
   const double wall = seconds(t0, WallClock::now());
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  // The exact state the run ended in: `dsem run DIR/final.bin` goes on from it.
-  // Saved before the end-of-run row and frame below, which an uninterrupted
-  // run would not have at this step: a resumed run then matches it exactly.
-  saveScene(scene, (std::filesystem::path(o.out) / "final.bin").string());
-  if (recorder) {
-    recorder->appendLatestRow(scene);  // the history ends where the run ended
-    streamRows();
-    history->close();
-  }
-  writeCracksCsv((std::filesystem::path(o.out) / "cracks.csv").string(), scene.bonds.breaks);
-  if (vtk) vtk->writeFrame(scene);  // the last frame is the state the run ended in
+  return wall;
+}
 
-  long m1, m2;
-  countBreaks(m1, m2);
-  const bool staticStop = solver && solver->stopped();
-  const bool finished = loader ? loader->finished() : scene.clock.step >= stepCap;
-  const bool untilStepReached = o.untilStep > 0 && scene.clock.step >= o.untilStep && !(loader && loader->finished());
-  const bool interrupted = !finished && !untilStepReached && !staticStop && stopRequested != 0;
-  const std::string goal = loader ? (loader->targetLoad > 0 ? "the target load" : "failure") : "the last step";
+// Why the run stopped, and the exit status that says so.
+struct RunOutcome {
+  bool staticStop = false, finished = false, untilStepReached = false, interrupted = false;
   std::string reason;
-  if (loader && loader->finished())
-    reason = loader->stopReason();
-  else if (staticStop)
-    reason = solver->stopReason();
-  else if (untilStepReached)
-    reason = "reached --until-step " + std::to_string(o.untilStep);
-  else if (interrupted)
-    reason = std::string("interrupted by ") + (stopRequested == SIGINT ? "SIGINT" : "SIGTERM") + " before " + goal;
-  else
-    reason = "stopped at --max-strain " + shortNumber(maxStrain) + " before " + goal;
+  int exitStatus() const { return finished || untilStepReached ? 0 : (interrupted ? 130 : (staticStop ? 5 : 4)); }
+};
 
-  // Proportionality before damage: CMOD = k load through the origin, fitted by
-  // least squares over the rows before the first break above 20 % of their
-  // largest load (the first contact settles below that); the residual is the
-  // largest misfit over those rows relative to the largest CMOD among them.
+RunOutcome outcomeOf(const Scene& scene, const SceneRunOptions& o, const RunEngines& e, long stepCap,
+                     double maxStrain) {
+  RunOutcome r;
+  const PlatenLoader* loader = e.loader;
+  r.staticStop = e.solver && e.solver->stopped();
+  r.finished = loader ? loader->finished() : scene.clock.step >= stepCap;
+  r.untilStepReached = o.untilStep > 0 && scene.clock.step >= o.untilStep && !(loader && loader->finished());
+  r.interrupted = !r.finished && !r.untilStepReached && !r.staticStop && stopRequested != 0;
+  const std::string goal = loader ? (loader->targetLoad > 0 ? "the target load" : "failure") : "the last step";
+  if (loader && loader->finished())
+    r.reason = loader->stopReason();
+  else if (r.staticStop)
+    r.reason = e.solver->stopReason();
+  else if (r.untilStepReached)
+    r.reason = "reached --until-step " + std::to_string(o.untilStep);
+  else if (r.interrupted)
+    r.reason = std::string("interrupted by ") + (stopRequested == SIGINT ? "SIGINT" : "SIGTERM") + " before " + goal;
+  else
+    r.reason = "stopped at --max-strain " + formatNumber(maxStrain) + " before " + goal;
+  return r;
+}
+
+// What the summary and the report derive from the history and the breaks.
+struct RunMeasures {
+  long mode1 = 0, mode2 = 0;
   double cmodPerLoad = NAN, linearityResidual = NAN;
-  if (recorder && gauge) {
-    std::vector<std::array<double, 2>> elastic;
-    for (const HistoryRow& r : recorder->rows())
-      if (r.broken_mode1 + r.broken_mode2 == 0) elastic.push_back({r.load_N, r.cmod_m});
-    double top = 0;
-    for (const auto& e : elastic) top = std::max(top, e[0]);
-    double sll = 0, slc = 0, cmax = 0;
+  bool ccnbd = false, lateral = false;
+  DiscGeometry geometry;
+  double firstBreakLoad = NAN, firstBreakTip = NAN;
+  long firstBreakStep = -1;
+  double tensileStrength = NAN, youngsModulus = NAN, nearLoadedDiameter = NAN;
+};
+
+// Proportionality before damage: CMOD = k load through the origin, fitted by
+// least squares over the rows before the first break above 20 % of their
+// largest load (the first contact settles below that); the residual is the
+// largest misfit over those rows relative to the largest CMOD among them.
+void fitElasticGauge(const HistoryRecorder& recorder, RunMeasures& m) {
+  std::vector<std::array<double, 2>> elastic;
+  for (const HistoryRow& r : recorder.rows())
+    if (r.broken_mode1 + r.broken_mode2 == 0) elastic.push_back({r.load_N, r.cmod_m});
+  double top = 0;
+  for (const auto& e : elastic) top = std::max(top, e[0]);
+  double sll = 0, slc = 0, cmax = 0;
+  for (const auto& e : elastic)
+    if (e[0] >= 0.2 * top) sll += e[0] * e[0], slc += e[0] * e[1], cmax = std::max(cmax, std::abs(e[1]));
+  if (sll > 0 && cmax > 0) {
+    m.cmodPerLoad = slc / sll;
+    m.linearityResidual = 0;
     for (const auto& e : elastic)
-      if (e[0] >= 0.2 * top) sll += e[0] * e[0], slc += e[0] * e[1], cmax = std::max(cmax, std::abs(e[1]));
-    if (sll > 0 && cmax > 0) {
-      cmodPerLoad = slc / sll;
-      linearityResidual = 0;
-      for (const auto& e : elastic)
-        if (e[0] >= 0.2 * top)
-          linearityResidual = std::max(linearityResidual, std::abs(e[1] - cmodPerLoad * e[0]) / cmax);
-    }
+      if (e[0] >= 0.2 * top)
+        m.linearityResidual = std::max(m.linearityResidual, std::abs(e[1] - m.cmodPerLoad * e[0]) / cmax);
   }
-  DiscGeometry g;
-  const bool ccnbd = std::isfinite(infoNumber(scene, "diameter_m"));
-  if (ccnbd) {
-    g.diameter = infoNumber(scene, "diameter_m");
-    g.notchWidth = infoNumber(scene, "notch_width_m");
-    g.notchHalfLength = infoNumber(scene, "notch_half_length_m");
-    g.notchAngleDeg = infoNumber(scene, "beta_deg");
+}
+
+RunMeasures measureRun(const Scene& scene, const RunEngines& e) {
+  RunMeasures m;
+  countBreaks(scene, m.mode1, m.mode2);
+  if (e.recorder && e.gauge) fitElasticGauge(*e.recorder, m);
+  m.ccnbd = std::isfinite(infoNumber(scene, "diameter_m"));
+  if (m.ccnbd) {
+    m.geometry.diameter = infoNumber(scene, "diameter_m");
+    m.geometry.notchWidth = infoNumber(scene, "notch_width_m");
+    m.geometry.notchHalfLength = infoNumber(scene, "notch_half_length_m");
+    m.geometry.notchAngleDeg = infoNumber(scene, "beta_deg");
   }
   // The load when the first bond broke: the last history row before it (rows
   // are ~1/5,000 of the closure cap apart).
-  double firstBreakLoad = NAN;
-  if (recorder && !scene.bonds.breaks.empty()) {
+  if (e.recorder && !scene.bonds.breaks.empty()) {
     const long breakStep = scene.bonds.breaks.front().step;
-    for (const HistoryRow& r : recorder->rows())
-      if (r.step <= breakStep && r.broken_mode1 + r.broken_mode2 == 0) firstBreakLoad = r.load_N;
+    for (const HistoryRow& r : e.recorder->rows())
+      if (r.step <= breakStep && r.broken_mode1 + r.broken_mode2 == 0) m.firstBreakLoad = r.load_N;
   }
   // A plain Brazilian disc: tensile strength at the peak, Young's modulus from
   // the lateral extension before damage (specimens/BrazilianDisc.hpp), and how many
   // breaks lie near the loaded diameter (|x| < D/10: a split along it).
   const auto gaugeInfo = scene.info.find("gauge");
-  const bool lateral = gaugeInfo != scene.info.end() && gaugeInfo->second == "lateral";
+  m.lateral = gaugeInfo != scene.info.end() && gaugeInfo->second == "lateral";
   const double thickness = infoNumber(scene, "thickness_m");
-  double tensileStrength = NAN, youngsModulus = NAN, nearLoadedDiameter = NAN;
-  if (lateral && loader && std::isfinite(thickness)) {
-    tensileStrength = brazilianTensileStrength(loader->peakLoad(), infoNumber(scene, "diameter_m"), thickness);
-    if (std::isfinite(cmodPerLoad) && cmodPerLoad > 0)
-      youngsModulus = youngsModulusFromLateralExtension(cmodPerLoad, thickness, kAssumedPoissonRatio);
+  if (m.lateral && e.loader && std::isfinite(thickness)) {
+    m.tensileStrength = brazilianTensileStrength(e.loader->peakLoad(), infoNumber(scene, "diameter_m"), thickness);
+    if (std::isfinite(m.cmodPerLoad) && m.cmodPerLoad > 0)
+      m.youngsModulus = youngsModulusFromLateralExtension(m.cmodPerLoad, thickness, kAssumedPoissonRatio);
     if (!scene.bonds.breaks.empty()) {
       long near = 0;
       for (const auto& b : scene.bonds.breaks) near += std::abs(b.position.x()) < 0.1 * infoNumber(scene, "diameter_m");
-      nearLoadedDiameter = static_cast<double>(near) / static_cast<double>(scene.bonds.breaks.size());
+      m.nearLoadedDiameter = static_cast<double>(near) / static_cast<double>(scene.bonds.breaks.size());
     }
   }
-  double firstBreakTip = NAN;
-  long firstBreakStep = -1;
   if (!scene.bonds.breaks.empty()) {
-    if (ccnbd && gauge && !lateral) firstBreakTip = distanceToNotchTip(g, scene.bonds.breaks.front().position);
-    firstBreakStep = scene.bonds.breaks.front().step;
+    if (m.ccnbd && e.gauge && !m.lateral)
+      m.firstBreakTip = distanceToNotchTip(m.geometry, scene.bonds.breaks.front().position);
+    m.firstBreakStep = scene.bonds.breaks.front().step;
   }
+  return m;
+}
+
+// The facts of the run that the summary and the report both give.
+struct RunFacts {
+  long particles = 0, startStep = 0;
+  double dt = 0, wall = 0;  // dt: the time step the run started with
+  long stepsRun(const Scene& scene) const { return scene.clock.step - startStep; }
+  double particleStepsPerSecond(const Scene& scene) const {
+    const double particleSteps = static_cast<double>(particles) * static_cast<double>(stepsRun(scene));
+    return wall > 0 ? particleSteps / wall : 0.0;
+  }
+};
+
+void writeSummary(const Scene& scene, const SceneRunOptions& o, const RunEngines& e, const RunFacts& run,
+                  const RunOutcome& outcome, const RunMeasures& m, const HandoverWatch& watch) {
   auto orNull = [](double v) -> JsonValue { return std::isfinite(v) ? JsonValue(v) : JsonValue(nullptr); };
-  auto mark = [&](std::size_t k) { return recorder ? recorder->cmodAtMark(k) : NAN; };
-  const long stepsRun = scene.clock.step - startStep;
-  const double particleSteps = static_cast<double>(particles) * static_cast<double>(stepsRun);
+  auto mark = [&](std::size_t k) { return e.recorder ? e.recorder->cmodAtMark(k) : NAN; };
+  const PlatenLoader* loader = e.loader;
+  const HistoryRecorder* recorder = e.recorder;
   // A plain disc's gauge is its lateral extension, and its fields say so.
-  const std::string gaugeKey = lateral ? "lateral_extension" : "cmod";
+  const std::string gaugeKey = m.lateral ? "lateral_extension" : "cmod";
   std::vector<std::pair<std::string, JsonValue>> summary = {
-      {"particles", particles},
+      {"particles", run.particles},
       {"bonds", static_cast<long>(scene.bonds.bonds.size())},
-      {"dt_s", dt},
-      {"dt_critical_s", orNull(integrator ? integrator->critical().dt : NAN)},
+      {"dt_s", run.dt},
+      {"dt_critical_s", orNull(e.integrator ? e.integrator->critical().dt : NAN)},
       {"steps", scene.clock.step},
       {"time_s", scene.clock.time},
       {"peak_load_N", loader ? loader->peakLoad() : 0.0},
@@ -445,29 +539,29 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
       {gaugeKey + "_at_1000N_m", orNull(mark(1))},
       {gaugeKey + "_at_1500N_m", orNull(mark(2))},
       {gaugeKey + "_at_peak_m", recorder ? recorder->cmodAtPeak() : 0.0},
-      {gaugeKey + "_per_load_before_damage_m_per_N", orNull(cmodPerLoad)},
-      {gaugeKey + "_linearity_residual_before_damage", orNull(linearityResidual)},
-      {"load_at_first_break_N", orNull(firstBreakLoad)},
+      {gaugeKey + "_per_load_before_damage_m_per_N", orNull(m.cmodPerLoad)},
+      {gaugeKey + "_linearity_residual_before_damage", orNull(m.linearityResidual)},
+      {"load_at_first_break_N", orNull(m.firstBreakLoad)},
       {"platen_disp_at_peak_m", recorder ? recorder->closureAtPeak() : 0.0},
       {"step_at_peak", recorder ? recorder->stepAtPeak() : 0L},
-      {"broken_mode1", m1},
-      {"broken_mode2", m2},
-      {"first_break_step", firstBreakStep},
-      {"first_break_distance_to_notch_tip_m", orNull(firstBreakTip)},
-      {"finished", finished},
-      {"stop_reason", reason},
-      {"resumed_from_step", startStep},
-      {"steps_this_run", stepsRun},
-      {"wall_s", wall},
+      {"broken_mode1", m.mode1},
+      {"broken_mode2", m.mode2},
+      {"first_break_step", m.firstBreakStep},
+      {"first_break_distance_to_notch_tip_m", orNull(m.firstBreakTip)},
+      {"finished", outcome.finished},
+      {"stop_reason", outcome.reason},
+      {"resumed_from_step", run.startStep},
+      {"steps_this_run", run.stepsRun(scene)},
+      {"wall_s", run.wall},
       {"build_wall_s", o.buildWall},
-      {"particle_steps_per_s", wall > 0 ? particleSteps / wall : 0.0},
+      {"particle_steps_per_s", run.particleStepsPerSecond(scene)},
       {"threads", static_cast<long>(omp_get_max_threads())},
       {"target_load_N", loader ? loader->targetLoad : 0.0},
       {"scene", o.source}};
   const auto methodInfo = scene.info.find("method");
   summary.emplace_back(
-      "method", methodInfo != scene.info.end() ? methodInfo->second : std::string(solver ? "static" : "dynamic"));
-  if (solver) {
+      "method", methodInfo != scene.info.end() ? methodInfo->second : std::string(e.solver ? "static" : "dynamic"));
+  if (const QuasiStaticSolver* solver = e.solver) {
     summary.emplace_back("static_newton_iterations", solver->iterations());
     summary.emplace_back("static_solves", solver->solves());
     summary.emplace_back("static_events", solver->events());
@@ -486,11 +580,11 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     summary.emplace_back("handover_largest_kinetic_J", watch.largestKinetic);
     summary.emplace_back("handover_largest_load_jump_N", watch.largestJump);
   }
-  if (lateral) {
-    summary.emplace_back("tensile_strength_Pa", orNull(tensileStrength));
-    summary.emplace_back("youngs_modulus_Pa", orNull(youngsModulus));
+  if (m.lateral) {
+    summary.emplace_back("tensile_strength_Pa", orNull(m.tensileStrength));
+    summary.emplace_back("youngs_modulus_Pa", orNull(m.youngsModulus));
     summary.emplace_back("youngs_modulus_poisson_ratio_assumed", kAssumedPoissonRatio);
-    summary.emplace_back("breaks_near_loaded_diameter_fraction", orNull(nearLoadedDiameter));
+    summary.emplace_back("breaks_near_loaded_diameter_fraction", orNull(m.nearLoadedDiameter));
   }
   for (const auto& [key, value] : scene.info) {
     bool taken = false;
@@ -498,63 +592,111 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     if (!taken) summary.emplace_back(key, infoValue(value));
   }
   writeSummaryJson((std::filesystem::path(o.out) / "summary.json").string(), summary);
+}
 
-  std::printf("run: %s after %ld steps (%.4g s simulated", reason.c_str(), scene.clock.step, scene.clock.time);
+void printReport(const Scene& scene, const RunEngines& e, const RunFacts& run, const RunOutcome& outcome,
+                 const RunMeasures& m) {
+  const PlatenLoader* loader = e.loader;
+  const HistoryRecorder* recorder = e.recorder;
+  std::printf("run: %s after %ld steps (%.4g s simulated", outcome.reason.c_str(), scene.clock.step, scene.clock.time);
   if (loader) std::printf(", closure %.4g um", loader->platenDisplacement() * 1e6);
   std::printf(")\n");
   if (loader)
     std::printf("  peak load %.1f N at closure %.4g um, CMOD at peak %+.4g um\n", loader->peakLoad(),
                 recorder ? recorder->closureAtPeak() * 1e6 : 0.0, recorder ? recorder->cmodAtPeak() * 1e6 : 0.0);
-  if (recorder && gauge) {
-    std::printf(lateral ? "  lateral extension at" : "  CMOD at");
+  if (recorder && e.gauge) {
+    std::printf(m.lateral ? "  lateral extension at" : "  CMOD at");
     const auto& marks = HistoryRecorder::markLoads;
     for (std::size_t k = 0; k < marks.size(); ++k) {
       const char* sep = k + 1 < marks.size() ? "," : "";
-      if (std::isfinite(mark(k)))
-        std::printf(" %g N: %+.4g um%s", marks[k], mark(k) * 1e6, sep);
+      const double cmod = recorder->cmodAtMark(k);
+      if (std::isfinite(cmod))
+        std::printf(" %g N: %+.4g um%s", marks[k], cmod * 1e6, sep);
       else
         std::printf(" %g N: not reached%s", marks[k], sep);
     }
     std::printf("\n");
   }
-  if (std::isfinite(cmodPerLoad))
+  if (std::isfinite(m.cmodPerLoad))
     std::printf("  before the first break %s = %.4g um/kN x load, largest misfit %.2g of it\n",
-                lateral ? "lateral extension" : "CMOD", cmodPerLoad * 1e9, linearityResidual);
-  if (std::isfinite(tensileStrength))
+                m.lateral ? "lateral extension" : "CMOD", m.cmodPerLoad * 1e9, m.linearityResidual);
+  if (std::isfinite(m.tensileStrength))
     std::printf(
         "  tensile strength 2P/(pi D B) = %.4g MPa at the peak load; Young's modulus %.4g GPa (lateral "
         "extension, nu = %g assumed); %.0f %% of the breaks within D/10 of the loaded diameter\n",
-        tensileStrength * 1e-6, youngsModulus * 1e-9, kAssumedPoissonRatio,
-        std::isfinite(nearLoadedDiameter) ? 100 * nearLoadedDiameter : 0.0);
-  std::printf("  broken bonds %ld mode I, %ld mode II", m1, m2);
-  if (std::isfinite(firstBreakTip)) std::printf("; first break %.3g mm from a notch tip", firstBreakTip * 1e3);
-  std::printf("\n  wall %.1f s for %ld steps, %.3e particle-steps/s\n", wall, stepsRun,
-              wall > 0 ? particleSteps / wall : 0.0);
+        m.tensileStrength * 1e-6, m.youngsModulus * 1e-9, kAssumedPoissonRatio,
+        std::isfinite(m.nearLoadedDiameter) ? 100 * m.nearLoadedDiameter : 0.0);
+  std::printf("  broken bonds %ld mode I, %ld mode II", m.mode1, m.mode2);
+  if (std::isfinite(m.firstBreakTip)) std::printf("; first break %.3g mm from a notch tip", m.firstBreakTip * 1e3);
+  std::printf("\n  wall %.1f s for %ld steps, %.3e particle-steps/s\n", run.wall, run.stepsRun(scene),
+              run.particleStepsPerSecond(scene));
+}
 
-  if (ccnbd && recorder && o.pictures) {
-    PlotGeometry pg;
-    pg.diameter = g.diameter;
-    pg.notchWidth = g.notchWidth;
-    pg.notchHalfLength = g.notchHalfLength;
-    pg.notchAngleDeg = g.notchAngleDeg;
-    pg.notch = gauge != nullptr && !lateral;
-    pg.lateralGauge = lateral;
-    pg.markLoad = HistoryRecorder::markLoads.back();
-    std::ostringstream title;
-    if (lateral)
-      title << "Brazilian disc, " << particles << " particles";
-    else
-      title << "CCNBD beta = " << g.notchAngleDeg << " deg, " << particles << " particles";
-    if (failure)
-      title << ", " << (failure->criterion == FailureCriterion::Linear ? "linear" : "quadratic") << " criterion";
-    if (loader) title << ", strain rate " << loader->strainRate << "/s";
-    const std::string plotError = drawRunPlots(o.out, pg, title.str());
-    if (plotError.empty())
-      std::printf("  pictures: %s/load_cmod.png, %s/cracks.png\n", o.out.c_str(), o.out.c_str());
-    else
-      std::fprintf(stderr, "dsem: warning: no pictures: %s\n", plotError.c_str());
+void drawPictures(const SceneRunOptions& o, const RunEngines& e, const RunFacts& run, const RunMeasures& m) {
+  PlotGeometry pg;
+  pg.diameter = m.geometry.diameter;
+  pg.notchWidth = m.geometry.notchWidth;
+  pg.notchHalfLength = m.geometry.notchHalfLength;
+  pg.notchAngleDeg = m.geometry.notchAngleDeg;
+  pg.notch = e.gauge != nullptr && !m.lateral;
+  pg.lateralGauge = m.lateral;
+  pg.markLoad = HistoryRecorder::markLoads.back();
+  std::ostringstream title;
+  if (m.lateral)
+    title << "Brazilian disc, " << run.particles << " particles";
+  else
+    title << "CCNBD beta = " << m.geometry.notchAngleDeg << " deg, " << run.particles << " particles";
+  if (e.failure) title << ", " << criterionName(e.failure->criterion) << " criterion";
+  if (e.loader) title << ", strain rate " << e.loader->strainRate << "/s";
+  const std::string plotError = drawRunPlots(o.out, pg, title.str());
+  if (plotError.empty())
+    std::printf("  pictures: %s/load_cmod.png, %s/cracks.png\n", o.out.c_str(), o.out.c_str());
+  else
+    std::fprintf(stderr, "dsem: warning: no pictures: %s\n", plotError.c_str());
+}
+
+}  // namespace
+
+void addRunOutputEngines(Scene& scene, const SceneRunOptions& options) { setUpOutputEngines(scene, options); }
+
+int runScene(Scene& scene, const SceneRunOptions& o) {
+  RunEngines e(scene);
+  const bool startedStatic = e.solver != nullptr || scene.info.count("handover_step") > 0;
+  const double maxStrain = maxStrainOf(scene, o);
+  applyStopConditions(scene, o, e, maxStrain);
+  RunOutputs out = setUpOutputEngines(scene, o);
+
+  RunFacts run;
+  run.startStep = scene.clock.step;
+  prepareOrExplain(scene, o.source);
+  run.dt = scene.clock.dt;
+  run.particles = movingBodies(scene);
+  const long stepCap = setStepCap(o, e, out, scene, maxStrain, startedStatic);
+  announceRun(scene, o, run.particles, run.startStep);
+
+  HistoryStream rows(e.recorder, o.out);
+  HandoverWatch watch;
+  if (scene.info.count("handover_step")) watch.step = std::atol(scene.info["handover_step"].c_str());
+  run.wall = stepUntilStopped(scene, o, e, out, rows, watch, maxStrain, stepCap, startedStatic);
+
+  // The exact state the run ended in: `dsem run DIR/final.bin` goes on from it.
+  // Saved before the end-of-run row and frame below, which an uninterrupted
+  // run would not have at this step: a resumed run then matches it exactly.
+  saveScene(scene, (std::filesystem::path(o.out) / "final.bin").string());
+  if (e.recorder) {
+    e.recorder->appendLatestRow(scene);  // the history ends where the run ended
+    rows.flush();
+    rows.close();
   }
-  return finished || untilStepReached ? 0 : (interrupted ? 130 : (staticStop ? 5 : 4));
+  writeCracksCsv((std::filesystem::path(o.out) / "cracks.csv").string(), scene.bonds.breaks);
+  if (out.vtk) out.vtk->writeFrame(scene);  // the last frame is the state the run ended in
+
+  const RunOutcome outcome = outcomeOf(scene, o, e, stepCap, maxStrain);
+  const RunMeasures m = measureRun(scene, e);
+  writeSummary(scene, o, e, run, outcome, m, watch);
+  printReport(scene, e, run, outcome, m);
+  if (m.ccnbd && e.recorder && o.pictures) drawPictures(o, e, run, m);
+  return outcome.exitStatus();
 }
 
 }  // namespace dsem::cli

@@ -48,4 +48,9 @@ struct SceneRunOptions {
 // Throws std::runtime_error naming `source` when the scene cannot run.
 int runScene(Scene& scene, const SceneRunOptions& options);
 
+// What runScene does to the engine list before it runs: a VtkRecorder (and a
+// CheckpointWriter with checkpointEvery) goes in front, or --no-vtk takes one
+// out. runScene prints the list it runs; `dsem info` shows it from this.
+void addRunOutputEngines(Scene& scene, const SceneRunOptions& options);
+
 }  // namespace dsem::cli
