@@ -1,6 +1,7 @@
 #include "engines/BondStrainUpdater.hpp"
 
 #include "scene/Parallel.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <algorithm>
@@ -26,13 +27,14 @@ BondState bondState(const Bond& bd, const Body& b1, const Body& b2, const Eigen:
   return st;
 }
 
-void BondStrainUpdater::validate() const {
-  if (!(normalModulus > 0)) throw std::invalid_argument("BondStrainUpdater: normalModulus (Bn) must be > 0 Pa");
-  if (!(tangentialModulus > 0)) throw std::invalid_argument("BondStrainUpdater: tangentialModulus (Bt) must be > 0 Pa");
+void BondStrainUpdater::checkOwnParameters(const Scene*) const {
+  const ParameterRules rules(*this);
+  rules.positive("bn", normalModulus, "Pa, Bn", "normalModulus");
+  rules.positive("bt", tangentialModulus, "Pa, Bt", "tangentialModulus");
 }
 
 void BondStrainUpdater::prepare(Scene& scene) {
-  validate();
+  checkParameters(&scene);
   const int nb = static_cast<int>(scene.bodies.size());
   const auto& bonds = scene.bonds.bonds;
   for (std::size_t k = 0; k < bonds.size(); ++k) {

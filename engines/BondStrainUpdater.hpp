@@ -44,6 +44,7 @@ class BondStrainUpdater : public Engine {
  public:
   std::string name() const override { return "BondStrainUpdater"; }
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override;
   // Per body, the sum over its intact bonds of max(Bn, Bt) A / L0: a bond is a
   // normal and a tangential spring on the same pair, the stiffer one sets the step.
@@ -54,7 +55,6 @@ class BondStrainUpdater : public Engine {
   double tangentialModulus = 10e9;  // Bt, Pa
 
  private:
-  void validate() const;
   std::vector<Vec3> force1_, torque1_, torque2_;  // per bond; force on body1
   std::vector<Eigen::Matrix3d> rotation_;         // per body, this step
 };

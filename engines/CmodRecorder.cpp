@@ -1,5 +1,6 @@
 #include "engines/CmodRecorder.hpp"
 
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <cmath>
@@ -41,13 +42,25 @@ void CmodRecorder::setPoints(const Scene& scene, int bodyA, const Vec3& worldPoi
   cmod_ = 0;
 }
 
-void CmodRecorder::prepare(Scene& scene) {
-  const int n = static_cast<int>(scene.bodies.size());
-  if (bodyA_ < 0 || bodyB_ < 0) throw std::invalid_argument("CmodRecorder: call setPoints() before the first step");
-  if (bodyA_ >= n || bodyB_ >= n)
-    throw std::invalid_argument("CmodRecorder: its bodies " + std::to_string(bodyA_) + ", " + std::to_string(bodyB_) +
-                                " are not in the scene any more");
+void CmodRecorder::checkOwnParameters(const Scene* scene) const {
+  // The gauge is what setPoints() placed on the scene's bodies: nothing to check without them.
+  if (!scene) return;
+  const ParameterRules rules(*this);
+  if (bodyA_ < 0 || bodyB_ < 0)
+    rules.fail(bodyA_ < 0 ? "body_a" : "body_b",
+               "call setPoints() before the first step (body_a = " + std::to_string(bodyA_) +
+                   ", body_b = " + std::to_string(bodyB_) + ")");
+  rules.bodyIndex("body_a", bodyA_, *scene);
+  rules.bodyIndex("body_b", bodyB_, *scene);
+  if (bodyA_ == bodyB_) rules.fail("body_a", "body_a and body_b are the same body");
+  rules.finite("anchor_a", anchorA_);
+  rules.finite("anchor_b", anchorB_);
+  if (!normal_.allFinite() || std::abs(normal_.norm() - 1) > 1e-9) rules.fail("normal", "normal must be a unit vector");
+  rules.positive("initial_separation", separation0_, "m");
+  rules.finite("cmod", cmod_);
 }
+
+void CmodRecorder::prepare(Scene& scene) { checkParameters(&scene); }
 
 double CmodRecorder::measure(const Scene& scene) const {
   const Body& a = scene.bodies[bodyA_];

@@ -2,6 +2,7 @@
 
 #include "scene/FeatureDistance.hpp"
 #include "scene/Parallel.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <omp.h>
@@ -86,7 +87,21 @@ void listFeaturePairs(const WorldGeometry& g, int b1, int b2, const Vec3& c1, do
 
 }  // namespace
 
+void Collider::checkOwnParameters(const Scene* scene) const {
+  const ParameterRules rules(*this);
+  rules.finite("skin", skin_);  // <= 0: automatic
+  if (!scene || !restored) return;
+  if (!refPosition_.empty() &&
+      (refPosition_.size() != scene->bodies.size() || refOrientation_.size() != refPosition_.size()))
+    rules.fail("reference_positions",
+               "its reference positions do not match the " + std::to_string(scene->bodies.size()) + " bodies");
+  for (const Vec3& p : refPosition_) rules.finite("a reference position", p);
+  for (const Quat& q : refOrientation_)
+    if (!q.coeffs().allFinite()) rules.fail("reference_orientations", "a reference orientation is not finite");
+}
+
 void Collider::prepare(Scene& scene) {
+  checkParameters(&scene);
   if (skin_ <= 0 || autoSkin_) {
     autoSkin_ = true;
     double minSweep = std::numeric_limits<double>::infinity(), minSize = minSweep;

@@ -36,6 +36,7 @@ class Collider : public Engine {
   explicit Collider(double skin = 0) : skin_(skin) {}
   std::string name() const override { return "Collider"; }
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override;
 
   bool planarMirror = false;

@@ -4,6 +4,7 @@
 #include "engines/Integrator.hpp"
 #include "scene/FeatureDistance.hpp"
 #include "scene/Parallel.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/PlanarDistance.hpp"
 #include "scene/Scene.hpp"
 
@@ -61,7 +62,12 @@ PairParameters ContactLaw::combine(const Material& a, const Material& b) {
           std::min(a.friction, b.friction), dampingRatioForRestitution(e)};
 }
 
+void ContactLaw::checkOwnParameters(const Scene*) const {
+  ParameterRules(*this).atLeast("minimum_pairs_per_body", minimumPairsPerBody, 0, nullptr, "minimumPairsPerBody");
+}
+
 void ContactLaw::prepare(Scene& scene) {
+  checkParameters(&scene);
   materialCount_ = static_cast<int>(scene.materials.size());
   table_.resize(static_cast<std::size_t>(materialCount_) * materialCount_);
   for (int i = 0; i < materialCount_; ++i)

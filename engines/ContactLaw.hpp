@@ -73,6 +73,7 @@ class ContactLaw : public Engine {
  public:
   std::string name() const override { return "ContactLaw"; }
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override;
   double stiffnessBound(const Scene& scene) const override;
 

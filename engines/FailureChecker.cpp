@@ -1,6 +1,7 @@
 #include "engines/FailureChecker.hpp"
 
 #include "engines/BondStrainUpdater.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <algorithm>
@@ -33,8 +34,12 @@ double FailureChecker::worstRatio(const Scene& scene) const {
   return worst;
 }
 
+void FailureChecker::checkOwnParameters(const Scene*) const {
+  ParameterRules(*this).inInterval("eps_th", strainThreshold, 0, true, 1, true, nullptr, "strainThreshold");
+}
+
 void FailureChecker::prepare(Scene& scene) {
-  if (!(strainThreshold > 0)) throw std::invalid_argument("FailureChecker: strainThreshold (eps_th) must be > 0");
+  checkParameters(&scene);
   // Strains are only as fresh as the last BondStrainUpdater run: before it in
   // the list, this engine would judge the previous step's state.
   int self = -1, updater = -1;

@@ -57,6 +57,7 @@ class FailureChecker : public Engine {
  public:
   std::string name() const override { return "FailureChecker"; }
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override;
 
   // Whether a bond with these strains fails under the present criterion.

@@ -3,6 +3,7 @@
 #include "engines/CmodRecorder.hpp"
 #include "engines/Integrator.hpp"
 #include "engines/PlatenLoader.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <algorithm>
@@ -18,9 +19,25 @@ double HistoryRecorder::unbalancedForce(const Scene& scene) {
   return worst;
 }
 
+void HistoryRecorder::checkOwnParameters(const Scene* scene) const {
+  const ParameterRules rules(*this);
+  if (rowEvery != 0) rules.atLeast("row_every", rowEvery, 1, "0: automatic", "rowEvery");
+  if (period != 1) rules.fail("period", "period = " + std::to_string(period) + " must be 1 (it reads every step)");
+  if (!scene || !restored) return;
+  if (breaksCounted_ > scene->bonds.breaks.size())
+    rules.fail("breaks_counted", "it has counted more breaks than the scene has");
+  long previous = -1;
+  for (const HistoryRow& row : rows_) {
+    if (row.step <= previous) rules.fail("rows", "its rows are not in increasing step order");
+    previous = row.step;
+    for (double v : {row.time_s, row.platen_disp_m, row.load_N, row.load_top_N, row.load_bottom_N, row.cmod_m,
+                     row.kinetic_J, row.unbalanced_force_N})
+      rules.finite("a history value", v);
+  }
+}
+
 void HistoryRecorder::prepare(Scene& scene) {
-  if (rowEvery < 0) throw std::invalid_argument("HistoryRecorder: rowEvery must be >= 1 (0: automatic)");
-  if (period != 1) throw std::invalid_argument("HistoryRecorder: period must be 1 (it reads every step)");
+  checkParameters(&scene);
   int self = -1, loaderAt = -1, cmodAt = -1, integratorAt = -1;
   loader_ = nullptr;
   cmod_ = nullptr;

@@ -37,6 +37,7 @@ class HistoryRecorder : public Engine {
  public:
   std::string name() const override { return "HistoryRecorder"; }
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override;
 
   // Steps between rows. 0: automatic, chosen by the run driver before the first

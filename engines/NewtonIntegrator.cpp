@@ -1,6 +1,7 @@
 #include "engines/NewtonIntegrator.hpp"
 
 #include "scene/Parallel.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <cmath>
@@ -80,9 +81,23 @@ CriticalTimeStep criticalTimeStep(const Scene& scene) {
   return c;
 }
 
+void NewtonIntegrator::checkOwnParameters(const Scene* scene) const {
+  const ParameterRules rules(*this);
+  rules.finite("gravity", gravity);
+  rules.inInterval("damping", damping, 0, false, 1, true, "global damping");
+  rules.inInterval("safety_factor", safetyFactor, 0, true, 1, false, nullptr, "safetyFactor");
+  rules.positive("max_step_fraction", maxStepFraction, nullptr, "maxStepFraction");
+  if (!scene || !restored) return;
+  rules.perBody("inverse_mass", inverseMass_.size(), *scene, "per-body arrays");
+  rules.perBody("planar_inertia", planarInertia_.size(), *scene, "per-body arrays");
+  for (double w : inverseMass_)
+    if (!(w >= 0) || !std::isfinite(w)) rules.fail("inverse_mass", "an inverse mass is negative or not finite");
+  for (double i : planarInertia_) rules.positive("planar_inertia", i);
+  if (!inverseMass_.empty() && !(critical_.dt > 0)) rules.fail("critical", "the critical time step must be > 0");
+}
+
 void NewtonIntegrator::prepare(Scene& scene) {
-  if (!(safetyFactor > 0 && safetyFactor <= 1)) throw std::invalid_argument("safety factor must be in (0, 1]");
-  if (!(damping >= 0 && damping < 1)) throw std::invalid_argument("global damping must be in [0, 1)");
+  checkParameters(&scene);
   for (const auto& b : scene.bodies)
     if (!(b.mass > 0) || !(b.inertia.minCoeff() > 0))
       throw std::invalid_argument("every body needs mass and inertia > 0");

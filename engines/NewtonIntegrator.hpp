@@ -41,6 +41,7 @@ class NewtonIntegrator : public Integrator {
  public:
   std::string name() const override { return "NewtonIntegrator"; }
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override;
 
   Vec3 gravity = Vec3::Zero();  // m/s^2

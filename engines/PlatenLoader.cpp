@@ -3,6 +3,7 @@
 #include "engines/BondStrainUpdater.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/Integrator.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <cmath>
@@ -21,29 +22,33 @@ namespace {
 
 }  // namespace
 
-void PlatenLoader::prepare(Scene& scene) {
-  // `!(x > 0)` rather than `x <= 0` so that NaN is refused too.
-  if (!(strainRate > 0) || !std::isfinite(strainRate)) bad("strainRate", strainRate, "must be finite and > 0 (1/s)");
-  if (!(specimenHeight > 0) || !std::isfinite(specimenHeight))
-    bad("specimenHeight", specimenHeight, "must be finite and > 0 (m)");
-  if (!(failureDropFraction > 0 && failureDropFraction < 1))
-    bad("failureDropFraction", failureDropFraction, "must be in (0, 1)");
-  if (!(minimumPeak >= 0) || !std::isfinite(minimumPeak))
-    bad("minimumPeak", minimumPeak, "must be finite and >= 0 (N)");
-  if (!(targetLoad >= 0) || !std::isfinite(targetLoad))
-    bad("targetLoad", targetLoad, "must be finite and >= 0 (N, 0 = none)");
+void PlatenLoader::checkOwnParameters(const Scene* scene) const {
+  const ParameterRules rules(*this);
+  rules.positive("strain_rate", strainRate, "1/s", "strainRate");
+  rules.positive("specimen_height", specimenHeight, "m", "specimenHeight");
+  rules.inInterval("failure_drop_fraction", failureDropFraction, 0, true, 1, true, nullptr, "failureDropFraction");
+  rules.nonNegative("minimum_peak", minimumPeak, "N", "minimumPeak");
+  rules.nonNegative("target_load", targetLoad, "N, 0: none", "targetLoad");
+  if (!scene) return;
+  rules.bodyIndex("top_platen", topPlaten, *scene, "topPlaten");
+  rules.bodyIndex("bottom_platen", bottomPlaten, *scene, "bottomPlaten");
+  if (topPlaten == bottomPlaten)
+    rules.fail("top_platen", "top_platen and bottom_platen are the same body (topPlaten = bottomPlaten = " +
+                                 std::to_string(topPlaten) + " in C++)");
+  if (!restored) return;
+  for (double v : {topY0_, bottomY0_, loadTop_, loadBottom_, load_, displacement_, peak_})
+    rules.finite("a recorded load or position", v);
+}
 
-  const int n = static_cast<int>(scene.bodies.size());
+void PlatenLoader::prepare(Scene& scene) {
+  checkParameters(&scene);
   for (const auto& [label, index] :
        {std::pair<const char*, int>{"topPlaten", topPlaten}, {"bottomPlaten", bottomPlaten}}) {
-    if (index < 0 || index >= n)
-      bad(label, index, "is not a body index (the scene has " + std::to_string(n) + " bodies)");
     // A partly free platen would be pushed around by the specimen and the
     // prescribed closing would no longer hold.
     if (scene.bodies[index].fixedDofs != kDofAll)
       bad(label, index, "must have all its degrees of freedom fixed (fixedDofs = kDofAll)");
   }
-  if (topPlaten == bottomPlaten) bad("topPlaten", topPlaten, "must differ from bottomPlaten");
   if (!(scene.bodies[topPlaten].position.y() > scene.bodies[bottomPlaten].position.y()))
     bad("topPlaten", topPlaten, "must lie above (+y of) bottomPlaten, or the platens would move apart");
 

@@ -42,6 +42,7 @@ class PlatenLoader : public Engine {
  public:
   std::string name() const override { return "PlatenLoader"; }
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override;
 
   int topPlaten = -1, bottomPlaten = -1;  // body indices

@@ -1,6 +1,7 @@
 #include "engines/ProgressReporter.hpp"
 
 #include "engines/ContactLaw.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <cstdio>
@@ -8,7 +9,12 @@
 
 namespace dsem {
 
+void ProgressReporter::checkOwnParameters(const Scene*) const {
+  ParameterRules(*this).atLeast("target_step", targetStep, 0, "0: unknown", "targetStep");
+}
+
 void ProgressReporter::prepare(Scene& scene) {
+  checkParameters(&scene);
   start_ = std::chrono::steady_clock::now();
   startStep_ = scene.clock.step;
 }

@@ -12,6 +12,7 @@ class ProgressReporter : public Engine {
   explicit ProgressReporter(long targetStep = 0) : targetStep(targetStep) {}
   std::string name() const override { return "ProgressReporter"; }
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override;
 
   long targetStep;  // for the ETA; 0 = unknown

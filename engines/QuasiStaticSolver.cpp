@@ -7,6 +7,7 @@
 #include "engines/FailureChecker.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "scene/Parallel.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <algorithm>
@@ -62,24 +63,31 @@ void QuasiStaticSolver::stop(const std::string& why) {
   stopReason_ = why;
 }
 
-void QuasiStaticSolver::validateParameters() const {
-  auto bad = [](const std::string& what) { throw std::invalid_argument("QuasiStaticSolver: " + what); };
-  if (!planar) bad("solves planar scenes only (planar = true: x, y and the rotation about z)");
-  if (!(incrementTime > 0) || !std::isfinite(incrementTime)) bad("incrementTime must be finite and > 0 s");
-  if (!(relativeTolerance > 0 && relativeTolerance < 1e-2)) bad("relativeTolerance must be in (0, 0.01)");
-  if (maxIterations < 1) bad("maxIterations must be >= 1");
-  if (maxCuts < 0) bad("maxCuts must be >= 0");
-  if (!(eventTolerance > 0 && eventTolerance < 0.1)) bad("eventTolerance must be in (0, 0.1)");
-  if (maxEventsPerIncrement < 1) bad("maxEventsPerIncrement must be >= 1");
-  if (!(handoverRatio >= 0 && handoverRatio <= 1)) bad("handoverRatio must be in [0, 1] (0: static to the end)");
-  if (!(dynamicSafetyFactor > 0 && dynamicSafetyFactor <= 1)) bad("dynamicSafetyFactor must be in (0, 1]");
-  if (!(dynamicDamping >= 0 && dynamicDamping < 1)) bad("dynamicDamping must be in [0, 1)");
-  if (!(kinkWidth >= 0 && kinkWidth <= 1e-6)) bad("kinkWidth must be in [0, 1e-6]");
+void QuasiStaticSolver::checkOwnParameters(const Scene* scene) const {
+  const ParameterRules rules(*this);
+  if (!planar)
+    rules.fail("planar", "planar = false: it solves planar scenes only (planar = true: x, y and the rotation about z)");
+  rules.positive("increment_time", incrementTime, "s", "incrementTime");
+  rules.inInterval("relative_tolerance", relativeTolerance, 0, true, 0.01, true, nullptr, "relativeTolerance");
+  rules.atLeast("max_iterations", maxIterations, 1, nullptr, "maxIterations");
+  rules.atLeast("max_cuts", maxCuts, 0, nullptr, "maxCuts");
+  rules.inInterval("event_tolerance", eventTolerance, 0, true, 0.1, true, nullptr, "eventTolerance");
+  rules.atLeast("max_events_per_increment", maxEventsPerIncrement, 1, nullptr, "maxEventsPerIncrement");
+  rules.inInterval("handover_ratio", handoverRatio, 0, false, 1, false, "0: static to the end", "handoverRatio");
+  rules.inInterval("dynamic_safety_factor", dynamicSafetyFactor, 0, true, 1, false, nullptr, "dynamicSafetyFactor");
+  rules.inInterval("dynamic_damping", dynamicDamping, 0, false, 1, true, nullptr, "dynamicDamping");
+  rules.inInterval("kink_width", kinkWidth, 0, false, 1e-6, false, "m", "kinkWidth");
+  if (!scene || !restored) return;
+  rules.perBody("rates", rate_.size(), *scene, "per-body rates");
+  if (turnRate_.size() != rate_.size()) rules.fail("turn_rates", "its rates and turn rates differ in length");
+  for (const Vec3& v : rate_) rules.finite("a rate", v);
+  for (double v : turnRate_) rules.finite("a turn rate", v);
+  rules.finite("residual", residual_);
 }
 
 void QuasiStaticSolver::prepare(Scene& scene) {
   auto bad = [](const std::string& what) { throw std::invalid_argument("QuasiStaticSolver: " + what); };
-  validateParameters();
+  checkParameters(&scene);
   collider_ = scene.findEngine<Collider>();
   contactLaw_ = scene.findEngine<ContactLaw>();
   bondEngine_ = scene.findEngine<BondStrainUpdater>();

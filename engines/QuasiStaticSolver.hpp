@@ -69,10 +69,8 @@ class QuasiStaticSolver : public Integrator {
   QuasiStaticSolver() { planar = true; }
   std::string name() const override { return "QuasiStaticSolver"; }
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override;
-  // Throws std::invalid_argument naming the first parameter out of range
-  // (prepare() and the scene-file check both call it).
-  void validateParameters() const;
 
   double incrementTime = 0;         // s per increment; clock.dt when it is 0 (> 0 required)
   double relativeTolerance = 1e-3;  // of the largest reaction (at least 1 N): out-of-balance force allowed

@@ -1,14 +1,21 @@
 #include "io/CheckpointWriter.hpp"
 
 #include "io/SceneArchive.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <stdexcept>
 
 namespace dsem {
 
+void CheckpointWriter::checkOwnParameters(const Scene* scene) const {
+  const ParameterRules rules(*this);
+  if (path.empty()) rules.fail("path", "path is empty");
+  if (scene && restored) rules.atLeast("last_step", lastStep_, -1, "-1: none written");
+}
+
 void CheckpointWriter::prepare(Scene& scene) {
-  if (path.empty()) throw std::invalid_argument("CheckpointWriter: path is empty");
+  checkParameters(&scene);
   sceneFormatOf(path);  // throws for a name that says no known format
   for (const auto& e : scene.engines) {
     if (e.get() == this) break;

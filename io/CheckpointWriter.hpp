@@ -21,6 +21,7 @@ class CheckpointWriter : public Engine {
  public:
   std::string name() const override { return "CheckpointWriter"; }
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override;
 
   std::string path = "checkpoint.bin";

@@ -1,5 +1,6 @@
 #include "io/VtkRecorder.hpp"
 
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <vtkCellData.h>
@@ -282,11 +283,22 @@ std::string VtkRecorder::partFileName(int part, long step) {
   return buf;
 }
 
-void VtkRecorder::prepare(Scene&) {
-  if (period < 1) throw std::invalid_argument("VtkRecorder: period must be >= 1 (got " + std::to_string(period) + ")");
-  if (directory.empty()) throw std::invalid_argument("VtkRecorder: the output directory must not be empty");
-  if (baseName.empty()) throw std::invalid_argument("VtkRecorder: baseName must not be empty");
+void VtkRecorder::checkOwnParameters(const Scene* scene) const {
+  const ParameterRules rules(*this);
+  if (directory.empty()) rules.fail("directory", "directory (the output directory) must not be empty");
+  if (baseName.empty()) rules.fail("base_name", "base_name (baseName in C++) must not be empty");
+  if (!scene || !restored) return;
+  long previous = -1;
+  for (const auto& f : frames_) {
+    if (f.step <= previous) rules.fail("frames", "its frames are not in increasing step order");
+    previous = f.step;
+    rules.finite("a frame time", f.time);
+  }
+  rules.perBody("reference_positions", referencePositions_.size(), *scene, "reference positions");
+  for (const Vec3& p : referencePositions_) rules.finite("a reference position", p);
 }
+
+void VtkRecorder::prepare(Scene& scene) { checkParameters(&scene); }
 
 void VtkRecorder::writeFrame(const Scene& scene) {
   const long step = scene.clock.step;

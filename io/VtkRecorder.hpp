@@ -53,6 +53,7 @@ class VtkRecorder : public Engine {
   // Checks the parameters (std::invalid_argument). Keeps the frames recorded so
   // far: a scene restored from a checkpoint is prepared again and must go on.
   void prepare(Scene& scene) override;
+  void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
   void run(Scene& scene) override { writeFrame(scene); }
 
   // Writes the scene as it is now as the frame of scene.clock.step, then the

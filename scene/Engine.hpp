@@ -2,7 +2,9 @@
 // The interface of an engine, one verb of the simulation loop (the verbs
 // themselves are in engines/). A Scene runs its engines in list
 // order once per step; an engine with period N runs on steps that are multiples of N.
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dsem {
@@ -11,6 +13,18 @@ class Scene;
 // io/EngineSerialization.hpp: saves and restores each engine's parameters and
 // internal state for scene files and checkpoints (engines befriend it).
 struct EngineSerializer;
+
+// A parameter value (or, given a scene, a body index or stored state) that an
+// engine refuses. `engine` is its name() ("PlatenLoader"), `field` the
+// parameter's name in scene files ("strain_rate"; docs/adding-an-engine.md
+// lists them), so a caller can say which option or element set it. The
+// message starts with the engine's name and names the field, its value and
+// the rule: "PlatenLoader: strain_rate = 0 must be > 0 and finite (1/s)".
+struct ParameterError : std::invalid_argument {
+  ParameterError(std::string engineName, std::string fieldName, const std::string& message)
+      : std::invalid_argument(message), engine(std::move(engineName)), field(std::move(fieldName)) {}
+  std::string engine, field;
+};
 
 class Engine {
  public:
@@ -33,12 +47,32 @@ class Engine {
       for (double& v : perBody) v += k;
   }
 
+  // Whether this engine's parameters are valid, throwing ParameterError for
+  // the first that is not. With scene == nullptr, the parameter values alone
+  // (nothing else is needed: a command line can check its options before it
+  // builds anything); with a scene, also the body indices the parameters name
+  // and, while `restored`, that the state read from a file fits the scene.
+  // prepare() and the scene-file check both call it, so each rule is written
+  // once: the rules every engine shares (period >= 1) here, an engine's own
+  // in its checkOwnParameters().
+  void checkParameters(const Scene* scene = nullptr) const {
+    if (period < 1)
+      throw ParameterError(name(), "period",
+                           name() + ": period = " + std::to_string(period) + " must be >= 1 (runs every N steps)");
+    checkOwnParameters(scene);
+  }
+
   long period = 1;
   // True from the moment the engine is read from a scene file until the next
   // Scene::prepare(): the state it holds shaped the trajectory so far, so its
   // prepare() keeps that state instead of recomputing it. That is what makes a
   // restart from a checkpoint exact.
   bool restored = false;
+
+ protected:
+  // An engine's own rules (scene/ParameterRules.hpp has the usual ones), in
+  // the terms of checkParameters(). The default: none.
+  virtual void checkOwnParameters(const Scene* /*scene*/) const {}
 };
 
 }  // namespace dsem

@@ -48,7 +48,7 @@ void Scene::prepare() {
   geometry.buildTopology(*this);
   geometry.updatePositions(*this);
   for (auto& e : engines) {
-    if (e->period < 1) throw std::invalid_argument("engine " + e->name() + ": period must be >= 1");
+    e->checkParameters(this);  // every engine, even one whose prepare() does not call it
     e->prepare(*this);
   }
   for (auto& e : engines) e->restored = false;
