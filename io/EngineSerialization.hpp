@@ -8,61 +8,39 @@
 // The engine list is polymorphic. Rather than Boost's pointer export registry
 // (which a static library can silently drop), each engine is written as its
 // type name followed by the engine itself under that name, and read back
-// through makeEngine(): a name this build does not know is refused by name.
+// through makeEngine() (io/EngineRegistry.hpp): a name this build does not
+// know is refused by name.
 // Included only by io/SceneArchive.cpp.
-#include "engines/BondStrainUpdater.hpp"
-#include "engines/CmodRecorder.hpp"
-#include "engines/Collider.hpp"
-#include "engines/ContactLaw.hpp"
-#include "engines/FailureChecker.hpp"
-#include "engines/ForceResetter.hpp"
-#include "engines/HistoryRecorder.hpp"
-#include "engines/NewtonIntegrator.hpp"
-#include "engines/PlatenLoader.hpp"
-#include "engines/ProgressReporter.hpp"
-#include "engines/QuasiStaticSolver.hpp"
-#include "io/VtkRecorder.hpp"
-#include "io/CheckpointWriter.hpp"
+#include "io/EngineRegistry.hpp"
 #include "io/SceneSerialization.hpp"
 
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <typeinfo>
 
-BOOST_CLASS_VERSION(dsem::ForceResetter, 1)
-BOOST_CLASS_VERSION(dsem::Collider, 1)
-BOOST_CLASS_VERSION(dsem::ContactLaw, 3)
-BOOST_CLASS_VERSION(dsem::BondStrainUpdater, 1)
-BOOST_CLASS_VERSION(dsem::FailureChecker, 1)
-BOOST_CLASS_VERSION(dsem::PlatenLoader, 1)
-BOOST_CLASS_VERSION(dsem::CmodRecorder, 1)
-BOOST_CLASS_VERSION(dsem::NewtonIntegrator, 1)
-BOOST_CLASS_VERSION(dsem::ProgressReporter, 1)
-BOOST_CLASS_VERSION(dsem::HistoryRecorder, 1)
-BOOST_CLASS_VERSION(dsem::CheckpointWriter, 1)
-BOOST_CLASS_VERSION(dsem::VtkRecorder, 1)
-BOOST_CLASS_VERSION(dsem::QuasiStaticSolver, 1)
+// Each registered engine's class version, and no address tracking: engines are
+// stored by value under their names, never through pointers.
+#define DSEM_ENGINE_CLASS_TRAITS(Type, version) \
+  BOOST_CLASS_VERSION(dsem::Type, version)      \
+  BOOST_CLASS_TRACKING(dsem::Type, boost::serialization::track_never)
+DSEM_ENGINE_TYPES(DSEM_ENGINE_CLASS_TRAITS)
+#undef DSEM_ENGINE_CLASS_TRAITS
+// Classes inside engines.
 BOOST_CLASS_VERSION(dsem::VtkRecorder::Frame, 1)
 BOOST_CLASS_VERSION(dsem::CriticalTimeStep, 1)
-// Engines are stored by value under their names, never through pointers.
-BOOST_CLASS_TRACKING(dsem::ForceResetter, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::Collider, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::ContactLaw, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::BondStrainUpdater, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::FailureChecker, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::PlatenLoader, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::CmodRecorder, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::NewtonIntegrator, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::ProgressReporter, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::HistoryRecorder, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::CheckpointWriter, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::VtkRecorder, boost::serialization::track_never)
-BOOST_CLASS_TRACKING(dsem::QuasiStaticSolver, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::VtkRecorder::Frame, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::CriticalTimeStep, boost::serialization::track_never)
 
 namespace dsem {
 
+// The field function of each engine type, EngineSerializer::fields(ar, e, v),
+// is the one place its scene-file fields are written: its parameters, then
+// the state it carries from step to step, each under its element name, in
+// file order. A field a later class version added is written
+// `archive::since(ar, v, level, "name", field)`. Engines befriend this struct
+// so that it reaches their private state. The Boost serialize() of each type
+// is generated from io/EngineRegistry.hpp: the period (common()), then fields().
 struct EngineSerializer {
   template <class Ar>
   static void common(Ar& ar, Engine& e) {
@@ -71,16 +49,11 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, ForceResetter& e, unsigned version) {
-    archive::knownVersion<ForceResetter>(ar, version, "ForceResetter");
-    common(ar, e);
-  }
+  static void fields(Ar&, ForceResetter&, archive::FieldVersion&) {}  // the period only
 
   template <class Ar>
-  static void serialize(Ar& ar, Collider& e, unsigned version) {
-    archive::knownVersion<Collider>(ar, version, "Collider");
+  static void fields(Ar& ar, Collider& e, archive::FieldVersion&) {
     using boost::serialization::make_nvp;
-    common(ar, e);
     ar& make_nvp("skin", e.skin_) & make_nvp("automatic_skin", e.autoSkin_);
     ar& make_nvp("planar_mirror", e.planarMirror) & make_nvp("skip_distant_pairs", e.skipDistantPairs);
     ar& make_nvp("rebuilds", e.rebuilds_);
@@ -88,47 +61,34 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, ContactLaw& e, unsigned version) {
-    archive::knownVersion<ContactLaw>(ar, version, "ContactLaw");
-    common(ar, e);
+  static void fields(Ar& ar, ContactLaw& e, archive::FieldVersion& v) {
     ar& boost::serialization::make_nvp("minimum_pairs_per_body", e.minimumPairsPerBody);
-    if (version >= 2) ar& boost::serialization::make_nvp("planar", e.planar);  // version 1: 3D kernels only
+    archive::since(ar, v, 2, "planar", e.planar);  // version 1: 3D kernels only
     // Version 2 and before: the closest points, the only force point then.
-    if (version >= 3) ar& boost::serialization::make_nvp("segment_mean_force_point", e.segmentMeanForcePoint);
+    archive::since(ar, v, 3, "segment_mean_force_point", e.segmentMeanForcePoint);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, BondStrainUpdater& e, unsigned version) {
-    archive::knownVersion<BondStrainUpdater>(ar, version, "BondStrainUpdater");
+  static void fields(Ar& ar, BondStrainUpdater& e, archive::FieldVersion&) {
     using boost::serialization::make_nvp;
-    common(ar, e);
     ar& make_nvp("bn", e.normalModulus) & make_nvp("bt", e.tangentialModulus);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, FailureChecker& e, unsigned version) {
-    archive::knownVersion<FailureChecker>(ar, version, "FailureChecker");
+  static void fields(Ar& ar, FailureChecker& e, archive::FieldVersion&) {
     using boost::serialization::make_nvp;
-    common(ar, e);
     // By name, so that an XML file says what it means.
-    std::string criterion = e.criterion == FailureCriterion::Linear ? "linear" : "quadratic";
+    std::string criterion = criterionName(e.criterion);
     ar& make_nvp("criterion", criterion);
-    if constexpr (Ar::is_loading::value) {
-      if (criterion == "linear")
-        e.criterion = FailureCriterion::Linear;
-      else if (criterion == "quadratic")
-        e.criterion = FailureCriterion::Quadratic;
-      else
+    if constexpr (Ar::is_loading::value)
+      if (!criterionFromName(criterion, e.criterion))
         throw std::invalid_argument("FailureChecker: criterion '" + criterion + "' is neither linear nor quadratic");
-    }
     ar& make_nvp("eps_th", e.strainThreshold) & make_nvp("compression_counts", e.compressionCountsTowardFailure);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, PlatenLoader& e, unsigned version) {
-    archive::knownVersion<PlatenLoader>(ar, version, "PlatenLoader");
+  static void fields(Ar& ar, PlatenLoader& e, archive::FieldVersion&) {
     using boost::serialization::make_nvp;
-    common(ar, e);
     ar& make_nvp("top_platen", e.topPlaten) & make_nvp("bottom_platen", e.bottomPlaten);
     ar& make_nvp("strain_rate", e.strainRate) & make_nvp("specimen_height", e.specimenHeight);
     ar& make_nvp("failure_drop_fraction", e.failureDropFraction) & make_nvp("minimum_peak", e.minimumPeak);
@@ -140,20 +100,16 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, CmodRecorder& e, unsigned version) {
-    archive::knownVersion<CmodRecorder>(ar, version, "CmodRecorder");
+  static void fields(Ar& ar, CmodRecorder& e, archive::FieldVersion&) {
     using boost::serialization::make_nvp;
-    common(ar, e);
     ar& make_nvp("body_a", e.bodyA_) & make_nvp("body_b", e.bodyB_);
     ar& make_nvp("anchor_a", e.anchorA_) & make_nvp("anchor_b", e.anchorB_) & make_nvp("normal", e.normal_);
     ar& make_nvp("initial_separation", e.separation0_) & make_nvp("cmod", e.cmod_);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, NewtonIntegrator& e, unsigned version) {
-    archive::knownVersion<NewtonIntegrator>(ar, version, "NewtonIntegrator");
+  static void fields(Ar& ar, NewtonIntegrator& e, archive::FieldVersion&) {
     using boost::serialization::make_nvp;
-    common(ar, e);
     ar& make_nvp("gravity", e.gravity) & make_nvp("damping", e.damping) & make_nvp("planar", e.planar);
     ar& make_nvp("safety_factor", e.safetyFactor) & make_nvp("max_step_fraction", e.maxStepFraction);
     ar& make_nvp("automatic_dt", e.autoDt_);
@@ -162,17 +118,13 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, ProgressReporter& e, unsigned version) {
-    archive::knownVersion<ProgressReporter>(ar, version, "ProgressReporter");
-    common(ar, e);
+  static void fields(Ar& ar, ProgressReporter& e, archive::FieldVersion&) {
     ar& boost::serialization::make_nvp("target_step", e.targetStep);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, HistoryRecorder& e, unsigned version) {
-    archive::knownVersion<HistoryRecorder>(ar, version, "HistoryRecorder");
+  static void fields(Ar& ar, HistoryRecorder& e, archive::FieldVersion&) {
     using boost::serialization::make_nvp;
-    common(ar, e);
     ar& make_nvp("row_every", e.rowEvery) & make_nvp("rows", e.rows_);
     ar& make_nvp("has_latest", e.hasLatest_) & make_nvp("latest", e.latest_);
     for (std::size_t k = 0; k < e.cmodAtMark_.size(); ++k)
@@ -184,28 +136,22 @@ struct EngineSerializer {
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, CheckpointWriter& e, unsigned version) {
-    archive::knownVersion<CheckpointWriter>(ar, version, "CheckpointWriter");
+  static void fields(Ar& ar, CheckpointWriter& e, archive::FieldVersion&) {
     using boost::serialization::make_nvp;
-    common(ar, e);
     ar& make_nvp("path", e.path) & make_nvp("last_step", e.lastStep_);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, VtkRecorder& e, unsigned version) {
-    archive::knownVersion<VtkRecorder>(ar, version, "VtkRecorder");
+  static void fields(Ar& ar, VtkRecorder& e, archive::FieldVersion&) {
     using boost::serialization::make_nvp;
-    common(ar, e);
     ar& make_nvp("directory", e.directory) & make_nvp("base_name", e.baseName);
     ar& make_nvp("collection_directory", e.collectionDirectory);
     ar& make_nvp("frames", e.frames_) & make_nvp("reference_positions", e.referencePositions_);
   }
 
   template <class Ar>
-  static void serialize(Ar& ar, QuasiStaticSolver& e, unsigned version) {
-    archive::knownVersion<QuasiStaticSolver>(ar, version, "QuasiStaticSolver");
+  static void fields(Ar& ar, QuasiStaticSolver& e, archive::FieldVersion&) {
     using boost::serialization::make_nvp;
-    common(ar, e);
     ar& make_nvp("planar", e.planar) & make_nvp("increment_time", e.incrementTime);
     ar& make_nvp("relative_tolerance", e.relativeTolerance) & make_nvp("max_iterations", e.maxIterations);
     ar& make_nvp("max_cuts", e.maxCuts) & make_nvp("locate_events", e.locateEvents);
@@ -221,39 +167,27 @@ struct EngineSerializer {
     ar& make_nvp("rates", e.rate_) & make_nvp("turn_rates", e.turnRate_);
   }
 
-  // Saves or loads `e` under its type name. Returns false for a type this
-  // function does not know (it then touches nothing).
+  // Saves or loads `e` under its type name, matched by its exact type (a
+  // subclass of a registered engine is not that engine). Returns false for a
+  // type the registry does not hold (it then touches nothing).
   template <class Ar>
-  static bool dispatch(Ar& ar, Engine& e);
+  static bool dispatch(Ar& ar, Engine& e) {
+    using boost::serialization::make_nvp;
+    // The XML element is the type name, so an edited name does not pass.
+#define DSEM_DISPATCH_ENGINE(Type, version) \
+  if (typeid(e) == typeid(Type)) return ar & make_nvp(#Type, static_cast<Type&>(e)), true;
+    DSEM_ENGINE_TYPES(DSEM_DISPATCH_ENGINE)
+#undef DSEM_DISPATCH_ENGINE
+    return false;
+  }
 
-  // Every engine type a scene file may name.
-  static std::unique_ptr<Engine> make(const std::string& type);
+  // Every engine type a scene file may name (makeEngine()).
+  static std::unique_ptr<Engine> make(const std::string& type) { return makeEngine(type); }
 
-  // Checks the parameters and indices of an engine read from a file (the
-  // checks prepare() would make, without preparing), throwing
-  // std::invalid_argument with what is wrong.
+  // Checks the parameters, indices and stored state of an engine read from a
+  // file (the checks prepare() makes, without preparing): Engine::checkParameters.
   static void check(const Scene& scene, const Engine& e);
 };
-
-template <class Ar>
-bool EngineSerializer::dispatch(Ar& ar, Engine& e) {
-  using boost::serialization::make_nvp;
-  // The XML element is the type name, so an edited name does not pass.
-  if (auto* p = dynamic_cast<ForceResetter*>(&e)) return ar & make_nvp("ForceResetter", *p), true;
-  if (auto* p = dynamic_cast<Collider*>(&e)) return ar & make_nvp("Collider", *p), true;
-  if (auto* p = dynamic_cast<ContactLaw*>(&e)) return ar & make_nvp("ContactLaw", *p), true;
-  if (auto* p = dynamic_cast<BondStrainUpdater*>(&e)) return ar & make_nvp("BondStrainUpdater", *p), true;
-  if (auto* p = dynamic_cast<FailureChecker*>(&e)) return ar & make_nvp("FailureChecker", *p), true;
-  if (auto* p = dynamic_cast<PlatenLoader*>(&e)) return ar & make_nvp("PlatenLoader", *p), true;
-  if (auto* p = dynamic_cast<CmodRecorder*>(&e)) return ar & make_nvp("CmodRecorder", *p), true;
-  if (auto* p = dynamic_cast<NewtonIntegrator*>(&e)) return ar & make_nvp("NewtonIntegrator", *p), true;
-  if (auto* p = dynamic_cast<ProgressReporter*>(&e)) return ar & make_nvp("ProgressReporter", *p), true;
-  if (auto* p = dynamic_cast<HistoryRecorder*>(&e)) return ar & make_nvp("HistoryRecorder", *p), true;
-  if (auto* p = dynamic_cast<CheckpointWriter*>(&e)) return ar & make_nvp("CheckpointWriter", *p), true;
-  if (auto* p = dynamic_cast<VtkRecorder*>(&e)) return ar & make_nvp("VtkRecorder", *p), true;
-  if (auto* p = dynamic_cast<QuasiStaticSolver*>(&e)) return ar & make_nvp("QuasiStaticSolver", *p), true;
-  return false;
-}
 
 }  // namespace dsem
 
@@ -266,30 +200,23 @@ void serialize(Ar& ar, dsem::CriticalTimeStep& c, unsigned version) {
   ar& make_nvp("stiffness", c.stiffness) & make_nvp("body", c.body);
 }
 
-#define DSEM_ENGINE_SERIALIZE(Type)                         \
-  template <class Ar>                                       \
-  void serialize(Ar& ar, dsem::Type& e, unsigned version) { \
-    dsem::EngineSerializer::serialize(ar, e, version);      \
+// Each registered engine: its class version checked, the period, its fields,
+// then the check that its class version is its highest since() level.
+#define DSEM_ENGINE_SERIALIZE(Type, version_)                                                    \
+  template <class Ar>                                                                            \
+  void serialize(Ar& ar, dsem::Type& e, unsigned version) {                                      \
+    dsem::archive::FieldVersion v = dsem::archive::fieldVersion<dsem::Type>(ar, version, #Type); \
+    dsem::EngineSerializer::common(ar, e);                                                       \
+    dsem::EngineSerializer::fields(ar, e, v);                                                    \
+    v.finish();                                                                                  \
   }
-DSEM_ENGINE_SERIALIZE(ForceResetter)
-DSEM_ENGINE_SERIALIZE(Collider)
-DSEM_ENGINE_SERIALIZE(ContactLaw)
-DSEM_ENGINE_SERIALIZE(BondStrainUpdater)
-DSEM_ENGINE_SERIALIZE(FailureChecker)
-DSEM_ENGINE_SERIALIZE(PlatenLoader)
-DSEM_ENGINE_SERIALIZE(CmodRecorder)
-DSEM_ENGINE_SERIALIZE(NewtonIntegrator)
-DSEM_ENGINE_SERIALIZE(ProgressReporter)
-DSEM_ENGINE_SERIALIZE(HistoryRecorder)
-DSEM_ENGINE_SERIALIZE(CheckpointWriter)
-DSEM_ENGINE_SERIALIZE(VtkRecorder)
-DSEM_ENGINE_SERIALIZE(QuasiStaticSolver)
+DSEM_ENGINE_TYPES(DSEM_ENGINE_SERIALIZE)
+#undef DSEM_ENGINE_SERIALIZE
 
 template <class Ar>
 void serialize(Ar& ar, dsem::VtkRecorder::Frame& f, unsigned version) {
   dsem::archive::knownVersion<dsem::VtkRecorder::Frame>(ar, version, "VtkRecorder::Frame");
   ar& make_nvp("step", f.step) & make_nvp("time", f.time);
 }
-#undef DSEM_ENGINE_SERIALIZE
 
 }  // namespace boost::serialization

@@ -2,6 +2,7 @@
 
 #include "io/EngineSerialization.hpp"
 #include "io/RunOutput.hpp"
+#include "scene/Format.hpp"
 
 #include <algorithm>
 #include <boost/archive/archive_exception.hpp>
@@ -93,23 +94,6 @@ void load(Ar& ar, dsem::Scene& s, unsigned version) {
 
 namespace dsem {
 
-std::unique_ptr<Engine> EngineSerializer::make(const std::string& type) {
-  if (type == "ForceResetter") return std::make_unique<ForceResetter>();
-  if (type == "Collider") return std::make_unique<Collider>();
-  if (type == "ContactLaw") return std::make_unique<ContactLaw>();
-  if (type == "BondStrainUpdater") return std::make_unique<BondStrainUpdater>();
-  if (type == "FailureChecker") return std::make_unique<FailureChecker>();
-  if (type == "PlatenLoader") return std::make_unique<PlatenLoader>();
-  if (type == "CmodRecorder") return std::make_unique<CmodRecorder>();
-  if (type == "NewtonIntegrator") return std::make_unique<NewtonIntegrator>();
-  if (type == "ProgressReporter") return std::make_unique<ProgressReporter>();
-  if (type == "HistoryRecorder") return std::make_unique<HistoryRecorder>();
-  if (type == "CheckpointWriter") return std::make_unique<CheckpointWriter>();
-  if (type == "VtkRecorder") return std::make_unique<VtkRecorder>();
-  if (type == "QuasiStaticSolver") return std::make_unique<QuasiStaticSolver>();
-  return nullptr;
-}
-
 namespace {
 
 // ---- structural checks -------------------------------------------------------
@@ -118,21 +102,14 @@ namespace {
   throw std::invalid_argument(where + ": " + what);
 }
 
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
 void finite(const std::string& where, const char* field, double v) {
-  if (!std::isfinite(v)) wrong(where, std::string(field) + " is " + number(v) + ", not a finite number");
+  if (!std::isfinite(v)) wrong(where, std::string(field) + " is " + formatNumber(v) + ", not a finite number");
 }
 void finite(const std::string& where, const char* field, const Vec3& v) {
   if (!v.allFinite()) wrong(where, std::string(field) + " has a component that is not a finite number");
 }
 void positive(const std::string& where, const char* field, double v) {
-  if (!(v > 0) || !std::isfinite(v)) wrong(where, std::string(field) + " = " + number(v) + " must be > 0");
+  if (!(v > 0) || !std::isfinite(v)) wrong(where, std::string(field) + " = " + formatNumber(v) + " must be > 0");
 }
 void inRange(const std::string& where, const char* field, long v, long size, const char* of) {
   if (v < 0 || v >= size)
@@ -143,187 +120,107 @@ void inRange(const std::string& where, const char* field, long v, long size, con
 }  // namespace
 
 void EngineSerializer::check(const Scene& scene, const Engine& engine) {
-  const std::string where = "engine " + engine.name();
-  const long bodies = static_cast<long>(scene.bodies.size());
-  if (engine.period < 1) wrong(where, "period = " + std::to_string(engine.period) + " must be >= 1");
-  if (auto* c = dynamic_cast<const Collider*>(&engine)) {
-    if (!(c->skin_ >= 0) || !std::isfinite(c->skin_)) wrong(where, "skin = " + number(c->skin_) + " must be >= 0");
-    if (!c->refPosition_.empty() &&
-        (static_cast<long>(c->refPosition_.size()) != bodies || c->refOrientation_.size() != c->refPosition_.size()))
-      wrong(where, "its reference positions do not match the " + std::to_string(bodies) + " bodies");
-    for (const Vec3& p : c->refPosition_) finite(where, "a reference position", p);
-    for (const Quat& q : c->refOrientation_)
-      if (!q.coeffs().allFinite()) wrong(where, "a reference orientation is not finite");
-  } else if (auto* law = dynamic_cast<const ContactLaw*>(&engine)) {
-    if (law->minimumPairsPerBody < 0) wrong(where, "minimum_pairs_per_body must be >= 0");
-  } else if (auto* b = dynamic_cast<const BondStrainUpdater*>(&engine)) {
-    positive(where, "bn", b->normalModulus);
-    positive(where, "bt", b->tangentialModulus);
-  } else if (auto* f = dynamic_cast<const FailureChecker*>(&engine)) {
-    if (!(f->strainThreshold > 0 && f->strainThreshold < 1))
-      wrong(where, "eps_th = " + number(f->strainThreshold) + " must be in (0, 1)");
-  } else if (auto* p = dynamic_cast<const PlatenLoader*>(&engine)) {
-    inRange(where, "top_platen", p->topPlaten, bodies, "bodies");
-    inRange(where, "bottom_platen", p->bottomPlaten, bodies, "bodies");
-    if (p->topPlaten == p->bottomPlaten) wrong(where, "top_platen and bottom_platen are the same body");
-    positive(where, "strain_rate", p->strainRate);
-    positive(where, "specimen_height", p->specimenHeight);
-    if (!(p->failureDropFraction > 0 && p->failureDropFraction < 1))
-      wrong(where, "failure_drop_fraction = " + number(p->failureDropFraction) + " must be in (0, 1)");
-    if (!(p->minimumPeak >= 0) || !std::isfinite(p->minimumPeak)) wrong(where, "minimum_peak must be >= 0");
-    if (!(p->targetLoad >= 0) || !std::isfinite(p->targetLoad)) wrong(where, "target_load must be >= 0");
-    for (double v : {p->topY0_, p->bottomY0_, p->loadTop_, p->loadBottom_, p->load_, p->displacement_, p->peak_})
-      finite(where, "a recorded load or position", v);
-  } else if (auto* m = dynamic_cast<const CmodRecorder*>(&engine)) {
-    inRange(where, "body_a", m->bodyA_, bodies, "bodies");
-    inRange(where, "body_b", m->bodyB_, bodies, "bodies");
-    if (m->bodyA_ == m->bodyB_) wrong(where, "body_a and body_b are the same body");
-    finite(where, "anchor_a", m->anchorA_);
-    finite(where, "anchor_b", m->anchorB_);
-    if (!m->normal_.allFinite() || std::abs(m->normal_.norm() - 1) > 1e-9) wrong(where, "normal must be a unit vector");
-    positive(where, "initial_separation", m->separation0_);
-    finite(where, "cmod", m->cmod_);
-  } else if (auto* n = dynamic_cast<const NewtonIntegrator*>(&engine)) {
-    finite(where, "gravity", n->gravity);
-    if (!(n->damping >= 0 && n->damping < 1)) wrong(where, "damping = " + number(n->damping) + " must be in [0, 1)");
-    if (!(n->safetyFactor > 0 && n->safetyFactor <= 1))
-      wrong(where, "safety_factor = " + number(n->safetyFactor) + " must be in (0, 1]");
-    positive(where, "max_step_fraction", n->maxStepFraction);
-    for (const auto* v : {&n->inverseMass_, &n->planarInertia_})
-      if (!v->empty() && static_cast<long>(v->size()) != bodies)
-        wrong(where, "its per-body arrays do not match the " + std::to_string(bodies) + " bodies");
-    for (double w : n->inverseMass_)
-      if (!(w >= 0) || !std::isfinite(w)) wrong(where, "an inverse mass is negative or not finite");
-    for (double i : n->planarInertia_) positive(where, "a planar inertia", i);
-    if (!n->inverseMass_.empty() && !(n->critical_.dt > 0)) wrong(where, "the critical time step must be > 0");
-  } else if (auto* q = dynamic_cast<const QuasiStaticSolver*>(&engine)) {
-    try {
-      q->validateParameters();
-    } catch (const std::invalid_argument& e) {
-      wrong(where, e.what());
-    }
-    for (const auto* v : {&q->rate_})
-      if (!v->empty() && static_cast<long>(v->size()) != bodies)
-        wrong(where, "its per-body rates do not match the " + std::to_string(bodies) + " bodies");
-    if (q->turnRate_.size() != q->rate_.size()) wrong(where, "its rates and turn rates differ in length");
-    for (const Vec3& v : q->rate_) finite(where, "a rate", v);
-    for (double v : q->turnRate_) finite(where, "a turn rate", v);
-    finite(where, "residual", q->residual_);
-  } else if (auto* r = dynamic_cast<const ProgressReporter*>(&engine)) {
-    if (r->targetStep < 0) wrong(where, "target_step must be >= 0");
-  } else if (auto* h = dynamic_cast<const HistoryRecorder*>(&engine)) {
-    if (h->rowEvery < 0) wrong(where, "row_every = " + std::to_string(h->rowEvery) + " must be >= 1 (0: automatic)");
-    if (h->breaksCounted_ > scene.bonds.breaks.size()) wrong(where, "it has counted more breaks than the scene has");
-    long previous = -1;
-    for (const HistoryRow& row : h->rows_) {
-      if (row.step <= previous) wrong(where, "its rows are not in increasing step order");
-      previous = row.step;
-      for (double v : {row.time_s, row.platen_disp_m, row.load_N, row.load_top_N, row.load_bottom_N, row.cmod_m,
-                       row.kinetic_J, row.unbalanced_force_N})
-        finite(where, "a history value", v);
-    }
-  } else if (auto* v = dynamic_cast<const VtkRecorder*>(&engine)) {
-    if (v->directory.empty() || v->baseName.empty()) wrong(where, "directory and base_name must not be empty");
-    long previous = -1;
-    for (const auto& f : v->frames_) {
-      if (f.step <= previous) wrong(where, "its frames are not in increasing step order");
-      previous = f.step;
-      finite(where, "a frame time", f.time);
-    }
-    if (!v->referencePositions_.empty() && static_cast<long>(v->referencePositions_.size()) != bodies)
-      wrong(where, "its reference positions do not match the " + std::to_string(bodies) + " bodies");
-    for (const Vec3& p : v->referencePositions_) finite(where, "a reference position", p);
-  } else if (auto* w = dynamic_cast<const CheckpointWriter*>(&engine)) {
-    if (w->path.empty()) wrong(where, "path is empty");
-    if (w->lastStep_ < -1) wrong(where, "last_step must be >= -1");
+  try {
+    engine.checkParameters(&scene);
+  } catch (const ParameterError& e) {
+    throw ParameterError(e.engine, e.field, std::string("engine ") + e.what());
   }
 }
 
-void checkSceneStructure(const Scene& s) {
-  const long nShapes = static_cast<long>(s.shapes.size());
-  const long nMaterials = static_cast<long>(s.materials.size());
-  const long nBodies = static_cast<long>(s.bodies.size());
-  if (!(s.clock.step >= 0)) wrong("clock", "step must be >= 0");
-  finite("clock", "time", s.clock.time);
-  if (!(s.clock.dt >= 0) || !std::isfinite(s.clock.dt))
-    wrong("clock", "dt = " + number(s.clock.dt) + " must be >= 0 (0: automatic)");
+namespace {
 
-  for (long i = 0; i < nShapes; ++i) {
-    const Shape& sh = s.shapes[i];
-    const std::string where = "shape " + std::to_string(i);
-    const long nv = static_cast<long>(sh.vertices.size());
-    if (nv == 0) wrong(where, "has no vertices");
-    for (const Vec3& v : sh.vertices) finite(where, "a vertex", v);
-    for (const auto& e : sh.edges)
-      for (int v : e) inRange(where, "an edge's vertex", v, nv, "vertices of the shape");
-    for (const Face& f : sh.faces) {
-      if (f.vertices.size() < 3) wrong(where, "has a face with fewer than 3 vertices");
-      for (int v : f.vertices) inRange(where, "a face's vertex", v, nv, "vertices of the shape");
-      if (!f.normal.allFinite() || std::abs(f.normal.norm() - 1) > 1e-6)
-        wrong(where, "has a face normal that is not a unit vector");
-    }
-    if (!(sh.sweepRadius >= 0) || !std::isfinite(sh.sweepRadius)) wrong(where, "sweep_radius must be >= 0");
-    positive(where, "volume", sh.volume);
-    for (int k = 0; k < 3; ++k) positive(where, "unit_inertia", sh.unitInertia[k]);
-    // The broad phase and the Verlet bounds trust it: it must be the farthest vertex.
-    double farthest = 0;
-    for (const Vec3& v : sh.vertices) farthest = std::max(farthest, v.norm());
-    if (!(std::abs(sh.coreRadius - farthest) <= 1e-9 * farthest + 1e-300))
-      wrong(where, "core_radius = " + number(sh.coreRadius) + " is not the distance of its farthest vertex, " +
-                       number(farthest));
+void checkClock(const Clock& clock) {
+  if (!(clock.step >= 0)) wrong("clock", "step must be >= 0");
+  finite("clock", "time", clock.time);
+  if (!(clock.dt >= 0) || !std::isfinite(clock.dt))
+    wrong("clock", "dt = " + formatNumber(clock.dt) + " must be >= 0 (0: automatic)");
+}
+
+void checkShape(const Shape& sh, const std::string& where) {
+  const long nv = static_cast<long>(sh.vertices.size());
+  if (nv == 0) wrong(where, "has no vertices");
+  for (const Vec3& v : sh.vertices) finite(where, "a vertex", v);
+  for (const auto& e : sh.edges)
+    for (int v : e) inRange(where, "an edge's vertex", v, nv, "vertices of the shape");
+  for (const Face& f : sh.faces) {
+    if (f.vertices.size() < 3) wrong(where, "has a face with fewer than 3 vertices");
+    for (int v : f.vertices) inRange(where, "a face's vertex", v, nv, "vertices of the shape");
+    if (!f.normal.allFinite() || std::abs(f.normal.norm() - 1) > 1e-6)
+      wrong(where, "has a face normal that is not a unit vector");
   }
-  for (long i = 0; i < nMaterials; ++i) {
-    const Material& m = s.materials[i];
-    const std::string where = "material " + std::to_string(i);
-    positive(where, "density", m.density);
-    positive(where, "kn", m.normalStiffness);
-    if (!(m.tangentialStiffness >= 0) || !std::isfinite(m.tangentialStiffness)) wrong(where, "kt must be >= 0");
-    if (!(m.restitution > 0 && m.restitution <= 1))
-      wrong(where, "restitution = " + number(m.restitution) + " must be in (0, 1]");
-    if (!(m.friction >= 0) || !std::isfinite(m.friction)) wrong(where, "friction must be >= 0");
+  if (!(sh.sweepRadius >= 0) || !std::isfinite(sh.sweepRadius)) wrong(where, "sweep_radius must be >= 0");
+  positive(where, "volume", sh.volume);
+  for (int k = 0; k < 3; ++k) positive(where, "unit_inertia", sh.unitInertia[k]);
+  // The broad phase and the Verlet bounds trust it: it must be the farthest vertex.
+  double farthest = 0;
+  for (const Vec3& v : sh.vertices) farthest = std::max(farthest, v.norm());
+  if (!(std::abs(sh.coreRadius - farthest) <= 1e-9 * farthest + 1e-300))
+    wrong(where, "core_radius = " + formatNumber(sh.coreRadius) + " is not the distance of its farthest vertex, " +
+                     formatNumber(farthest));
+}
+
+void checkMaterial(const Material& m, const std::string& where) {
+  positive(where, "density", m.density);
+  positive(where, "kn", m.normalStiffness);
+  if (!(m.tangentialStiffness >= 0) || !std::isfinite(m.tangentialStiffness)) wrong(where, "kt must be >= 0");
+  if (!(m.restitution > 0 && m.restitution <= 1))
+    wrong(where, "restitution = " + formatNumber(m.restitution) + " must be in (0, 1]");
+  if (!(m.friction >= 0) || !std::isfinite(m.friction)) wrong(where, "friction must be >= 0");
+}
+
+void checkBody(const Scene& s, const Body& b, const std::string& where) {
+  inRange(where, "shape", b.shape, static_cast<long>(s.shapes.size()), "shapes");
+  inRange(where, "material", b.material, static_cast<long>(s.materials.size()), "materials");
+  finite(where, "position", b.position);
+  finite(where, "velocity", b.velocity);
+  finite(where, "angular_velocity", b.angularVelocity);
+  finite(where, "prescribed_velocity", b.prescribedVelocity);
+  finite(where, "prescribed_angular_velocity", b.prescribedAngularVelocity);
+  if (!b.orientation.coeffs().allFinite() || std::abs(b.orientation.norm() - 1) > 1e-6)
+    wrong(where, "orientation is not a unit quaternion");
+  positive(where, "mass", b.mass);
+  for (int k = 0; k < 3; ++k) positive(where, "inertia", b.inertia[k]);
+  if (b.fixedDofs > kDofAll)
+    wrong(where, "fixed_dofs = " + std::to_string(b.fixedDofs) + " is not a set of the 6 DOF bits");
+}
+
+// Where each body's vertices, faces and edges start in the scene-wide
+// numbering the feature pairs use (entry i: body i; the last: the total).
+struct FeatureNumbering {
+  std::vector<long> vertexBegin, faceBegin, edgeBegin;
+};
+
+FeatureNumbering featureNumbering(const Scene& s) {
+  const std::size_t n = s.bodies.size();
+  FeatureNumbering f{std::vector<long>(n + 1, 0), std::vector<long>(n + 1, 0), std::vector<long>(n + 1, 0)};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Shape& sh = s.shapes[s.bodies[i].shape];
+    f.vertexBegin[i + 1] = f.vertexBegin[i] + static_cast<long>(sh.vertices.size());
+    f.faceBegin[i + 1] = f.faceBegin[i] + static_cast<long>(sh.faces.size());
+    f.edgeBegin[i + 1] = f.edgeBegin[i] + static_cast<long>(sh.edges.size());
   }
-  std::vector<long> vertexBegin(nBodies + 1, 0), faceBegin(nBodies + 1, 0), edgeBegin(nBodies + 1, 0);
-  for (long i = 0; i < nBodies; ++i) {
-    const Body& b = s.bodies[i];
-    const std::string where = "body " + std::to_string(i);
-    inRange(where, "shape", b.shape, nShapes, "shapes");
-    inRange(where, "material", b.material, nMaterials, "materials");
-    finite(where, "position", b.position);
-    finite(where, "velocity", b.velocity);
-    finite(where, "angular_velocity", b.angularVelocity);
-    finite(where, "prescribed_velocity", b.prescribedVelocity);
-    finite(where, "prescribed_angular_velocity", b.prescribedAngularVelocity);
-    if (!b.orientation.coeffs().allFinite() || std::abs(b.orientation.norm() - 1) > 1e-6)
-      wrong(where, "orientation is not a unit quaternion");
-    positive(where, "mass", b.mass);
-    for (int k = 0; k < 3; ++k) positive(where, "inertia", b.inertia[k]);
-    if (b.fixedDofs > kDofAll)
-      wrong(where, "fixed_dofs = " + std::to_string(b.fixedDofs) + " is not a set of the 6 DOF bits");
-    const Shape& sh = s.shapes[b.shape];
-    vertexBegin[i + 1] = vertexBegin[i] + static_cast<long>(sh.vertices.size());
-    faceBegin[i + 1] = faceBegin[i] + static_cast<long>(sh.faces.size());
-    edgeBegin[i + 1] = edgeBegin[i] + static_cast<long>(sh.edges.size());
-  }
+  return f;
+}
+
+void checkBond(const Scene& s, const Bond& b, const std::string& where) {
+  const long nBodies = static_cast<long>(s.bodies.size());
+  inRange(where, "body1", b.body1, nBodies, "bodies");
+  inRange(where, "body2", b.body2, nBodies, "bodies");
+  if (b.body1 == b.body2) wrong(where, "joins a body to itself");
+  inRange(where, "face1", b.face1, static_cast<long>(s.shapes[s.bodies[b.body1].shape].faces.size()), "faces of body1");
+  inRange(where, "face2", b.face2, static_cast<long>(s.shapes[s.bodies[b.body2].shape].faces.size()), "faces of body2");
+  finite(where, "anchor1", b.anchor1);
+  finite(where, "anchor2", b.anchor2);
+  finite(where, "normal1", b.normal1);
+  finite(where, "normal2", b.normal2);
+  positive(where, "area", b.area);
+  positive(where, "length", b.length);
+  finite(where, "eps_n", b.strainNormal);
+  finite(where, "eps_t", b.strainTangential);
+}
+
+void checkBreaks(const Scene& s) {
   const long nBonds = static_cast<long>(s.bonds.bonds.size());
-  for (long k = 0; k < nBonds; ++k) {
-    const Bond& b = s.bonds.bonds[k];
-    const std::string where = "bond " + std::to_string(k);
-    inRange(where, "body1", b.body1, nBodies, "bodies");
-    inRange(where, "body2", b.body2, nBodies, "bodies");
-    if (b.body1 == b.body2) wrong(where, "joins a body to itself");
-    inRange(where, "face1", b.face1, static_cast<long>(s.shapes[s.bodies[b.body1].shape].faces.size()),
-            "faces of body1");
-    inRange(where, "face2", b.face2, static_cast<long>(s.shapes[s.bodies[b.body2].shape].faces.size()),
-            "faces of body2");
-    finite(where, "anchor1", b.anchor1);
-    finite(where, "anchor2", b.anchor2);
-    finite(where, "normal1", b.normal1);
-    finite(where, "normal2", b.normal2);
-    positive(where, "area", b.area);
-    positive(where, "length", b.length);
-    finite(where, "eps_n", b.strainNormal);
-    finite(where, "eps_t", b.strainTangential);
-  }
   long previousStep = 0;
   for (std::size_t k = 0; k < s.bonds.breaks.size(); ++k) {
     const BondBreak& br = s.bonds.breaks[k];
@@ -338,6 +235,41 @@ void checkSceneStructure(const Scene& s) {
     finite(where, "eps_t", br.strainTangential);
     if (br.mode != BreakMode::ModeI && br.mode != BreakMode::ModeII) wrong(where, "mode must be 1 (I) or 2 (II)");
   }
+}
+
+// Feature pair p of contact ct: its features belong to the contact's bodies.
+void checkFeaturePair(const FeaturePair& fp, long p, const Contact& ct, const FeatureNumbering& numbering) {
+  const std::string pw = "feature pair " + std::to_string(p);
+  auto feature = [&](int index, const std::vector<long>& begin, int body, const char* kind) {
+    if (index < begin[body] || index >= begin[body + 1])
+      wrong(pw, std::string("its ") + kind + " " + std::to_string(index) + " is not a " + kind + " of body " +
+                    std::to_string(body));
+  };
+  switch (fp.kind) {
+    case FeatureKind::VertexFace:
+      feature(fp.first, numbering.vertexBegin, ct.body1, "vertex");
+      feature(fp.second, numbering.faceBegin, ct.body2, "face");
+      break;
+    case FeatureKind::FaceVertex:
+      feature(fp.first, numbering.faceBegin, ct.body1, "face");
+      feature(fp.second, numbering.vertexBegin, ct.body2, "vertex");
+      break;
+    case FeatureKind::EdgeEdge:
+      feature(fp.first, numbering.edgeBegin, ct.body1, "edge");
+      feature(fp.second, numbering.edgeBegin, ct.body2, "edge");
+      break;
+    default:
+      wrong(pw, "kind must be 0 (vertex-face), 1 (face-vertex) or 2 (edge-edge)");
+  }
+  if (fp.weight != 1 && fp.weight != 2) wrong(pw, "weight must be 1 or 2");
+  if (!(fp.gap >= 0) || !std::isfinite(fp.gap)) wrong(pw, "gap must be >= 0");
+  finite(pw, "shear", fp.shear);
+}
+
+// The contacts in (body1, body2) order, each owning the next slice of the pair list.
+void checkContacts(const Scene& s) {
+  const FeatureNumbering numbering = featureNumbering(s);
+  const long nBodies = static_cast<long>(s.bodies.size());
   const auto& pairs = s.contacts.pairs;
   const long nPairs = static_cast<long>(pairs.size());
   long nextPair = 0;
@@ -353,36 +285,22 @@ void checkSceneStructure(const Scene& s) {
     if (ct.firstPair != nextPair || ct.pairCount < 1 || ct.pairCount > nPairs - ct.firstPair)
       wrong(where, "its feature pairs are not the next slice of the pair list");
     nextPair += ct.pairCount;
-    for (long p = ct.firstPair; p < ct.firstPair + ct.pairCount; ++p) {
-      const FeaturePair& fp = pairs[p];
-      const std::string pw = "feature pair " + std::to_string(p);
-      auto feature = [&](int index, const std::vector<long>& begin, int body, const char* kind) {
-        if (index < begin[body] || index >= begin[body + 1])
-          wrong(pw, std::string("its ") + kind + " " + std::to_string(index) + " is not a " + kind + " of body " +
-                        std::to_string(body));
-      };
-      switch (fp.kind) {
-        case FeatureKind::VertexFace:
-          feature(fp.first, vertexBegin, ct.body1, "vertex");
-          feature(fp.second, faceBegin, ct.body2, "face");
-          break;
-        case FeatureKind::FaceVertex:
-          feature(fp.first, faceBegin, ct.body1, "face");
-          feature(fp.second, vertexBegin, ct.body2, "vertex");
-          break;
-        case FeatureKind::EdgeEdge:
-          feature(fp.first, edgeBegin, ct.body1, "edge");
-          feature(fp.second, edgeBegin, ct.body2, "edge");
-          break;
-        default:
-          wrong(pw, "kind must be 0 (vertex-face), 1 (face-vertex) or 2 (edge-edge)");
-      }
-      if (fp.weight != 1 && fp.weight != 2) wrong(pw, "weight must be 1 or 2");
-      if (!(fp.gap >= 0) || !std::isfinite(fp.gap)) wrong(pw, "gap must be >= 0");
-      finite(pw, "shear", fp.shear);
-    }
+    for (long p = ct.firstPair; p < ct.firstPair + ct.pairCount; ++p) checkFeaturePair(pairs[p], p, ct, numbering);
   }
   if (nextPair != nPairs) wrong("contacts", "the pair list has pairs that belong to no contact");
+}
+
+}  // namespace
+
+// Section by section, each after the sections its indices point into.
+void checkSceneStructure(const Scene& s) {
+  checkClock(s.clock);
+  for (std::size_t i = 0; i < s.shapes.size(); ++i) checkShape(s.shapes[i], "shape " + std::to_string(i));
+  for (std::size_t i = 0; i < s.materials.size(); ++i) checkMaterial(s.materials[i], "material " + std::to_string(i));
+  for (std::size_t i = 0; i < s.bodies.size(); ++i) checkBody(s, s.bodies[i], "body " + std::to_string(i));
+  for (std::size_t k = 0; k < s.bonds.bonds.size(); ++k) checkBond(s, s.bonds.bonds[k], "bond " + std::to_string(k));
+  checkBreaks(s);
+  checkContacts(s);
   for (const auto& e : s.engines) EngineSerializer::check(s, *e);
 }
 
@@ -497,29 +415,18 @@ std::unique_ptr<Scene> readXml(const std::string& text) {
   // start tag would pass unnoticed. The scene just read, written again, must
   // name the same elements in the same order.
   // Written again, the scene has the fields of the current class versions; a
-  // field a later version added is absent from an older file, right after the
-  // field it follows (the serialize() functions read it only from new files).
-  struct AddedField {
-    const char* after;
-    const char* name;
-  };
-  static constexpr AddedField addedLater[] = {
-      {"minimum_pairs_per_body", "planar"},    // ContactLaw version 2
-      {"planar", "segment_mean_force_point"},  // ContactLaw version 3
-      {"kinetic_J", "unbalanced_force_N"},     // HistoryRow version 2
-  };
+  // field a later version added is absent from an older file. The readers
+  // skipped exactly those (archive::since()), in file order, and listed them
+  // in archive::fieldsNotInFile: the comparison lets each be absent once, in
+  // that order.
   const auto read = elementNames(text), expected = elementNames(xmlText(*scene));
-  // expected[e] is a field a later version added right after expected[e - 1]
-  // (itself perhaps such a field): an older file goes on without it.
-  auto addedField = [&](std::size_t e) {
-    return e > 0 && e < expected.size() &&
-           std::any_of(std::begin(addedLater), std::end(addedLater), [&](const AddedField& f) {
-             return expected[e].first == f.name && expected[e - 1].first == f.after;
-           });
-  };
+  const std::vector<std::string>& absent = archive::fieldsNotInFile;
+  std::size_t nextAbsent = 0;
   std::size_t k = 0, e = 0;
   for (; k < read.size() || e < expected.size(); ++k, ++e) {
-    while (k < read.size() && e < expected.size() && read[k].first != expected[e].first && addedField(e)) ++e;
+    while (k < read.size() && e < expected.size() && read[k].first != expected[e].first && nextAbsent < absent.size() &&
+           expected[e].first == absent[nextAbsent])
+      ++e, ++nextAbsent;
     if (k < read.size() && e < expected.size() && read[k].first == expected[e].first) continue;
     if (k >= read.size())
       throw std::invalid_argument("malformed scene XML: it ends before <" + expected[e].first + ">");
@@ -618,6 +525,7 @@ std::unique_ptr<Scene> sceneFromBytes(const std::string& bytes, SceneFormat form
   std::unique_ptr<Scene> scene;
   // Every list item takes at least 4 bytes of a binary payload and more of XML.
   archive::itemBudget = bytes.size() / 4 + 16;
+  archive::fieldsNotInFile.clear();
   try {
     if (format == SceneFormat::Binary) {
       scene = readBinary(bytes);

@@ -8,8 +8,9 @@
 // a version newer than the build's (that check is compiled out in
 // iserializer.hpp), so every serialize() here calls knownVersion() first: a
 // file from a newer dsem is refused by class name instead of being misread.
-// A change to a class's fields bumps its version and keeps reading the old one
-// (`if (version >= 2) ar & newField;`).
+// A field added later is written `archive::since(ar, v, 2, "new_field", x)`:
+// the class version that added it is recorded there, once, and the check that
+// the class version is the highest since() level keeps the two in step.
 //
 // Eigen's vectors and quaternions are mathematical values, not dsem classes:
 // they are written without class information (object_serializable) as named
@@ -37,6 +38,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 // The current version of each class's layout in scene files.
 BOOST_CLASS_VERSION(dsem::Shape, 1)
@@ -81,6 +83,57 @@ void knownVersion(const Ar&, unsigned version, const char* className) {
       throw NewerClassVersion(std::string("class ") + className + " has version " + std::to_string(version) +
                               " in the file, this build reads up to " + std::to_string(current));
   }
+}
+
+// The class version one serialize() reads or writes, for archive::since():
+// the file's on load, this build's (`current`) on save. fieldVersion() makes
+// one and refuses a file from a newer dsem (knownVersion()).
+struct FieldVersion {
+  unsigned version;
+  unsigned current;
+  const char* className;
+  // The highest since() level met so far; finish() compares it to `current`.
+  unsigned highestSince = 1;
+
+  // After the last field: the class version must be exactly the highest
+  // since() level, so that a version is never raised without the field that
+  // raised it, nor a field added without its version. (since() refuses a
+  // level above the version as it goes.) A logic error of this build, so it
+  // fails on every save and load of the class, and in the engine registry test.
+  void finish() const {
+    if (highestSince != current)
+      throw std::logic_error(std::string(className) + " has class version " + std::to_string(current) +
+                             " but its highest archive::since() level is " + std::to_string(highestSince) +
+                             ": a version is raised together with the field it adds");
+  }
+};
+
+template <class T, class Ar>
+FieldVersion fieldVersion(const Ar& ar, unsigned version, const char* className) {
+  knownVersion<T>(ar, version, className);
+  return FieldVersion{version, boost::serialization::version<T>::value, className};
+}
+
+// Loading: the fields a later class version added that the file being read
+// lacks, in the order the reader met them (cleared by the reader for each
+// file). The XML reader's field-by-field comparison lets exactly these be
+// absent.
+inline thread_local std::vector<std::string> fieldsNotInFile;
+
+// A field that class version `level` added: written always, read only from a
+// file of that version or later (an older file leaves the field at its
+// default). This call is the one place the field's version is recorded.
+template <class Ar, class T>
+void since(Ar& ar, FieldVersion& v, unsigned level, const char* name, T& field) {
+  if (level > v.current || level < 2)
+    throw std::logic_error(std::string(v.className) + "." + name + " is a field of version " + std::to_string(level) +
+                           " but the class version is " + std::to_string(v.current) +
+                           ": raise the class version (io/EngineRegistry.hpp for an engine)");
+  if (level > v.highestSince) v.highestSince = level;
+  if (v.version >= level)
+    ar& boost::serialization::make_nvp(name, field);
+  else if constexpr (Ar::is_loading::value)
+    fieldsNotInFile.emplace_back(name);
 }
 
 // An integer-valued stand-in for a small enum or byte field, so XML shows a
@@ -265,13 +318,14 @@ void serialize(Ar& ar, dsem::Clock& c, unsigned version) {
 
 template <class Ar>
 void serialize(Ar& ar, dsem::HistoryRow& r, unsigned version) {
-  dsem::archive::knownVersion<dsem::HistoryRow>(ar, version, "HistoryRow");
+  auto v = dsem::archive::fieldVersion<dsem::HistoryRow>(ar, version, "HistoryRow");
   ar& make_nvp("step", r.step) & make_nvp("time_s", r.time_s) & make_nvp("platen_disp_m", r.platen_disp_m);
   ar& make_nvp("load_N", r.load_N) & make_nvp("load_top_N", r.load_top_N) & make_nvp("load_bottom_N", r.load_bottom_N);
   ar& make_nvp("cmod_m", r.cmod_m) & make_nvp("broken_mode1", r.broken_mode1) &
       make_nvp("broken_mode2", r.broken_mode2);
   ar& make_nvp("kinetic_J", r.kinetic_J);
-  if (version >= 2) ar& make_nvp("unbalanced_force_N", r.unbalanced_force_N);  // version 1: not recorded, 0
+  dsem::archive::since(ar, v, 2, "unbalanced_force_N", r.unbalanced_force_N);  // version 1: not recorded, 0
+  v.finish();
 }
 
 }  // namespace boost::serialization
