@@ -424,9 +424,11 @@ std::unique_ptr<Scene> readXml(const std::string& text) {
   std::size_t nextAbsent = 0;
   std::size_t k = 0, e = 0;
   for (; k < read.size() || e < expected.size(); ++k, ++e) {
-    while (k < read.size() && e < expected.size() && read[k].first != expected[e].first && nextAbsent < absent.size() &&
-           expected[e].first == absent[nextAbsent])
+    // (The file may end where the absent fields would have been.)
+    while (e < expected.size() && (k >= read.size() || read[k].first != expected[e].first) &&
+           nextAbsent < absent.size() && expected[e].first == absent[nextAbsent])
       ++e, ++nextAbsent;
+    if (k >= read.size() && e >= expected.size()) break;
     if (k < read.size() && e < expected.size() && read[k].first == expected[e].first) continue;
     if (k >= read.size())
       throw std::invalid_argument("malformed scene XML: it ends before <" + expected[e].first + ">");
