@@ -300,22 +300,168 @@ void VtkRecorder::checkOwnParameters(const Scene* scene) const {
 
 void VtkRecorder::prepare(Scene& scene) { checkParameters(&scene); }
 
-void VtkRecorder::writeFrame(const Scene& scene) {
-  const long step = scene.clock.step;
-  if (!frames_.empty() && frames_.back().step == step) return;
+namespace {
 
+fs::path createOutputDirectory(const std::string& directory) {
   const fs::path dir(directory);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
     throw std::runtime_error("VtkRecorder: cannot create the output directory '" + directory +
                              "': " + (ec ? ec.message() : std::string("not a directory")));
+  return dir;
+}
 
-  // Frames at this step or later belong to a timeline this one replaces (a
-  // restart from a checkpoint taken before them).
-  const auto kept = static_cast<std::size_t>(
-      std::lower_bound(frames_.begin(), frames_.end(), step, [](const Frame& f, long s) { return f.step < s; }) -
-      frames_.begin());
+// The number of frames at steps before `step`: those at this step or later
+// belong to a timeline this one replaces (a restart from a checkpoint taken
+// before them).
+template <class Frame>
+std::size_t framesBefore(const std::vector<Frame>& frames, long step) {
+  return static_cast<std::size_t>(
+      std::lower_bound(frames.begin(), frames.end(), step, [](const Frame& f, long s) { return f.step < s; }) -
+      frames.begin());
+}
+
+// The broken bonds, per body and in all, and the first record of each bond
+// (the break that broke it; -1: none).
+struct BreakTally {
+  std::vector<int> brokenAt;
+  long brokenCount = 0;
+  std::vector<int> breakOf;
+};
+
+BreakTally tallyBreaks(const Scene& scene) {
+  const std::vector<Body>& bodies = scene.bodies;
+  const std::vector<Bond>& bonds = scene.bonds.bonds;
+  BreakTally t{std::vector<int>(bodies.size(), 0), 0, std::vector<int>(bonds.size(), -1)};
+  for (const Bond& b : bonds)
+    if (b.broken) {
+      ++t.brokenCount;
+      if (b.body1 >= 0 && b.body1 < static_cast<int>(bodies.size())) ++t.brokenAt[b.body1];
+      if (b.body2 >= 0 && b.body2 < static_cast<int>(bodies.size())) ++t.brokenAt[b.body2];
+    }
+  const std::vector<BondBreak>& breaks = scene.bonds.breaks;
+  for (std::size_t k = 0; k < breaks.size(); ++k) {
+    const int b = breaks[k].bond;
+    if (b >= 0 && b < static_cast<int>(bonds.size()) && t.breakOf[b] < 0) t.breakOf[b] = static_cast<int>(k);
+  }
+  return t;
+}
+
+// Particles (the free bodies) or walls (the fixed ones): the same cells, walls
+// with fewer fields. Displacements count from `reference`.
+void writeBodies(const Scene& scene, bool walls, const std::vector<Vec3>& reference, const BreakTally& tally,
+                 CellLayouts& layouts, const fs::path& file) {
+  const std::vector<Body>& bodies = scene.bodies;
+  std::vector<vtkIdType> ids, faceStream;
+  std::vector<int> drawn;
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].isFixed(kDofAll) == walls) drawn.push_back(static_cast<int>(i));
+  const auto n = static_cast<vtkIdType>(drawn.size());
+  auto grid = emptyGrid(n, 8);
+  auto id = addCellArray<vtkIntArray>(*grid, "id", 1, n);
+  auto velocity = addCellArray<vtkDoubleArray>(*grid, "velocity", 3, n);
+  vtkSmartPointer<vtkDoubleArray> displacement, angularVelocity;
+  vtkSmartPointer<vtkIntArray> broken;
+  if (!walls) {
+    displacement = addCellArray<vtkDoubleArray>(*grid, "displacement", 3, n);
+    angularVelocity = addCellArray<vtkDoubleArray>(*grid, "angular_velocity", 3, n);
+    broken = addCellArray<vtkIntArray>(*grid, "broken_bonds", 1, n);
+  }
+  for (vtkIdType c = 0; c < n; ++c) {
+    const int i = drawn[c];
+    const Body& b = bodies[i];
+    addBodyCell(*grid, *grid->GetPoints(), b, scene.shapes[b.shape], layouts.of(b.shape), ids, faceStream);
+    id->SetValue(c, i);
+    velocity->SetTypedTuple(c, b.velocity.data());
+    if (walls) continue;
+    const Vec3 u = b.position - reference[i];
+    displacement->SetTypedTuple(c, u.data());
+    angularVelocity->SetTypedTuple(c, b.angularVelocity.data());
+    broken->SetValue(c, tally.brokenAt[i]);
+  }
+  writeGrid(*grid, file);
+}
+
+// Bonds: a line between the two bodies' centres, two points per bond.
+void writeBonds(const Scene& scene, const BreakTally& tally, const fs::path& file) {
+  const std::vector<Body>& bodies = scene.bodies;
+  const std::vector<Bond>& bonds = scene.bonds.bonds;
+  const std::vector<BondBreak>& breaks = scene.bonds.breaks;
+  const auto n = static_cast<vtkIdType>(bonds.size());
+  auto grid = emptyGrid(n, 2);
+  auto bondId = addCellArray<vtkIntArray>(*grid, "bond", 1, n);
+  auto epsN = addCellArray<vtkDoubleArray>(*grid, "eps_n", 1, n);
+  auto epsT = addCellArray<vtkDoubleArray>(*grid, "eps_t", 1, n);
+  auto intact = addCellArray<vtkIntArray>(*grid, "intact", 1, n);
+  auto mode = addCellArray<vtkIntArray>(*grid, "mode", 1, n);
+  vtkPoints& points = *grid->GetPoints();
+  for (vtkIdType k = 0; k < n; ++k) {
+    const Bond& b = bonds[k];
+    const std::array<vtkIdType, 2> line = {points.InsertNextPoint(bodies[b.body1].position.data()),
+                                           points.InsertNextPoint(bodies[b.body2].position.data())};
+    grid->InsertNextCell(VTK_LINE, 2, line.data());
+    bondId->SetValue(k, static_cast<int>(k));
+    epsN->SetValue(k, b.strainNormal);
+    epsT->SetValue(k, b.strainTangential);
+    intact->SetValue(k, b.broken ? 0 : 1);
+    // 0 also for a broken bond without a break record ("intact" tells them apart).
+    const int record = tally.breakOf[k];
+    mode->SetValue(k, b.broken && record >= 0 ? static_cast<int>(breaks[record].mode) : 0);
+  }
+  writeGrid(*grid, file);
+}
+
+// Cracks: face1 of body1 moved out by r, onto the mid-plane of the bond.
+void writeCracks(const Scene& scene, const BreakTally& tally, const fs::path& file) {
+  const std::vector<Body>& bodies = scene.bodies;
+  const std::vector<Bond>& bonds = scene.bonds.bonds;
+  const std::vector<BondBreak>& breaks = scene.bonds.breaks;
+  const auto n = static_cast<vtkIdType>(tally.brokenCount);
+  auto grid = emptyGrid(n, 4);
+  auto bondId = addCellArray<vtkIntArray>(*grid, "bond", 1, n);
+  auto breakTime = addCellArray<vtkDoubleArray>(*grid, "break_time", 1, n);
+  auto breakStep = addCellArray<vtkLongLongArray>(*grid, "break_step", 1, n);
+  auto mode = addCellArray<vtkIntArray>(*grid, "mode", 1, n);
+  auto epsN = addCellArray<vtkDoubleArray>(*grid, "eps_n", 1, n);
+  auto epsT = addCellArray<vtkDoubleArray>(*grid, "eps_t", 1, n);
+  vtkPoints& points = *grid->GetPoints();
+  constexpr double unknown = std::numeric_limits<double>::quiet_NaN();
+  std::vector<vtkIdType> ids;
+  vtkIdType c = 0;
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    const Bond& b = bonds[k];
+    if (!b.broken) continue;
+    const Body& body = bodies[b.body1];
+    const Shape& shape = scene.shapes[body.shape];
+    const Face& face = shape.faces[b.face1];
+    const Vec3 lift = shape.sweepRadius * (body.orientation * face.normal);
+    ids.clear();
+    for (int v : face.vertices) {
+      const Vec3 p = body.position + body.orientation * shape.vertices[v] + lift;
+      ids.push_back(points.InsertNextPoint(p.data()));
+    }
+    grid->InsertNextCell(VTK_POLYGON, static_cast<vtkIdType>(ids.size()), ids.data());
+    bondId->SetValue(c, static_cast<int>(k));
+    const BondBreak* record = tally.breakOf[k] >= 0 ? &breaks[tally.breakOf[k]] : nullptr;
+    // A bond broken without a record (set by hand) shows as step -1, mode 0, NaN.
+    breakTime->SetValue(c, record ? record->time : unknown);
+    breakStep->SetValue(c, record ? record->step : -1);
+    mode->SetValue(c, record ? static_cast<int>(record->mode) : 0);
+    epsN->SetValue(c, record ? record->strainNormal : unknown);
+    epsT->SetValue(c, record ? record->strainTangential : unknown);
+    ++c;
+  }
+  writeGrid(*grid, file);
+}
+
+}  // namespace
+
+void VtkRecorder::writeFrame(const Scene& scene) {
+  const long step = scene.clock.step;
+  if (!frames_.empty() && frames_.back().step == step) return;
+  const fs::path dir = createOutputDirectory(directory);
+  const std::size_t kept = framesBefore(frames_, step);
 
   // State is committed only once the frame's files are written, so a failed
   // write leaves the recorder as it was.
@@ -329,118 +475,12 @@ void VtkRecorder::writeFrame(const Scene& scene) {
     reference = &newReference;
   }
 
-  const std::vector<Bond>& bonds = scene.bonds.bonds;
-  std::vector<int> brokenAt(bodies.size(), 0);
-  long brokenCount = 0;
-  for (const Bond& b : bonds)
-    if (b.broken) {
-      ++brokenCount;
-      if (b.body1 >= 0 && b.body1 < static_cast<int>(bodies.size())) ++brokenAt[b.body1];
-      if (b.body2 >= 0 && b.body2 < static_cast<int>(bodies.size())) ++brokenAt[b.body2];
-    }
-  // The first record of each bond: the break that broke it.
-  std::vector<int> breakOf(bonds.size(), -1);
-  const std::vector<BondBreak>& breaks = scene.bonds.breaks;
-  for (std::size_t k = 0; k < breaks.size(); ++k) {
-    const int b = breaks[k].bond;
-    if (b >= 0 && b < static_cast<int>(bonds.size()) && breakOf[b] < 0) breakOf[b] = static_cast<int>(k);
-  }
-
+  const BreakTally tally = tallyBreaks(scene);
   CellLayouts layouts(scene);
-  std::vector<vtkIdType> ids, faceStream;
-
-  // Particles and walls: the same cells, walls with fewer fields.
-  for (const bool walls : {false, true}) {
-    std::vector<int> drawn;
-    for (std::size_t i = 0; i < bodies.size(); ++i)
-      if (bodies[i].isFixed(kDofAll) == walls) drawn.push_back(static_cast<int>(i));
-    const auto n = static_cast<vtkIdType>(drawn.size());
-    auto grid = emptyGrid(n, 8);
-    auto id = addCellArray<vtkIntArray>(*grid, "id", 1, n);
-    auto velocity = addCellArray<vtkDoubleArray>(*grid, "velocity", 3, n);
-    vtkSmartPointer<vtkDoubleArray> displacement, angularVelocity;
-    vtkSmartPointer<vtkIntArray> broken;
-    if (!walls) {
-      displacement = addCellArray<vtkDoubleArray>(*grid, "displacement", 3, n);
-      angularVelocity = addCellArray<vtkDoubleArray>(*grid, "angular_velocity", 3, n);
-      broken = addCellArray<vtkIntArray>(*grid, "broken_bonds", 1, n);
-    }
-    for (vtkIdType c = 0; c < n; ++c) {
-      const int i = drawn[c];
-      const Body& b = bodies[i];
-      addBodyCell(*grid, *grid->GetPoints(), b, scene.shapes[b.shape], layouts.of(b.shape), ids, faceStream);
-      id->SetValue(c, i);
-      velocity->SetTypedTuple(c, b.velocity.data());
-      if (walls) continue;
-      const Vec3 u = b.position - (*reference)[i];
-      displacement->SetTypedTuple(c, u.data());
-      angularVelocity->SetTypedTuple(c, b.angularVelocity.data());
-      broken->SetValue(c, brokenAt[i]);
-    }
-    writeGrid(*grid, dir / partFileName(walls ? 3 : 0, step));
-  }
-
-  {  // Bonds: a line between the two bodies' centres, two points per bond.
-    const auto n = static_cast<vtkIdType>(bonds.size());
-    auto grid = emptyGrid(n, 2);
-    auto bondId = addCellArray<vtkIntArray>(*grid, "bond", 1, n);
-    auto epsN = addCellArray<vtkDoubleArray>(*grid, "eps_n", 1, n);
-    auto epsT = addCellArray<vtkDoubleArray>(*grid, "eps_t", 1, n);
-    auto intact = addCellArray<vtkIntArray>(*grid, "intact", 1, n);
-    auto mode = addCellArray<vtkIntArray>(*grid, "mode", 1, n);
-    vtkPoints& points = *grid->GetPoints();
-    for (vtkIdType k = 0; k < n; ++k) {
-      const Bond& b = bonds[k];
-      const std::array<vtkIdType, 2> line = {points.InsertNextPoint(bodies[b.body1].position.data()),
-                                             points.InsertNextPoint(bodies[b.body2].position.data())};
-      grid->InsertNextCell(VTK_LINE, 2, line.data());
-      bondId->SetValue(k, static_cast<int>(k));
-      epsN->SetValue(k, b.strainNormal);
-      epsT->SetValue(k, b.strainTangential);
-      intact->SetValue(k, b.broken ? 0 : 1);
-      // 0 also for a broken bond without a break record ("intact" tells them apart).
-      mode->SetValue(k, b.broken && breakOf[k] >= 0 ? static_cast<int>(breaks[breakOf[k]].mode) : 0);
-    }
-    writeGrid(*grid, dir / partFileName(1, step));
-  }
-
-  {  // Cracks: face1 of body1 moved out by r, onto the mid-plane of the bond.
-    const auto n = static_cast<vtkIdType>(brokenCount);
-    auto grid = emptyGrid(n, 4);
-    auto bondId = addCellArray<vtkIntArray>(*grid, "bond", 1, n);
-    auto breakTime = addCellArray<vtkDoubleArray>(*grid, "break_time", 1, n);
-    auto breakStep = addCellArray<vtkLongLongArray>(*grid, "break_step", 1, n);
-    auto mode = addCellArray<vtkIntArray>(*grid, "mode", 1, n);
-    auto epsN = addCellArray<vtkDoubleArray>(*grid, "eps_n", 1, n);
-    auto epsT = addCellArray<vtkDoubleArray>(*grid, "eps_t", 1, n);
-    vtkPoints& points = *grid->GetPoints();
-    constexpr double unknown = std::numeric_limits<double>::quiet_NaN();
-    vtkIdType c = 0;
-    for (std::size_t k = 0; k < bonds.size(); ++k) {
-      const Bond& b = bonds[k];
-      if (!b.broken) continue;
-      const Body& body = bodies[b.body1];
-      const Shape& shape = scene.shapes[body.shape];
-      const Face& face = shape.faces[b.face1];
-      const Vec3 lift = shape.sweepRadius * (body.orientation * face.normal);
-      ids.clear();
-      for (int v : face.vertices) {
-        const Vec3 p = body.position + body.orientation * shape.vertices[v] + lift;
-        ids.push_back(points.InsertNextPoint(p.data()));
-      }
-      grid->InsertNextCell(VTK_POLYGON, static_cast<vtkIdType>(ids.size()), ids.data());
-      bondId->SetValue(c, static_cast<int>(k));
-      const BondBreak* record = breakOf[k] >= 0 ? &breaks[breakOf[k]] : nullptr;
-      // A bond broken without a record (set by hand) shows as step -1, mode 0, NaN.
-      breakTime->SetValue(c, record ? record->time : unknown);
-      breakStep->SetValue(c, record ? record->step : -1);
-      mode->SetValue(c, record ? static_cast<int>(record->mode) : 0);
-      epsN->SetValue(c, record ? record->strainNormal : unknown);
-      epsT->SetValue(c, record ? record->strainTangential : unknown);
-      ++c;
-    }
-    writeGrid(*grid, dir / partFileName(2, step));
-  }
+  writeBodies(scene, false, *reference, tally, layouts, dir / partFileName(0, step));
+  writeBodies(scene, true, *reference, tally, layouts, dir / partFileName(3, step));
+  writeBonds(scene, tally, dir / partFileName(1, step));
+  writeCracks(scene, tally, dir / partFileName(2, step));
 
   frames_.resize(kept);
   frames_.push_back({step, scene.clock.time});
