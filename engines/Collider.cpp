@@ -95,7 +95,7 @@ void Collider::checkOwnParameters(const Scene* scene) const {
       (refPosition_.size() != scene->bodies.size() || refOrientation_.size() != refPosition_.size()))
     rules.fail("reference_positions",
                "its reference positions do not match the " + std::to_string(scene->bodies.size()) + " bodies");
-  for (const Vec3& p : refPosition_) rules.finite("a reference position", p);
+  for (const Vec3& p : refPosition_) rules.finite("reference_positions", p, "a reference position");
   for (const Quat& q : refOrientation_)
     if (!q.coeffs().allFinite()) rules.fail("reference_orientations", "a reference orientation is not finite");
 }

@@ -32,7 +32,7 @@ void HistoryRecorder::checkOwnParameters(const Scene* scene) const {
     previous = row.step;
     for (double v : {row.time_s, row.platen_disp_m, row.load_N, row.load_top_N, row.load_bottom_N, row.cmod_m,
                      row.kinetic_J, row.unbalanced_force_N})
-      rules.finite("a history value", v);
+      rules.finite("rows", v, "a history value");
   }
 }
 

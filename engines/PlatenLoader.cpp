@@ -10,6 +10,7 @@
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace dsem {
 namespace {
@@ -36,8 +37,14 @@ void PlatenLoader::checkOwnParameters(const Scene* scene) const {
     rules.fail("top_platen", "top_platen and bottom_platen are the same body (topPlaten = bottomPlaten = " +
                                  std::to_string(topPlaten) + " in C++)");
   if (!restored) return;
-  for (double v : {topY0_, bottomY0_, loadTop_, loadBottom_, load_, displacement_, peak_})
-    rules.finite("a recorded load or position", v);
+  for (const auto& [field, v] : {std::pair<const char*, double>{"top_y0", topY0_},
+                                 {"bottom_y0", bottomY0_},
+                                 {"load_top", loadTop_},
+                                 {"load_bottom", loadBottom_},
+                                 {"load", load_},
+                                 {"closure", displacement_},
+                                 {"peak", peak_}})
+    rules.finite(field, v, "a recorded load or position");
 }
 
 void PlatenLoader::prepare(Scene& scene) {

@@ -80,8 +80,8 @@ void QuasiStaticSolver::checkOwnParameters(const Scene* scene) const {
   if (!scene || !restored) return;
   rules.perBody("rates", rate_.size(), *scene, "per-body rates");
   if (turnRate_.size() != rate_.size()) rules.fail("turn_rates", "its rates and turn rates differ in length");
-  for (const Vec3& v : rate_) rules.finite("a rate", v);
-  for (double v : turnRate_) rules.finite("a turn rate", v);
+  for (const Vec3& v : rate_) rules.finite("rates", v, "a rate");
+  for (double v : turnRate_) rules.finite("turn_rates", v, "a turn rate");
   rules.finite("residual", residual_);
 }
 

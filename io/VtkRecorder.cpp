@@ -292,10 +292,10 @@ void VtkRecorder::checkOwnParameters(const Scene* scene) const {
   for (const auto& f : frames_) {
     if (f.step <= previous) rules.fail("frames", "its frames are not in increasing step order");
     previous = f.step;
-    rules.finite("a frame time", f.time);
+    rules.finite("frames", f.time, "a frame time");
   }
   rules.perBody("reference_positions", referencePositions_.size(), *scene, "reference positions");
-  for (const Vec3& p : referencePositions_) rules.finite("a reference position", p);
+  for (const Vec3& p : referencePositions_) rules.finite("reference_positions", p, "a reference position");
 }
 
 void VtkRecorder::prepare(Scene& scene) { checkParameters(&scene); }

@@ -55,12 +55,14 @@ class ParameterRules {
   void atLeast(const char* field, long v, long least, const char* note = nullptr, const char* member = nullptr) const {
     if (v < least) refuse(field, std::to_string(v), "must be >= " + std::to_string(least), note, member);
   }
-  // A finite number or vector.
-  void finite(const char* field, double v) const {
-    if (!std::isfinite(v)) fail(field, std::string(field) + " is " + formatNumber(v) + ", not a finite number");
+  // A finite number or vector; `what` names it in the message where the
+  // field is a list ("a reference position" of reference_positions).
+  void finite(const char* field, double v, const char* what = nullptr) const {
+    if (!std::isfinite(v))
+      fail(field, std::string(what ? what : field) + " is " + formatNumber(v) + ", not a finite number");
   }
-  void finite(const char* field, const Vec3& v) const {
-    if (!v.allFinite()) fail(field, std::string(field) + " has a component that is not a finite number");
+  void finite(const char* field, const Vec3& v, const char* what = nullptr) const {
+    if (!v.allFinite()) fail(field, std::string(what ? what : field) + " has a component that is not a finite number");
   }
   // One of the scene's bodies.
   void bodyIndex(const char* field, long v, const Scene& scene, const char* member = nullptr) const {

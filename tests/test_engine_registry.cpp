@@ -63,7 +63,7 @@ void roundTrip(const char* typeName) {
       again = sceneToBytes(*loaded, format);
     } catch (const std::exception& e) {
       ADD_FAILURE() << typeName << " does not round-trip: " << e.what()
-                    << " (give it an example() in tests/test_engine_registry.cpp)";
+                    << " (a type whose default instance is not valid needs an example() here)";
       continue;
     }
     ASSERT_EQ(loaded->engines.size(), 1u);
