@@ -57,7 +57,7 @@ void CmodRecorder::checkOwnParameters(const Scene* scene) const {
   rules.finite("anchor_b", anchorB_);
   if (!normal_.allFinite() || std::abs(normal_.norm() - 1) > 1e-9) rules.fail("normal", "normal must be a unit vector");
   rules.positive("initial_separation", separation0_, "m");
-  rules.finite("cmod", cmod_);
+  if (restored) rules.finite("cmod", cmod_);  // the state it goes on from
 }
 
 void CmodRecorder::prepare(Scene& scene) { checkParameters(&scene); }
