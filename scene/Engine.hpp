@@ -19,7 +19,8 @@ struct EngineSerializer;
 // parameter's name in scene files ("strain_rate"; docs/adding-an-engine.md
 // lists them), so a caller can say which option or element set it. The
 // message starts with the engine's name and names the field, its value and
-// the rule: "PlatenLoader: strain_rate = 0 must be > 0 and finite (1/s)".
+// the rule: "PlatenLoader: strain_rate = 0 must be > 0 and finite (1/s;
+// strainRate = 0 in C++)".
 struct ParameterError : std::invalid_argument {
   ParameterError(std::string engineName, std::string fieldName, const std::string& message)
       : std::invalid_argument(message), engine(std::move(engineName)), field(std::move(fieldName)) {}
@@ -52,9 +53,11 @@ class Engine {
   // (nothing else is needed: a command line can check its options before it
   // builds anything); with a scene, also the body indices the parameters name
   // and, while `restored`, that the state read from a file fits the scene.
-  // prepare() and the scene-file check both call it, so each rule is written
-  // once: the rules every engine shares (period >= 1) here, an engine's own
-  // in its checkOwnParameters().
+  // Scene::prepare() calls it for every engine before its prepare(), an
+  // engine's prepare() first thing (so that a prepare() called directly checks
+  // too), and the scene-file reader for every engine read: each rule is
+  // written once, the rules every engine shares (period >= 1) here, an
+  // engine's own in its checkOwnParameters() (docs/adding-an-engine.md).
   void checkParameters(const Scene* scene = nullptr) const {
     if (period < 1)
       throw ParameterError(name(), "period",
