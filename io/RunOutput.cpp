@@ -1,10 +1,12 @@
 #include "io/RunOutput.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <set>
 #include <stdexcept>
 
 namespace dsem {
@@ -123,80 +125,50 @@ void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& break
   writeFileAtomically(path, out);
 }
 
+namespace {
+
+// The text nlohmann-json writes: two-space indent, the shortest form that reads
+// back as the same double, control characters escaped (\b \f \n \r \t, the
+// rest as \u00XX), UTF-8 passed through as it is (ensure_ascii off; a byte
+// sequence that is not UTF-8 becomes U+FFFD rather than an invalid file).
+std::string dumped(const nlohmann::ordered_json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+}  // namespace
+
 std::string jsonEscape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size() + 2);
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\b':
-        out += "\\b";
-        break;
-      case '\f':
-        out += "\\f";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (u < 0x20) {  // the other control characters have no short form
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(u));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
+  const std::string quoted = dumped(nlohmann::ordered_json(s), -1);
+  return quoted.substr(1, quoted.size() - 2);
 }
 
 void writeSummaryJson(const std::string& path, const std::vector<std::pair<std::string, JsonValue>>& fields) {
-  std::set<std::string> seen;
-  std::string out = "{";
-  bool first = true;
+  // ordered_json keeps the keys in the order given.
+  nlohmann::ordered_json object = nlohmann::ordered_json::object();
   for (const auto& [key, value] : fields) {
     // Duplicate keys are legal-ish JSON but readers disagree on which wins.
-    if (!seen.insert(key).second) throw std::runtime_error("summary.json: key '" + key + "' given twice");
-    std::string v;
+    if (object.contains(key)) throw std::runtime_error("summary.json: key '" + key + "' given twice");
     if (const double* d = std::get_if<double>(&value)) {
       if (!std::isfinite(*d))
         throw std::runtime_error("summary.json: key '" + key + "' is " + num(*d) +
                                  " (non-finite values are never written)");
-      v = num(*d);
+      // A whole number below 2^53 is written without ".0", as %.17g wrote it
+      // ("target_load_N": 0): the same double reads back either way.
+      if (*d == std::trunc(*d) && std::abs(*d) < 9007199254740992.0 && !(*d == 0 && std::signbit(*d)))
+        object[key] = static_cast<std::int64_t>(*d);
+      else
+        object[key] = *d;
     } else if (const long* l = std::get_if<long>(&value)) {
-      v = std::to_string(*l);
+      object[key] = *l;
     } else if (const std::string* s = std::get_if<std::string>(&value)) {
-      v = '"';
-      v += jsonEscape(*s);
-      v += '"';
+      object[key] = *s;
     } else if (const bool* b = std::get_if<bool>(&value)) {
-      v = *b ? "true" : "false";
+      object[key] = *b;
     } else {
-      v = "null";
+      object[key] = nullptr;
     }
-    // Appended piece by piece (here and for string values above): `"x" +
-    // std::string` trips GCC 12's false -Wrestrict (GCC PR 105329).
-    out += first ? "\n  \"" : ",\n  \"";
-    out += jsonEscape(key);
-    out += "\": ";
-    out += v;
-    first = false;
   }
-  out += first ? "}\n" : "\n}\n";
-  writeFileAtomically(path, out);
+  writeFileAtomically(path, dumped(object, 2) + "\n");
 }
 
 }  // namespace dsem

@@ -3,7 +3,9 @@
 // (history.csv), the list of bond breaks (cracks.csv) and a flat summary
 // (summary.json). Three rules hold for all of them:
 //
-//  * Numbers are written with %.17g so they read back bit-identical; a value
+//  * Numbers are written so they read back bit-identical (%.17g in the CSV
+//    files; summary.json is written by nlohmann-json, the shortest form that
+//    reads back as the same double, a whole number without ".0"); a value
 //    that is not finite is refused with a std::runtime_error naming the column
 //    (or key) - a NaN in an output file would hide the failure that made it.
 //  * Every file is first written to PATH.tmp and renamed over PATH only once it
@@ -72,8 +74,9 @@ void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& break
 // JSON null: a value that does not exist (a load never reached), never a NaN.
 using JsonValue = std::variant<double, long, std::string, bool, std::nullptr_t>;
 
-// A flat JSON object, one "key": value per line, in the given order. Keys and
-// strings are escaped per RFC 8259 (bytes >= 0x80 pass through as UTF-8).
+// A flat JSON object, one "key": value per line, in the given order, written by
+// nlohmann-json (ordered_json). Keys and strings are escaped per RFC 8259
+// (UTF-8 passes through; a byte sequence that is not UTF-8 becomes U+FFFD).
 // Throws on a non-finite double (naming the key) or a repeated key.
 void writeSummaryJson(const std::string& path, const std::vector<std::pair<std::string, JsonValue>>& fields);
 
