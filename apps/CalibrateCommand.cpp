@@ -6,11 +6,15 @@
 // difference and the fit repeated: --refine).
 #include "apps/CalibrationFit.hpp"
 #include "apps/Commands.hpp"
+#include "apps/Flags.hpp"
 #include "apps/MaterialFiles.hpp"
 #include "apps/PointRuns.hpp"
 #include "apps/Units.hpp"
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
+#include "scene/Format.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -25,39 +29,32 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using Json = nlohmann::ordered_json;
+
+// A number, or null where there is none (NaN: a run that did not get there).
+Json orNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
 // Table 2 of the paper: the reference values the ratios are taken against.
 constexpr double kKnReference = 1e7;    // Knr, N/m
 constexpr double kKtReference = 1e7;    // Ktr, N/m
 constexpr double kBtReference = 100e9;  // Btr, Pa
 
-const char* kHelp =
-    "usage: dsem calibrate [flags] [-- flags for every dsem ccnbd run]\n"
+const char* kAbout =
     "Maps the CMOD at 2 kN over a grid of Kn/Knr x Bt/Btr (Knr = 1e7 N/m, Btr = 100 GPa, the\n"
     "paper's Table 2) at each notch angle, all other inputs from the material; fits both angles\n"
     "together (least squares in relative error) and confirms the fit with full-size runs.\n"
     "Each grid point is its own dsem ccnbd run in DIR/points/; a rerun skips finished points and\n"
-    "resumes interrupted ones, so a calibration survives Ctrl-C and crashes.\n\n"
-    "  --out DIR               output folder (default calibration)\n"
-    "  --material NAME|FILE    the inputs held fixed (default "
-    "brisbane-tuff"
-    ")\n"
-    "  --kn-ratios LIST        Kn/Knr values (default 0.5,1,2,4,8)\n"
-    "  --bt-ratios LIST        Bt/Btr values (default 0.03,0.1,0.3,1,3)\n"
-    "  --target BETA:CMOD      a target, e.g. \"0:5um\"; repeat for each angle\n"
-    "                          (default the paper's Table 3: 0:5um and 70:-9um)\n"
-    "  --kt-fixed              keep the material's Kt (default: Kt/Ktr follows Kn/Knr)\n"
-    "  --particles N           cells of the map's specimen (default 800; the confirmation\n"
-    "                          runs use the material's full-size default unless --confirm-particles)\n"
-    "  --confirm-particles N   cells of the confirmation runs (default: dsem ccnbd's default)\n"
-    "  --refine N              confirmation rounds (default 1; 0: none): after each but the last, the\n"
-    "                          targets are corrected by the full-size/map ratio at the fit and the\n"
-    "                          fit repeated\n"
-    "  --include-damaged       fit also the grid points where a bond broke before 2 kN (default:\n"
-    "                          left out, the CMOD is read before damage)\n"
-    "  --jobs N                runs at a time (default: one per core)\n"
-    "  --quiet                 only the progress lines and the result\n\n"
+    "resumes interrupted ones, so a calibration survives Ctrl-C and crashes.";
+
+const char* kFooter =
     "Writes DIR/calibration.csv (one row per grid point), DIR/calibration_beta<B>.png (paper Fig. 13),\n"
-    "DIR/fit.json and DIR/calibrated.material (the material with the fitted Kn, Kt and Bt).\n";
+    "DIR/fit.json and DIR/calibrated.material (the material with the fitted Kn, Kt and Bt).";
+
+std::string listText(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : ",") + formatNumber(x);
+  return s;
+}
 
 struct Settings {
   PoolCommandFlags pool{"calibration", kDefaultMaterial, 0, {}};
@@ -143,52 +140,67 @@ for t in fit["targets"]:
 
 }  // namespace
 
-int calibrateCommand(const Args& args) {
+int calibrateCommand(const Args& argsIn) {
   Settings s;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (takePoolFlag(args, i, s.pool)) continue;
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "--kn-ratios" || a == "--bt-ratios") {
-      auto list = parseList(a, value());
-      for (double v : list)
-        if (!(v > 0)) throw UsageError(a + ": ratios must be > 0");
-      std::sort(list.begin(), list.end());
-      if (list.size() < 2) throw UsageError(a + " needs at least 2 values");
-      (a == "--kn-ratios" ? s.knRatios : s.btRatios) = list;
-    } else if (a == "--target") {
-      const std::string t = value();
-      const auto colon = t.find(':');
-      if (colon == std::string::npos) throw UsageError("--target must be BETA:CMOD, such as 0:5um, not '" + t + "'");
-      CalibrationTarget target;
-      target.beta = parseQuantity("--target", t.substr(0, colon), Quantity::Angle);
-      target.cmod = parseQuantity("--target", t.substr(colon + 1), Quantity::Length);
-      if (target.cmod == 0) throw UsageError("--target: a CMOD of zero has no relative error");
-      s.targets.push_back(target);
-    } else if (a == "--kt-fixed") {
-      s.ktFixed = true;
-    } else if (a == "--include-damaged") {
-      s.includeDamaged = true;
-    } else if (a == "--particles" || a == "--confirm-particles") {
-      const long n = parseInteger(a, value());
-      if (n < 20 || n > 2000000) throw UsageError(a + " must be in [20, 2000000]");
-      (a == "--particles" ? s.particles : s.confirmParticles) = n;
-    } else if (a == "--refine") {
-      const long n = parseInteger(a, value());
-      if (n < 0 || n > 10) throw UsageError("--refine must be in [0, 10]");
-      s.refine = static_cast<int>(n);
-    } else if (a == "--quiet") {
-      s.quiet = true;
-    } else {
-      throw UsageError("unknown flag '" + a + "' (see dsem calibrate --help; flags for the runs go after --)");
-    }
-  }
+  const Args args = splitPassThrough(argsIn, s.pool);
+  const auto app =
+      commandApp("calibrate", "usage: dsem calibrate [flags] [-- flags for every dsem ccnbd run]", kAbout, kFooter);
+  addPoolFlags(*app, s.pool, "the inputs held fixed");
+  auto ratios = [&](const char* name, const char* what, std::vector<double>& target) {
+    textFlag(*app, name, "LIST", std::string(what) + " values (default " + listText(target) + ")",
+             [name, &target](const std::string& text) {
+               const std::string flag = name;
+               auto list = parseList(flag, text);
+               for (double v : list)
+                 if (!(v > 0)) throw UsageError(flag + ": ratios must be > 0");
+               std::sort(list.begin(), list.end());
+               if (list.size() < 2) throw UsageError(flag + " needs at least 2 values");
+               target = list;
+             });
+  };
+  ratios("--kn-ratios", "Kn/Knr", s.knRatios);
+  ratios("--bt-ratios", "Bt/Btr", s.btRatios);
+  // Every --target given counts (each one an angle).
+  app->add_option("--target",
+                  "a target, e.g. \"0:5um\"; repeat for each angle\n"
+                  "(default the paper's Table 3: 0:5um and 70:-9um)")
+      ->type_name("BETA:CMOD")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->each([&s](const std::string& t) {
+        const auto colon = t.find(':');
+        if (colon == std::string::npos) throw UsageError("--target must be BETA:CMOD, such as 0:5um, not '" + t + "'");
+        CalibrationTarget target;
+        target.beta = parseQuantity("--target", t.substr(0, colon), Quantity::Angle);
+        target.cmod = parseQuantity("--target", t.substr(colon + 1), Quantity::Length);
+        if (target.cmod == 0) throw UsageError("--target: a CMOD of zero has no relative error");
+        s.targets.push_back(target);
+      });
+  switchFlag(*app, "--kt-fixed", "keep the material's Kt (default: Kt/Ktr follows Kn/Knr)", [&] { s.ktFixed = true; });
+  auto cells = [&](const char* name, const std::string& help, long& target) {
+    integerFlag(*app, name, "N", help, [name, &target](long n) {
+      if (n < 20 || n > 2000000) throw UsageError(std::string(name) + " must be in [20, 2000000]");
+      target = n;
+    });
+  };
+  cells("--particles",
+        "cells of the map's specimen (default " + std::to_string(s.particles) +
+            "; the confirmation\nruns use the material's full-size default unless --confirm-particles)",
+        s.particles);
+  cells("--confirm-particles", "cells of the confirmation runs (default: dsem ccnbd's default)", s.confirmParticles);
+  integerFlag(*app, "--refine", "N",
+              "confirmation rounds (default " + std::to_string(s.refine) +
+                  "; 0: none): after each but the last, the\ntargets are corrected by the full-size/map ratio at the "
+                  "fit and the\nfit repeated",
+              [&](long n) {
+                if (n < 0 || n > 10) throw UsageError("--refine must be in [0, 10]");
+                s.refine = static_cast<int>(n);
+              });
+  switchFlag(*app, "--include-damaged",
+             "fit also the grid points where a bond broke before 2 kN (default:\nleft out, the CMOD is read before "
+             "damage)",
+             [&] { s.includeDamaged = true; });
+  switchFlag(*app, "--quiet", "only the progress lines and the result", [&] { s.quiet = true; });
+  if (parseFlags(*app, args, "dsem calibrate --help; flags for the runs go after --")) return 0;
   if (s.targets.empty()) s.targets = {{0, 5e-6}, {70, -9e-6}};  // the paper's Table 3
   // The values the runs take from the material: all but the fitted ones, which
   // every point sets itself (so a calibrated material, used as the base of the
@@ -272,7 +284,7 @@ int calibrateCommand(const Args& args) {
   std::vector<CalibrationTarget> aims = s.targets;
   CalibrationFit fit = fitCalibration(maps, aims);
   std::vector<double> fullSize(s.targets.size(), NAN);
-  std::string rounds;
+  Json rounds = Json::array();
   for (int round = 1; round <= s.refine; ++round) {
     std::printf("calibrate: fit %d: Kn/Knr = %.4g, Bt/Btr = %.4g (Kn = %.4g N/m, Bt = %.4g GPa), map misfit %.2g%s\n",
                 round, fit.knRatio, fit.btRatio, fit.knRatio * kKnReference, fit.btRatio * kBtReference * 1e-9,
@@ -293,9 +305,8 @@ int calibrateCommand(const Args& args) {
       return 130;
     }
     bool allClose = true;
-    std::ostringstream line;
-    line << "{\"round\": " << round << ", \"kn_ratio\": " << csvNumber(fit.knRatio)
-         << ", \"bt_ratio\": " << csvNumber(fit.btRatio) << ", \"runs\": [";
+    Json line{{"round", round}, {"kn_ratio", orNull(fit.knRatio)}, {"bt_ratio", orNull(fit.btRatio)}};
+    Json runs = Json::array();
     for (std::size_t ti = 0; ti < s.targets.size(); ++ti) {
       const auto sum = readSummary((fs::path(confirm[ti].dir) / "summary.json").string());
       fullSize[ti] = summaryNumber(sum, "cmod_at_2000N_m");
@@ -311,12 +322,12 @@ int calibrateCommand(const Args& args) {
                     s.targets[ti].beta, sum.count("stop_reason") ? sum.at("stop_reason").c_str() : "no result",
                     summaryNumber(sum, "peak_load_N"));
       allClose = allClose && std::abs(err) < 0.03;
-      line << (ti ? ", " : "") << "{\"beta_deg\": " << csvNumber(s.targets[ti].beta)
-           << ", \"map_cmod_m\": " << csvNumber(fit.predicted[ti])
-           << ", \"full_size_cmod_m\": " << (std::isfinite(fullSize[ti]) ? csvNumber(fullSize[ti]) : "null") << "}";
+      runs.push_back(Json{{"beta_deg", s.targets[ti].beta},
+                          {"map_cmod_m", orNull(fit.predicted[ti])},
+                          {"full_size_cmod_m", orNull(fullSize[ti])}});
     }
-    line << "]}";
-    rounds += (rounds.empty() ? "" : ",\n    ") + line.str();
+    line["runs"] = runs;
+    rounds.push_back(line);
     if (allClose || round == s.refine) break;
     // The map's specimen differs from the full size by about this ratio at the
     // fit: aim the map at target / ratio, so that the full size lands on target.
@@ -330,23 +341,28 @@ int calibrateCommand(const Args& args) {
                 fit.knRatio, fit.btRatio, fit.knRatio * kKnReference, fit.btRatio * kBtReference * 1e-9,
                 std::sqrt(fit.misfit), fit.onBoundary ? " — ON THE GRID'S EDGE: widen the grid" : "");
 
-  std::ostringstream json;
-  json << "{\n  \"material\": \"" << s.pool.material << "\",\n  \"map_particles\": " << s.particles
-       << ",\n  \"kn_reference_N_per_m\": " << csvNumber(kKnReference)
-       << ",\n  \"bt_reference_Pa\": " << csvNumber(kBtReference)
-       << ",\n  \"fit\": {\"kn_ratio\": " << csvNumber(fit.knRatio) << ", \"bt_ratio\": " << csvNumber(fit.btRatio)
-       << ", \"kn_N_per_m\": " << csvNumber(fit.knRatio * kKnReference)
-       << ", \"kt_N_per_m\": " << (s.ktFixed ? "null" : csvNumber(fit.knRatio * kKtReference))
-       << ", \"bt_Pa\": " << csvNumber(fit.btRatio * kBtReference)
-       << ", \"map_rms_relative_error\": " << csvNumber(std::sqrt(fit.misfit / static_cast<double>(s.targets.size())))
-       << ", \"on_grid_edge\": " << (fit.onBoundary ? "true" : "false") << "},\n  \"targets\": [";
+  Json targets = Json::array();
   for (std::size_t ti = 0; ti < s.targets.size(); ++ti)
-    json << (ti ? ", " : "") << "{\"beta_deg\": " << csvNumber(s.targets[ti].beta)
-         << ", \"cmod_m\": " << csvNumber(s.targets[ti].cmod) << ", \"map_aim_m\": " << csvNumber(aims[ti].cmod)
-         << ", \"map_cmod_m\": " << csvNumber(fit.predicted[ti])
-         << ", \"full_size_cmod_m\": " << (std::isfinite(fullSize[ti]) ? csvNumber(fullSize[ti]) : "null") << "}";
-  json << "],\n  \"rounds\": [" << (rounds.empty() ? "" : "\n    " + rounds) << "]\n}\n";
-  writeFileAtomically((out / "fit.json").string(), json.str());
+    targets.push_back(Json{{"beta_deg", s.targets[ti].beta},
+                           {"cmod_m", s.targets[ti].cmod},
+                           {"map_aim_m", orNull(aims[ti].cmod)},
+                           {"map_cmod_m", orNull(fit.predicted[ti])},
+                           {"full_size_cmod_m", orNull(fullSize[ti])}});
+  const Json json{{"material", s.pool.material},
+                  {"map_particles", s.particles},
+                  {"kn_reference_N_per_m", kKnReference},
+                  {"bt_reference_Pa", kBtReference},
+                  {"fit",
+                   {{"kn_ratio", orNull(fit.knRatio)},
+                    {"bt_ratio", orNull(fit.btRatio)},
+                    {"kn_N_per_m", orNull(fit.knRatio * kKnReference)},
+                    {"kt_N_per_m", s.ktFixed ? Json(nullptr) : orNull(fit.knRatio * kKtReference)},
+                    {"bt_Pa", orNull(fit.btRatio * kBtReference)},
+                    {"map_rms_relative_error", orNull(std::sqrt(fit.misfit / static_cast<double>(s.targets.size())))},
+                    {"on_grid_edge", fit.onBoundary}}},
+                  {"targets", targets},
+                  {"rounds", rounds}};
+  writeFileAtomically((out / "fit.json").string(), json.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
 
   // The fitted material, ready for --material FILE.
   {

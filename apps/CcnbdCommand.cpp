@@ -3,12 +3,14 @@
 // summary.json and the pictures to --out (apps/SceneRun.hpp); or, with -o FILE,
 // write the scene as built to a scene file for `dsem run`.
 #include "apps/Commands.hpp"
+#include "apps/Flags.hpp"
 #include "apps/MaterialFiles.hpp"
 #include "apps/SceneRun.hpp"
 #include "apps/Units.hpp"
 #include "engines/HistoryRecorder.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "io/SceneArchive.hpp"
+#include "scene/Format.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/CcnbdScene.hpp"
 
@@ -18,9 +20,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <iostream>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace dsem::cli {
@@ -31,16 +33,10 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-std::string shortNumber(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
 struct RunSettings {
   CcnbdSceneOptions test;
   std::string out;
+  bool outGiven = false;
   long historyEvery = 0;  // steps between history rows; 0 = automatic
   // Platen closure / D at which an unfinished run stops: 0.3 % is 225 um on the
   // default disc, half again past the furthest any run here got without failing.
@@ -50,83 +46,11 @@ struct RunSettings {
   bool quiet = false;
   bool pictures = true;
   int threads = 0;
+  std::string material;                 // its name, as given to --material
+  std::vector<std::string> overridden;  // the material's values the command line replaced, in order
 };
 
-// One row of the flag table: the help text is generated from it, so every flag
-// is listed with its unit and default.
-struct QuantityFlag {
-  const char* name;
-  Quantity quantity;
-  const char* meaning;
-  double* target;
-  std::function<void(double)> check;
-};
-
-std::string helpText(const std::vector<QuantityFlag>& flags, const RunSettings& s, bool brazilian,
-                     const std::string& material) {
-  std::ostringstream os;
-  if (brazilian)
-    os << "usage: dsem brazilian [flags]\n"
-          "Builds a plain (un-notched) Brazilian disc of bonded sphero-prisms between two rigid platens,\n"
-          "loads it at a constant strain rate until it fails (the load falls below half its peak) and\n"
-          "reports the tensile strength 2P/(pi D B) at the peak load P and, from the lateral extension\n"
-          "before the first break, the Young's modulus. The same flags as dsem ccnbd, less the notch.\n";
-  else
-    os << "usage: dsem ccnbd [flags]\n"
-          "Builds a CCNBD specimen of bonded sphero-prisms between two rigid platens and loads it\n"
-          "at a constant strain rate until it fails (the load falls below half its peak).\n";
-  os << "Values are SI; a unit suffix converts (75mm, 50GPa, 2kN, 1e7N/m, 2.65g/cm3, 5ns).\n"
-        "Defaults shown are those of the material in use ("
-     << material << ").\n\n";
-  os << "  --material NAME|FILE      micro-parameters from a material (default " << kDefaultMaterial << "; built in:";
-  for (const auto& n : builtInMaterialNames()) os << " " << n;
-  os << ");\n"
-        "                            flags given after it, or anywhere, override its values\n";
-  os << "  --out DIR                 output directory (default " << (brazilian ? "brazilian" : "ccnbd_beta<BETA>")
-     << ")\n";
-  os << "  --particles N             target number of cells (default " << s.test.specimen.mesh.targetCells
-     << "; the mesh lands within 3 %)\n";
-  os << "  --seed N                  mesh seed (default " << s.test.specimen.mesh.seed << ")\n";
-  os << "  --criterion linear|quadratic  bond failure: paper Eq. 2 (default) or Eq. 1\n";
-  for (const auto& f : flags) {
-    std::string left = std::string("  --") + f.name + " " + siUnit(f.quantity);
-    left.resize(std::max<std::size_t>(left.size() + 1, 28), ' ');
-    os << left << f.meaning << " (default " << shortNumber(*f.target) << ")\n";
-  }
-  os << "  --compression-breaks yes|no  whether compressive bond strain counts in the criterion\n"
-        "                            (default yes: |eps_n|, paper Eq. 2 as written; no: tension only)\n";
-  os << "  --method dynamic|static|hybrid  how the test is solved (default dynamic): explicit dynamics;\n"
-        "                            static: one equilibrium per load increment (Newton, sparse), bonds\n"
-        "                            breaking one event at a time; hybrid: static until the first bond is about\n"
-        "                            to break, then dynamics at the loading rate (docs/methods.md)\n";
-  os << "  --contact-kernels planar|3d  feature pairs measured in the plane (default) or with the 3D kernels\n";
-  os << "  --edge-force-point closest|mean  where a pair of level edges is loaded in the explicit law: its closest\n"
-        "                            points (default, as calibrated) or the static method's continuous mean point\n";
-  os << "  --static-increment -      static/hybrid: platen closure / D per load increment (default "
-     << shortNumber(s.test.staticIncrementStrain) << ")\n";
-  os << "  --handover-ratio -        hybrid: hand over when the worst bond reaches this fraction of its criterion\n"
-        "                            (default 1: just before the first break; 0: static, breaks one event at a time,\n"
-        "                            for as long as static equilibrium holds)\n";
-  os << "  --until-failure           stop when the load falls below half its peak (the default)\n";
-  os << "  --until-load N            stop when the load reaches N newtons instead\n";
-  os << "  --max-strain -            stop unfinished at this platen closure / D (default "
-     << SceneRunOptions::kDefaultMaxStrain << ")\n";
-  os << "  --history-every N         steps between history rows (default: 5,000 rows at the --max-strain cap)\n";
-  os << "  --vtk-every N             VTK frames every N steps (default: about 50 to the stop, and the last)\n";
-  os << "  --no-vtk                  no VTK frames (else DIR/vtk/*.vtu, listed by DIR/scene.pvd and scene.visit)\n";
-  os << "  --checkpoint-every N      write DIR/checkpoint.bin every N steps (resume: dsem run DIR/checkpoint.bin)\n";
-  os << "  -o FILE                   write the scene to FILE (.xml, .xml.gz or .bin) instead of running it\n";
-  os << "  --threads N               OpenMP threads (default: all cores)\n";
-  os << "  --quiet                   no progress lines\n";
-  os << "  --no-pictures             no load_cmod.png and cracks.png (the numbers only)\n\n";
-  os << "Writes DIR/history.csv, cracks.csv, summary.json, load_cmod.png, cracks.png and final.bin\n"
-        "(the final state: dsem run DIR/final.bin goes on from it).\n"
-        "Exit status: 0 finished, 1 error, 2 bad input, 3 numerical stability stop,\n"
-        "4 stopped at --max-strain before failure or the target load, 5 static equilibrium lost\n"
-        "(--method static: the message says where; the files hold the curve up to there), 130 interrupted\n"
-        "(Ctrl-C or SIGTERM ends the run after the current step and still writes every file).\n";
-  return os.str();
-}
+// --- The flags ----------------------------------------------------------------
 
 void positive(const char* what, double v) {
   if (!(v > 0) || !std::isfinite(v)) throw UsageError(std::string("--") + what + " must be > 0");
@@ -134,230 +58,280 @@ void positive(const char* what, double v) {
 void nonNegative(const char* what, double v) {
   if (!(v >= 0) || !std::isfinite(v)) throw UsageError(std::string("--") + what + " must be >= 0");
 }
-
-}  // namespace
-
-namespace {
-
-bool isMaterialKey(const std::string& flag) {
-  const auto& keys = materialKeys();
-  return std::find(keys.begin(), keys.end(), flag) != keys.end();
+void inRange(bool ok, const char* message) {
+  if (!ok) throw UsageError(message);
 }
 
-int platenTestCommand(const Args& userArgs, bool brazilian) {
-  std::string materialName;
-  std::size_t materialFlagCount = 0;  // args[0, this) are the material's, the rest the user's
-  const Args args = expandMaterial(userArgs, materialName, materialFlagCount);
-  std::vector<std::string> overridden;
-  RunSettings s;
+std::string helpAbout(bool brazilian, const std::string& material) {
+  std::ostringstream os;
+  if (brazilian)
+    os << "Builds a plain (un-notched) Brazilian disc of bonded sphero-prisms between two rigid platens,\n"
+          "loads it at a constant strain rate until it fails (the load falls below half its peak) and\n"
+          "reports the tensile strength 2P/(pi D B) at the peak load P and, from the lateral extension\n"
+          "before the first break, the Young's modulus. The same flags as dsem ccnbd, less the notch.\n";
+  else
+    os << "Builds a CCNBD specimen of bonded sphero-prisms between two rigid platens and loads it\n"
+          "at a constant strain rate until it fails (the load falls below half its peak).\n";
+  os << "Values are SI; a unit suffix converts (75mm, 50GPa, 2kN, 1e7N/m, 2.65g/cm3, 5ns).\n"
+        "Defaults shown are those of the material in use ("
+     << material << ").";
+  return os.str();
+}
+
+const char* kFooter =
+    "Writes DIR/history.csv, cracks.csv, summary.json, load_cmod.png, cracks.png and final.bin\n"
+    "(the final state: dsem run DIR/final.bin goes on from it).\n"
+    "Exit status: 0 finished, 1 error, 2 bad input, 3 numerical stability stop,\n"
+    "4 stopped at --max-strain before failure or the target load, 5 static equilibrium lost\n"
+    "(--method static: the message says where; the files hold the curve up to there), 130 interrupted\n"
+    "(Ctrl-C or SIGTERM ends the run after the current step and still writes every file).";
+
+// The options that set the same thing, where the one given last wins.
+struct PairedFlags {
+  CLI::Option *untilLoad = nullptr, *untilFailure = nullptr, *vtkEvery = nullptr, *noVtk = nullptr;
+};
+
+// Every flag of dsem ccnbd and dsem brazilian, in the order the help lists
+// them; the defaults shown are the values in `s` now (the material's).
+PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
   CcnbdSceneOptions& t = s.test;
   DiscGeometry& g = t.specimen.geometry;
   Material& m = t.specimen.material;
-  // Material's defaults are the paper's Table 4 and the tuff's density.
-
-  const std::vector<QuantityFlag> flags = {
-      {"beta", Quantity::Angle, "notch angle from the loading axis", &g.notchAngleDeg,
-       [](double v) {
-         if (!(v >= -90 && v <= 180)) throw UsageError("--beta must be in [-90, 180] deg");
-       }},
-      {"diameter", Quantity::Length, "disc diameter D", &g.diameter, [](double v) { positive("diameter", v); }},
-      {"thickness", Quantity::Length, "disc thickness B", &g.thickness, [](double v) { positive("thickness", v); }},
-      {"notch-width", Quantity::Length, "notch width w", &g.notchWidth, [](double v) { positive("notch-width", v); }},
-      {"notch-half-length", Quantity::Length, "notch half-length a", &g.notchHalfLength,
-       [](double v) { positive("notch-half-length", v); }},
-      {"sweep-radius", Quantity::Length, "particle sweep radius r (bond length 2r)", &t.specimen.sweepRadius,
-       [](double v) { positive("sweep-radius", v); }},
-      {"kn", Quantity::Stiffness, "contact normal stiffness per feature pair", &m.normalStiffness,
-       [](double v) { positive("kn", v); }},
-      {"kt", Quantity::Stiffness, "contact tangential stiffness per feature pair", &m.tangentialStiffness,
-       [](double v) { positive("kt", v); }},
-      {"restitution", Quantity::Dimensionless, "contact restitution e", &m.restitution,
-       [](double v) {
-         if (!(v > 0 && v <= 1)) throw UsageError("--restitution must be in (0, 1]");
-       }},
-      {"mu", Quantity::Dimensionless, "contact friction coefficient", &m.friction,
-       [](double v) { nonNegative("mu", v); }},
-      {"bn", Quantity::Pressure, "bond normal modulus Bn", &t.bondNormalModulus, [](double v) { positive("bn", v); }},
-      {"bt", Quantity::Pressure, "bond tangential modulus Bt", &t.bondTangentialModulus,
-       [](double v) { positive("bt", v); }},
-      {"eps-th", Quantity::Dimensionless, "bond failure strain threshold", &t.strainThreshold,
-       [](double v) {
-         if (!(v > 0 && v < 1)) throw UsageError("--eps-th must be in (0, 1)");
-       }},
-      {"density", Quantity::Density, "particle density", &m.density, [](double v) { positive("density", v); }},
-      {"strain-rate", Quantity::Rate, "platen closing speed / D", &t.strainRate,
-       [](double v) { positive("strain-rate", v); }},
-      {"damping", Quantity::Dimensionless, "Cundall numerical damping in the integrator (0: none, the paper's model)",
-       &t.numericalDamping,
-       [](double v) {
-         if (!(v >= 0 && v < 1)) throw UsageError("--damping must be in [0, 1)");
-       }},
-      {"dt", Quantity::Time, "time step, 0 = automatic (--dt-safety x stability limit)", &t.timeStep,
-       [](double v) { nonNegative("dt", v); }},
-      {"dt-safety", Quantity::Dimensionless, "automatic time step / stability limit", &t.timeStepSafety,
-       [](double v) {
-         if (!(v > 0 && v <= 1)) throw UsageError("--dt-safety must be in (0, 1]");
-       }},
+  auto def = [](double v) { return " (default " + formatNumber(v) + ")"; };
+  // A quantity stored in `target` once `check` passes.
+  auto quantity = [&](const char* name, Quantity q, const std::string& meaning, double& target,
+                      std::function<void(double)> check) {
+    quantityFlag(app, std::string("--") + name, q, meaning + def(target), [&target, check](double v) {
+      check(v);
+      target = v;
+    });
   };
+  std::string builtIn;
+  for (const auto& n : builtInMaterialNames()) builtIn += " " + n;
+  // Taken out of the arguments before they are parsed (expandMaterial); listed for the help.
+  textFlag(app, "--material", "NAME|FILE",
+           std::string("micro-parameters from a material (default ") + kDefaultMaterial + "; built in:" + builtIn +
+               ");\nflags given after it, or anywhere, override its values",
+           [](const std::string&) {});
+  textFlag(app, "--out", "DIR",
+           std::string("output directory (default ") + (brazilian ? "brazilian" : "ccnbd_beta<BETA>") + ")",
+           [&s](const std::string& v) {
+             s.out = v;
+             s.outGiven = true;
+           });
+  integerFlag(
+      app, "--particles", "N",
+      "target number of cells (default " + std::to_string(t.specimen.mesh.targetCells) + "; the mesh lands within 3 %)",
+      [&t](long n) {
+        inRange(n >= 20 && n <= 2000000, "--particles must be in [20, 2000000]");
+        t.specimen.mesh.targetCells = static_cast<int>(n);
+      });
+  integerFlag(app, "--seed", "N", "mesh seed (default " + std::to_string(t.specimen.mesh.seed) + ")", [&t](long n) {
+    inRange(n >= 0, "--seed must be >= 0");
+    t.specimen.mesh.seed = static_cast<std::uint64_t>(n);
+  });
+  choiceFlag(app, "--criterion", {"linear", "quadratic"},
+             std::string("bond failure: paper Eq. 2 (linear) or Eq. 1 (quadratic) (default ") +
+                 criterionName(t.criterion) + ")",
+             [&t](std::size_t k) { criterionFromName(k == 0 ? "linear" : "quadratic", t.criterion); });
+  quantity("beta", Quantity::Angle, "notch angle from the loading axis", g.notchAngleDeg,
+           [](double v) { inRange(v >= -90 && v <= 180, "--beta must be in [-90, 180] deg"); });
+  quantity("diameter", Quantity::Length, "disc diameter D", g.diameter, [](double v) { positive("diameter", v); });
+  quantity("thickness", Quantity::Length, "disc thickness B", g.thickness, [](double v) { positive("thickness", v); });
+  quantity("notch-width", Quantity::Length, "notch width w", g.notchWidth,
+           [](double v) { positive("notch-width", v); });
+  quantity("notch-half-length", Quantity::Length, "notch half-length a", g.notchHalfLength,
+           [](double v) { positive("notch-half-length", v); });
+  quantity("sweep-radius", Quantity::Length, "particle sweep radius r (bond length 2r)", t.specimen.sweepRadius,
+           [](double v) { positive("sweep-radius", v); });
+  quantity("kn", Quantity::Stiffness, "contact normal stiffness per feature pair", m.normalStiffness,
+           [](double v) { positive("kn", v); });
+  quantity("kt", Quantity::Stiffness, "contact tangential stiffness per feature pair", m.tangentialStiffness,
+           [](double v) { positive("kt", v); });
+  quantity("restitution", Quantity::Dimensionless, "contact restitution e", m.restitution,
+           [](double v) { inRange(v > 0 && v <= 1, "--restitution must be in (0, 1]"); });
+  quantity("mu", Quantity::Dimensionless, "contact friction coefficient", m.friction,
+           [](double v) { nonNegative("mu", v); });
+  quantity("bn", Quantity::Pressure, "bond normal modulus Bn", t.bondNormalModulus,
+           [](double v) { positive("bn", v); });
+  quantity("bt", Quantity::Pressure, "bond tangential modulus Bt", t.bondTangentialModulus,
+           [](double v) { positive("bt", v); });
+  quantity("eps-th", Quantity::Dimensionless, "bond failure strain threshold", t.strainThreshold,
+           [](double v) { inRange(v > 0 && v < 1, "--eps-th must be in (0, 1)"); });
+  quantity("density", Quantity::Density, "particle density", m.density, [](double v) { positive("density", v); });
+  quantity("strain-rate", Quantity::Rate, "platen closing speed / D", t.strainRate,
+           [](double v) { positive("strain-rate", v); });
+  quantity("damping", Quantity::Dimensionless,
+           "Cundall numerical damping in the integrator (0: none, the paper's model)", t.numericalDamping,
+           [](double v) { inRange(v >= 0 && v < 1, "--damping must be in [0, 1)"); });
+  quantity("dt", Quantity::Time, "time step, 0 = automatic (--dt-safety x stability limit)", t.timeStep,
+           [](double v) { nonNegative("dt", v); });
+  quantity("dt-safety", Quantity::Dimensionless, "automatic time step / stability limit", t.timeStepSafety,
+           [](double v) { inRange(v > 0 && v <= 1, "--dt-safety must be in (0, 1]"); });
+  choiceFlag(app, "--compression-breaks", {"yes", "no"},
+             std::string("whether compressive bond strain counts in the criterion\n(default ") +
+                 (t.compressionCountsTowardFailure ? "yes" : "no") +
+                 "; yes: |eps_n|, paper Eq. 2 as written; no: tension only)",
+             [&t](std::size_t k) { t.compressionCountsTowardFailure = k == 0; });
+  choiceFlag(
+      app, "--method", {"dynamic", "static", "hybrid"},
+      "how the test is solved (default dynamic): explicit dynamics;\n"
+      "static: one equilibrium per load increment (Newton, sparse), bonds breaking one event at a time;\n"
+      "hybrid: static until the first bond is about to break, then dynamics at the loading rate\n"
+      "(docs/methods.md)",
+      [&t](std::size_t k) {
+        const SolutionMethod methods[] = {SolutionMethod::Dynamic, SolutionMethod::Static, SolutionMethod::Hybrid};
+        t.method = methods[k];
+      });
+  choiceFlag(app, "--contact-kernels", {"planar", "3d"},
+             "feature pairs measured in the plane (default planar) or with the 3D kernels",
+             [&t](std::size_t k) { t.planarContactKernels = k == 0; });
+  choiceFlag(app, "--edge-force-point", {"closest", "mean"},
+             "where a pair of level edges is loaded in the explicit law: its closest\n"
+             "points (default closest, as calibrated) or the static method's continuous mean point",
+             [&t](std::size_t k) { t.edgeMeanForcePoint = k == 1; });
+  quantityFlag(app, "--static-increment", Quantity::Dimensionless,
+               "static/hybrid: platen closure / D per load increment" + def(t.staticIncrementStrain), [&t](double v) {
+                 inRange(v > 0 && v <= 1e-3,
+                         "--static-increment must be in (0, 1e-3] (platen closure / D per load increment)");
+                 t.staticIncrementStrain = v;
+               });
+  quantityFlag(app, "--handover-ratio", Quantity::Dimensionless,
+               "hybrid: hand over when the worst bond reaches this fraction of its criterion\n"
+               "(default " +
+                   formatNumber(t.handoverRatio) +
+                   "; 1: just before the first break; 0: static, breaks one event at a time,\n"
+                   "for as long as static equilibrium holds)",
+               [&t](double v) {
+                 inRange(v >= 0 && v <= 1, "--handover-ratio must be in [0, 1] (0: where static equilibrium is lost)");
+                 t.handoverRatio = v;
+               });
+  PairedFlags paired;
+  paired.untilFailure = switchFlag(app, "--until-failure", "stop when the load falls below half its peak (the default)",
+                                   [&t] { t.targetLoad = 0; });
+  paired.untilLoad = quantityFlag(app, "--until-load", Quantity::Force,
+                                  "stop when the load reaches this many newtons instead (accepts kN)", [&t](double v) {
+                                    positive("until-load", v);
+                                    t.targetLoad = v;
+                                  });
+  quantityFlag(
+      app, "--max-strain", Quantity::Dimensionless,
+      "stop unfinished at this platen closure / D (default " + formatNumber(SceneRunOptions::kDefaultMaxStrain) + ")",
+      [&s](double v) {
+        inRange(v > 0 && v <= 0.5, "--max-strain must be in (0, 0.5]");
+        s.maxStrain = v;
+      });
+  integerFlag(app, "--history-every", "N", "steps between history rows (default: 5,000 rows at the --max-strain cap)",
+              [&s](long n) {
+                inRange(n >= 1, "--history-every must be >= 1");
+                s.historyEvery = n;
+              });
+  paired.vtkEvery = integerFlag(app, "--vtk-every", "N",
+                                "VTK frames every N steps (default: about 50 to the stop, and the last)", [&s](long n) {
+                                  inRange(n >= 1, "--vtk-every must be >= 1");
+                                  s.vtkEvery = n;
+                                });
+  paired.noVtk =
+      switchFlag(app, "--no-vtk", "no VTK frames (else DIR/vtk/*.vtu, listed by DIR/scene.pvd and scene.visit)",
+                 [&s] { s.vtkEvery = SceneRunOptions::kVtkOff; });
+  integerFlag(app, "--checkpoint-every", "N",
+              "write DIR/checkpoint.bin every N steps (resume: dsem run DIR/checkpoint.bin)", [&s](long n) {
+                inRange(n >= 1, "--checkpoint-every must be >= 1");
+                s.checkpointEvery = n;
+              });
+  textFlag(app, "-o", "FILE", "write the scene to FILE (.xml, .xml.gz or .bin) instead of running it",
+           [&s](const std::string& file) {
+             try {
+               sceneFormatOf(file);
+             } catch (const SceneFileError& e) {
+               throw UsageError(std::string("-o ") + e.what());
+             }
+             s.sceneFile = file;
+           });
+  integerFlag(app, "--threads", "N", "OpenMP threads (default: all cores)", [&s](long n) {
+    inRange(n >= 1 && n <= 1024, "--threads must be in [1, 1024]");
+    s.threads = static_cast<int>(n);
+  });
+  switchFlag(app, "--quiet", "no progress lines", [&s] { s.quiet = true; });
+  switchFlag(app, "--no-pictures", "no load_cmod.png and cracks.png (the numbers only)", [&s] { s.pictures = false; });
+  return paired;
+}
 
-  bool outGiven = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(helpText(flags, s, brazilian, materialName).c_str(), stdout);
-      return 0;
-    }
-    bool matched = false;
-    for (const auto& f : flags) {
-      if (a == std::string("--") + f.name) {
-        const double v = parseQuantity(a, value(), f.quantity);
-        f.check(v);
-        *f.target = v;
-        matched = true;
-        if (i >= materialFlagCount && isMaterialKey(f.name)) overridden.push_back(f.name);
-        break;
-      }
-    }
-    if (matched) continue;
-    if (a == "--out") {
-      s.out = value();
-      outGiven = true;
-    } else if (a == "--particles") {
-      const long n = parseInteger(a, value());
-      if (n < 20 || n > 2000000) throw UsageError("--particles must be in [20, 2000000]");
-      t.specimen.mesh.targetCells = static_cast<int>(n);
-    } else if (a == "--seed") {
-      const long n = parseInteger(a, value());
-      if (n < 0) throw UsageError("--seed must be >= 0");
-      t.specimen.mesh.seed = static_cast<std::uint64_t>(n);
-    } else if (a == "--criterion") {
-      if (i >= materialFlagCount) overridden.push_back("criterion");
-      const std::string c = value();
-      if (c == "linear")
-        t.criterion = FailureCriterion::Linear;
-      else if (c == "quadratic")
-        t.criterion = FailureCriterion::Quadratic;
-      else
-        throw UsageError("--criterion must be linear or quadratic, not '" + c + "'");
-    } else if (a == "--compression-breaks") {
-      if (i >= materialFlagCount) overridden.push_back("compression-breaks");
-      const std::string c = value();
-      if (c == "yes")
-        t.compressionCountsTowardFailure = true;
-      else if (c == "no")
-        t.compressionCountsTowardFailure = false;
-      else
-        throw UsageError("--compression-breaks must be yes or no, not '" + c + "'");
-    } else if (a == "--method") {
-      const std::string c = value();
-      if (c == "dynamic")
-        t.method = SolutionMethod::Dynamic;
-      else if (c == "static")
-        t.method = SolutionMethod::Static;
-      else if (c == "hybrid")
-        t.method = SolutionMethod::Hybrid;
-      else
-        throw UsageError("--method must be dynamic, static or hybrid, not '" + c + "'");
-    } else if (a == "--edge-force-point") {
-      const std::string c = value();
-      if (c == "closest")
-        t.edgeMeanForcePoint = false;
-      else if (c == "mean")
-        t.edgeMeanForcePoint = true;
-      else
-        throw UsageError("--edge-force-point must be closest or mean, not '" + c + "'");
-    } else if (a == "--contact-kernels") {
-      const std::string c = value();
-      if (c == "planar")
-        t.planarContactKernels = true;
-      else if (c == "3d")
-        t.planarContactKernels = false;
-      else
-        throw UsageError("--contact-kernels must be planar or 3d, not '" + c + "'");
-    } else if (a == "--static-increment") {
-      t.staticIncrementStrain = parseQuantity(a, value(), Quantity::Dimensionless);
-      if (!(t.staticIncrementStrain > 0 && t.staticIncrementStrain <= 1e-3))
-        throw UsageError("--static-increment must be in (0, 1e-3] (platen closure / D per load increment)");
-    } else if (a == "--handover-ratio") {
-      t.handoverRatio = parseQuantity(a, value(), Quantity::Dimensionless);
-      if (!(t.handoverRatio >= 0 && t.handoverRatio <= 1))
-        throw UsageError("--handover-ratio must be in [0, 1] (0: where static equilibrium is lost)");
-    } else if (a == "--until-failure") {
-      t.targetLoad = 0;
-    } else if (a == "--until-load") {
-      t.targetLoad = parseQuantity(a, value(), Quantity::Force);
-      positive("until-load", t.targetLoad);
-    } else if (a == "--max-strain") {
-      s.maxStrain = parseQuantity(a, value(), Quantity::Dimensionless);
-      if (!(s.maxStrain > 0 && s.maxStrain <= 0.5)) throw UsageError("--max-strain must be in (0, 0.5]");
-    } else if (a == "--history-every") {
-      s.historyEvery = parseInteger(a, value());
-      if (s.historyEvery < 1) throw UsageError("--history-every must be >= 1");
-    } else if (a == "--threads") {
-      const long n = parseInteger(a, value());
-      if (n < 1 || n > 1024) throw UsageError("--threads must be in [1, 1024]");
-      s.threads = static_cast<int>(n);
-    } else if (a == "-o") {
-      s.sceneFile = value();
-      try {
-        sceneFormatOf(s.sceneFile);
-      } catch (const SceneFileError& e) {
-        throw UsageError(std::string("-o ") + e.what());
-      }
-    } else if (a == "--vtk-every") {
-      s.vtkEvery = parseInteger(a, value());
-      if (s.vtkEvery < 1) throw UsageError("--vtk-every must be >= 1");
-    } else if (a == "--no-vtk") {
-      s.vtkEvery = SceneRunOptions::kVtkOff;
-    } else if (a == "--checkpoint-every") {
-      s.checkpointEvery = parseInteger(a, value());
-      if (s.checkpointEvery < 1) throw UsageError("--checkpoint-every must be >= 1");
-    } else if (a == "--quiet") {
-      s.quiet = true;
-    } else if (a == "--no-pictures") {
-      s.pictures = false;
-    } else {
-      throw UsageError("unknown flag '" + a + "' (see dsem " + (brazilian ? "brazilian" : "ccnbd") + " --help)");
-    }
+// Reads the command line into `s`: the material's values first (its file is
+// turned into flags), then the user's flags over them. Returns false when
+// --help was asked for (and printed).
+bool readFlags(const Args& userArgs, bool brazilian, RunSettings& s) {
+  const char* who = brazilian ? "brazilian" : "ccnbd";
+  const std::string seeAlso = std::string("dsem ") + who + " --help";
+  std::size_t materialWords = 0;
+  const Args all = expandMaterial(userArgs, s.material, materialWords);
+  const Args materialArgs(all.begin(), all.begin() + static_cast<long>(materialWords));
+  const Args args(all.begin() + static_cast<long>(materialWords), all.end());
+  {
+    const auto app = commandApp(who, "", "");
+    declareFlags(*app, s, brazilian);
+    parseFlags(*app, materialArgs, seeAlso);
   }
-  if (brazilian) t.specimen.mesh.notch = false;
-  if (!outGiven) s.out = brazilian ? std::string("brazilian") : "ccnbd_beta" + shortNumber(g.notchAngleDeg);
-  if (s.threads > 0) omp_set_num_threads(s.threads);
+  // Declared again, so that the help shows the material's values as the defaults.
+  const auto app =
+      commandApp(who, std::string("usage: dsem ") + who + " [flags]", helpAbout(brazilian, s.material), kFooter);
+  const PairedFlags paired = declareFlags(*app, s, brazilian);
+  if (parseFlags(*app, args, seeAlso)) return false;
+  if (const CLI::Option* last = givenLast(*app, {paired.untilLoad, paired.untilFailure}); last == paired.untilFailure)
+    s.test.targetLoad = 0;
+  if (const CLI::Option* last = givenLast(*app, {paired.vtkEvery, paired.noVtk}); last == paired.noVtk)
+    s.vtkEvery = SceneRunOptions::kVtkOff;
+  for (const CLI::Option* o : app->parse_order()) {
+    const std::string name = o->get_name().substr(2);
+    const auto& keys = materialKeys();
+    if (std::find(keys.begin(), keys.end(), name) != keys.end() &&
+        std::find(s.overridden.begin(), s.overridden.end(), name) == s.overridden.end())
+      s.overridden.push_back(name);
+  }
+  return true;
+}
 
-  // Every input is checked before anything is built or written.
+// What the flags leave to be decided, and every input checked before anything
+// is built or written.
+void completeSettings(RunSettings& s, bool brazilian) {
+  CcnbdSceneOptions& t = s.test;
+  if (brazilian) t.specimen.mesh.notch = false;
+  if (!s.outGiven)
+    s.out = brazilian ? std::string("brazilian") : "ccnbd_beta" + formatNumber(t.specimen.geometry.notchAngleDeg);
+  if (s.threads > 0) omp_set_num_threads(s.threads);
   try {
-    validateDiscInputs(g, t.specimen.mesh);
+    validateDiscInputs(t.specimen.geometry, t.specimen.mesh);
     validateCcnbdSceneOptions(t);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+}
 
-  Scene scene;
+// --- The scene ------------------------------------------------------------------
+
+CcnbdScene buildScene(Scene& scene, const RunSettings& s, bool brazilian) {
   scene.log = s.quiet ? nullptr : &std::cout;
-  const auto tBuild = Clock::now();
   CcnbdScene test;
   try {
-    test = buildCcnbdScene(scene, t);
+    test = buildCcnbdScene(scene, s.test);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
   if (s.historyEvery > 0) test.history->rowEvery = s.historyEvery;
-  scene.info["material"] = materialName;
-  {
-    std::string list;
-    for (const auto& name : overridden)
-      if (list.find(name) == std::string::npos) list += (list.empty() ? "" : ",") + name;
-    // Which of the material's values the command line replaced ("" none).
-    scene.info["material_overrides"] = list;
-    if (brazilian) scene.info["builder"] = "dsem brazilian";
-  }
+  scene.info["material"] = s.material;
+  std::string list;
+  for (const auto& name : s.overridden) list += (list.empty() ? "" : ",") + name;
+  // Which of the material's values the command line replaced ("" none).
+  scene.info["material_overrides"] = list;
+  if (brazilian) scene.info["builder"] = "dsem brazilian";
+  return test;
+}
+
+void printSetup(const Scene& scene, const CcnbdScene& test, const RunSettings& s, const char* who, bool brazilian) {
+  const CcnbdSceneOptions& t = s.test;
+  const DiscGeometry& g = t.specimen.geometry;
+  const Material& m = t.specimen.material;
   const Specimen& sp = test.specimen;
-  const std::string criterionName = t.criterion == FailureCriterion::Linear ? "linear" : "quadratic";
-  const char* who = brazilian ? "brazilian" : "ccnbd";
   if (brazilian)
     std::printf("%s: plain disc, D %g mm, B %g mm, %zu particles, %d bonds, %d thread(s)\n", who, g.diameter * 1e3,
                 g.thickness * 1e3, sp.particleBodies.size(), sp.bondCount, omp_get_max_threads());
@@ -365,30 +339,38 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
     std::printf("%s: beta %g deg, D %g mm, B %g mm, notch %g x %g mm, %zu particles, %d bonds, %d thread(s)\n", who,
                 g.notchAngleDeg, g.diameter * 1e3, g.thickness * 1e3, 2 * g.notchHalfLength * 1e3, g.notchWidth * 1e3,
                 sp.particleBodies.size(), sp.bondCount, omp_get_max_threads());
-  std::printf("%s: material %s%s%s%s\n", who, materialName.c_str(),
-              overridden.empty() ? "" : " (overridden: ", scene.info["material_overrides"].c_str(),
-              overridden.empty() ? "" : ")");
+  std::printf("%s: material %s%s%s%s\n", who, s.material.c_str(),
+              s.overridden.empty() ? "" : " (overridden: ", scene.info.at("material_overrides").c_str(),
+              s.overridden.empty() ? "" : ")");
   std::printf("%s: Kn %g N/m, Kt %g N/m, e %g, mu %g, Bn %g Pa, Bt %g Pa, eps_th %g (%s, compression %s), r %g m\n",
               who, m.normalStiffness, m.tangentialStiffness, m.restitution, m.friction, t.bondNormalModulus,
-              t.bondTangentialModulus, t.strainThreshold, criterionName.c_str(),
+              t.bondTangentialModulus, t.strainThreshold, criterionName(t.criterion),
               t.compressionCountsTowardFailure ? "counts" : "does not count", t.specimen.sweepRadius);
-  if (!s.sceneFile.empty()) {
-    if (s.vtkEvery != SceneRunOptions::kVtkAutomatic || s.checkpointEvery > 0)
-      throw UsageError("-o writes the scene only: give --vtk-every, --no-vtk and --checkpoint-every to dsem run");
-    // The cap goes with the scene, for `dsem run` to use.
-    if (std::isfinite(s.maxStrain)) scene.info["run_max_strain"] = shortNumber(s.maxStrain);
-    // The scene as built, before its first step: `dsem run FILE` runs it.
-    saveScene(scene, s.sceneFile);
-    std::printf("%s: scene written to %s (%s); run it with: dsem run %s --out DIR\n", who, s.sceneFile.c_str(),
-                sceneFormatName(sceneFormatOf(s.sceneFile)), s.sceneFile.c_str());
-    return 0;
-  }
-  std::printf("%s: strain rate %g 1/s (platens close at %g m/s), %s, output in %s\n", who, t.strainRate,
-              test.loader->closingSpeed(),
-              t.targetLoad > 0 ? ("until " + shortNumber(t.targetLoad) + " N").c_str() : "until failure",
-              s.out.c_str());
-  std::fflush(stdout);
+}
 
+// --- -o FILE: the scene as built, for dsem run --------------------------------------
+
+int writeSceneFile(Scene& scene, const RunSettings& s, const char* who) {
+  if (s.vtkEvery != SceneRunOptions::kVtkAutomatic || s.checkpointEvery > 0)
+    throw UsageError("-o writes the scene only: give --vtk-every, --no-vtk and --checkpoint-every to dsem run");
+  // The cap goes with the scene, for `dsem run` to use.
+  if (std::isfinite(s.maxStrain)) scene.info["run_max_strain"] = formatNumber(s.maxStrain);
+  // The scene as built, before its first step: `dsem run FILE` runs it.
+  saveScene(scene, s.sceneFile);
+  std::printf("%s: scene written to %s (%s); run it with: dsem run %s --out DIR\n", who, s.sceneFile.c_str(),
+              sceneFormatName(sceneFormatOf(s.sceneFile)), s.sceneFile.c_str());
+  return 0;
+}
+
+// --- The run, and what it writes (apps/SceneRun.hpp) ----------------------------------
+
+int runTest(Scene& scene, const CcnbdScene& test, const RunSettings& s, const char* who, bool brazilian,
+            double buildWall) {
+  const CcnbdSceneOptions& t = s.test;
+  const std::string until = t.targetLoad > 0 ? "until " + formatNumber(t.targetLoad) + " N" : "until failure";
+  std::printf("%s: strain rate %g 1/s (platens close at %g m/s), %s, output in %s\n", who, t.strainRate,
+              test.loader->closingSpeed(), until.c_str(), s.out.c_str());
+  std::fflush(stdout);
   SceneRunOptions run;
   run.out = s.out;
   run.source = brazilian ? "dsem brazilian" : "dsem ccnbd";
@@ -398,8 +380,21 @@ int platenTestCommand(const Args& userArgs, bool brazilian) {
   run.checkpointEvery = s.checkpointEvery;
   run.quiet = s.quiet;
   run.pictures = s.pictures;
-  run.buildWall = seconds(tBuild, Clock::now());
+  run.buildWall = buildWall;
   return runScene(scene, run);
+}
+
+int platenTestCommand(const Args& args, bool brazilian) {
+  const char* who = brazilian ? "brazilian" : "ccnbd";
+  RunSettings s;
+  if (!readFlags(args, brazilian, s)) return 0;
+  completeSettings(s, brazilian);
+  Scene scene;
+  const auto tBuild = Clock::now();
+  const CcnbdScene test = buildScene(scene, s, brazilian);
+  printSetup(scene, test, s, who, brazilian);
+  if (!s.sceneFile.empty()) return writeSceneFile(scene, s, who);
+  return runTest(scene, test, s, who, brazilian, seconds(tBuild, Clock::now()));
 }
 
 }  // namespace

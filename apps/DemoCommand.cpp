@@ -1,10 +1,12 @@
 // `dsem demo`: random sphero-polyhedra dropped into a fixed bin.
 #include "apps/Commands.hpp"
+#include "apps/Flags.hpp"
 #include "apps/Units.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/ProgressReporter.hpp"
+#include "scene/Format.hpp"
 #include "specimens/DemoScenes.hpp"
 
 #include <omp.h>
@@ -16,47 +18,30 @@
 
 namespace dsem::cli {
 
-namespace {
-const char* kDemoHelp =
-    "usage: dsem demo [flags]\n"
-    "  --bodies N     number of falling bodies (default 300)\n"
-    "  --time T       simulated time, s (default 0.4; accepts ms, us)\n"
-    "  --seed S       random seed for shapes and placement (default 1)\n"
-    "  --threads N    OpenMP threads (default: all cores)\n"
-    "  --quiet        no progress lines\n";
-}
-
 int demoCommand(const Args& args) {
   DropSceneOptions opt;
   double duration = 0.4;
   bool quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kDemoHelp, stdout);
-      return 0;
-    } else if (a == "--bodies") {
-      opt.bodies = static_cast<int>(parseInteger(a, value()));
-      if (opt.bodies < 1 || opt.bodies > 1000000) throw UsageError("--bodies must be in [1, 1000000]");
-    } else if (a == "--time") {
-      duration = parseQuantity(a, value(), Quantity::Time);
-      if (!(duration > 0) || duration > 1e3) throw UsageError("--time must be in (0, 1000] s");
-    } else if (a == "--seed") {
-      opt.seed = static_cast<std::uint64_t>(parseInteger(a, value()));
-    } else if (a == "--threads") {
-      const long t = parseInteger(a, value());
-      if (t < 1 || t > 1024) throw UsageError("--threads must be in [1, 1024]");
-      omp_set_num_threads(static_cast<int>(t));
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else {
-      throw UsageError("unknown flag '" + a + "' (see dsem demo --help)");
-    }
-  }
+  const auto app =
+      commandApp("demo", "usage: dsem demo [flags]", "Drops a few hundred sphero-polyhedra into a fixed bin.");
+  integerFlag(*app, "--bodies", "N", "number of falling bodies (default " + std::to_string(opt.bodies) + ")",
+              [&](long n) {
+                if (n < 1 || n > 1000000) throw UsageError("--bodies must be in [1, 1000000]");
+                opt.bodies = static_cast<int>(n);
+              });
+  quantityFlag(*app, "--time", Quantity::Time,
+               "simulated time (default " + formatNumber(duration) + "; accepts ms, us)", [&](double t) {
+                 if (!(t > 0) || t > 1e3) throw UsageError("--time must be in (0, 1000] s");
+                 duration = t;
+               });
+  integerFlag(*app, "--seed", "N", "random seed for shapes and placement (default " + std::to_string(opt.seed) + ")",
+              [&](long n) { opt.seed = static_cast<std::uint64_t>(n); });
+  integerFlag(*app, "--threads", "N", "OpenMP threads (default: all cores)", [](long n) {
+    if (n < 1 || n > 1024) throw UsageError("--threads must be in [1, 1024]");
+    omp_set_num_threads(static_cast<int>(n));
+  });
+  switchFlag(*app, "--quiet", "no progress lines", [&] { quiet = true; });
+  if (parseFlags(*app, args, "dsem demo --help")) return 0;
 
   Scene scene;
   scene.log = &std::cout;

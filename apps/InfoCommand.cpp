@@ -1,5 +1,6 @@
 // `dsem info FILE`: what a scene file holds, without running it.
 #include "apps/Commands.hpp"
+#include "apps/Flags.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/Scene.hpp"
@@ -10,14 +11,18 @@
 namespace dsem::cli {
 
 int infoCommand(const Args& args) {
-  if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
-    std::puts(
-        "usage: dsem info FILE\nPrints what a scene file (.xml, .xml.gz, .bin) holds: bodies, bonds intact and "
-        "broken,\nengines in order with their periods, time step, step and time.");
-    return 0;
+  std::string file;
+  const auto app = commandApp("info", "usage: dsem info FILE",
+                              "Prints what a scene file (.xml, .xml.gz, .bin) holds: bodies, bonds intact and broken,\n"
+                              "engines in order with their periods, time step, step and time.");
+  textFlag(*app, "FILE", "FILE", "the scene file", [&](const std::string& f) { file = f; });
+  std::vector<std::string> extras;
+  try {
+    if (parseFlags(*app, args, "dsem info --help", &extras)) return 0;
+  } catch (const UsageError&) {
+    throw UsageError("usage: dsem info FILE");
   }
-  if (args.size() != 1 || args[0].empty() || args[0][0] == '-') throw UsageError("usage: dsem info FILE");
-  const std::string& file = args[0];
+  if (file.empty() || !extras.empty()) throw UsageError("usage: dsem info FILE");
   try {
     sceneFormatOf(file);
   } catch (const SceneFileError& e) {

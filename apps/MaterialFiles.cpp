@@ -2,6 +2,7 @@
 
 #include "apps/Commands.hpp"
 #include "apps/Units.hpp"
+#include "engines/FailureChecker.hpp"
 #include "specimens/CcnbdScene.hpp"
 
 #include <algorithm>
@@ -117,10 +118,11 @@ void applyMaterial(const MaterialSet& m, CcnbdSceneOptions& o) {
       o.bondTangentialModulus = parseQuantity(flag, v, Quantity::Pressure);
     else if (key == "eps-th")
       o.strainThreshold = parseQuantity(flag, v, Quantity::Dimensionless);
-    else if (key == "criterion")
-      o.criterion = v == "quadratic" ? FailureCriterion::Quadratic : FailureCriterion::Linear;
-    else if (key == "compression-breaks")
+    else if (key == "criterion") {
+      if (!criterionFromName(v, o.criterion)) throw UsageError(flag + " must be linear or quadratic, not '" + v + "'");
+    } else if (key == "compression-breaks") {
       o.compressionCountsTowardFailure = v == "yes";
+    }
   }
 }
 
@@ -147,6 +149,8 @@ std::vector<std::string> expandMaterial(const std::vector<std::string>& args, st
     if (args[i] == "--material") {
       if (i + 1 >= args.size()) throw UsageError("--material needs a value (a name or a file)");
       name = args[++i];
+    } else if (args[i].rfind("--material=", 0) == 0) {
+      name = args[i].substr(11);
     } else {
       rest.push_back(args[i]);
     }

@@ -56,7 +56,7 @@ std::string materialFingerprint(const MaterialSet& m);
 // The flags a material stands for: {"--kn", "2.5e7N/m", ...}.
 std::vector<std::string> materialFlags(const MaterialSet& m);
 
-// Splits `--material X` out of args (the last one wins; an error if it has no
+// Splits `--material X` (or `--material=X`) out of args (the last one wins; an error if it has no
 // value) and returns the flags of that material (or the default one) followed
 // by the remaining args, with the material's name in `name` and the number of
 // flag words it contributed in `materialWords`.

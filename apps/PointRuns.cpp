@@ -1,14 +1,18 @@
 #include "apps/PointRuns.hpp"
 
 #include "apps/Commands.hpp"
+#include "apps/Flags.hpp"
 #include "apps/MaterialFiles.hpp"
 #include "io/RunOutput.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <fcntl.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -97,30 +101,13 @@ std::string minutes(double s) {
 
 std::map<std::string, std::string> readSummary(const std::string& path) {
   std::map<std::string, std::string> out;
-  const std::string text = fileText(path);
-  std::size_t i = 0;
-  while ((i = text.find('"', i)) != std::string::npos) {
-    const std::size_t keyEnd = text.find('"', i + 1);
-    if (keyEnd == std::string::npos) break;
-    const std::string key = text.substr(i + 1, keyEnd - i - 1);
-    std::size_t j = text.find(':', keyEnd);
-    if (j == std::string::npos) break;
-    ++j;
-    while (j < text.size() && text[j] == ' ') ++j;
-    std::string value;
-    if (j < text.size() && text[j] == '"') {
-      std::size_t k = j + 1;
-      while (k < text.size() && text[k] != '"') k += text[k] == '\\' ? 2 : 1;
-      value = text.substr(j + 1, k - j - 1);
-      i = k + 1;
-    } else {
-      std::size_t k = j;
-      while (k < text.size() && text[k] != ',' && text[k] != '\n' && text[k] != '}') ++k;
-      value = text.substr(j, k - j);
-      i = k;
-    }
-    out[key] = value;
-  }
+  // A missing, partial or unreadable file reads as no fields at all.
+  const nlohmann::json j = nlohmann::json::parse(fileText(path), nullptr, false);
+  if (!j.is_object()) return out;
+  for (const auto& [key, value] : j.items())
+    // Numbers as nlohmann writes them (the shortest text that reads back as
+    // the same double), strings without their quotes, true/false/null as such.
+    out[key] = value.is_string() ? value.get<std::string>() : value.dump();
   return out;
 }
 
@@ -166,28 +153,22 @@ std::string exactText(double v) {
   return text;
 }
 
-bool takePoolFlag(const std::vector<std::string>& args, std::size_t& i, PoolCommandFlags& f) {
-  const std::string& a = args[i];
-  auto value = [&]() -> const std::string& {
-    if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-    return args[++i];
-  };
-  if (a == "--") {
-    f.passThrough.assign(args.begin() + static_cast<long>(i) + 1, args.end());
-    i = args.size();
-  } else if (a == "--out") {
-    f.out = value();
-  } else if (a == "--material") {
-    f.material = value();
-    loadMaterial(f.material);
-  } else if (a == "--jobs") {
-    const long n = parseInteger(a, value());
+void addPoolFlags(CLI::App& app, PoolCommandFlags& f, const std::string& materialHelp) {
+  textFlag(app, "--out", "DIR", "output folder (default " + f.out + ")", [&f](const std::string& v) { f.out = v; });
+  textFlag(app, "--material", "NAME|FILE", materialHelp + " (default " + f.material + ")", [&f](const std::string& v) {
+    loadMaterial(v);
+    f.material = v;
+  });
+  integerFlag(app, "--jobs", "N", "runs at a time (default: one per core)", [&f](long n) {
     if (n < 1 || n > 256) throw UsageError("--jobs must be in [1, 256]");
     f.jobs = static_cast<int>(n);
-  } else {
-    return false;
-  }
-  return true;
+  });
+}
+
+std::vector<std::string> splitPassThrough(const std::vector<std::string>& args, PoolCommandFlags& f) {
+  const auto dashes = std::find(args.begin(), args.end(), "--");
+  if (dashes != args.end()) f.passThrough.assign(dashes + 1, args.end());
+  return {args.begin(), dashes};
 }
 
 bool pointFinished(const PointRun& p) {

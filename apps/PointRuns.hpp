@@ -15,8 +15,13 @@
 // stop (SIGTERM) when the pool process itself dies, even by SIGKILL
 // (PR_SET_PDEATHSIG), so no orphan keeps writing into a folder.
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace CLI {
+class App;
+}
 
 namespace dsem::cli {
 
@@ -49,8 +54,10 @@ PointPoolResult runPointPool(const std::vector<PointRun>& points, const PointPoo
 // Whether the point's folder holds its finished result for these arguments.
 bool pointFinished(const PointRun& point);
 
-// The fields of a summary.json as raw JSON tokens (numbers, true/false/null,
-// strings without their quotes); empty when the file is missing or unreadable.
+// The fields of a summary.json, read by nlohmann-json: strings without their
+// quotes, anything else as JSON text (numbers in the shortest form that reads
+// back as the same double, true/false/null); empty when the file is missing or
+// is not a JSON object.
 std::map<std::string, std::string> readSummary(const std::string& path);
 // A number field of such a map; NaN when absent, null or not a number.
 double summaryNumber(const std::map<std::string, std::string>& summary, const std::string& key);
@@ -66,10 +73,14 @@ struct PoolCommandFlags {
   int jobs = 0;                          // 0: one run per core
   std::vector<std::string> passThrough;  // what follows `--`: flags for every run
 };
-// Takes args[i] (and its value) when it is --out, --material (checked now, so
-// a bad name fails before any run), --jobs or `--` (which takes all the rest);
-// returns false for any other flag. Throws UsageError for a bad value.
-bool takePoolFlag(const std::vector<std::string>& args, std::size_t& i, PoolCommandFlags& flags);
+// Declares --out, --material (checked as it is read, so a bad name fails
+// before any run) and --jobs on a command's app (apps/Flags.hpp); the help
+// shows `flags`' values now as the defaults. `materialHelp` says what the
+// material is for.
+void addPoolFlags(CLI::App& app, PoolCommandFlags& flags, const std::string& materialHelp);
+// Splits off what follows the first `--` (the flags for every run) into
+// flags.passThrough and returns the arguments before it.
+std::vector<std::string> splitPassThrough(const std::vector<std::string>& args, PoolCommandFlags& flags);
 
 // A number for the tables of calibrate and sweep: 10 significant digits, and
 // an empty field for NaN (a point that has no such value).

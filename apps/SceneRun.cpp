@@ -6,11 +6,12 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
-#include "io/VtkRecorder.hpp"
 #include "io/CheckpointWriter.hpp"
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
 #include "io/SceneArchive.hpp"
+#include "io/VtkRecorder.hpp"
+#include "scene/Format.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/BrazilianDisc.hpp"
 #include "specimens/DiscMesh.hpp"
@@ -45,13 +46,6 @@ extern "C" void requestStop(int sig) {
 
 double seconds(WallClock::time_point a, WallClock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
-}
-
-std::string shortNumber(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
 }
 
 // A build input from Scene::info as a number, NaN when absent.
@@ -176,7 +170,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   const double maxStrain = std::isfinite(o.maxStrain)                           ? o.maxStrain
                            : std::isfinite(infoNumber(scene, "run_max_strain")) ? infoNumber(scene, "run_max_strain")
                                                                                 : SceneRunOptions::kDefaultMaxStrain;
-  if (loader) scene.info["run_max_strain"] = shortNumber(maxStrain);
+  if (loader) scene.info["run_max_strain"] = formatNumber(maxStrain);
   if (recorder && o.historyEvery > 0) recorder->rowEvery = o.historyEvery;
   const std::string checkpointPath = (std::filesystem::path(o.out) / "checkpoint.bin").string();
   // Both go first in the list: they see the state between two steps.
@@ -363,7 +357,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   else if (interrupted)
     reason = std::string("interrupted by ") + (stopRequested == SIGINT ? "SIGINT" : "SIGTERM") + " before " + goal;
   else
-    reason = "stopped at --max-strain " + shortNumber(maxStrain) + " before " + goal;
+    reason = "stopped at --max-strain " + formatNumber(maxStrain) + " before " + goal;
 
   // Proportionality before damage: CMOD = k load through the origin, fitted by
   // least squares over the rows before the first break above 20 % of their

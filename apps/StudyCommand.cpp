@@ -7,11 +7,13 @@
 // table, the chart (wall time against error, one series per knob) and a page
 // that says which method answers which question at what cost.
 #include "apps/Commands.hpp"
+#include "apps/Flags.hpp"
 #include "apps/MaterialFiles.hpp"
 #include "apps/PointRuns.hpp"
 #include "apps/Units.hpp"
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
+#include "scene/Format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,24 +30,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kHelp =
-    "usage: dsem study speed-accuracy [flags] [-- flags for every dsem ccnbd run]\n"
+const char* kAbout =
     "Runs the CCNBD test to failure once per setting of each knob, each run its own dsem ccnbd\n"
     "in DIR/points/ (N at a time; a rerun skips finished runs and resumes interrupted ones),\n"
     "and measures each run's CMOD at 2 kN and peak load against a reference run: explicit,\n"
-    "strain rate 0.25 /s, time step 0.3 x the stability limit.\n\n"
-    "  --out DIR            output folder (default study)\n"
-    "  --material NAME|FILE the micro-parameters (default brisbane-tuff)\n"
-    "  --particles N        cells of every run but the resolution series (default 800)\n"
-    "  --resolutions LIST   cells of the resolution series (default 800,3164,10000; drawn against the finest)\n"
-    "  --beta DEG           notch angle (default 0)\n"
-    "  --jobs N             runs at a time (default: one per core)\n"
-    "  --docs DIR           also write the page as DIR/speed-accuracy.md, its picture as DIR/img/speed_accuracy.png\n"
-    "                       (the repository's page: --docs docs)\n\n"
+    "strain rate 0.25 /s, time step 0.3 x the stability limit.";
+
+const char* kFooter =
     "The knobs: strain rate 4, 2, 1, 0.5, 0.25 /s; dt safety 0.3, 0.5, 0.7, 0.9; density x1, x10, x100;\n"
     "contact kernels planar, 3d; Cundall damping 0, 0.2; method static, hybrid.\n"
     "Writes DIR/study.csv (a row per point, with its command), DIR/speed_accuracy.png and\n"
-    "DIR/speed-accuracy.md.\n";
+    "DIR/speed-accuracy.md.";
 
 struct Point {
   std::string series, value;
@@ -131,12 +126,6 @@ std::string csvText(const std::string& v) {
   return q + "\"";
 }
 
-std::string fixed(const char* format, double v) {
-  char t[64];
-  std::snprintf(t, sizeof t, format, v);
-  return t;
-}
-
 std::string utcDate() {
   const std::time_t now = std::time(nullptr);
   char t[32];
@@ -213,12 +202,12 @@ std::string targetsSection(const std::vector<PointResult>& results, double cellS
     for (int m = 0; m < 4; ++m) {
       const double e = static2k->marks[m] / ref.marks[m] - 1;
       worst = std::max(worst, std::abs(e));
-      t << (m ? ", " : " ") << fixed("%+.2f %%", 100 * e);
+      t << (m ? ", " : " ") << formatWith("%+.2f %%", 100 * e);
     }
-    t << "; " << fixed("%.1f s", static2k->wall);
+    t << "; " << formatWith("%.1f s", static2k->wall);
     if (dynamic2k)
-      t << " (the explicit run to 2 kN: " << fixed("%.1f s", dynamic2k->wall) << ", "
-        << fixed("%.1fx", dynamic2k->wall / static2k->wall) << ")";
+      t << " (the explicit run to 2 kN: " << formatWith("%.1f s", dynamic2k->wall) << ", "
+        << formatWith("%.1fx", dynamic2k->wall / static2k->wall) << ")";
     t << ". Accuracy " << (worst <= 0.01 ? "met" : "not met") << ", time " << (static2k->wall < 5 ? "met" : "not met")
       << ".\n";
   }
@@ -226,12 +215,12 @@ std::string targetsSection(const std::vector<PointResult>& results, double cellS
     if (!x) return;
     t << "- **" << name
       << " to failure, the peak within 5 % and the crack starting in the same place, in under 60 s:** "
-      << "peak " << fixed("%.0f N", x->peak) << " (" << fixed("%+.2f %%", 100 * x->peakError) << "), first break "
-      << fixed("%.1f mm", 1e3 * x->crackStart) << " from a notch tip (reference "
-      << fixed("%.1f mm", 1e3 * ref.crackStart) << "), " << fixed("%.1f s", x->wall);
+      << "peak " << formatWith("%.0f N", x->peak) << " (" << formatWith("%+.2f %%", 100 * x->peakError)
+      << "), first break " << formatWith("%.1f mm", 1e3 * x->crackStart) << " from a notch tip (reference "
+      << formatWith("%.1f mm", 1e3 * ref.crackStart) << "), " << formatWith("%.1f s", x->wall);
     if (dynamic)
-      t << " (the explicit run " << fixed("%.1f s", dynamic->wall) << ": " << fixed("%.2fx", dynamic->wall / x->wall)
-        << ")";
+      t << " (the explicit run " << formatWith("%.1f s", dynamic->wall) << ": "
+        << formatWith("%.2fx", dynamic->wall / x->wall) << ")";
     t << "; stopped: " << x->stop;
     if (x == fixedStatic) t << " (the static run's peak is its last balanced state)";
     t << ". Peak " << (std::abs(x->peakError) <= 0.05 ? "met" : "not met") << ", place "
@@ -267,7 +256,7 @@ std::string adviceSection(const std::vector<PointResult>& results, double cellSi
   auto line = [](const char* question, const char* within, const Best& b) {
     std::string l = std::string("- ") + question + ": ";
     if (b.what.empty()) return l + "no point came " + within + ";\n";
-    return l + "**" + b.what + "**, the fastest " + within + " (" + fixed("%.1f s", b.wall) + ");\n";
+    return l + "**" + b.what + "**, the fastest " + within + " (" + formatWith("%.1f s", b.wall) + ");\n";
   };
   std::string a = "## Which to pick, from these runs\n\n";
   a += line("the CMOD at a load", "within 1 %", cmod);
@@ -296,7 +285,9 @@ void writeStudyReport(const StudyReport& r) {
         << csvNumber(x.cmod) << ',' << csvNumber(x.peak) << ',' << csvNumber(x.cmodError) << ','
         << csvNumber(x.peakError) << ',' << csvNumber(x.crackStart) << ',' << csvText(x.stop) << ',' << csvText(command)
         << '\n';
-    auto cell = [](const char* format, double v) { return std::isfinite(v) ? fixed(format, v) : std::string("-"); };
+    auto cell = [](const char* format, double v) {
+      return std::isfinite(v) ? formatWith(format, v) : std::string("-");
+    };
     const std::string row = "| " + p.series + " | " + p.value + " | " + cell("%.1f", x.wall) + " | " +
                             cell("%+.4g um", x.cmod * 1e6) + " | " + cell("%+.2f %%", 100 * x.cmodError) + " | " +
                             cell("%.0f N", x.peak) + " | " + cell("%+.2f %%", 100 * x.peakError) + " | " +
@@ -317,8 +308,9 @@ void writeStudyReport(const StudyReport& r) {
          "one thread each when there are as many jobs as cores.\n"
       << "- The errors are against the reference run: explicit, strain rate 0.25 /s, time step 0.3 x the "
          "stability limit, the slowest and most careful dynamic run here (CMOD at 2 kN "
-      << fixed("%+.4g um", ref.cmod * 1e6) << ", peak " << fixed("%.0f N", ref.peak) << ", first break "
-      << fixed("%.1f mm", 1e3 * ref.crackStart) << " from a notch tip, " << fixed("%.0f s", ref.wall) << ").\n"
+      << formatWith("%+.4g um", ref.cmod * 1e6) << ", peak " << formatWith("%.0f N", ref.peak) << ", first break "
+      << formatWith("%.1f mm", 1e3 * ref.crackStart) << " from a notch tip, " << formatWith("%.0f s", ref.wall)
+      << ").\n"
       << "- The resolution series is a model change and is drawn against its finest member.\n";
     if (!methodsLink.empty())
       o << "- How the methods work, and where each one fails (the explicit guard against the real edge, the static "
@@ -347,46 +339,45 @@ void writeStudyReport(const StudyReport& r) {
 }  // namespace
 
 int studyCommand(const Args& argsIn) {
-  if (argsIn.empty() || (argsIn[0] != "speed-accuracy" && argsIn[0] != "--help" && argsIn[0] != "-h"))
-    throw UsageError("dsem study: the one study is speed-accuracy (dsem study speed-accuracy --help)");
-  if (argsIn[0] != "speed-accuracy") {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  const Args args(argsIn.begin() + 1, argsIn.end());
   PoolCommandFlags pool{"study", kDefaultMaterial, 0, {}};
   long cells = 800;
   std::vector<double> resolutions{800, 3164, 10000};
   double beta = 0;
   std::string docs;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (takePoolFlag(args, i, pool)) continue;
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "--particles") {
-      cells = parseInteger(a, value());
-      if (cells < 20 || cells > 2000000) throw UsageError("--particles must be in [20, 2000000]");
-    } else if (a == "--resolutions") {
-      resolutions = parseList(a, value());
-      for (double r : resolutions)
-        if (!(r >= 20 && r <= 2000000 && r == std::floor(r)))
-          throw UsageError("--resolutions: whole numbers in [20, 2000000]");
-    } else if (a == "--docs") {
-      docs = value();
-    } else if (a == "--beta") {
-      beta = parseQuantity(a, value(), Quantity::Angle);
-      if (!(beta >= -90 && beta <= 180)) throw UsageError("--beta must be in [-90, 180] deg");
-    } else {
-      throw UsageError("unknown flag '" + a +
-                       "' (see dsem study speed-accuracy --help; flags for the runs go after --)");
-    }
+  const auto app =
+      commandApp("study speed-accuracy", "usage: dsem study speed-accuracy [flags] [-- flags for every dsem ccnbd run]",
+                 kAbout, kFooter);
+  addPoolFlags(*app, pool, "the micro-parameters");
+  integerFlag(*app, "--particles", "N",
+              "cells of every run but the resolution series (default " + std::to_string(cells) + ")", [&](long n) {
+                if (n < 20 || n > 2000000) throw UsageError("--particles must be in [20, 2000000]");
+                cells = n;
+              });
+  textFlag(*app, "--resolutions", "LIST",
+           "cells of the resolution series (default 800,3164,10000; drawn against the finest)",
+           [&](const std::string& text) {
+             resolutions = parseList("--resolutions", text);
+             for (double r : resolutions)
+               if (!(r >= 20 && r <= 2000000 && r == std::floor(r)))
+                 throw UsageError("--resolutions: whole numbers in [20, 2000000]");
+           });
+  quantityFlag(*app, "--beta", Quantity::Angle, "notch angle (default " + formatNumber(beta) + ")", [&](double v) {
+    if (!(v >= -90 && v <= 180)) throw UsageError("--beta must be in [-90, 180] deg");
+    beta = v;
+  });
+  textFlag(*app, "--docs", "DIR",
+           "also write the page as DIR/speed-accuracy.md, its picture as DIR/img/speed_accuracy.png\n"
+           "(the repository's page: --docs docs)",
+           [&](const std::string& v) { docs = v; });
+  // dsem study --help: the one study's help.
+  if (!argsIn.empty() && (argsIn[0] == "--help" || argsIn[0] == "-h")) {
+    std::fputs(app->help().c_str(), stdout);
+    return 0;
   }
+  if (argsIn.empty() || argsIn[0] != "speed-accuracy")
+    throw UsageError("dsem study: the one study is speed-accuracy (dsem study speed-accuracy --help)");
+  const Args args = splitPassThrough(Args(argsIn.begin() + 1, argsIn.end()), pool);
+  if (parseFlags(*app, args, "dsem study speed-accuracy --help; flags for the runs go after --")) return 0;
   const int n = static_cast<int>(cells);
   std::vector<Point> points;
   auto add = [&](std::string series, std::string value, std::vector<std::string> flags, int c, double work = 1) {

@@ -4,6 +4,7 @@
 // run and per angle (mean and spread over seeds) and the pictures of the
 // paper's Figs. 15 (load against CMOD) and 10 (crack patterns).
 #include "apps/Commands.hpp"
+#include "apps/Flags.hpp"
 #include "apps/MaterialFiles.hpp"
 #include "apps/PointRuns.hpp"
 #include "apps/Units.hpp"
@@ -25,21 +26,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kHelp =
-    "usage: dsem sweep [flags] [-- flags for every dsem ccnbd run]\n"
+const char* kAbout =
     "Runs the CCNBD test to failure at each notch angle (x each mesh seed, x each notch\n"
     "half-length), each run its own dsem ccnbd in DIR/points/, N at a time; a rerun skips\n"
-    "finished runs and resumes interrupted ones.\n\n"
-    "  --out DIR                   output folder (default sweep)\n"
-    "  --material NAME|FILE        the micro-parameters (default brisbane-tuff)\n"
-    "  --betas LIST                notch angles, deg (default 0,28,30,33,45,70: the experiments)\n"
-    "  --seeds LIST                mesh seeds (default 1)\n"
-    "  --notch-half-lengths LIST   notch half-lengths a, m (default: dsem ccnbd's, a/R = 0.65)\n"
-    "  --particles N               cells (default: dsem ccnbd's)\n"
-    "  --jobs N                    runs at a time (default: one per core)\n"
-    "  --vtk                       VTK frames for each run (default none)\n\n"
+    "finished runs and resumes interrupted ones.";
+
+const char* kFooter =
     "Writes DIR/sweep.csv (a row per run), DIR/sweep_by_angle.csv (mean and spread over seeds),\n"
-    "DIR/sweep_load_cmod.png (paper Fig. 15) and DIR/sweep_cracks.png (paper Fig. 10).\n";
+    "DIR/sweep_load_cmod.png (paper Fig. 15) and DIR/sweep_cracks.png (paper Fig. 10).";
 
 struct Settings {
   PoolCommandFlags pool{"sweep", kDefaultMaterial, 0, {}};
@@ -129,44 +123,39 @@ save(fig, "sweep_cracks.png")
 
 }  // namespace
 
-int sweepCommand(const Args& args) {
+int sweepCommand(const Args& argsIn) {
   Settings s;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (takePoolFlag(args, i, s.pool)) continue;
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
-      return 0;
-    } else if (a == "--betas") {
-      s.betas = parseList(a, value());
-      for (double b : s.betas)
-        if (!(b >= -90 && b <= 180)) throw UsageError("--betas: angles must be in [-90, 180] deg");
-    } else if (a == "--seeds") {
-      s.seeds = parseList(a, value());
-      for (double v : s.seeds)
-        if (!(v >= 0 && v == std::floor(v))) throw UsageError("--seeds: seeds are whole numbers >= 0");
-    } else if (a == "--notch-half-lengths") {
-      std::string all = value();
-      for (char& c : all)
-        if (c == ',') c = ' ';
-      std::istringstream words(all);
-      std::string w;
-      while (words >> w) s.halfLengths.push_back(parseQuantity(a, w, Quantity::Length));
-      if (s.halfLengths.empty()) throw UsageError(a + " needs a list of lengths");
-    } else if (a == "--particles") {
-      const long n = parseInteger(a, value());
-      if (n < 20 || n > 2000000) throw UsageError("--particles must be in [20, 2000000]");
-      s.particles = n;
-    } else if (a == "--vtk") {
-      s.vtk = true;
-    } else {
-      throw UsageError("unknown flag '" + a + "' (see dsem sweep --help; flags for the runs go after --)");
-    }
-  }
+  const Args args = splitPassThrough(argsIn, s.pool);
+  const auto app =
+      commandApp("sweep", "usage: dsem sweep [flags] [-- flags for every dsem ccnbd run]", kAbout, kFooter);
+  addPoolFlags(*app, s.pool, "the micro-parameters");
+  textFlag(*app, "--betas", "LIST", "notch angles, deg (default 0,28,30,33,45,70: the experiments)",
+           [&](const std::string& text) {
+             s.betas = parseList("--betas", text);
+             for (double b : s.betas)
+               if (!(b >= -90 && b <= 180)) throw UsageError("--betas: angles must be in [-90, 180] deg");
+           });
+  textFlag(*app, "--seeds", "LIST", "mesh seeds (default 1)", [&](const std::string& text) {
+    s.seeds = parseList("--seeds", text);
+    for (double v : s.seeds)
+      if (!(v >= 0 && v == std::floor(v))) throw UsageError("--seeds: seeds are whole numbers >= 0");
+  });
+  textFlag(*app, "--notch-half-lengths", "LIST", "notch half-lengths a, m (default: dsem ccnbd's, a/R = 0.65)",
+           [&](const std::string& text) {
+             std::string all = text;
+             for (char& c : all)
+               if (c == ',') c = ' ';
+             std::istringstream words(all);
+             std::string w;
+             while (words >> w) s.halfLengths.push_back(parseQuantity("--notch-half-lengths", w, Quantity::Length));
+             if (s.halfLengths.empty()) throw UsageError("--notch-half-lengths needs a list of lengths");
+           });
+  integerFlag(*app, "--particles", "N", "cells (default: dsem ccnbd's)", [&](long n) {
+    if (n < 20 || n > 2000000) throw UsageError("--particles must be in [20, 2000000]");
+    s.particles = n;
+  });
+  switchFlag(*app, "--vtk", "VTK frames for each run (default none)", [&] { s.vtk = true; });
+  if (parseFlags(*app, args, "dsem sweep --help; flags for the runs go after --")) return 0;
   const std::string identity = materialFingerprint(loadMaterial(s.pool.material));
   const fs::path out = s.pool.out;
   fs::create_directories(out / "points");
