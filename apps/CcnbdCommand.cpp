@@ -86,7 +86,8 @@ const char* kFooter =
     "(--method static: the message says where; the files hold the curve up to there), 130 interrupted\n"
     "(Ctrl-C or SIGTERM ends the run after the current step and still writes every file).";
 
-// The options that set the same thing, where the one given last wins.
+// The options that set the same thing, where the one given last wins
+// (readFlags settles them after the parse).
 struct PairedFlags {
   CLI::Option *untilLoad = nullptr, *untilFailure = nullptr, *vtkEvery = nullptr, *noVtk = nullptr;
 };
@@ -130,10 +131,13 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
     inRange(n >= 0, "--seed must be >= 0");
     t.specimen.mesh.seed = static_cast<std::uint64_t>(n);
   });
-  choiceFlag(app, "--criterion", {"linear", "quadratic"},
-             std::string("bond failure: paper Eq. 2 (linear) or Eq. 1 (quadratic) (default ") +
-                 criterionName(t.criterion) + ")",
-             [&t](std::size_t k) { criterionFromName(k == 0 ? "linear" : "quadratic", t.criterion); });
+  textFlag(app, "--criterion", "linear|quadratic",
+           std::string("bond failure: paper Eq. 2 (linear) or Eq. 1 (quadratic) (default ") +
+               criterionName(t.criterion) + ")",
+           [&t](const std::string& name) {
+             if (!criterionFromName(name, t.criterion))
+               throw UsageError("--criterion must be linear or quadratic, not '" + name + "'");
+           });
   quantity("beta", Quantity::Angle, "notch angle from the loading axis", g.notchAngleDeg,
            [](double v) { inRange(v >= -90 && v <= 180, "--beta must be in [-90, 180] deg"); });
   quantity("diameter", Quantity::Length, "disc diameter D", g.diameter, [](double v) { positive("diameter", v); });
@@ -233,7 +237,7 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
                                 });
   paired.noVtk =
       switchFlag(app, "--no-vtk", "no VTK frames (else DIR/vtk/*.vtu, listed by DIR/scene.pvd and scene.visit)",
-                 [&s] { s.vtkEvery = SceneRunOptions::kVtkOff; });
+                 [] {});  // resolved in readFlags: the last of --vtk-every and --no-vtk wins
   integerFlag(app, "--checkpoint-every", "N",
               "write DIR/checkpoint.bin every N steps (resume: dsem run DIR/checkpoint.bin)", [&s](long n) {
                 inRange(n >= 1, "--checkpoint-every must be >= 1");

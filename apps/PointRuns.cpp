@@ -4,6 +4,7 @@
 #include "apps/Flags.hpp"
 #include "apps/MaterialFiles.hpp"
 #include "io/RunOutput.hpp"
+#include "scene/Format.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -88,14 +89,7 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const 
   _exit(127);
 }
 
-std::string minutes(double s) {
-  char text[32];
-  if (s < 90)
-    std::snprintf(text, sizeof text, "%.0f s", s);
-  else
-    std::snprintf(text, sizeof text, "%.1f min", s / 60);
-  return text;
-}
+std::string minutes(double s) { return s < 90 ? formatWith("%.0f s", s) : formatWith("%.1f min", s / 60); }
 
 }  // namespace
 
@@ -136,13 +130,8 @@ std::vector<double> parseList(const std::string& flag, const std::string& text) 
   return out;
 }
 
-std::string csvNumber(double v) {
-  if (!std::isfinite(v)) return "";
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+// %.10g: what an ostream with precision 10 writes.
+std::string csvNumber(double v) { return std::isfinite(v) ? formatWith("%.10g", v) : std::string(); }
 
 std::string exactText(double v) {
   char text[40];

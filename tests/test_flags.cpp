@@ -12,6 +12,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <string>
 #include <vector>
@@ -140,6 +141,20 @@ TEST(FlagsCli, TheCommandsRefuseCliErrorsWithExitTwo) {
     EXPECT_EQ(r.output.find(c.message), 0u) << c.args << " -> " << r.output;
     EXPECT_EQ(r.output.find('\n'), r.output.size() - 1) << c.args << " -> " << r.output;  // one line
   }
+}
+
+// Flags that set the same thing: the one given last wins, as when each flag
+// was applied in the order given.
+TEST(FlagsCli, TheLastOfPairedFlagsWins) {
+  dsem::testing::TempDir dir;
+  const std::string base = "ccnbd --particles 60 --until-load 1kN --quiet --no-pictures ";
+  ASSERT_EQ(runDsem(base + "--vtk-every 100000 --no-vtk --out " + dir.file("off")).status, 0);
+  ASSERT_EQ(runDsem(base + "--no-vtk --vtk-every 100000 --out " + dir.file("on")).status, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir.file("off/scene.pvd")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("on/scene.pvd")));
+  // --until-failure then --until-load: the run stops at the load.
+  ASSERT_EQ(runDsem(base + "--no-vtk --until-failure --until-load 0.5kN --out " + dir.file("load")).status, 0);
+  EXPECT_NE(dsem::testing::slurp(dir.file("load/summary.json")).find("\"target_load_N\": 500,"), std::string::npos);
 }
 
 TEST(RunOutput, SummaryJsonDoublesReadBackBitIdentical) {
