@@ -35,7 +35,12 @@ std::unique_ptr<CLI::App> commandApp(const std::string& command, const std::stri
   app->formatter(std::make_shared<HelpFormatter>());
   // The last of a repeated flag wins (each one is still checked as it is read).
   app->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)->group("flags");
-  app->set_help_flag("-h,--help", "this text");
+  // -h or --help shows the help as soon as it is read, whatever the other flags
+  // hold (CLI11's own help flag waits for every other flag's checks).
+  app->set_help_flag();
+  app->add_flag_callback(
+         "-h,--help", [] { throw CLI::CallForHelp(); }, "this text")
+      ->trigger_on_parse();
   app->allow_extras();
   if (!footer.empty()) app->footer(footer);
   return app;

@@ -25,7 +25,8 @@ namespace dsem::cli {
 
 // The app of `dsem <command>`: `usage` is its first help line ("usage: dsem
 // demo [flags]"), `about` the paragraph under it, `footer` what follows the
-// flags (files written, exit statuses). -h and --help print the help.
+// flags (files written, exit statuses). -h and --help print the help as soon
+// as they are read, whatever the values of the other flags.
 std::unique_ptr<CLI::App> commandApp(const std::string& command, const std::string& usage, const std::string& about,
                                      const std::string& footer = "");
 

@@ -114,6 +114,9 @@ TEST(FlagsCli, EveryCommandsHelpListsItsFlagsAndExitsZero) {
       {"study speed-accuracy", {"--resolutions LIST", "--beta deg", "--docs DIR", "(default study)"}},
       {"study", {"usage: dsem study speed-accuracy"}},
   };
+  // The help wins over a bad value given with it, before or after.
+  EXPECT_EQ(runDsem("ccnbd --particles 5 --help").status, 0);
+  EXPECT_EQ(runDsem("ccnbd -h --particles 5").status, 0);
   for (const auto& c : cases) {
     const CommandResult r = runDsem(std::string(c.command) + " --help");
     EXPECT_EQ(r.status, 0) << c.command;
