@@ -178,7 +178,7 @@ int calibrateCommand(const Args& argsIn) {
   switchFlag(*app, "--kt-fixed", "keep the material's Kt (default: Kt/Ktr follows Kn/Knr)", [&] { s.ktFixed = true; });
   auto cells = [&](const char* name, const std::string& help, long& target) {
     integerFlag(*app, name, "N", help, [name, &target](long n) {
-      if (n < 20 || n > 2000000) throw UsageError(std::string(name) + " must be in [20, 2000000]");
+      checkParticlesFlag(name, n);
       target = n;
     });
   };

@@ -52,12 +52,6 @@ struct RunSettings {
 
 // --- The flags ----------------------------------------------------------------
 
-void positive(const char* what, double v) {
-  if (!(v > 0) || !std::isfinite(v)) throw UsageError(std::string("--") + what + " must be > 0");
-}
-void nonNegative(const char* what, double v) {
-  if (!(v >= 0) || !std::isfinite(v)) throw UsageError(std::string("--") + what + " must be >= 0");
-}
 void inRange(bool ok, const char* message) {
   if (!ok) throw UsageError(message);
 }
@@ -99,13 +93,11 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
   DiscGeometry& g = t.specimen.geometry;
   Material& m = t.specimen.material;
   auto def = [](double v) { return " (default " + formatNumber(v) + ")"; };
-  // A quantity stored in `target` once `check` passes.
-  auto quantity = [&](const char* name, Quantity q, const std::string& meaning, double& target,
-                      std::function<void(double)> check) {
-    quantityFlag(app, std::string("--") + name, q, meaning + def(target), [&target, check](double v) {
-      check(v);
-      target = v;
-    });
+  // A quantity stored in `target`. Its rules are checked once every flag is
+  // read, by validateCcnbdSceneOptions (specimens/CcnbdScene.hpp): the
+  // rules of the disc, the material and the engines, each written once.
+  auto quantity = [&](const char* name, Quantity q, const std::string& meaning, double& target) {
+    quantityFlag(app, std::string("--") + name, q, meaning + def(target), [&target](double v) { target = v; });
   };
   std::string builtIn;
   for (const auto& n : builtInMaterialNames()) builtIn += " " + n;
@@ -123,10 +115,7 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
   integerFlag(
       app, "--particles", "N",
       "target number of cells (default " + std::to_string(t.specimen.mesh.targetCells) + "; the mesh lands within 3 %)",
-      [&t](long n) {
-        inRange(n >= 20 && n <= 2000000, "--particles must be in [20, 2000000]");
-        t.specimen.mesh.targetCells = static_cast<int>(n);
-      });
+      [&t](long n) { t.specimen.mesh.targetCells = static_cast<int>(std::clamp(n, 0L, 1L << 30)); });
   integerFlag(app, "--seed", "N", "mesh seed (default " + std::to_string(t.specimen.mesh.seed) + ")", [&t](long n) {
     inRange(n >= 0, "--seed must be >= 0");
     t.specimen.mesh.seed = static_cast<std::uint64_t>(n);
@@ -138,40 +127,25 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
              if (!criterionFromName(name, t.criterion))
                throw UsageError("--criterion must be linear or quadratic, not '" + name + "'");
            });
-  quantity("beta", Quantity::Angle, "notch angle from the loading axis", g.notchAngleDeg,
-           [](double v) { inRange(v >= -90 && v <= 180, "--beta must be in [-90, 180] deg"); });
-  quantity("diameter", Quantity::Length, "disc diameter D", g.diameter, [](double v) { positive("diameter", v); });
-  quantity("thickness", Quantity::Length, "disc thickness B", g.thickness, [](double v) { positive("thickness", v); });
-  quantity("notch-width", Quantity::Length, "notch width w", g.notchWidth,
-           [](double v) { positive("notch-width", v); });
-  quantity("notch-half-length", Quantity::Length, "notch half-length a", g.notchHalfLength,
-           [](double v) { positive("notch-half-length", v); });
-  quantity("sweep-radius", Quantity::Length, "particle sweep radius r (bond length 2r)", t.specimen.sweepRadius,
-           [](double v) { positive("sweep-radius", v); });
-  quantity("kn", Quantity::Stiffness, "contact normal stiffness per feature pair", m.normalStiffness,
-           [](double v) { positive("kn", v); });
-  quantity("kt", Quantity::Stiffness, "contact tangential stiffness per feature pair", m.tangentialStiffness,
-           [](double v) { positive("kt", v); });
-  quantity("restitution", Quantity::Dimensionless, "contact restitution e", m.restitution,
-           [](double v) { inRange(v > 0 && v <= 1, "--restitution must be in (0, 1]"); });
-  quantity("mu", Quantity::Dimensionless, "contact friction coefficient", m.friction,
-           [](double v) { nonNegative("mu", v); });
-  quantity("bn", Quantity::Pressure, "bond normal modulus Bn", t.bondNormalModulus,
-           [](double v) { positive("bn", v); });
-  quantity("bt", Quantity::Pressure, "bond tangential modulus Bt", t.bondTangentialModulus,
-           [](double v) { positive("bt", v); });
-  quantity("eps-th", Quantity::Dimensionless, "bond failure strain threshold", t.strainThreshold,
-           [](double v) { inRange(v > 0 && v < 1, "--eps-th must be in (0, 1)"); });
-  quantity("density", Quantity::Density, "particle density", m.density, [](double v) { positive("density", v); });
-  quantity("strain-rate", Quantity::Rate, "platen closing speed / D", t.strainRate,
-           [](double v) { positive("strain-rate", v); });
+  quantity("beta", Quantity::Angle, "notch angle from the loading axis", g.notchAngleDeg);
+  quantity("diameter", Quantity::Length, "disc diameter D", g.diameter);
+  quantity("thickness", Quantity::Length, "disc thickness B", g.thickness);
+  quantity("notch-width", Quantity::Length, "notch width w", g.notchWidth);
+  quantity("notch-half-length", Quantity::Length, "notch half-length a", g.notchHalfLength);
+  quantity("sweep-radius", Quantity::Length, "particle sweep radius r (bond length 2r)", t.specimen.sweepRadius);
+  quantity("kn", Quantity::Stiffness, "contact normal stiffness per feature pair", m.normalStiffness);
+  quantity("kt", Quantity::Stiffness, "contact tangential stiffness per feature pair", m.tangentialStiffness);
+  quantity("restitution", Quantity::Dimensionless, "contact restitution e", m.restitution);
+  quantity("mu", Quantity::Dimensionless, "contact friction coefficient", m.friction);
+  quantity("bn", Quantity::Pressure, "bond normal modulus Bn", t.bondNormalModulus);
+  quantity("bt", Quantity::Pressure, "bond tangential modulus Bt", t.bondTangentialModulus);
+  quantity("eps-th", Quantity::Dimensionless, "bond failure strain threshold", t.strainThreshold);
+  quantity("density", Quantity::Density, "particle density", m.density);
+  quantity("strain-rate", Quantity::Rate, "platen closing speed / D", t.strainRate);
   quantity("damping", Quantity::Dimensionless,
-           "Cundall numerical damping in the integrator (0: none, the paper's model)", t.numericalDamping,
-           [](double v) { inRange(v >= 0 && v < 1, "--damping must be in [0, 1)"); });
-  quantity("dt", Quantity::Time, "time step, 0 = automatic (--dt-safety x stability limit)", t.timeStep,
-           [](double v) { nonNegative("dt", v); });
-  quantity("dt-safety", Quantity::Dimensionless, "automatic time step / stability limit", t.timeStepSafety,
-           [](double v) { inRange(v > 0 && v <= 1, "--dt-safety must be in (0, 1]"); });
+           "Cundall numerical damping in the integrator (0: none, the paper's model)", t.numericalDamping);
+  quantity("dt", Quantity::Time, "time step, 0 = automatic (--dt-safety x stability limit)", t.timeStep);
+  quantity("dt-safety", Quantity::Dimensionless, "automatic time step / stability limit", t.timeStepSafety);
   choiceFlag(app, "--compression-breaks", {"yes", "no"},
              std::string("whether compressive bond strain counts in the criterion\n(default ") +
                  (t.compressionCountsTowardFailure ? "yes" : "no") +
@@ -195,54 +169,35 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
              "points (default closest, as calibrated) or the static method's continuous mean point",
              [&t](std::size_t k) { t.edgeMeanForcePoint = k == 1; });
   quantityFlag(app, "--static-increment", Quantity::Dimensionless,
-               "static/hybrid: platen closure / D per load increment" + def(t.staticIncrementStrain), [&t](double v) {
-                 inRange(v > 0 && v <= 1e-3,
-                         "--static-increment must be in (0, 1e-3] (platen closure / D per load increment)");
-                 t.staticIncrementStrain = v;
-               });
+               "static/hybrid: platen closure / D per load increment" + def(t.staticIncrementStrain),
+               [&t](double v) { t.staticIncrementStrain = v; });
   quantityFlag(app, "--handover-ratio", Quantity::Dimensionless,
                "hybrid: hand over when the worst bond reaches this fraction of its criterion\n"
                "(default " +
                    formatNumber(t.handoverRatio) +
                    "; 1: just before the first break; 0: static, breaks one event at a time,\n"
                    "for as long as static equilibrium holds)",
-               [&t](double v) {
-                 inRange(v >= 0 && v <= 1, "--handover-ratio must be in [0, 1] (0: where static equilibrium is lost)");
-                 t.handoverRatio = v;
-               });
+               [&t](double v) { t.handoverRatio = v; });
   PairedFlags paired;
   paired.untilFailure = switchFlag(app, "--until-failure", "stop when the load falls below half its peak (the default)",
                                    [&t] { t.targetLoad = 0; });
-  paired.untilLoad = quantityFlag(app, "--until-load", Quantity::Force,
-                                  "stop when the load reaches this many newtons instead (accepts kN)", [&t](double v) {
-                                    positive("until-load", v);
-                                    t.targetLoad = v;
-                                  });
-  quantityFlag(
-      app, "--max-strain", Quantity::Dimensionless,
+  paired.untilLoad = untilLoadFlag(app, "stop when the load reaches this many newtons instead (accepts kN)",
+                                   [&t](double v) { t.targetLoad = v; });
+  maxStrainFlag(
+      app,
       "stop unfinished at this platen closure / D (default " + formatNumber(SceneRunOptions::kDefaultMaxStrain) + ")",
-      [&s](double v) {
-        inRange(v > 0 && v <= 0.5, "--max-strain must be in (0, 0.5]");
-        s.maxStrain = v;
-      });
-  integerFlag(app, "--history-every", "N", "steps between history rows (default: 5,000 rows at the --max-strain cap)",
-              [&s](long n) {
-                inRange(n >= 1, "--history-every must be >= 1");
-                s.historyEvery = n;
-              });
-  paired.vtkEvery = integerFlag(app, "--vtk-every", "N",
-                                "VTK frames every N steps (default: about 50 to the stop, and the last)", [&s](long n) {
-                                  inRange(n >= 1, "--vtk-every must be >= 1");
-                                  s.vtkEvery = n;
-                                });
+      [&s](double v) { s.maxStrain = v; });
+  stepCountFlag(app, "--history-every", "steps between history rows (default: 5,000 rows at the --max-strain cap)",
+                [&s](long n) { s.historyEvery = n; });
+  paired.vtkEvery =
+      stepCountFlag(app, "--vtk-every", "VTK frames every N steps (default: about 50 to the stop, and the last)",
+                    [&s](long n) { s.vtkEvery = n; });
   paired.noVtk =
       switchFlag(app, "--no-vtk", "no VTK frames (else DIR/vtk/*.vtu, listed by DIR/scene.pvd and scene.visit)",
                  [] {});  // resolved in readFlags: the last of --vtk-every and --no-vtk wins
-  integerFlag(app, "--checkpoint-every", "N",
-              "write DIR/checkpoint.bin every N steps (resume: dsem run DIR/checkpoint.bin)", [&s](long n) {
-                inRange(n >= 1, "--checkpoint-every must be >= 1");
-                s.checkpointEvery = n;
-              });
+  stepCountFlag(app, "--checkpoint-every",
+                "write DIR/checkpoint.bin every N steps (resume: dsem run DIR/checkpoint.bin)",
+                [&s](long n) { s.checkpointEvery = n; });
   textFlag(app, "-o", "FILE", "write the scene to FILE (.xml, .xml.gz or .bin) instead of running it",
            [&s](const std::string& file) {
              try {
@@ -252,10 +207,7 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
              }
              s.sceneFile = file;
            });
-  integerFlag(app, "--threads", "N", "OpenMP threads (default: all cores)", [&s](long n) {
-    inRange(n >= 1 && n <= 1024, "--threads must be in [1, 1024]");
-    s.threads = static_cast<int>(n);
-  });
+  threadsFlag(app, [&s](int n) { s.threads = n; });
   switchFlag(app, "--quiet", "no progress lines", [&s] { s.quiet = true; });
   switchFlag(app, "--no-pictures", "no load_cmod.png and cracks.png (the numbers only)", [&s] { s.pictures = false; });
   return paired;
@@ -304,10 +256,9 @@ void completeSettings(RunSettings& s, bool brazilian) {
     s.out = brazilian ? std::string("brazilian") : "ccnbd_beta" + formatNumber(t.specimen.geometry.notchAngleDeg);
   if (s.threads > 0) omp_set_num_threads(s.threads);
   try {
-    validateDiscInputs(t.specimen.geometry, t.specimen.mesh);
     validateCcnbdSceneOptions(t);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+    throwAsUsageError(e);
   }
 }
 
@@ -319,7 +270,7 @@ CcnbdScene buildScene(Scene& scene, const RunSettings& s, bool brazilian) {
   try {
     test = buildCcnbdScene(scene, s.test);
   } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+    throwAsUsageError(e);
   }
   if (s.historyEvery > 0) test.history->rowEvery = s.historyEvery;
   scene.info["material"] = s.material;

@@ -36,10 +36,7 @@ int demoCommand(const Args& args) {
                });
   integerFlag(*app, "--seed", "N", "random seed for shapes and placement (default " + std::to_string(opt.seed) + ")",
               [&](long n) { opt.seed = static_cast<std::uint64_t>(n); });
-  integerFlag(*app, "--threads", "N", "OpenMP threads (default: all cores)", [](long n) {
-    if (n < 1 || n > 1024) throw UsageError("--threads must be in [1, 1024]");
-    omp_set_num_threads(static_cast<int>(n));
-  });
+  threadsFlag(*app, [](int n) { omp_set_num_threads(n); });
   switchFlag(*app, "--quiet", "no progress lines", [&] { quiet = true; });
   if (parseFlags(*app, args, "dsem demo --help")) return 0;
 

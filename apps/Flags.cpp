@@ -1,6 +1,10 @@
 #include "apps/Flags.hpp"
 
+#include "scene/Engine.hpp"
+#include "specimens/DiscMesh.hpp"
+
 #include <algorithm>
+#include <cmath>
 
 namespace dsem::cli {
 
@@ -58,6 +62,57 @@ CLI::Option* integerFlag(CLI::App& app, const std::string& name, const std::stri
   CLI::Option* o = app.add_option(name, help)->type_name(label);
   o->each([name, set](const std::string& text) { set(parseInteger(name, text)); });
   return o;
+}
+
+CLI::Option* threadsFlag(CLI::App& app, std::function<void(int)> set) {
+  return integerFlag(app, "--threads", "N", "OpenMP threads (default: all cores)", [set](long n) {
+    if (n < 1 || n > 1024) throw UsageError("--threads must be in [1, 1024]");
+    set(static_cast<int>(n));
+  });
+}
+
+CLI::Option* stepCountFlag(CLI::App& app, const std::string& name, const std::string& help,
+                           std::function<void(long)> set) {
+  return integerFlag(app, name, "N", help, [name, set](long n) {
+    if (n < 1) throw UsageError(name + " must be >= 1");
+    set(n);
+  });
+}
+
+CLI::Option* maxStrainFlag(CLI::App& app, const std::string& help, std::function<void(double)> set) {
+  return quantityFlag(app, "--max-strain", Quantity::Dimensionless, help, [set](double v) {
+    if (!(v > 0 && v <= 0.5)) throw UsageError("--max-strain must be in (0, 0.5]");
+    set(v);
+  });
+}
+
+CLI::Option* untilLoadFlag(CLI::App& app, const std::string& help, std::function<void(double)> set) {
+  return quantityFlag(app, "--until-load", Quantity::Force, help, [set](double v) {
+    if (!(v > 0) || !std::isfinite(v)) throw UsageError("--until-load must be > 0");
+    set(v);
+  });
+}
+
+void throwAsUsageError(const std::invalid_argument& e) {
+  if (const auto* p = dynamic_cast<const ParameterError*>(&e); p && !p->rule.empty())
+    throw UsageError("--" + p->field + " " + p->rule + " (got " + p->value + ")");
+  throw UsageError(e.what());
+}
+
+void checkParticlesFlag(const std::string& flag, long cells) {
+  try {
+    checkTargetCells(cells);
+  } catch (const ParameterError& e) {
+    throw UsageError(flag + " " + e.rule);
+  }
+}
+
+void checkNotchAngleFlag(const std::string& flag, double degrees) {
+  try {
+    checkNotchAngle(degrees);
+  } catch (const ParameterError& e) {
+    throw UsageError(flag + " " + e.rule + " deg");
+  }
 }
 
 std::string oneOf(const std::vector<std::string>& choices) {

@@ -47,6 +47,25 @@ CLI::Option* textFlag(CLI::App& app, const std::string& name, const std::string&
 // A flag without a value.
 CLI::Option* switchFlag(CLI::App& app, const std::string& name, const std::string& help, std::function<void()> set);
 
+// The flags several commands share, each rule written once here:
+// --threads N (in [1, 1024]; `set` gets the count), a count of steps (>= 1),
+// --max-strain (in (0, 0.5]) and --until-load (> 0, newtons).
+CLI::Option* threadsFlag(CLI::App& app, std::function<void(int)> set);
+CLI::Option* stepCountFlag(CLI::App& app, const std::string& name, const std::string& help,
+                           std::function<void(long)> set);
+CLI::Option* maxStrainFlag(CLI::App& app, const std::string& help, std::function<void(double)> set);
+CLI::Option* untilLoadFlag(CLI::App& app, const std::string& help, std::function<void(double)> set);
+// The rules of the disc (specimens/DiscMesh.hpp) for a flag that is not
+// dsem ccnbd's own (--particles of a sweep, its --betas): throw UsageError
+// naming `flag`.
+void checkParticlesFlag(const std::string& flag, long cells);
+void checkNotchAngleFlag(const std::string& flag, double degrees);
+
+// A refused option (specimens, engines: ParameterError, whose field is named
+// as the flag) as the command line says it: "--kn must be > 0 and finite".
+// Any other std::invalid_argument keeps its own words.
+[[noreturn]] void throwAsUsageError(const std::invalid_argument& e);
+
 // "must be A or B", "must be A, B or C".
 std::string oneOf(const std::vector<std::string>& choices);
 

@@ -54,12 +54,8 @@ int runCommand(const Args& args) {
   std::string file;
   bool outGiven = false;
   const auto app = commandApp("run", "usage: dsem run FILE [flags]", kRunAbout, kRunFooter);
-  // A count of steps: `name` must be >= 1.
   auto count = [&](const char* name, const std::string& help, long& target) {
-    return integerFlag(*app, name, "N", help, [name, &target](long n) {
-      if (n < 1) throw UsageError(std::string(name) + " must be >= 1");
-      target = n;
-    });
+    return stepCountFlag(*app, name, help, [&target](long n) { target = n; });
   };
   textFlag(*app, "FILE", "FILE", "the scene file", [&](const std::string& f) { file = f; });
   textFlag(*app, "--out", "DIR",
@@ -73,18 +69,12 @@ int runCommand(const Args& args) {
   CLI::Option* untilFailure =
       switchFlag(*app, "--until-failure", "stop when the load falls below half its peak (platen tests)",
                  [&] { o.targetLoad = 0; });
-  CLI::Option* untilLoad = quantityFlag(*app, "--until-load", Quantity::Force,
-                                        "stop when the load reaches this many newtons (accepts kN)", [&](double v) {
-                                          if (!(v > 0)) throw UsageError("--until-load must be > 0");
-                                          o.targetLoad = v;
-                                        });
-  quantityFlag(*app, "--max-strain", Quantity::Dimensionless,
-               "stop unfinished at this platen closure / D (default: the scene's, else " +
-                   formatNumber(SceneRunOptions::kDefaultMaxStrain) + ")",
-               [&](double v) {
-                 if (!(v > 0 && v <= 0.5)) throw UsageError("--max-strain must be in (0, 0.5]");
-                 o.maxStrain = v;
-               });
+  CLI::Option* untilLoad = untilLoadFlag(*app, "stop when the load reaches this many newtons (accepts kN)",
+                                         [&](double v) { o.targetLoad = v; });
+  maxStrainFlag(*app,
+                "stop unfinished at this platen closure / D (default: the scene's, else " +
+                    formatNumber(SceneRunOptions::kDefaultMaxStrain) + ")",
+                [&](double v) { o.maxStrain = v; });
   count("--history-every", "steps between history rows (default: the scene's)", o.historyEvery);
   long vtkEvery = 0;
   CLI::Option* vtk =
@@ -92,10 +82,7 @@ int runCommand(const Args& args) {
   CLI::Option* noVtk = switchFlag(
       *app, "--no-vtk", "no VTK frames (they go to DIR/vtk, DIR/scene.pvd and DIR/scene.visit list them)", [] {});
   count("--checkpoint-every", "write DIR/checkpoint.bin every N steps", o.checkpointEvery);
-  integerFlag(*app, "--threads", "N", "OpenMP threads (default: all cores)", [](long n) {
-    if (n < 1 || n > 1024) throw UsageError("--threads must be in [1, 1024]");
-    omp_set_num_threads(static_cast<int>(n));
-  });
+  threadsFlag(*app, [](int n) { omp_set_num_threads(n); });
   switchFlag(*app, "--quiet", "no progress lines", [&] { o.quiet = true; });
   switchFlag(*app, "--no-pictures", "no load_cmod.png and cracks.png", [&] { o.pictures = false; });
   std::vector<std::string> extras;

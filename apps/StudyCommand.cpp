@@ -14,6 +14,7 @@
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
 #include "scene/Format.hpp"
+#include "specimens/DiscMesh.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -350,19 +351,24 @@ int studyCommand(const Args& argsIn) {
   addPoolFlags(*app, pool, "the micro-parameters");
   integerFlag(*app, "--particles", "N",
               "cells of every run but the resolution series (default " + std::to_string(cells) + ")", [&](long n) {
-                if (n < 20 || n > 2000000) throw UsageError("--particles must be in [20, 2000000]");
+                checkParticlesFlag("--particles", n);
                 cells = n;
               });
   textFlag(*app, "--resolutions", "LIST",
            "cells of the resolution series (default 800,3164,10000; drawn against the finest)",
            [&](const std::string& text) {
              resolutions = parseList("--resolutions", text);
-             for (double r : resolutions)
-               if (!(r >= 20 && r <= 2000000 && r == std::floor(r)))
-                 throw UsageError("--resolutions: whole numbers in [20, 2000000]");
+             for (double r : resolutions) {
+               if (r != std::floor(r)) throw UsageError("--resolutions: whole numbers, not " + formatNumber(r));
+               try {
+                 checkTargetCells(static_cast<long>(std::clamp(r, 0.0, 1e9)));
+               } catch (const ParameterError& e) {  // "must be in [..]": "whole numbers in [..]"
+                 throw UsageError("--resolutions: whole numbers " + e.rule.substr(std::string("must be ").size()));
+               }
+             }
            });
   quantityFlag(*app, "--beta", Quantity::Angle, "notch angle (default " + formatNumber(beta) + ")", [&](double v) {
-    if (!(v >= -90 && v <= 180)) throw UsageError("--beta must be in [-90, 180] deg");
+    checkNotchAngleFlag("--beta", v);
     beta = v;
   });
   textFlag(*app, "--docs", "DIR",

@@ -132,8 +132,7 @@ int sweepCommand(const Args& argsIn) {
   textFlag(*app, "--betas", "LIST", "notch angles, deg (default 0,28,30,33,45,70: the experiments)",
            [&](const std::string& text) {
              s.betas = parseList("--betas", text);
-             for (double b : s.betas)
-               if (!(b >= -90 && b <= 180)) throw UsageError("--betas: angles must be in [-90, 180] deg");
+             for (double b : s.betas) checkNotchAngleFlag("--betas: an angle", b);
            });
   textFlag(*app, "--seeds", "LIST", "mesh seeds (default 1)", [&](const std::string& text) {
     s.seeds = parseList("--seeds", text);
@@ -151,7 +150,7 @@ int sweepCommand(const Args& argsIn) {
              if (s.halfLengths.empty()) throw UsageError("--notch-half-lengths needs a list of lengths");
            });
   integerFlag(*app, "--particles", "N", "cells (default: dsem ccnbd's)", [&](long n) {
-    if (n < 20 || n > 2000000) throw UsageError("--particles must be in [20, 2000000]");
+    checkParticlesFlag("--particles", n);
     s.particles = n;
   });
   switchFlag(*app, "--vtk", "VTK frames for each run (default none)", [&] { s.vtk = true; });

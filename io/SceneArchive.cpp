@@ -3,6 +3,7 @@
 #include "io/EngineSerialization.hpp"
 #include "io/RunOutput.hpp"
 #include "scene/Format.hpp"
+#include "scene/ParameterRules.hpp"
 
 #include <algorithm>
 #include <boost/archive/archive_exception.hpp>
@@ -132,8 +133,7 @@ namespace {
 void checkClock(const Clock& clock) {
   if (!(clock.step >= 0)) wrong("clock", "step must be >= 0");
   finite("clock", "time", clock.time);
-  if (!(clock.dt >= 0) || !std::isfinite(clock.dt))
-    wrong("clock", "dt = " + formatNumber(clock.dt) + " must be >= 0 (0: automatic)");
+  checkTimeStep(clock.dt);
 }
 
 void checkShape(const Shape& sh, const std::string& where) {
@@ -157,15 +157,6 @@ void checkShape(const Shape& sh, const std::string& where) {
   if (!(std::abs(sh.coreRadius - farthest) <= 1e-9 * farthest + 1e-300))
     wrong(where, "core_radius = " + formatNumber(sh.coreRadius) + " is not the distance of its farthest vertex, " +
                      formatNumber(farthest));
-}
-
-void checkMaterial(const Material& m, const std::string& where) {
-  positive(where, "density", m.density);
-  positive(where, "kn", m.normalStiffness);
-  if (!(m.tangentialStiffness >= 0) || !std::isfinite(m.tangentialStiffness)) wrong(where, "kt must be >= 0");
-  if (!(m.restitution > 0 && m.restitution <= 1))
-    wrong(where, "restitution = " + formatNumber(m.restitution) + " must be in (0, 1]");
-  if (!(m.friction >= 0) || !std::isfinite(m.friction)) wrong(where, "friction must be >= 0");
 }
 
 void checkBody(const Scene& s, const Body& b, const std::string& where) {
@@ -296,7 +287,8 @@ void checkContacts(const Scene& s) {
 void checkSceneStructure(const Scene& s) {
   checkClock(s.clock);
   for (std::size_t i = 0; i < s.shapes.size(); ++i) checkShape(s.shapes[i], "shape " + std::to_string(i));
-  for (std::size_t i = 0; i < s.materials.size(); ++i) checkMaterial(s.materials[i], "material " + std::to_string(i));
+  for (std::size_t i = 0; i < s.materials.size(); ++i)
+    checkMaterial(s.materials[i], "material " + std::to_string(i));  // scene/ParameterRules.hpp
   for (std::size_t i = 0; i < s.bodies.size(); ++i) checkBody(s, s.bodies[i], "body " + std::to_string(i));
   for (std::size_t k = 0; k < s.bonds.bonds.size(); ++k) checkBond(s, s.bonds.bonds[k], "bond " + std::to_string(k));
   checkBreaks(s);

@@ -15,16 +15,24 @@ class Scene;
 struct EngineSerializer;
 
 // A parameter value (or, given a scene, a body index or stored state) that an
-// engine refuses. `engine` is its name() ("PlatenLoader"), `field` the
-// parameter's name in scene files ("strain_rate"; docs/adding-an-engine.md
-// lists them), so a caller can say which option or element set it. The
-// message starts with the engine's name and names the field, its value and
-// the rule: "PlatenLoader: strain_rate = 0 must be > 0 and finite (1/s;
-// strainRate = 0 in C++)".
+// engine (or the data: a material, the clock; or a specimen) refuses. `engine` is its name() ("PlatenLoader"), `field`
+// the parameter's name in scene files ("strain_rate"; docs/adding-an-engine.md lists them), so a caller can say which
+// option or element set it. The message starts with the engine's name and names the field, its value and the rule:
+// "PlatenLoader: strain_rate = 0 must be > 0 and finite (1/s; strainRate = 0 in C++)".
 struct ParameterError : std::invalid_argument {
-  ParameterError(std::string engineName, std::string fieldName, const std::string& message)
-      : std::invalid_argument(message), engine(std::move(engineName)), field(std::move(fieldName)) {}
+  ParameterError(std::string engineName, std::string fieldName, const std::string& message, std::string valueText = "",
+                 std::string ruleText = "")
+      : std::invalid_argument(message),
+        engine(std::move(engineName)),
+        field(std::move(fieldName)),
+        value(std::move(valueText)),
+        rule(std::move(ruleText)) {}
   std::string engine, field;
+  // The refused value as text and the rule it broke ("must be in [0, 1)"),
+  // where the rule is one of scene/ParameterRules.hpp's (else both empty): a
+  // caller that names the field its own way (a flag, an option) words the
+  // message from them.
+  std::string value, rule;
 };
 
 class Engine {

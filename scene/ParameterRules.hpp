@@ -1,7 +1,8 @@
 #pragma once
-// The usual rules of an engine's checkOwnParameters(), each throwing one
-// ParameterError whose message names the engine, the field (its scene-file
-// name), the value and the rule:
+// The usual rules of an engine's checkOwnParameters() (and of the data's and
+// the specimens' own checks), each throwing one ParameterError whose message
+// names the engine (or owner), the field (its scene-file name), the value and
+// the rule:
 //
 //   void PlatenLoader::checkOwnParameters(const Scene* scene) const {
 //     const ParameterRules rules(*this);
@@ -20,16 +21,20 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace dsem {
 
 class ParameterRules {
  public:
   explicit ParameterRules(const Engine& engine) : engine_(engine.name()) {}
+  // For what is not an engine: "material 0", "clock", "disc".
+  explicit ParameterRules(std::string owner) : engine_(std::move(owner)) {}
 
   // Refuses `field`; `what` says what is wrong ("top_platen and bottom_platen are the same body").
-  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw ParameterError(engine_, field, engine_ + ": " + what);
+  [[noreturn]] void fail(const std::string& field, const std::string& what, const std::string& value = "",
+                         const std::string& rule = "") const {
+    throw ParameterError(engine_, field, engine_ + ": " + what, value, rule);
   }
 
   // v > 0 and finite.
@@ -84,10 +89,27 @@ class ParameterRules {
     std::string aside = unit ? unit : "";
     if (member) aside += (aside.empty() ? "" : "; ") + std::string(member) + " = " + value + " in C++";
     if (!aside.empty()) what += " (" + aside + ")";
-    fail(field, what);
+    fail(field, what, value, rule);
   }
 
   std::string engine_;
 };
+
+// The rules of a material's values (scene files, specimens and flags alike).
+inline void checkMaterial(const Material& m, const std::string& owner = "material") {
+  const ParameterRules rules(owner);
+  rules.positive("density", m.density, "kg/m^3");
+  rules.positive("kn", m.normalStiffness, "N/m");
+  rules.nonNegative("kt", m.tangentialStiffness, "N/m");
+  rules.inInterval("restitution", m.restitution, 0, true, 1, false);
+  rules.nonNegative("friction", m.friction);
+}
+
+// The clock's time step: 0 is automatic (the integrator's choice).
+inline void checkTimeStep(double dt, const std::string& owner = "clock") {
+  if (!(dt >= 0) || !std::isfinite(dt))
+    ParameterRules(owner).fail("dt", "dt = " + formatNumber(dt) + " must be >= 0 (0: automatic)", formatNumber(dt),
+                               "must be >= 0 (0: automatic)");
+}
 
 }  // namespace dsem

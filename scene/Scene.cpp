@@ -1,5 +1,7 @@
 #include "scene/Scene.hpp"
 
+#include "scene/ParameterRules.hpp"
+
 #include <cmath>
 
 namespace dsem {
@@ -12,11 +14,7 @@ int Scene::addShape(Shape s) {
 }
 
 int Scene::addMaterial(const Material& m) {
-  if (!(m.density > 0)) throw std::invalid_argument("material density must be > 0");
-  if (!(m.normalStiffness > 0)) throw std::invalid_argument("normal stiffness Kn must be > 0");
-  if (!(m.tangentialStiffness >= 0)) throw std::invalid_argument("tangential stiffness Kt must be >= 0");
-  if (!(m.restitution > 0 && m.restitution <= 1)) throw std::invalid_argument("restitution e must be in (0, 1]");
-  if (!(m.friction >= 0)) throw std::invalid_argument("friction mu must be >= 0");
+  checkMaterial(m);  // scene/ParameterRules.hpp
   materials.push_back(m);
   return static_cast<int>(materials.size()) - 1;
 }

@@ -110,8 +110,7 @@ Shape finalizeWithFrame(Shape s, PrincipalFrame* frame) {
 }  // namespace
 
 Shape convexHullShape(const std::vector<Vec3>& points, double sweepRadius, PrincipalFrame* frame) {
-  if (!(sweepRadius >= 0)) throw std::invalid_argument("sweep radius must be >= 0");
-  Shape s;
+  Shape s;  // finalizeShape refuses a negative sweep radius
   s.sweepRadius = sweepRadius;
   hullPolyhedron(points, s.vertices, s.faces);
   return finalizeWithFrame(std::move(s), frame);

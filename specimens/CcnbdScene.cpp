@@ -10,51 +10,134 @@
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
 #include "scene/Format.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 
 namespace dsem {
 namespace {
 
-void require(bool ok, const std::string& what, double value, const std::string& rule) {
-  if (ok) return;
-  throw std::invalid_argument(what + " = " + formatNumber(value) + ": " + rule);
+// The options' engine parameters, set the same way for the scene and for the
+// check of the options before it is built.
+void setBondParameters(BondStrainUpdater& bonds, const CcnbdSceneOptions& o) {
+  bonds.normalModulus = o.bondNormalModulus;
+  bonds.tangentialModulus = o.bondTangentialModulus;
+}
+void setFailureParameters(FailureChecker& failure, const CcnbdSceneOptions& o) {
+  failure.criterion = o.criterion;
+  failure.strainThreshold = o.strainThreshold;
+  failure.compressionCountsTowardFailure = o.compressionCountsTowardFailure;
+}
+void setLoaderParameters(PlatenLoader& loader, const CcnbdSceneOptions& o) {
+  loader.strainRate = o.strainRate;
+  loader.specimenHeight = o.specimen.geometry.diameter;
+  loader.targetLoad = o.targetLoad;
+  loader.failureDropFraction = o.failureDropFraction;
+}
+void setIntegratorParameters(NewtonIntegrator& integrator, const CcnbdSceneOptions& o) {
+  integrator.planar = o.planar;
+  integrator.safetyFactor = o.timeStepSafety;
+  integrator.damping = o.numericalDamping;
+}
+void setSolverParameters(QuasiStaticSolver& solver, const CcnbdSceneOptions& o) {
+  solver.incrementTime = o.staticIncrementStrain / o.strainRate;
+  solver.handoverRatio = o.method == SolutionMethod::Hybrid ? o.handoverRatio : 0.0;
+  solver.handoverOnInstability = o.method == SolutionMethod::Hybrid;
+  solver.dynamicSafetyFactor = o.timeStepSafety;
+  solver.dynamicDamping = o.numericalDamping;
+}
+
+// Which option set each engine or material field, in the options' own words:
+// `option` is the name dsem ccnbd's flag and the material files give it.
+struct OptionName {
+  const char* owner;
+  const char* field;
+  const char* option;
+  const char* label;
+};
+constexpr OptionName kOptionNames[] = {
+    {"BondStrainUpdater", "bn", "bn", "bond normal modulus Bn"},
+    {"BondStrainUpdater", "bt", "bt", "bond tangential modulus Bt"},
+    {"FailureChecker", "eps_th", "eps-th", "eps_th"},
+    {"PlatenLoader", "strain_rate", "strain-rate", "strain rate"},
+    {"PlatenLoader", "target_load", "until-load", "target load"},
+    {"PlatenLoader", "failure_drop_fraction", "failure-drop-fraction", "failure drop fraction"},
+    {"NewtonIntegrator", "safety_factor", "dt-safety", "time step safety factor"},
+    {"NewtonIntegrator", "damping", "damping", "numerical damping"},
+    {"QuasiStaticSolver", "dynamic_safety_factor", "dt-safety", "time step safety factor"},
+    {"QuasiStaticSolver", "dynamic_damping", "damping", "numerical damping"},
+    {"QuasiStaticSolver", "handover_ratio", "handover-ratio", "handover ratio"},
+    {"material", "density", "density", "particle density"},
+    {"material", "kn", "kn", "contact normal stiffness Kn"},
+    {"material", "kt", "kt", "contact tangential stiffness Kt"},
+    {"material", "restitution", "restitution", "contact restitution e"},
+    {"material", "friction", "mu", "contact friction mu"},
+    {"clock", "dt", "dt", "time step"},
+};
+
+// Runs `check` and words what it refuses as the option that set it.
+template <class Check>
+void asOption(Check check) {
+  try {
+    check();
+  } catch (const ParameterError& e) {
+    for (const OptionName& n : kOptionNames)
+      if (e.engine == n.owner && e.field == n.field && !e.rule.empty())
+        throw ParameterError("CCNBD test", n.option, std::string(n.label) + " = " + e.value + " " + e.rule, e.value,
+                             e.rule);
+    // Not set by an option: its own words, and no option name to go by.
+    throw std::invalid_argument(e.what());
+  }
+}
+
+// The rules of the test itself, beyond its engines' and its material's
+// (which see, for instance, that the strain rate is > 0).
+void checkTestOptions(const CcnbdSceneOptions& o) {
+  const ParameterRules rules("CCNBD test");
+  // Faster than this the platens strike the disc instead of loading it.
+  if (o.strainRate > 1e4)
+    rules.fail("strain-rate", "strain rate = " + formatNumber(o.strainRate) + " must be at most 1e4 1/s",
+               formatNumber(o.strainRate), "must be at most 1e4 1/s");
+  rules.inInterval("platen-sweep-radius-factor", o.platenSweepRadiusFactor, 1, false, 100, false,
+                   "platen sweep radius factor");
+  // The solver checks the increment's time (this over the strain rate) is > 0;
+  // larger increments are read between too few balanced states (docs/methods.md).
+  rules.inInterval("static-increment", o.staticIncrementStrain, 0, true, 1e-3, false,
+                   "platen closure / D per load increment");
+  if (o.method != SolutionMethod::Dynamic && !o.planar)
+    rules.fail("method", "static and hybrid need planar motion (the solver is planar)");
 }
 
 }  // namespace
 
 void validateCcnbdSceneOptions(const CcnbdSceneOptions& o) {
-  require(std::isfinite(o.bondNormalModulus) && o.bondNormalModulus > 0, "bond normal modulus Bn", o.bondNormalModulus,
-          "must be > 0 Pa");
-  require(std::isfinite(o.bondTangentialModulus) && o.bondTangentialModulus > 0, "bond tangential modulus Bt",
-          o.bondTangentialModulus, "must be > 0 Pa");
-  require(std::isfinite(o.strainThreshold) && o.strainThreshold > 0 && o.strainThreshold < 1, "eps_th",
-          o.strainThreshold, "must be in (0, 1)");
-  require(std::isfinite(o.strainRate) && o.strainRate > 0 && o.strainRate <= 1e4, "strain rate", o.strainRate,
-          "must be in (0, 1e4] 1/s");
-  require(std::isfinite(o.targetLoad) && o.targetLoad >= 0, "target load", o.targetLoad, "must be >= 0 N (0: none)");
-  require(o.failureDropFraction > 0 && o.failureDropFraction < 1, "failure drop fraction", o.failureDropFraction,
-          "must be in (0, 1)");
-  require(
-      std::isfinite(o.platenSweepRadiusFactor) && o.platenSweepRadiusFactor >= 1 && o.platenSweepRadiusFactor <= 100,
-      "platen sweep radius factor", o.platenSweepRadiusFactor, "must be in [1, 100]");
-  require(o.timeStepSafety > 0 && o.timeStepSafety <= 1, "time step safety factor", o.timeStepSafety,
-          "must be in (0, 1]");
-  require(o.numericalDamping >= 0 && o.numericalDamping < 1, "numerical damping", o.numericalDamping,
-          "must be in [0, 1)");
-  require(std::isfinite(o.timeStep) && o.timeStep >= 0, "time step", o.timeStep, "must be >= 0 s (0: automatic)");
-  require(std::isfinite(o.staticIncrementStrain) && o.staticIncrementStrain > 0 && o.staticIncrementStrain <= 1e-3,
-          "static increment (closure / D)", o.staticIncrementStrain, "must be in (0, 1e-3]");
-  require(o.handoverRatio >= 0 && o.handoverRatio <= 1, "handover ratio", o.handoverRatio,
-          "must be in [0, 1] (0: where static equilibrium is lost)");
-  require(o.method == SolutionMethod::Dynamic || o.planar, "method", 0,
-          "static and hybrid need planar motion (the solver is planar)");
+  validateDiscInputs(o.specimen.geometry, o.specimen.mesh);
+  checkSweepRadius(o.specimen.sweepRadius);
+  asOption([&] { checkMaterial(o.specimen.material); });
+  asOption([&] { checkTimeStep(o.timeStep); });
+  checkTestOptions(o);
+  // Every engine the test may build, the integrator and the solver both, so
+  // that an option is checked whichever method uses it.
+  BondStrainUpdater bonds;
+  setBondParameters(bonds, o);
+  FailureChecker failure;
+  setFailureParameters(failure, o);
+  PlatenLoader loader;
+  setLoaderParameters(loader, o);
+  NewtonIntegrator integrator;
+  setIntegratorParameters(integrator, o);
+  QuasiStaticSolver solver;
+  setSolverParameters(solver, o);
+  solver.handoverRatio = o.handoverRatio;
+  for (const Engine* e : std::initializer_list<const Engine*>{&bonds, &failure, &loader, &integrator, &solver})
+    asOption([&] { e->checkParameters(nullptr); });
 }
 
 CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
@@ -93,19 +176,13 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   law.planar = o.planar && o.planarContactKernels;
   law.segmentMeanForcePoint = o.edgeMeanForcePoint;
   auto& bonds = scene.addEngine<BondStrainUpdater>();
-  bonds.normalModulus = o.bondNormalModulus;
-  bonds.tangentialModulus = o.bondTangentialModulus;
+  setBondParameters(bonds, o);
   auto& failure = scene.addEngine<FailureChecker>();
-  failure.criterion = o.criterion;
-  failure.strainThreshold = o.strainThreshold;
-  failure.compressionCountsTowardFailure = o.compressionCountsTowardFailure;
+  setFailureParameters(failure, o);
   auto& loader = scene.addEngine<PlatenLoader>();
   loader.topPlaten = t.topPlaten;
   loader.bottomPlaten = t.bottomPlaten;
-  loader.strainRate = o.strainRate;
-  loader.specimenHeight = g.diameter;
-  loader.targetLoad = o.targetLoad;
-  loader.failureDropFraction = o.failureDropFraction;
+  setLoaderParameters(loader, o);
   if (sp.notchBodies[0] >= 0 && sp.notchBodies[1] >= 0) {  // a plain Brazilian disc has no CMOD gauge
     auto& cmod = scene.addEngine<CmodRecorder>();
     const Eigen::Vector2d n = notchFrame(g).normal;
@@ -124,17 +201,11 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   t.history->rowEvery = 0;  // automatic: the run driver spaces ~5,000 rows to its closure cap
   if (o.method == SolutionMethod::Dynamic) {
     auto& integrator = scene.addEngine<NewtonIntegrator>();
-    integrator.planar = o.planar;
-    integrator.safetyFactor = o.timeStepSafety;
-    integrator.damping = o.numericalDamping;
+    setIntegratorParameters(integrator, o);
     t.integrator = &integrator;
   } else {
     auto& solver = scene.addEngine<QuasiStaticSolver>();
-    solver.incrementTime = o.staticIncrementStrain / o.strainRate;
-    solver.handoverRatio = o.method == SolutionMethod::Hybrid ? o.handoverRatio : 0.0;
-    solver.handoverOnInstability = o.method == SolutionMethod::Hybrid;
-    solver.dynamicSafetyFactor = o.timeStepSafety;
-    solver.dynamicDamping = o.numericalDamping;
+    setSolverParameters(solver, o);
     t.solver = &solver;
   }
   scene.clock.dt = o.method == SolutionMethod::Dynamic ? o.timeStep : 0.0;

@@ -94,7 +94,11 @@ struct CcnbdScene {
 // threshold, rate and platen factor here). The scene is not prepared.
 CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& options);
 
-// Checks every option without building anything.
+// Checks every option without building anything, by the rules of the disc
+// (specimens/DiscMesh.hpp), the material and the clock (scene/ParameterRules.hpp),
+// each engine the test builds (Engine::checkParameters) and the test's own. A
+// refusal is a ParameterError whose `field` is the option's flag name ("kn",
+// "eps-th", "damping", "notch-width"), and whose message words it as the option.
 void validateCcnbdSceneOptions(const CcnbdSceneOptions& options);
 
 }  // namespace dsem

@@ -2,6 +2,7 @@
 
 #include "scene/BondFactory.hpp"
 #include "scene/Format.hpp"
+#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
 
@@ -104,12 +105,12 @@ void findLateralGauge(Specimen& sp) {
 
 }  // namespace
 
+void checkSweepRadius(double r) { ParameterRules("CCNBD specimen").positive("sweep-radius", r, "m; sweep radius r"); }
+
 Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& o) {
   const DiscGeometry& g = o.geometry;
   const double r = o.sweepRadius;
-  if (!(r > 0) || !std::isfinite(r))
-    throw std::invalid_argument("CCNBD specimen: sweep radius r must be a finite number > 0 (got " + formatNumber(r) +
-                                ")");
+  checkSweepRadius(r);
   Specimen sp;
   sp.mesh = meshDisc(g, o.mesh);  // validates geometry and mesh options
   const TriangleMesh& m = sp.mesh;

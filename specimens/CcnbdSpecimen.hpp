@@ -56,4 +56,8 @@ struct Specimen {
 // options, sweep radius or material; the scene is unchanged when it throws.
 Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& options);
 
+// The sweep radius r > 0 (ParameterError, field "sweep-radius"); the build
+// also checks it against the mesh and the thickness.
+void checkSweepRadius(double r);
+
 }  // namespace dsem

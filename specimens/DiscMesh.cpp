@@ -1,5 +1,6 @@
 #include "specimens/DiscMesh.hpp"
 #include "scene/Format.hpp"
+#include "scene/ParameterRules.hpp"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
@@ -30,7 +31,6 @@ using CgalPoint = Cdt::Point;
 using Vec2 = Eigen::Vector2d;
 
 constexpr double kPi = std::numbers::pi;
-constexpr int kMinCells = 50, kMaxCells = 200000;
 constexpr double kCountTolerance = 0.03;  // the result is within +-3 % of the target
 // meshDisc meshes the disc scaled to this diameter (m), the default D, and scales
 // the result back, so the mesh does not depend on the unit of length.
@@ -212,22 +212,30 @@ NotchFrame notchFrame(const DiscGeometry& g) {
   return {Vec2(-std::sin(b), std::cos(b)), Vec2(std::cos(b), std::sin(b))};
 }
 
+void checkTargetCells(long cells) {
+  if (cells < kMinTargetCells || cells > kMaxTargetCells)
+    ParameterRules("disc mesh")
+        .fail("particles",
+              "targetCells must be in [" + std::to_string(kMinTargetCells) + ", " + std::to_string(kMaxTargetCells) +
+                  "] (got " + std::to_string(cells) + ")",
+              std::to_string(cells),
+              "must be in [" + std::to_string(kMinTargetCells) + ", " + std::to_string(kMaxTargetCells) + "]");
+}
+
+void checkNotchAngle(double degrees) {
+  ParameterRules("disc").inInterval("beta", degrees, -90, false, 180, false, "deg; notch angle");
+}
+
 void validateDiscInputs(const DiscGeometry& g, const DiscMeshOptions& o) {
-  auto positive = [](double v, const char* what) {
-    if (!(v > 0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string("disc: ") + what + " must be a finite number > 0 (got " +
-                                  formatNumber(v) + ")");
-  };
-  positive(g.diameter, "diameter D");
-  positive(g.thickness, "thickness B");
-  if (o.targetCells < kMinCells || o.targetCells > kMaxCells)
-    throw std::invalid_argument("disc mesh: targetCells must be in [" + std::to_string(kMinCells) + ", " +
-                                std::to_string(kMaxCells) + "] (got " + std::to_string(o.targetCells) + ")");
+  // The fields are named as the flags of dsem ccnbd, which words them so.
+  const ParameterRules rules("disc");
+  rules.positive("diameter", g.diameter, "m; diameter D");
+  rules.positive("thickness", g.thickness, "m; thickness B");
+  checkTargetCells(o.targetCells);
   if (!o.notch) return;
-  positive(g.notchWidth, "notch width w");
-  positive(g.notchHalfLength, "notch half-length a");
-  if (!std::isfinite(g.notchAngleDeg))
-    throw std::invalid_argument("disc: notch angle beta must be finite (got " + formatNumber(g.notchAngleDeg) + ")");
+  rules.positive("notch-width", g.notchWidth, "m; notch width w");
+  rules.positive("notch-half-length", g.notchHalfLength, "m; notch half-length a");
+  checkNotchAngle(g.notchAngleDeg);
   // The slot's corners must stay at least one cell inside the rim, so the
   // ligament between notch tip and rim is meshed, not pinched to a sliver.
   const double R = 0.5 * g.diameter;

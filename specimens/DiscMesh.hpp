@@ -51,7 +51,14 @@ struct NotchFrame {
 };
 NotchFrame notchFrame(const DiscGeometry& g);
 
-// Throws std::invalid_argument with a message naming the bad input.
+// The rules of the disc's inputs, each written once: ParameterError (a
+// std::invalid_argument) names the input as dsem ccnbd's flag does
+// ("notch-width", "particles", "beta") and says the rule.
+inline constexpr long kMinTargetCells = 50, kMaxTargetCells = 200000;
+void checkTargetCells(long cells);
+// The notch angle from the loading axis, deg: in [-90, 180].
+void checkNotchAngle(double degrees);
+// All of them, and that the notch fits inside the disc.
 void validateDiscInputs(const DiscGeometry& g, const DiscMeshOptions& o);
 
 // The mesh. Method: random points (dart throwing, minimum spacing s, drawn from
