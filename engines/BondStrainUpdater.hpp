@@ -42,6 +42,12 @@ BondState bondState(const Bond& bond, const Body& b1, const Body& b2, const Eige
 
 class BondStrainUpdater : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("bn", normalModulus)("bt", tangentialModulus);
+  }
+
   std::string name() const override { return "BondStrainUpdater"; }
   void prepare(Scene& scene) override;
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()

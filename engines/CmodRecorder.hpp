@@ -23,6 +23,13 @@ namespace dsem {
 
 class CmodRecorder : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("body_a", bodyA_)("body_b", bodyB_)("anchor_a", anchorA_)("anchor_b", anchorB_)("normal", normal_);
+    f("initial_separation", separation0_)("cmod", cmod_);
+  }
+
   std::string name() const override { return "CmodRecorder"; }
   // Throws std::invalid_argument when the bodies do not exist or are the same,
   // n is zero or not finite, or (pB - pA) . n <= 0 (points on the wrong sides).

@@ -31,6 +31,14 @@ namespace dsem {
 
 class Collider : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("skin", skin_)("automatic_skin", autoSkin_)("planar_mirror", planarMirror)("skip_distant_pairs",
+                                                                                 skipDistantPairs);
+    f("rebuilds", rebuilds_)("reference_positions", refPosition_)("reference_orientations", refOrientation_);
+  }
+
   // skin <= 0: half the smallest sweep radius (or 5 % of the smallest body when
   // no body is rounded).
   explicit Collider(double skin = 0) : skin_(skin) {}

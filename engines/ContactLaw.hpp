@@ -71,6 +71,15 @@ double stabilityStiffness(const PairParameters& p);
 
 class ContactLaw : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("minimum_pairs_per_body", minimumPairsPerBody);
+    f.since(2, "planar", planar);  // version 1: 3D kernels only
+    // Version 2 and before: the closest points, the only force point then.
+    f.since(3, "segment_mean_force_point", segmentMeanForcePoint);
+  }
+
   std::string name() const override { return "ContactLaw"; }
   void prepare(Scene& scene) override;
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()

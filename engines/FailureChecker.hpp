@@ -55,6 +55,16 @@ void breakBond(Scene& scene, int k);
 
 class FailureChecker : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    std::string name = criterionName(criterion);  // by name, so that an XML file says what it means
+    f("criterion", name);
+    if (!criterionFromName(name, criterion))
+      throw std::invalid_argument("FailureChecker: criterion '" + name + "' is neither linear nor quadratic");
+    f("eps_th", strainThreshold)("compression_counts", compressionCountsTowardFailure);
+  }
+
   std::string name() const override { return "FailureChecker"; }
   void prepare(Scene& scene) override;
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()

@@ -35,6 +35,17 @@ class CmodRecorder;
 
 class HistoryRecorder : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("row_every", rowEvery)("rows", rows_)("has_latest", hasLatest_)("latest", latest_);
+    for (std::size_t k = 0; k < cmodAtMark_.size(); ++k)
+      f.maybeNonFinite("cmod_at_mark" + std::to_string(k), cmodAtMark_[k]);
+    f("previous_load", previousLoad_)("previous_cmod", previousCmod_)("peak_cmod", peakCmod_);
+    f("peak_closure", peakClosure_)("peak_step", peakStep_)("mode1", mode1_)("mode2", mode2_);
+    f("breaks_counted", breaksCounted_);
+  }
+
   std::string name() const override { return "HistoryRecorder"; }
   void prepare(Scene& scene) override;
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()

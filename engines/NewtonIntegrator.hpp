@@ -39,6 +39,14 @@ double inverseMassAtSurface(const Scene& scene, const Body& body, bool planar);
 
 class NewtonIntegrator : public Integrator {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("gravity", gravity)("damping", damping)("planar", planar)("safety_factor", safetyFactor);
+    f("max_step_fraction", maxStepFraction)("automatic_dt", autoDt_)("critical", critical_);
+    f("inverse_mass", inverseMass_)("planar_inertia", planarInertia_);
+  }
+
   std::string name() const override { return "NewtonIntegrator"; }
   void prepare(Scene& scene) override;
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()

@@ -40,6 +40,16 @@ namespace dsem {
 
 class PlatenLoader : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("top_platen", topPlaten)("bottom_platen", bottomPlaten)("strain_rate", strainRate);
+    f("specimen_height", specimenHeight)("failure_drop_fraction", failureDropFraction)("minimum_peak", minimumPeak);
+    f("target_load", targetLoad)("reference_set", referenceSet_)("top_y0", topY0_)("bottom_y0", bottomY0_);
+    f("load_top", loadTop_)("load_bottom", loadBottom_)("load", load_)("closure", displacement_)("peak", peak_);
+    f("finished", finished_)("stop_reason", reason_)("finish_step", finishStep_);
+  }
+
   std::string name() const override { return "PlatenLoader"; }
   void prepare(Scene& scene) override;
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()

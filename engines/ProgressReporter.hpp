@@ -9,6 +9,12 @@ namespace dsem {
 
 class ProgressReporter : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("target_step", targetStep);
+  }
+
   explicit ProgressReporter(long targetStep = 0) : targetStep(targetStep) {}
   std::string name() const override { return "ProgressReporter"; }
   void prepare(Scene& scene) override;

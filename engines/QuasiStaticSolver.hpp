@@ -66,6 +66,19 @@ class FailureChecker;
 
 class QuasiStaticSolver : public Integrator {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("planar", planar)("increment_time", incrementTime)("relative_tolerance", relativeTolerance);
+    f("max_iterations", maxIterations)("max_cuts", maxCuts)("locate_events", locateEvents);
+    f("event_tolerance", eventTolerance)("max_events_per_increment", maxEventsPerIncrement);
+    f("handover_ratio", handoverRatio)("dynamic_safety_factor", dynamicSafetyFactor)("dynamic_damping", dynamicDamping);
+    f("kink_width", kinkWidth)("handover_on_instability", handoverOnInstability)("handover_reason", handoverReason_);
+    f("length_scale", lengthScale_)("unknown_inertia", inertiaOfUnknown_)("stopped", stopped_);
+    f("stop_reason", stopReason_)("handover_due", handoverDue_)("residual", residual_)("iterations", iterations_);
+    f("solves", solves_)("events", events_)("cuts", cuts_)("rates", rate_)("turn_rates", turnRate_);
+  }
+
   QuasiStaticSolver() { planar = true; }
   std::string name() const override { return "QuasiStaticSolver"; }
   void prepare(Scene& scene) override;

@@ -19,6 +19,12 @@ namespace dsem {
 
 class CheckpointWriter : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("path", path)("last_step", lastStep_);
+  }
+
   std::string name() const override { return "CheckpointWriter"; }
   void prepare(Scene& scene) override;
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()

@@ -37,6 +37,13 @@ namespace dsem {
 
 class VtkRecorder : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("directory", directory)("base_name", baseName)("collection_directory", collectionDirectory);
+    f("frames", frames_)("reference_positions", referencePositions_);
+  }
+
   struct Frame {
     long step = 0;
     double time = 0;  // s

@@ -7,6 +7,13 @@ namespace dsem {
 
 class KineticEnergyPeak : public Engine {
  public:
+  // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).
+  template <class Fields>
+  void fields(Fields& f) {
+    f("limit", limit)("peak", peak_)("peak_step", peakStep_);
+    f.since(2, "steps_above_limit", above_);  // version 1: not counted
+  }
+
   std::string name() const override { return "KineticEnergyPeak"; }
   void prepare(Scene& scene) override;
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
@@ -19,8 +26,6 @@ class KineticEnergyPeak : public Engine {
   long stepsAboveLimit() const { return above_; }
 
  private:
-  friend struct EngineSerializer;  // io/EngineSerialization.hpp reads and writes the state
-
   double peak_ = 0;     // J
   long peakStep_ = -1;  // -1: no step yet
   long above_ = 0;      // class version 2
