@@ -115,7 +115,7 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
   integerFlag(
       app, "--particles", "N",
       "target number of cells (default " + std::to_string(t.specimen.mesh.targetCells) + "; the mesh lands within 3 %)",
-      [&t](long n) { t.specimen.mesh.targetCells = static_cast<int>(std::clamp(n, 0L, 1L << 30)); });
+      [&t](long n) { t.specimen.mesh.targetCells = static_cast<int>(std::clamp(n, -(1L << 30), 1L << 30)); });
   integerFlag(app, "--seed", "N", "mesh seed (default " + std::to_string(t.specimen.mesh.seed) + ")", [&t](long n) {
     inRange(n >= 0, "--seed must be >= 0");
     t.specimen.mesh.seed = static_cast<std::uint64_t>(n);
@@ -124,8 +124,11 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
            std::string("bond failure: paper Eq. 2 (linear) or Eq. 1 (quadratic) (default ") +
                criterionName(t.criterion) + ")",
            [&t](const std::string& name) {
-             if (!criterionFromName(name, t.criterion))
-               throw UsageError("--criterion must be linear or quadratic, not '" + name + "'");
+             try {
+               t.criterion = criterionOrRefuse(name, "--criterion");
+             } catch (const std::invalid_argument& e) {
+               throw UsageError(e.what());
+             }
            });
   quantity("beta", Quantity::Angle, "notch angle from the loading axis", g.notchAngleDeg);
   quantity("diameter", Quantity::Length, "disc diameter D", g.diameter);

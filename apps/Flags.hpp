@@ -4,10 +4,12 @@
 // the help is generated from them (each flag with its unit and default).
 //
 // A value goes through today's parsers: quantities with a unit suffix through
-// parseQuantity (apps/Units.hpp), integers through parseInteger. Each value is
-// parsed, checked and stored as it is read, every time a flag is given, so the
-// last one wins and a bad one is refused even when a later one would replace
-// it. A flag's checks throw UsageError with dsem's own message; CLI11's own
+// parseQuantity (apps/Units.hpp), integers through parseInteger. CLI11 runs each
+// flag's callback once the whole command line is parsed, flag by flag in the
+// order they are declared, once for every time the flag is given: the last one
+// wins, and of two bad flags the first declared is reported. Two flags that set
+// the same thing (--until-load and --until-failure) are settled after the
+// parse by givenLast(). A flag's checks throw UsageError with dsem's own message; CLI11's own
 // errors (an unknown flag, a missing value, an extra argument) are turned into
 // the same one-line form by parseFlags. main() prints it and exits with 2.
 #include "apps/Commands.hpp"

@@ -119,7 +119,11 @@ void applyMaterial(const MaterialSet& m, CcnbdSceneOptions& o) {
     else if (key == "eps-th")
       o.strainThreshold = parseQuantity(flag, v, Quantity::Dimensionless);
     else if (key == "criterion") {
-      if (!criterionFromName(v, o.criterion)) throw UsageError(flag + " must be linear or quadratic, not '" + v + "'");
+      try {
+        o.criterion = criterionOrRefuse(v, flag);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
     } else if (key == "compression-breaks") {
       o.compressionCountsTowardFailure = v == "yes";
     }

@@ -49,7 +49,6 @@ class CmodRecorder : public Engine {
   double initialSeparation() const { return separation0_; }  // s0, m
 
  private:
-  friend struct EngineSerializer;
   int bodyA_ = -1, bodyB_ = -1;
   Vec3 anchorA_ = Vec3::Zero(), anchorB_ = Vec3::Zero();  // body frames
   Vec3 normal_ = Vec3::UnitX();                           // unit, world

@@ -89,7 +89,7 @@ void listFeaturePairs(const WorldGeometry& g, int b1, int b2, const Vec3& c1, do
 
 void Collider::checkOwnParameters(const Scene* scene) const {
   const ParameterRules rules(*this);
-  rules.finite("skin", skin_);  // <= 0: automatic
+  rules.nonNegative("skin", skin_, "m; 0: automatic");
   if (!scene || !restored) return;
   if (!refPosition_.empty() &&
       (refPosition_.size() != scene->bodies.size() || refOrientation_.size() != refPosition_.size()))

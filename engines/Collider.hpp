@@ -39,7 +39,7 @@ class Collider : public Engine {
     f("rebuilds", rebuilds_)("reference_positions", refPosition_)("reference_orientations", refOrientation_);
   }
 
-  // skin <= 0: half the smallest sweep radius (or 5 % of the smallest body when
+  // skin 0: half the smallest sweep radius (or 5 % of the smallest body when
   // no body is rounded).
   explicit Collider(double skin = 0) : skin_(skin) {}
   std::string name() const override { return "Collider"; }
@@ -64,7 +64,6 @@ class Collider : public Engine {
   double maxDisplacementSinceRebuild(const Scene& scene) const;
 
  private:
-  friend struct EngineSerializer;
   void broadPhase(const Scene& scene);
   void updateSlack(Scene& scene) const;
   // Largest core-point displacement since the rebuild; fills each body's turn

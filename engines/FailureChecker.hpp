@@ -28,6 +28,7 @@
 // (docs/ccnbd.md).
 #include "scene/Engine.hpp"
 
+#include <stdexcept>
 #include <string>
 
 namespace dsem {
@@ -37,6 +38,9 @@ enum class FailureCriterion { Linear, Quadratic };
 // The criterion's name in scene files, material files, flags and reports.
 inline const char* criterionName(FailureCriterion c) { return c == FailureCriterion::Linear ? "linear" : "quadratic"; }
 // The criterion a name means; false, leaving `c` alone, for any other name.
+// criterionOrRefuse throws std::invalid_argument "<who> must be linear or
+// quadratic: criterion '<name>' is neither" instead: the one wording of that
+// refusal, for flags, material files and scene files alike.
 inline bool criterionFromName(const std::string& name, FailureCriterion& c) {
   if (name == "linear")
     c = FailureCriterion::Linear;
@@ -45,6 +49,12 @@ inline bool criterionFromName(const std::string& name, FailureCriterion& c) {
   else
     return false;
   return true;
+}
+inline FailureCriterion criterionOrRefuse(const std::string& name, const std::string& who) {
+  FailureCriterion c = FailureCriterion::Linear;
+  if (!criterionFromName(name, c))
+    throw std::invalid_argument(who + " must be linear or quadratic: criterion '" + name + "' is neither");
+  return c;
 }
 
 class Scene;
@@ -60,8 +70,7 @@ class FailureChecker : public Engine {
   void fields(Fields& f) {
     std::string name = criterionName(criterion);  // by name, so that an XML file says what it means
     f("criterion", name);
-    if (!criterionFromName(name, criterion))
-      throw std::invalid_argument("FailureChecker: criterion '" + name + "' is neither linear nor quadratic");
+    criterion = criterionOrRefuse(name, "FailureChecker: criterion");
     f("eps_th", strainThreshold)("compression_counts", compressionCountsTowardFailure);
   }
 

@@ -79,7 +79,6 @@ class HistoryRecorder : public Engine {
   bool hasCmodGauge() const { return cmod_ != nullptr; }
 
  private:
-  friend struct EngineSerializer;
   // Found at prepare(), not stored: they are engines of the same scene.
   const PlatenLoader* loader_ = nullptr;
   const CmodRecorder* cmod_ = nullptr;

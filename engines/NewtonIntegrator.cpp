@@ -84,8 +84,8 @@ CriticalTimeStep criticalTimeStep(const Scene& scene) {
 void NewtonIntegrator::checkOwnParameters(const Scene* scene) const {
   const ParameterRules rules(*this);
   rules.finite("gravity", gravity);
-  rules.inInterval("damping", damping, 0, false, 1, true, "global damping");
-  rules.inInterval("safety_factor", safetyFactor, 0, true, 1, false, nullptr, "safetyFactor");
+  checkDamping(rules, "damping", damping, nullptr);
+  checkTimeStepSafety(rules, "safety_factor", safetyFactor, "safetyFactor");
   rules.positive("max_step_fraction", maxStepFraction, nullptr, "maxStepFraction");
   if (!scene || !restored) return;
   rules.perBody("inverse_mass", inverseMass_.size(), *scene, "per-body arrays");

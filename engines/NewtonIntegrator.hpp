@@ -67,7 +67,6 @@ class NewtonIntegrator : public Integrator {
   const CriticalTimeStep& critical() const { return critical_; }
 
  private:
-  friend struct EngineSerializer;
   CriticalTimeStep critical_;
   std::vector<double> inverseMass_;    // w per body, 0 for fully fixed bodies
   std::vector<double> planarInertia_;  // world I_zz per body

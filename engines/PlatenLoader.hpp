@@ -81,7 +81,6 @@ class PlatenLoader : public Engine {
   }  // clock.step of the run that finished, -1 before
 
  private:
-  friend struct EngineSerializer;
   void halt(Scene& scene) const;
 
   bool referenceSet_ = false;

@@ -74,8 +74,8 @@ void QuasiStaticSolver::checkOwnParameters(const Scene* scene) const {
   rules.inInterval("event_tolerance", eventTolerance, 0, true, 0.1, true, nullptr, "eventTolerance");
   rules.atLeast("max_events_per_increment", maxEventsPerIncrement, 1, nullptr, "maxEventsPerIncrement");
   rules.inInterval("handover_ratio", handoverRatio, 0, false, 1, false, "0: static to the end", "handoverRatio");
-  rules.inInterval("dynamic_safety_factor", dynamicSafetyFactor, 0, true, 1, false, nullptr, "dynamicSafetyFactor");
-  rules.inInterval("dynamic_damping", dynamicDamping, 0, false, 1, true, nullptr, "dynamicDamping");
+  checkTimeStepSafety(rules, "dynamic_safety_factor", dynamicSafetyFactor, "dynamicSafetyFactor");
+  checkDamping(rules, "dynamic_damping", dynamicDamping, "dynamicDamping");
   rules.inInterval("kink_width", kinkWidth, 0, false, 1e-6, false, "m", "kinkWidth");
   if (!scene || !restored) return;
   rules.perBody("rates", rate_.size(), *scene, "per-body rates");

@@ -129,7 +129,6 @@ class QuasiStaticSolver : public Integrator {
   double turnRateOf(int i) const;
 
  private:
-  friend struct EngineSerializer;
   struct Start {
     std::vector<Vec3> position;
     std::vector<Quat> orientation;

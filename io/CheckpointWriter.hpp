@@ -34,7 +34,6 @@ class CheckpointWriter : public Engine {
   long lastStep() const { return lastStep_; }  // clock.step of the last checkpoint, -1 before
 
  private:
-  friend struct EngineSerializer;
   long lastStep_ = -1;
 };
 

@@ -4,7 +4,8 @@
 // generated from DSEM_ENGINE_TYPES:
 //   - in io/EngineSerialization.hpp: BOOST_CLASS_VERSION and
 //     BOOST_CLASS_TRACKING of each type, the Boost serialize() of each type
-//     (forwarding to its field function EngineSerializer::fields), and
+//     (the period, then the engine's own fields() member through the
+//     EngineFields adapter), and
 //     EngineSerializer::dispatch (write or read an engine under its type name,
 //     matched by its exact type);
 //   - here: makeEngine() (a default engine from its name, as the reader of a
@@ -12,7 +13,7 @@
 // The scene-file check of an engine is Engine::checkParameters(), the same for
 // every type. Adding an engine: docs/adding-an-engine.md.
 //
-// Boost-free: engines and tests may include it.
+// Boost-free: io/ and the layers above it (apps, tests) may include it.
 #include "engines/BondStrainUpdater.hpp"
 #include "engines/CmodRecorder.hpp"
 #include "engines/Collider.hpp"

@@ -80,8 +80,6 @@ class VtkRecorder : public Engine {
   static std::string partFileName(int part, long step);
 
  private:
-  friend struct EngineSerializer;
-
   void writeCollections() const;
 
   std::vector<Frame> frames_;  // in increasing step order

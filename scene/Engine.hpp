@@ -1,6 +1,6 @@
 #pragma once
 // The interface of an engine, one verb of the simulation loop (the verbs
-// themselves are in engines/). A Scene runs its engines in list
+// themselves are in engines/, and those that write files in io/). A Scene runs its engines in list
 // order once per step; an engine with period N runs on steps that are multiples of N.
 #include <stdexcept>
 #include <string>
@@ -10,9 +10,6 @@
 namespace dsem {
 
 class Scene;
-// io/EngineSerialization.hpp: saves and restores each engine's parameters and
-// internal state for scene files and checkpoints (engines befriend it).
-struct EngineSerializer;
 
 // A parameter value (or, given a scene, a body index or stored state) that an
 // engine (or the data: a material, the clock; or a specimen) refuses. `engine` is its name() ("PlatenLoader"), `field`

@@ -95,6 +95,16 @@ class ParameterRules {
   std::string engine_;
 };
 
+// The rules that two engines share for the same quantity: Cundall's damping
+// in [0, 1) and the time step's fraction of its stability limit in (0, 1]
+// (the NewtonIntegrator's own, and the one the QuasiStaticSolver hands over with).
+inline void checkDamping(const ParameterRules& rules, const char* field, double v, const char* member) {
+  rules.inInterval(field, v, 0, false, 1, true, "global damping", member);
+}
+inline void checkTimeStepSafety(const ParameterRules& rules, const char* field, double v, const char* member) {
+  rules.inInterval(field, v, 0, true, 1, false, nullptr, member);
+}
+
 // The rules of a material's values (scene files, specimens and flags alike).
 inline void checkMaterial(const Material& m, const std::string& owner = "material") {
   const ParameterRules rules(owner);

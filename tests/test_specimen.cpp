@@ -1,5 +1,5 @@
-// The CCNBD specimen builder: the disc mesher (scene/DiscMesh) and the extruded,
-// eroded, bonded specimen (scene/CcnbdSpecimen), checked against expectations
+// The CCNBD specimen builder: the disc mesher (specimens/DiscMesh) and the extruded,
+// eroded, bonded specimen (specimens/CcnbdSpecimen), checked against expectations
 // derived here from the geometry alone: the area of the meshed polygon, Euler's
 // formula, separating lines between cells, and closed forms for the eroded prism
 // (the incentre homothety of a triangle inset by r, and Steiner's formula).
