@@ -69,11 +69,11 @@ struct Settings {
 std::string pointName(double beta, double kn, double bt) {
   // Appended piece by piece: `"b" + std::string` trips GCC 12's false -Wrestrict (GCC PR 105329).
   std::string name = "b";
-  name += exactText(beta);
+  name += formatExact(beta);
   name += "_kn";
-  name += exactText(kn);
+  name += formatExact(kn);
   name += "_bt";
-  name += exactText(bt);
+  name += formatExact(bt);
   return name;
 }
 
@@ -83,12 +83,12 @@ std::vector<std::string> runArgs(const Settings& s, double beta, double kn, doub
                                 "--material",
                                 s.pool.material,
                                 "--beta",
-                                exactText(beta),
+                                formatExact(beta),
                                 "--kn",
-                                exactText(kn * kKnReference),
+                                formatExact(kn * kKnReference),
                                 "--bt",
-                                exactText(bt * kBtReference)};
-  if (!s.ktFixed) a.insert(a.end(), {"--kt", exactText(kn * kKtReference)});
+                                formatExact(bt * kBtReference)};
+  if (!s.ktFixed) a.insert(a.end(), {"--kt", formatExact(kn * kKtReference)});
   if (particles > 0) a.insert(a.end(), {"--particles", std::to_string(particles)});
   a.insert(a.end(), {"--until-load", "2000", "--no-vtk", "--no-pictures", "--quiet", "--out", dir});
   a.insert(a.end(), s.pool.passThrough.begin(), s.pool.passThrough.end());
@@ -221,7 +221,7 @@ int calibrateCommand(const Args& argsIn) {
         PointRun p;
         p.dir = (out / "points" / pointName(t.beta, kn, bt)).string();
         p.args = runArgs(s, t.beta, kn, bt, s.particles, p.dir);
-        p.label = "beta " + exactText(t.beta) + ", Kn/Knr " + exactText(kn) + ", Bt/Btr " + exactText(bt);
+        p.label = "beta " + formatExact(t.beta) + ", Kn/Knr " + formatExact(kn) + ", Bt/Btr " + formatExact(bt);
         p.identity = identity;
         points.push_back(p);
       }
@@ -292,9 +292,9 @@ int calibrateCommand(const Args& argsIn) {
     std::vector<PointRun> confirm;
     for (const auto& t : s.targets) {
       PointRun p;
-      p.dir = (out / "confirm" / ("round" + std::to_string(round) + "_b" + exactText(t.beta))).string();
+      p.dir = (out / "confirm" / ("round" + std::to_string(round) + "_b" + formatExact(t.beta))).string();
       p.args = runArgs(s, t.beta, fit.knRatio, fit.btRatio, s.confirmParticles, p.dir);
-      p.label = "confirmation " + std::to_string(round) + ", beta " + exactText(t.beta);
+      p.label = "confirmation " + std::to_string(round) + ", beta " + formatExact(t.beta);
       p.identity = identity;
       confirm.push_back(p);
     }

@@ -133,15 +133,6 @@ std::vector<double> parseList(const std::string& flag, const std::string& text) 
 // %.10g: what an ostream with precision 10 writes.
 std::string csvNumber(double v) { return std::isfinite(v) ? formatWith("%.10g", v) : std::string(); }
 
-std::string exactText(double v) {
-  char text[40];
-  for (int digits = 6; digits <= 17; ++digits) {
-    std::snprintf(text, sizeof text, "%.*g", digits, v);
-    if (std::strtod(text, nullptr) == v) break;
-  }
-  return text;
-}
-
 void addPoolFlags(CLI::App& app, PoolCommandFlags& f, const std::string& materialHelp) {
   textFlag(app, "--out", "DIR", "output folder (default " + f.out + ")", [&f](const std::string& v) { f.out = v; });
   textFlag(app, "--material", "NAME|FILE", materialHelp + " (default " + f.material + ")", [&f](const std::string& v) {

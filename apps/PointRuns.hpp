@@ -86,8 +86,4 @@ std::vector<std::string> splitPassThrough(const std::vector<std::string>& args, 
 // an empty field for NaN (a point that has no such value).
 std::string csvNumber(double v);
 
-// The shortest text that reads back as the same double (for folder names and
-// child arguments).
-std::string exactText(double v);
-
 }  // namespace dsem::cli

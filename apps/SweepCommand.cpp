@@ -10,6 +10,7 @@
 #include "apps/Units.hpp"
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
+#include "scene/Format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -166,19 +167,19 @@ int sweepCommand(const Args& argsIn) {
       for (double beta : s.betas) {
         PointRun p;
         std::string name = "b";  // piece by piece: see pointName in CalibrateCommand.cpp
-        name += exactText(beta);
+        name += formatExact(beta);
         name += "_s";
-        name += exactText(seed);
-        if (std::isfinite(a)) name += "_a" + exactText(a * 1e3) + "mm";
+        name += formatExact(seed);
+        if (std::isfinite(a)) name += "_a" + formatExact(a * 1e3) + "mm";
         p.dir = (out / "points" / name).string();
-        p.args = {"ccnbd",  "--material",    s.pool.material, "--beta", exactText(beta),
-                  "--seed", exactText(seed), "--quiet",       "--out",  p.dir};
-        if (std::isfinite(a)) p.args.insert(p.args.end(), {"--notch-half-length", exactText(a)});
+        p.args = {"ccnbd",  "--material",      s.pool.material, "--beta", formatExact(beta),
+                  "--seed", formatExact(seed), "--quiet",       "--out",  p.dir};
+        if (std::isfinite(a)) p.args.insert(p.args.end(), {"--notch-half-length", formatExact(a)});
         if (s.particles > 0) p.args.insert(p.args.end(), {"--particles", std::to_string(s.particles)});
         if (!s.vtk) p.args.push_back("--no-vtk");
         p.args.insert(p.args.end(), s.pool.passThrough.begin(), s.pool.passThrough.end());
-        p.label = "beta " + exactText(beta) + ", seed " + exactText(seed) +
-                  (std::isfinite(a) ? ", a " + exactText(a * 1e3) + " mm" : "");
+        p.label = "beta " + formatExact(beta) + ", seed " + formatExact(seed) +
+                  (std::isfinite(a) ? ", a " + formatExact(a * 1e3) + " mm" : "");
         p.identity = identity;
         points.push_back(p);
       }

@@ -211,15 +211,7 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   scene.clock.dt = o.method == SolutionMethod::Dynamic ? o.timeStep : 0.0;
 
   // The inputs, for the reports of runs made from a saved copy of this scene.
-  auto put = [&](const char* key, double v) {
-    // The shortest text that reads back as the same double (0.075, not 0.07499...).
-    char text[40];
-    for (int digits = 6; digits <= 17; ++digits) {
-      std::snprintf(text, sizeof text, "%.*g", digits, v);
-      if (std::strtod(text, nullptr) == v) break;
-    }
-    scene.info[key] = text;
-  };
+  auto put = [&](const char* key, double v) { scene.info[key] = formatExact(v); };
   scene.info["builder"] = "dsem ccnbd";
   put("beta_deg", g.notchAngleDeg);
   put("diameter_m", g.diameter);
