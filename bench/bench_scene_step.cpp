@@ -11,6 +11,7 @@
 #include "engines/ContactLaw.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/FeatureDistance.hpp"
+#include "scene/PlanarFeatures.hpp"
 #include "scene/Scene.hpp"
 
 #include <omp.h>
@@ -52,6 +53,64 @@ void printFunnel(const dsem::Scene& scene) {
               list.contacts.size());
   for (int k = 0; k < 3; ++k)
     std::printf("    %-12s %8ld %8ld %8ld %8ld\n", names[k], counts[k][0], counts[k][1], counts[k][2], counts[k][3]);
+}
+
+// The same funnel for the planar reduction (ContactLaw::planar), by the kind of
+// problem in the plane, twins left out (they are never measured), with the cost
+// of each kind's distance kernel alone: its pairs past the Verlet test measured
+// again and again, the rest of the law (spring, force, bookkeeping) left out.
+void printPlanarFunnel(dsem::Scene& scene) {
+  dsem::PlanarFeatures features;
+  features.classify(scene);
+  std::vector<dsem::PlanarPair> reduced;
+  long reducedCount = 0, twinCount = 0;
+  dsem::reduceContactList(features, scene.geometry, scene.contacts, reduced, true, reducedCount, twinCount);
+  const dsem::ContactList& list = scene.contacts;
+  const bool haveSlack = list.slack.size() == list.contacts.size();
+  constexpr int kinds = static_cast<int>(dsem::PlanarKind::Twin) + 1;
+  long counts[kinds][3] = {};
+  std::vector<int> measured[kinds];
+  std::vector<double> reach2(list.pairs.size(), 0.0);
+  for (std::size_t c = 0; c < list.contacts.size(); ++c) {
+    const dsem::Contact& ct = list.contacts[c];
+    const double reach =
+        scene.shapes[scene.bodies[ct.body1].shape].sweepRadius + scene.shapes[scene.bodies[ct.body2].shape].sweepRadius;
+    const double slack = haveSlack ? list.slack[c] : INFINITY;
+    for (int k = ct.firstPair; k < ct.firstPair + ct.pairCount; ++k) {
+      const int kind = static_cast<int>(reduced[k].kind);
+      ++counts[kind][0];
+      if (reduced[k].kind == dsem::PlanarKind::Twin || !(static_cast<double>(list.pairs[k].gap) <= slack)) continue;
+      ++counts[kind][1];
+      if (reduced[k].kind == dsem::PlanarKind::General) continue;
+      measured[kind].push_back(k);
+      reach2[k] = reach * reach;
+      const double d2 = dsem::planarClosestPoints(scene.geometry, reduced[k]).squaredDistance;
+      if (d2 < reach2[k] && d2 > 0) ++counts[kind][2];
+    }
+  }
+  const char* names[kinds] = {"general (3D)", "point-segment", "segment-point", "point-point",
+                              "segment-segment", "point-cap", "cap-point", "twin"};
+  std::printf("  planar reduction: %ld of %zu listed pairs reduced, %ld twins; by kind: listed, past the Verlet test, "
+              "touching, distance kernel alone\n",
+              reducedCount, list.pairs.size(), twinCount);
+  using Clock = std::chrono::steady_clock;
+  for (int kind = 0; kind < kinds; ++kind) {
+    if (counts[kind][0] == 0) continue;
+    double nsPerPair = 0;
+    if (!measured[kind].empty()) {
+      double sink = 0;
+      const int rounds = std::max(1, static_cast<int>(2000000 / measured[kind].size()));
+      const auto t0 = Clock::now();
+      for (int r = 0; r < rounds; ++r)
+        for (int k : measured[kind]) sink += dsem::planarClosestPoints(scene.geometry, reduced[k]).squaredDistance;
+      nsPerPair = 1e9 * std::chrono::duration<double>(Clock::now() - t0).count() /
+                  (static_cast<double>(rounds) * measured[kind].size());
+      if (sink == -1) std::printf("!");  // keeps the loop
+    }
+    std::printf("    %-16s %8ld %8ld %8ld", names[kind], counts[kind][0], counts[kind][1], counts[kind][2]);
+    if (nsPerPair > 0) std::printf("   %6.1f ns/pair", nsPerPair);
+    std::printf("\n");
+  }
 }
 
 }  // namespace
@@ -132,6 +191,8 @@ int main(int argc, char** argv) {
           "(measured apart, their bodies not moved enough since)\n",
           law->activePairs(), law->quietPairs());
     if (r == 0) printFunnel(*scene);
+    if (const auto* law = scene->findEngine<dsem::ContactLaw>(); r == 0 && law && law->planar)
+      printPlanarFunnel(*scene);
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); law && law->planar)
       std::printf("  planar kernels: %ld of %zu listed pairs measured in the plane\n", law->planarPairs(),
                   scene->contacts.pairs.size());

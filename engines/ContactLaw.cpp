@@ -521,6 +521,7 @@ void ContactLaw::run(Scene& scene) {
   torque2_.resize(nc);
   active_.resize(nc);
   tooDeep_.resize(nc);
+  contactStiffness_.resize(nc);
   const double dt = scene.clock.dt;
   if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
     throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
@@ -570,6 +571,8 @@ void ContactLaw::run(Scene& scene) {
     torque2_[c] = loads.torque2;
     tooDeep_[c] = loads.deepest;
     active_[c] = loads.touching;
+    // Here, not in the reduction: this thread has the two bodies' lines already.
+    contactStiffness_[c] = loads.touching * stiffest_[b1.material * materialCount_ + b2.material];
   }
 
   // Fixed-order reduction.
@@ -578,8 +581,7 @@ void ContactLaw::run(Scene& scene) {
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
     if (tooDeep_[c] > 0 && deepContact < 0) deepContact = c;
-    const double k =
-        active_[c] * stiffest_[scene.bodies[ct.body1].material * materialCount_ + scene.bodies[ct.body2].material];
+    const double k = contactStiffness_[c];
     scene.stiffness[ct.body1] += k;
     scene.stiffness[ct.body2] += k;
     scene.force[ct.body1] -= force2_[c];

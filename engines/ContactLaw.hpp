@@ -118,6 +118,7 @@ class ContactLaw : public Engine {
   std::vector<Vec3> force2_, torque1_, torque2_;  // per contact
   std::vector<int> active_;                       // per contact
   std::vector<double> tooDeep_;                   // per contact: overlap ratio when too deep, else 0
+  std::vector<double> contactStiffness_;          // per contact: its pairs' share of the time-step bound
   long activePairs_ = 0;
   long quietPairs_ = 0;
   // Quiet-pair bookkeeping: the poses at the last run, the bound on relative

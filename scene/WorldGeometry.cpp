@@ -17,6 +17,8 @@ void WorldGeometry::buildTopology(const Scene& scene) {
   bodyOfVertex.clear();
   bodyOfFace.clear();
   bodyOfEdge.clear();
+  bodyFrameVertex.clear();
+  bodyFrameNormal.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const Shape& s = scene.shapes[scene.bodies[i].shape];
     const int v0 = vertexBegin.back();
@@ -24,12 +26,14 @@ void WorldGeometry::buildTopology(const Scene& scene) {
       for (int v : f.vertices) faceCorner.push_back(v0 + v);
       faceCornerBegin.push_back(static_cast<int>(faceCorner.size()));
       bodyOfFace.push_back(static_cast<int>(i));
+      bodyFrameNormal.push_back(f.normal);
     }
     for (const auto& e : s.edges) {
       edge.push_back({v0 + e[0], v0 + e[1]});
       edgeHalfLength.push_back(0.5 * (s.vertices[e[0]] - s.vertices[e[1]]).norm());
       bodyOfEdge.push_back(static_cast<int>(i));
     }
+    bodyFrameVertex.insert(bodyFrameVertex.end(), s.vertices.begin(), s.vertices.end());
     bodyOfVertex.insert(bodyOfVertex.end(), s.vertices.size(), static_cast<int>(i));
     vertexBegin.push_back(v0 + static_cast<int>(s.vertices.size()));
     faceBegin.push_back(faceBegin.back() + static_cast<int>(s.faces.size()));
@@ -43,14 +47,11 @@ void WorldGeometry::buildTopology(const Scene& scene) {
 
 void WorldGeometry::updateBody(const Scene& scene, int i) {
   const Body& b = scene.bodies[i];
-  const Shape& s = scene.shapes[b.shape];
   const Eigen::Matrix3d R = b.orientation.toRotationMatrix();
   posedPosition[i] = b.position;
   posedOrientation[i] = b.orientation;
-  Vec3* v = vertex.data() + vertexBegin[i];
-  for (std::size_t k = 0; k < s.vertices.size(); ++k) v[k] = b.position + R * s.vertices[k];
-  Vec3* nn = normal.data() + faceBegin[i];
-  for (std::size_t k = 0; k < s.faces.size(); ++k) nn[k] = R * s.faces[k].normal;
+  for (int k = vertexBegin[i]; k < vertexBegin[i + 1]; ++k) vertex[k] = b.position + R * bodyFrameVertex[k];
+  for (int k = faceBegin[i]; k < faceBegin[i + 1]; ++k) normal[k] = R * bodyFrameNormal[k];
 }
 
 void WorldGeometry::updatePositions(const Scene& scene) {

@@ -20,6 +20,10 @@ struct WorldGeometry {
   std::vector<int> vertexBegin, faceBegin, edgeBegin;
   std::vector<Vec3> vertex;              // world positions of core vertices
   std::vector<Vec3> normal;              // world outward face normals
+  // The same in the bodies' own frames, copied from the shapes at
+  // buildTopology: the per-step update reads two contiguous arrays instead of
+  // each shape's vertex vector and face objects scattered over the heap.
+  std::vector<Vec3> bodyFrameVertex, bodyFrameNormal;
   std::vector<int> faceCornerBegin;      // per face (size faces + 1), into faceCorner
   std::vector<int> faceCorner;           // global vertex index, counter-clockwise
   std::vector<std::array<int, 2>> edge;  // global vertex indices

@@ -212,14 +212,14 @@ NotchFrame notchFrame(const DiscGeometry& g) {
   return {Vec2(-std::sin(b), std::cos(b)), Vec2(std::cos(b), std::sin(b))};
 }
 
-void checkTargetCells(long cells) {
-  if (cells < kMinTargetCells || cells > kMaxTargetCells)
+void checkTargetCells(long cells, long maxCells) {
+  if (cells < kMinTargetCells || cells > maxCells)
     ParameterRules("disc mesh")
         .fail("particles",
-              "targetCells must be in [" + std::to_string(kMinTargetCells) + ", " + std::to_string(kMaxTargetCells) +
+              "targetCells must be in [" + std::to_string(kMinTargetCells) + ", " + std::to_string(maxCells) +
                   "] (got " + std::to_string(cells) + ")",
               std::to_string(cells),
-              "must be in [" + std::to_string(kMinTargetCells) + ", " + std::to_string(kMaxTargetCells) + "]");
+              "must be in [" + std::to_string(kMinTargetCells) + ", " + std::to_string(maxCells) + "]");
 }
 
 void checkNotchAngle(double degrees) {
@@ -231,7 +231,7 @@ void validateDiscInputs(const DiscGeometry& g, const DiscMeshOptions& o) {
   const ParameterRules rules("disc");
   rules.positive("diameter", g.diameter, "m; diameter D");
   rules.positive("thickness", g.thickness, "m; thickness B");
-  checkTargetCells(o.targetCells);
+  checkTargetCells(o.targetCells, o.maxTargetCells);
   if (!o.notch) return;
   rules.positive("notch-width", g.notchWidth, "m; notch width w");
   rules.positive("notch-half-length", g.notchHalfLength, "m; notch half-length a");

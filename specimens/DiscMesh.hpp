@@ -24,12 +24,19 @@ struct DiscGeometry {
   double notchAngleDeg = 0;
 };
 
+// The commands' range of targetCells (--particles).
+inline constexpr long kMinTargetCells = 50, kMaxTargetCells = 200000;
+
 struct DiscMeshOptions {
   int targetCells = 3164;  // triangles; the result lands within +-3 % (the paper has 3,164)
   // Seeds the random interior points (see meshDisc): the same seed gives the same
   // mesh bit for bit, another seed another realisation of the same density.
   std::uint64_t seed = 1;
   bool notch = true;  // false: the plain disc (a Brazilian disc)
+  // The largest targetCells accepted. The commands keep the default; a
+  // program that means a larger mesh raises it (bench_size_scaling builds
+  // 300,000 cells, in about a minute and 3 GB with the scene).
+  long maxTargetCells = kMaxTargetCells;
 };
 
 struct TriangleMesh {
@@ -54,8 +61,8 @@ NotchFrame notchFrame(const DiscGeometry& g);
 // The rules of the disc's inputs, each written once: ParameterError (a
 // std::invalid_argument) names the input as dsem ccnbd's flag does
 // ("notch-width", "particles", "beta") and says the rule.
-inline constexpr long kMinTargetCells = 50, kMaxTargetCells = 200000;
-void checkTargetCells(long cells);
+// maxCells: the largest target accepted (DiscMeshOptions::maxTargetCells).
+void checkTargetCells(long cells, long maxCells = kMaxTargetCells);
 // The notch angle from the loading axis, deg: in [-90, 180].
 void checkNotchAngle(double degrees);
 // All of them, and that the notch fits inside the disc.

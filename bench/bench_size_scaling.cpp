@@ -1,0 +1,168 @@
+// Cost per particle-step as the specimen grows: the CCNBD disc of `dsem ccnbd`
+// at the same cell size (the diameter grows as the square root of the cell
+// count, the notch with it, sweep radius and thickness as they are), loaded
+// into its elastic range, timed for a few seconds of explicit steps at each
+// size. Each size runs in its own child process so that its resident memory is
+// its own.
+//
+//   bench_size_scaling [--threads N] [--cells N,N,...] [--steps N]
+//
+// Loading: an affine compression of the whole disc and its platens along the
+// loading axis, eps_yy = -3e-4 (about the mean platen strain of the default
+// disc at 1.5 kN, 23 um over 75 mm), so every bonded face starts in contact
+// and strained as in a loaded run, without the thousands of steps an explicit
+// run takes to get there at every size. It prints, per size: particle-steps/s,
+// the cost per particle-step relative to the first size, resident memory per
+// particle, and the Collider's share of the step (rebuilds included), with the
+// cost relative to the first size without the Collider beside it.
+#include "engines/Collider.hpp"
+#include "engines/ContactLaw.hpp"
+#include "scene/Scene.hpp"
+#include "specimens/CcnbdScene.hpp"
+
+#include <omp.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+long residentKiB() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.c_str() + 6);
+  return 0;
+}
+
+struct SizeResult {
+  long cells = 0, particles = 0, steps = 0, rebuilds = 0, pairs = 0, touching = 0;
+  double seconds = 0, colliderSeconds = 0, contactSeconds = 0, bytesPerParticle = 0;
+};
+
+SizeResult measure(long cells, long steps) {
+  const long before = residentKiB();
+  dsem::Scene scene;
+  dsem::CcnbdSceneOptions options;
+  const double scale = std::sqrt(static_cast<double>(cells) / 3164.0);
+  options.specimen.geometry.diameter *= scale;
+  options.specimen.geometry.notchHalfLength *= scale;
+  options.specimen.mesh.targetCells = static_cast<int>(cells);
+  options.specimen.mesh.maxTargetCells = std::max<long>(cells, options.specimen.mesh.maxTargetCells);
+  const dsem::CcnbdScene built = dsem::buildCcnbdScene(scene, options);
+  constexpr double strain = -3e-4;
+  for (auto& b : scene.bodies) b.position.y() *= 1.0 + strain;
+  scene.prepare();
+  scene.run(5);  // the first steps settle the scratch buffers
+  auto* collider = scene.findEngine<dsem::Collider>();
+  const long rebuilds0 = collider ? collider->rebuildCount() : 0;
+  SizeResult r;
+  r.cells = cells;
+  r.particles = static_cast<long>(built.specimen.particleBodies.size());
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  std::vector<double> perEngine(scene.engines.size(), 0.0);
+  for (; r.steps < steps; ++r.steps) {
+    for (std::size_t k = 0; k < scene.engines.size(); ++k) {
+      const auto a = Clock::now();
+      if (scene.clock.step % scene.engines[k]->period == 0) scene.engines[k]->run(scene);
+      perEngine[k] += std::chrono::duration<double>(Clock::now() - a).count();
+    }
+    ++scene.clock.step;
+    scene.clock.time += scene.clock.dt;
+  }
+  for (std::size_t k = 0; k < scene.engines.size(); ++k)
+    std::fprintf(stderr, "  %ld cells: %-18s %8.1f us/step\n", cells, scene.engines[k]->name().c_str(),
+                 1e6 * perEngine[k] / static_cast<double>(steps));
+  r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  for (std::size_t k = 0; k < scene.engines.size(); ++k) {
+    if (scene.engines[k]->name() == "Collider") r.colliderSeconds += perEngine[k];
+    if (scene.engines[k]->name() == "ContactLaw") r.contactSeconds += perEngine[k];
+  }
+  r.rebuilds = collider ? collider->rebuildCount() - rebuilds0 : 0;
+  r.pairs = static_cast<long>(scene.contacts.pairs.size());
+  if (const auto* law = scene.findEngine<dsem::ContactLaw>()) r.touching = law->activePairs();
+  r.bytesPerParticle = 1024.0 * static_cast<double>(residentKiB() - before) / static_cast<double>(r.particles);
+  return r;
+}
+
+std::vector<long> parseList(const char* text) {
+  std::vector<long> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(std::atol(item.c_str()));
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<long> sizes{3000, 10000, 30000, 100000, 300000};
+  long steps = 100;
+  for (int i = 1; i < argc; ++i) {
+    const bool hasValue = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--threads") && hasValue)
+      omp_set_num_threads(std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--cells") && hasValue)
+      sizes = parseList(argv[++i]);
+    else if (!std::strcmp(argv[i], "--steps") && hasValue)
+      steps = std::atol(argv[++i]);
+    else {
+      std::fprintf(stderr, "usage: bench_size_scaling [--threads N] [--cells N,N,...] [--steps N]\n");
+      return 2;
+    }
+  }
+  std::printf("bench_size_scaling: %d thread(s), the CCNBD disc at the default cell size, eps_yy = -3e-4\n",
+              omp_get_max_threads());
+  std::printf("%9s %9s %8s %10s %9s %14s %10s %12s %12s %9s %9s\n", "cells", "particles", "steps", "pairs",
+              "touching", "particle-st/s", "cost/first", "(no coll.)", "bytes/part.", "collider", "rebuilds");
+  double firstCost = 0, firstCostWithoutCollider = 0;
+  for (long cells : sizes) {
+    int pipeEnds[2];
+    if (pipe(pipeEnds) != 0) return 1;
+    const pid_t child = fork();
+    if (child == 0) {
+      close(pipeEnds[0]);
+      SizeResult r;
+      try {
+        r = measure(cells, steps);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "bench_size_scaling: %ld cells: %s\n", cells, e.what());
+        _exit(1);
+      }
+      if (write(pipeEnds[1], &r, sizeof r) != static_cast<ssize_t>(sizeof r)) _exit(1);
+      _exit(0);
+    }
+    close(pipeEnds[1]);
+    SizeResult r;
+    const bool got = read(pipeEnds[0], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
+    close(pipeEnds[0]);
+    int status = 0;
+    waitpid(child, &status, 0);
+    if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return 1;
+    const double rate = static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.seconds;
+    const double cost = 1.0 / rate;
+    // Without the Collider: its rebuilds come as the bodies move, at a rate
+    // this artificial loading does not share with a loaded run.
+    const double costWithoutCollider = (r.seconds - r.colliderSeconds) / (static_cast<double>(r.particles) * r.steps);
+    if (firstCost == 0) {
+      firstCost = cost;
+      firstCostWithoutCollider = costWithoutCollider;
+    }
+    std::printf("%9ld %9ld %8ld %10ld %9ld %14.4g %10.3f %12.3f %12.0f %8.1f%% %9ld\n", r.cells, r.particles,
+                r.steps, r.pairs, r.touching, rate, cost / firstCost, costWithoutCollider / firstCostWithoutCollider,
+                r.bytesPerParticle, 100 * r.colliderSeconds / r.seconds, r.rebuilds);
+    std::fflush(stdout);
+  }
+  return 0;
+}
