@@ -5,6 +5,7 @@
 //
 //   bench_ccnbd_run [--beta DEG] [--threads N] [--steps N] [--particles N]
 #include "apps/MaterialFiles.hpp"
+#include "bench/TimedStep.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/CcnbdScene.hpp"
@@ -55,15 +56,7 @@ int main(int argc, char** argv) {
 
   std::vector<double> perEngine(scene.engines.size(), 0.0);
   const auto t0 = Clock::now();
-  while (!test.loader->finished() && scene.clock.step < cap) {
-    for (std::size_t k = 0; k < scene.engines.size(); ++k) {
-      const auto a = Clock::now();
-      if (scene.clock.step % scene.engines[k]->period == 0) scene.engines[k]->run(scene);
-      perEngine[k] += std::chrono::duration<double>(Clock::now() - a).count();
-    }
-    ++scene.clock.step;
-    scene.clock.time += scene.clock.dt;
-  }
+  while (!test.loader->finished() && scene.clock.step < cap) dsem::bench::timedStep(scene, perEngine);
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   const double rate = static_cast<double>(particles) * static_cast<double>(scene.clock.step) / wall;
   std::printf("bench_ccnbd_run: beta %g, %ld particles, %d thread(s), dt %.4g s, build %.2f s\n", beta, particles,

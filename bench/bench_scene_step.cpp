@@ -7,6 +7,7 @@
 //   bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1]
 //
 // --planar-kernels overrides the scene's ContactLaw::planar (A/B of the kernels).
+#include "bench/TimedStep.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "io/SceneArchive.hpp"
@@ -26,28 +27,36 @@
 
 namespace {
 
-void printFunnel(const dsem::Scene& scene) {
+// Calls f(listed pair index, r1 + r2, the contact's slack) for every listed pair,
+// contact after contact (slack infinite when the Collider gives none).
+template <class F>
+void forEachListedPair(const dsem::Scene& scene, const F& f) {
   const dsem::ContactList& list = scene.contacts;
-  const dsem::WorldGeometry& g = scene.geometry;
   const bool haveSlack = list.slack.size() == list.contacts.size();
-  long counts[3][4] = {};
   for (std::size_t c = 0; c < list.contacts.size(); ++c) {
     const dsem::Contact& ct = list.contacts[c];
     const double reach =
         scene.shapes[scene.bodies[ct.body1].shape].sweepRadius + scene.shapes[scene.bodies[ct.body2].shape].sweepRadius;
     const double slack = haveSlack ? list.slack[c] : INFINITY;
-    for (int k = ct.firstPair; k < ct.firstPair + ct.pairCount; ++k) {
-      const dsem::FeaturePair& fp = list.pairs[k];
-      long* row = counts[static_cast<int>(fp.kind)];
-      ++row[0];
-      if (!(static_cast<double>(fp.gap) <= slack)) continue;
-      ++row[1];
-      if (!dsem::featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) continue;
-      ++row[2];
-      const double d = dsem::featureClosestPoints(g, fp.kind, fp.first, fp.second).distance;
-      if (d < reach && d > 0) ++row[3];
-    }
+    for (int k = ct.firstPair; k < ct.firstPair + ct.pairCount; ++k) f(k, reach, slack);
   }
+}
+
+void printFunnel(const dsem::Scene& scene) {
+  const dsem::ContactList& list = scene.contacts;
+  const dsem::WorldGeometry& g = scene.geometry;
+  long counts[3][4] = {};
+  forEachListedPair(scene, [&](int k, double reach, double slack) {
+    const dsem::FeaturePair& fp = list.pairs[k];
+    long* row = counts[static_cast<int>(fp.kind)];
+    ++row[0];
+    if (!(static_cast<double>(fp.gap) <= slack)) return;
+    ++row[1];
+    if (!dsem::featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) return;
+    ++row[2];
+    const double d = dsem::featureClosestPoints(g, fp.kind, fp.first, fp.second).distance;
+    if (d < reach && d > 0) ++row[3];
+  });
   const char* names[3] = {"vertex-face", "face-vertex", "edge-edge"};
   std::printf("  %zu contacts; feature pairs: listed, past the Verlet test, past the cheap bound, touching\n",
               list.contacts.size());
@@ -66,33 +75,25 @@ void printPlanarFunnel(dsem::Scene& scene) {
   long reducedCount = 0, twinCount = 0;
   dsem::reduceContactList(features, scene.geometry, scene.contacts, reduced, true, reducedCount, twinCount);
   const dsem::ContactList& list = scene.contacts;
-  const bool haveSlack = list.slack.size() == list.contacts.size();
   constexpr int kinds = static_cast<int>(dsem::PlanarKind::Twin) + 1;
   long counts[kinds][3] = {};
   std::vector<int> measured[kinds];
-  std::vector<double> reach2(list.pairs.size(), 0.0);
-  for (std::size_t c = 0; c < list.contacts.size(); ++c) {
-    const dsem::Contact& ct = list.contacts[c];
-    const double reach =
-        scene.shapes[scene.bodies[ct.body1].shape].sweepRadius + scene.shapes[scene.bodies[ct.body2].shape].sweepRadius;
-    const double slack = haveSlack ? list.slack[c] : INFINITY;
-    for (int k = ct.firstPair; k < ct.firstPair + ct.pairCount; ++k) {
-      const int kind = static_cast<int>(reduced[k].kind);
-      ++counts[kind][0];
-      if (reduced[k].kind == dsem::PlanarKind::Twin || !(static_cast<double>(list.pairs[k].gap) <= slack)) continue;
-      ++counts[kind][1];
-      if (reduced[k].kind == dsem::PlanarKind::General) continue;
-      measured[kind].push_back(k);
-      reach2[k] = reach * reach;
-      const double d2 = dsem::planarClosestPoints(scene.geometry, reduced[k]).squaredDistance;
-      if (d2 < reach2[k] && d2 > 0) ++counts[kind][2];
-    }
-  }
-  const char* names[kinds] = {"general (3D)", "point-segment", "segment-point", "point-point",
-                              "segment-segment", "point-cap", "cap-point", "twin"};
-  std::printf("  planar reduction: %ld of %zu listed pairs reduced, %ld twins; by kind: listed, past the Verlet test, "
-              "touching, distance kernel alone\n",
-              reducedCount, list.pairs.size(), twinCount);
+  forEachListedPair(scene, [&](int k, double reach, double slack) {
+    const int kind = static_cast<int>(reduced[k].kind);
+    ++counts[kind][0];
+    if (reduced[k].kind == dsem::PlanarKind::Twin || !(static_cast<double>(list.pairs[k].gap) <= slack)) return;
+    ++counts[kind][1];
+    if (reduced[k].kind == dsem::PlanarKind::General) return;
+    measured[kind].push_back(k);
+    const double d2 = dsem::planarClosestPoints(scene.geometry, reduced[k]).squaredDistance;
+    if (d2 < reach * reach && d2 > 0) ++counts[kind][2];
+  });
+  const char* names[kinds] = {"general (3D)",    "point-segment", "segment-point", "point-point",
+                              "segment-segment", "point-cap",     "cap-point",     "twin"};
+  std::printf(
+      "  planar reduction: %ld of %zu listed pairs reduced, %ld twins; by kind: listed, past the Verlet test, "
+      "touching, distance kernel alone\n",
+      reducedCount, list.pairs.size(), twinCount);
   using Clock = std::chrono::steady_clock;
   for (int kind = 0; kind < kinds; ++kind) {
     if (counts[kind][0] == 0) continue;
@@ -161,15 +162,7 @@ int main(int argc, char** argv) {
     std::vector<double> perEngine(scene->engines.size(), 0.0);
     const long start = scene->clock.step;
     const auto t0 = Clock::now();
-    for (long s = 0; s < steps; ++s) {
-      for (std::size_t k = 0; k < scene->engines.size(); ++k) {
-        const auto a = Clock::now();
-        if (scene->clock.step % scene->engines[k]->period == 0) scene->engines[k]->run(*scene);
-        perEngine[k] += std::chrono::duration<double>(Clock::now() - a).count();
-      }
-      ++scene->clock.step;
-      scene->clock.time += scene->clock.dt;
-    }
+    for (long s = 0; s < steps; ++s) dsem::bench::timedStep(*scene, perEngine);
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     std::printf(
         "bench_scene_step: %s from step %ld, %ld moving bodies, %d thread(s): %ld steps in %.2f s, "

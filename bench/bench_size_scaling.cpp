@@ -15,6 +15,7 @@
 // the cost per particle-step relative to the first size, resident memory per
 // particle, and the Collider's share of the step (rebuilds included), with the
 // cost relative to the first size without the Collider beside it.
+#include "bench/TimedStep.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "scene/Scene.hpp"
@@ -72,15 +73,7 @@ SizeResult measure(long cells, long steps) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   std::vector<double> perEngine(scene.engines.size(), 0.0);
-  for (; r.steps < steps; ++r.steps) {
-    for (std::size_t k = 0; k < scene.engines.size(); ++k) {
-      const auto a = Clock::now();
-      if (scene.clock.step % scene.engines[k]->period == 0) scene.engines[k]->run(scene);
-      perEngine[k] += std::chrono::duration<double>(Clock::now() - a).count();
-    }
-    ++scene.clock.step;
-    scene.clock.time += scene.clock.dt;
-  }
+  for (; r.steps < steps; ++r.steps) dsem::bench::timedStep(scene, perEngine);
   for (std::size_t k = 0; k < scene.engines.size(); ++k)
     std::fprintf(stderr, "  %ld cells: %-18s %8.1f us/step\n", cells, scene.engines[k]->name().c_str(),
                  1e6 * perEngine[k] / static_cast<double>(steps));
@@ -124,8 +117,8 @@ int main(int argc, char** argv) {
   }
   std::printf("bench_size_scaling: %d thread(s), the CCNBD disc at the default cell size, eps_yy = -3e-4\n",
               omp_get_max_threads());
-  std::printf("%9s %9s %8s %10s %9s %14s %10s %12s %12s %9s %9s\n", "cells", "particles", "steps", "pairs",
-              "touching", "particle-st/s", "cost/first", "(no coll.)", "bytes/part.", "collider", "rebuilds");
+  std::printf("%9s %9s %8s %10s %9s %14s %10s %12s %12s %9s %9s\n", "cells", "particles", "steps", "pairs", "touching",
+              "particle-st/s", "cost/first", "(no coll.)", "bytes/part.", "collider", "rebuilds");
   double firstCost = 0, firstCostWithoutCollider = 0;
   for (long cells : sizes) {
     int pipeEnds[2];
@@ -159,8 +152,8 @@ int main(int argc, char** argv) {
       firstCost = cost;
       firstCostWithoutCollider = costWithoutCollider;
     }
-    std::printf("%9ld %9ld %8ld %10ld %9ld %14.4g %10.3f %12.3f %12.0f %8.1f%% %9ld\n", r.cells, r.particles,
-                r.steps, r.pairs, r.touching, rate, cost / firstCost, costWithoutCollider / firstCostWithoutCollider,
+    std::printf("%9ld %9ld %8ld %10ld %9ld %14.4g %10.3f %12.3f %12.0f %8.1f%% %9ld\n", r.cells, r.particles, r.steps,
+                r.pairs, r.touching, rate, cost / firstCost, costWithoutCollider / firstCostWithoutCollider,
                 r.bytesPerParticle, 100 * r.colliderSeconds / r.seconds, r.rebuilds);
     std::fflush(stdout);
   }

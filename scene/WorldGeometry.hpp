@@ -18,8 +18,8 @@ class Scene;
 struct WorldGeometry {
   // Per body (size bodies + 1): ranges into the global arrays below.
   std::vector<int> vertexBegin, faceBegin, edgeBegin;
-  std::vector<Vec3> vertex;              // world positions of core vertices
-  std::vector<Vec3> normal;              // world outward face normals
+  std::vector<Vec3> vertex;  // world positions of core vertices
+  std::vector<Vec3> normal;  // world outward face normals
   // The same in the bodies' own frames, copied from the shapes at
   // buildTopology: the per-step update reads two contiguous arrays instead of
   // each shape's vertex vector and face objects scattered over the heap.
