@@ -67,13 +67,15 @@ void printFunnel(const dsem::Scene& scene) {
 // The same funnel for the planar reduction (ContactLaw::planar), by the kind of
 // problem in the plane, twins left out (they are never measured), with the cost
 // of each kind's distance kernel alone: its pairs past the Verlet test measured
-// again and again, the rest of the law (spring, force, bookkeeping) left out.
-void printPlanarFunnel(dsem::Scene& scene) {
+// again and again, the rest of the law (spring, force, bookkeeping) left out,
+// their data in the caches by then (a lower bound). "Past the Verlet test"
+// does not apply the law's quiet-pair test, which leaves a few more out.
+void printPlanarFunnel(dsem::Scene& scene, bool mergeTwins) {
   dsem::PlanarFeatures features;
   features.classify(scene);
   std::vector<dsem::PlanarPair> reduced;
   long reducedCount = 0, twinCount = 0;
-  dsem::reduceContactList(features, scene.geometry, scene.contacts, reduced, true, reducedCount, twinCount);
+  dsem::reduceContactList(features, scene.geometry, scene.contacts, reduced, mergeTwins, reducedCount, twinCount);
   const dsem::ContactList& list = scene.contacts;
   constexpr int kinds = static_cast<int>(dsem::PlanarKind::Twin) + 1;
   long counts[kinds][3] = {};
@@ -185,7 +187,7 @@ int main(int argc, char** argv) {
           law->activePairs(), law->quietPairs());
     if (r == 0) printFunnel(*scene);
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); r == 0 && law && law->planar)
-      printPlanarFunnel(*scene);
+      printPlanarFunnel(*scene, law->mergeTwins);
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); law && law->planar)
       std::printf("  planar kernels: %ld of %zu listed pairs measured in the plane\n", law->planarPairs(),
                   scene->contacts.pairs.size());

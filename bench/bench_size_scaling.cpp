@@ -1,9 +1,10 @@
 // Cost per particle-step as the specimen grows: the CCNBD disc of `dsem ccnbd`
-// at the same cell size (the diameter grows as the square root of the cell
-// count, the notch with it, sweep radius and thickness as they are), loaded
-// into its elastic range, timed for a few seconds of explicit steps at each
-// size. Each size runs in its own child process so that its resident memory is
-// its own.
+// (its default material) at the same cell size (the diameter grows as the
+// square root of the cell count, the notch's length with it; its width, the
+// sweep radius and the thickness stay), loaded into its elastic range, timed
+// over the same number of explicit steps at each size. Each size runs in its
+// own child process so that its resident memory is its own. Costs are
+// relative to the first size listed.
 //
 //   bench_size_scaling [--threads N] [--cells N,N,...] [--steps N]
 //
@@ -15,6 +16,7 @@
 // the cost per particle-step relative to the first size, resident memory per
 // particle, and the Collider's share of the step (rebuilds included), with the
 // cost relative to the first size without the Collider beside it.
+#include "apps/MaterialFiles.hpp"
 #include "bench/TimedStep.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
@@ -31,6 +33,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -55,6 +58,7 @@ SizeResult measure(long cells, long steps) {
   const long before = residentKiB();
   dsem::Scene scene;
   dsem::CcnbdSceneOptions options;
+  dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), options);
   const double scale = std::sqrt(static_cast<double>(cells) / 3164.0);
   options.specimen.geometry.diameter *= scale;
   options.specimen.geometry.notchHalfLength *= scale;
@@ -122,8 +126,15 @@ int main(int argc, char** argv) {
   double firstCost = 0, firstCostWithoutCollider = 0;
   for (long cells : sizes) {
     int pipeEnds[2];
-    if (pipe(pipeEnds) != 0) return 1;
+    if (pipe(pipeEnds) != 0) {
+      std::perror("bench_size_scaling: pipe");
+      return 1;
+    }
     const pid_t child = fork();
+    if (child < 0) {
+      std::perror("bench_size_scaling: fork");
+      return 1;
+    }
     if (child == 0) {
       close(pipeEnds[0]);
       SizeResult r;
@@ -142,7 +153,14 @@ int main(int argc, char** argv) {
     close(pipeEnds[0]);
     int status = 0;
     waitpid(child, &status, 0);
-    if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return 1;
+    if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      if (WIFSIGNALED(status))
+        std::fprintf(stderr, "bench_size_scaling: the run at %ld cells was killed by signal %d (out of memory?)\n",
+                     cells, WTERMSIG(status));
+      else
+        std::fprintf(stderr, "bench_size_scaling: the run at %ld cells failed\n", cells);
+      return 1;
+    }
     const double rate = static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.seconds;
     const double cost = 1.0 / rate;
     // Without the Collider: its rebuilds come as the bodies move, at a rate
