@@ -16,6 +16,7 @@
 // the cost per particle-step relative to the first size, resident memory per
 // particle, and the Collider's share of the step (rebuilds included), with the
 // cost relative to the first size without the Collider beside it.
+#include "apps/Commands.hpp"
 #include "apps/MaterialFiles.hpp"
 #include "bench/TimedStep.hpp"
 #include "engines/Collider.hpp"
@@ -97,7 +98,7 @@ std::vector<long> parseList(const char* text) {
   std::vector<long> out;
   std::stringstream in(text);
   std::string item;
-  while (std::getline(in, item, ',')) out.push_back(std::atol(item.c_str()));
+  while (std::getline(in, item, ',')) out.push_back(dsem::cli::parseInteger("--cells", item));
   return out;
 }
 
@@ -105,20 +106,28 @@ std::vector<long> parseList(const char* text) {
 
 int main(int argc, char** argv) {
   std::vector<long> sizes{3000, 10000, 30000, 100000, 300000};
-  long steps = 100;
-  for (int i = 1; i < argc; ++i) {
-    const bool hasValue = i + 1 < argc;
-    if (!std::strcmp(argv[i], "--threads") && hasValue)
-      omp_set_num_threads(std::atoi(argv[++i]));
-    else if (!std::strcmp(argv[i], "--cells") && hasValue)
-      sizes = parseList(argv[++i]);
-    else if (!std::strcmp(argv[i], "--steps") && hasValue)
-      steps = std::atol(argv[++i]);
-    else {
-      std::fprintf(stderr, "usage: bench_size_scaling [--threads N] [--cells N,N,...] [--steps N]\n");
-      return 2;
+  long steps = 100, threads = 0;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const bool hasValue = i + 1 < argc;
+      if (!std::strcmp(argv[i], "--threads") && hasValue)
+        threads = dsem::cli::parseInteger("--threads", argv[++i]);
+      else if (!std::strcmp(argv[i], "--cells") && hasValue)
+        sizes = parseList(argv[++i]);
+      else if (!std::strcmp(argv[i], "--steps") && hasValue)
+        steps = dsem::cli::parseInteger("--steps", argv[++i]);
+      else
+        throw dsem::cli::UsageError(std::string("unknown or incomplete option ") + argv[i]);
     }
+    if (steps < 1 || threads < 0 || sizes.empty())
+      throw dsem::cli::UsageError("--steps must be >= 1, --threads >= 0 and --cells not empty");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr,
+                 "bench_size_scaling: %s\nusage: bench_size_scaling [--threads N] [--cells N,N,...] [--steps N]\n",
+                 e.what());
+    return 2;
   }
+  if (threads > 0) omp_set_num_threads(static_cast<int>(threads));
   std::printf("bench_size_scaling: %d thread(s), the CCNBD disc at the default cell size, eps_yy = -3e-4\n",
               omp_get_max_threads());
   std::printf("%9s %9s %8s %10s %9s %14s %10s %12s %12s %9s %9s\n", "cells", "particles", "steps", "pairs", "touching",
