@@ -1,5 +1,6 @@
 #include "engines/BondStrainUpdater.hpp"
 
+#include "scene/OrderedReduction.hpp"
 #include "scene/Parallel.hpp"
 #include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
@@ -47,6 +48,7 @@ void BondStrainUpdater::prepare(Scene& scene) {
   force1_.resize(bonds.size());
   torque1_.resize(bonds.size());
   torque2_.resize(bonds.size());
+  reduction_ = OrderedReduction{};  // the bonds may be others than at the last prepare
 }
 
 void BondStrainUpdater::addStiffnessBounds(const Scene& scene, std::vector<double>& perBody) const {
@@ -79,14 +81,9 @@ void BondStrainUpdater::run(Scene& scene) {
   // and a matrix turns a vector in half the work of a quaternion.
   const long bodies = static_cast<long>(scene.bodies.size());
   rotation_.resize(bodies);
-#pragma omp parallel for schedule(static) if (bodies >= parallelThresholds.bodies)
-  for (long i = 0; i < bodies; ++i) rotation_[i] = scene.bodies[i].orientation.toRotationMatrix();
-
-    // Bonds are interactions like contacts: the same fork threshold applies.
-#pragma omp parallel for schedule(static) if (nb >= parallelThresholds.contacts)
-  for (long k = 0; k < nb; ++k) {
+  auto measure = [&](long k) {
     Bond& bd = bonds[k];
-    if (bd.broken) continue;
+    if (bd.broken) return;
     const Body& b1 = scene.bodies[bd.body1];
     const Body& b2 = scene.bodies[bd.body2];
     const BondState st = bondState(bd, b1, b2, rotation_[bd.body1], rotation_[bd.body2], bn, bt);
@@ -97,20 +94,46 @@ void BondStrainUpdater::run(Scene& scene) {
     force1_[k] = f1;
     torque1_[k] = (x - b1.position).cross(f1);
     torque2_[k] = -(x - b2.position).cross(f1);
-  }
-
-  // Fixed-order reduction.
+  };
+  // Each bond's terms to its two bodies, in the serial order (OrderedReduction).
   const double modulus = std::max(bn, bt);
-  for (long k = 0; k < nb; ++k) {
+  auto add = [&](long k, int side) {
     const Bond& bd = bonds[k];
-    if (bd.broken) continue;
+    if (bd.broken) return;
     const double stiff = modulus * bd.area / bd.length;
-    scene.stiffness[bd.body1] += stiff;
-    scene.stiffness[bd.body2] += stiff;
-    scene.force[bd.body1] += force1_[k];
-    scene.force[bd.body2] -= force1_[k];
-    scene.torque[bd.body1] += torque1_[k];
-    scene.torque[bd.body2] += torque2_[k];
+    if (side == 0) {
+      scene.stiffness[bd.body1] += stiff;
+      scene.force[bd.body1] += force1_[k];
+      scene.torque[bd.body1] += torque1_[k];
+    } else {
+      scene.stiffness[bd.body2] += stiff;
+      scene.force[bd.body2] -= force1_[k];
+      scene.torque[bd.body2] += torque2_[k];
+    }
+  };
+  // Bonds are interactions like contacts: the same fork threshold applies.
+  const int team = teamFor(nb, parallelThresholds.contacts);
+  if (!reduction_.plannedFor(nb, team, 0))
+    reduction_.plan(
+        nb, team, bodies, 0, [&](long k) { return bonds[k].body1; }, [&](long k) { return bonds[k].body2; });
+#pragma omp parallel num_threads(team) if (team > 1)
+  {
+    const int t = omp_get_thread_num();
+#pragma omp for schedule(static)
+    for (long i = 0; i < bodies; ++i) rotation_[i] = scene.bodies[i].orientation.toRotationMatrix();
+    // A smaller team than asked for (nested, or limited): thread 0 does it all, in order.
+    const bool split = omp_get_num_threads() == team;
+    const auto [begin, end] = split ? threadShare(nb, t, team) : std::pair<long, long>{0, t == 0 ? nb : 0};
+    for (long k = begin; k < end; ++k) measure(k);
+    if (split) reduction_.addOwn(t, add);
+#pragma omp barrier
+    if (t == 0) {
+      if (split) {
+        reduction_.addWaiting(add);
+      } else {
+        for (long k = 0; k < nb; ++k) add(k, 0), add(k, 1);
+      }
+    }
   }
 }
 

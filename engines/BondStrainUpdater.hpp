@@ -22,6 +22,7 @@
 // the bodies in bond order: the same bits for any thread count.
 #include "scene/Body.hpp"
 #include "scene/Engine.hpp"
+#include "scene/OrderedReduction.hpp"
 
 #include <vector>
 
@@ -63,6 +64,7 @@ class BondStrainUpdater : public Engine {
  private:
   std::vector<Vec3> force1_, torque1_, torque2_;  // per bond; force on body1
   std::vector<Eigen::Matrix3d> rotation_;         // per body, this step
+  OrderedReduction reduction_;                    // the parallel, fixed-order sum into the bodies
 };
 
 }  // namespace dsem

@@ -3,6 +3,7 @@
 #include "engines/EquilibriumKernels.hpp"
 #include "engines/Integrator.hpp"
 #include "scene/FeatureDistance.hpp"
+#include "scene/OrderedReduction.hpp"
 #include "scene/Parallel.hpp"
 #include "scene/ParameterRules.hpp"
 #include "scene/PlanarDistance.hpp"
@@ -76,6 +77,7 @@ void ContactLaw::prepare(Scene& scene) {
   stiffest_.resize(table_.size());
   for (std::size_t k = 0; k < table_.size(); ++k) stiffest_[k] = stabilityStiffness(table_[k]);
   planarRevision_ = kNoRevision;  // reduce at the first run
+  reduction_ = OrderedReduction{};
   travelRevision_ = kNoRevision;  // nothing is known quiet yet
   orderRevision_ = kNoRevision;
   planarPairs_.clear();
@@ -358,6 +360,7 @@ PairSetting withDamping(const PairSetting& base, int touching) {
 struct VisitOrder {
   const int* order;  // pair indices within the contact
   int evaluable;     // the non-twin pairs, order[0, evaluable)
+  int count;         // the twins follow, order[evaluable, count)
 };
 
 ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, double slack,
@@ -435,7 +438,7 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
     }
     for (int j = 0; j < count3; ++j) loadPair(s, touch3[j].cp, pairs[touch3[j].pair], out);
   }
-  for (int j = visit.evaluable; j < ct.pairCount; ++j) {  // the twins take their first twin's spring
+  for (int j = visit.evaluable; j < visit.count; ++j) {  // the twins take their first twin's spring
     FeaturePair& twin = pairs[visit.order[j]];
     const Vec3& spring = pairs[planar[visit.order[j]].v[0]].shear;
     if (twin.shear != spring) twin.shear = spring;  // as releaseSpring: leave clean lines clean
@@ -467,6 +470,38 @@ void ContactLaw::buildOrder(const Scene& scene) {
   }
   orderRevision_ = list.revision;
   orderPlanar_ = planar;
+  // The first run walks every pair.
+  walk_ = order_;
+  walkEvaluable_ = evaluable_;
+  walkCount_.resize(list.contacts.size());
+  for (std::size_t c = 0; c < list.contacts.size(); ++c) walkCount_[c] = list.contacts[c].pairCount;
+  walkBound_.assign(list.contacts.size(), INFINITY);
+  nextGap_.assign(list.contacts.size(), INFINITY);
+}
+
+void ContactLaw::selectWalk(const Scene& scene, long c, double bound) {
+  const ContactList& list = scene.contacts;
+  const Contact& ct = list.contacts[c];
+  const FeaturePair* pairs = list.pairs.data() + ct.firstPair;
+  const int* order = order_.data() + ct.firstPair;
+  int* walk = walk_.data() + ct.firstPair;
+  const bool twins = planar && planarPairs_.size() == list.pairs.size();
+  double next = INFINITY;
+  int n = 0;
+  auto take = [&](int k, float gap) {
+    if (static_cast<double>(gap) <= bound)
+      walk[n++] = k;
+    else
+      next = std::min(next, static_cast<double>(gap));
+  };
+  for (int i = 0; i < evaluable_[c]; ++i) take(order[i], pairs[order[i]].gap);
+  walkEvaluable_[c] = n;
+  // A twin is walked, to copy its first twin's spring, while its first twin is.
+  for (int i = evaluable_[c]; i < ct.pairCount && twins; ++i)
+    take(order[i], pairs[planarPairs_[ct.firstPair + order[i]].v[0]].gap);
+  walkCount_[c] = n;
+  walkBound_[c] = bound;
+  nextGap_[c] = next;
 }
 
 void ContactLaw::updateTravel(const Scene& scene) {
@@ -536,8 +571,7 @@ void ContactLaw::run(Scene& scene) {
     updateTravel(scene);
   else
     travelRevision_ = kNoRevision;
-#pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
-  for (long c = 0; c < nc; ++c) {
+  auto measure = [&](long c) {
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];
     const Body& b2 = scene.bodies[ct.body2];
@@ -561,11 +595,21 @@ void ContactLaw::run(Scene& scene) {
                                         (coordinateScale_[ct.body1] + coordinateScale_[ct.body2]);
       quiet.worthWaiting2 = waitBeyond * waitBeyond;
     }
-    const VisitOrder visit{order_.data() + ct.firstPair, evaluable_[c]};
+    // The first run after a build walks every pair (the walk is order_); from
+    // the next on, only those within its slack and any larger one since.
+    const bool firstWalk = walkBound_[c] == INFINITY;
+    if (!firstWalk && slack > walkBound_[c]) {
+      if (slack >= nextGap_[c])
+        selectWalk(scene, c, slack);
+      else
+        walkBound_[c] = slack;
+    }
+    const VisitOrder visit{walk_.data() + ct.firstPair, walkEvaluable_[c], walkCount_[c]};
     const ContactLoads loads = planarPairs ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base,
                                                                 quiet, visit, segmentMeanForcePoint)
                                            : contactLoads(g, ct, pairs, slack, base, quiet, visit);
     if (haveSlack) quietCount_[c] = quiet.skipped;
+    if (firstWalk && slack < INFINITY) selectWalk(scene, c, slack);
     force2_[c] = loads.force2;
     torque1_[c] = loads.torque1;
     torque2_[c] = loads.torque2;
@@ -573,23 +617,57 @@ void ContactLaw::run(Scene& scene) {
     active_[c] = loads.touching;
     // Here, not in the reduction: this thread has the two bodies' lines already.
     contactStiffness_[c] = loads.touching * stiffest_[b1.material * materialCount_ + b2.material];
+  };
+  // Each contact's terms to its two bodies, in the serial order (OrderedReduction).
+  auto add = [&](long c, int side) {
+    const Contact& ct = list.contacts[c];
+    const double k = contactStiffness_[c];
+    if (side == 0) {
+      scene.stiffness[ct.body1] += k;
+      scene.force[ct.body1] -= force2_[c];
+      scene.torque[ct.body1] += torque1_[c];
+    } else {
+      scene.stiffness[ct.body2] += k;
+      scene.force[ct.body2] += force2_[c];
+      scene.torque[ct.body2] += torque2_[c];
+    }
+  };
+  const int team = teamFor(nc, parallelThresholds.contacts);
+  if (!reduction_.plannedFor(nc, team, list.revision))
+    reduction_.plan(
+        nc, team, static_cast<long>(scene.bodies.size()), list.revision, [&](long c) { return list.contacts[c].body1; },
+        [&](long c) { return list.contacts[c].body2; });
+  std::vector<ThreadTally>& tally = tally_;
+  tally.assign(team, ThreadTally{});
+#pragma omp parallel num_threads(team) if (team > 1)
+  {
+    const int t = omp_get_thread_num();
+    // A smaller team than asked for (nested, or limited): thread 0 does it all, in order.
+    const bool split = omp_get_num_threads() == team;
+    const auto [begin, end] = split ? threadShare(nc, t, team) : std::pair<long, long>{0, t == 0 ? nc : 0};
+    ThreadTally& mine = tally[split ? t : 0];
+    for (long c = begin; c < end; ++c) {
+      measure(c);
+      if (tooDeep_[c] > 0 && mine.deepContact < 0) mine.deepContact = c;
+      mine.active += active_[c];
+      if (haveSlack) mine.quiet += quietCount_[c];
+    }
+    if (split) reduction_.addOwn(t, add);
+#pragma omp barrier
+    if (t == 0) {
+      if (split) {
+        reduction_.addWaiting(add);
+      } else {
+        for (long c = 0; c < nc; ++c) add(c, 0), add(c, 1);
+      }
+    }
   }
-
-  // Fixed-order reduction.
   long active = 0, quietPairs = 0;
   long deepContact = -1;
-  for (long c = 0; c < nc; ++c) {
-    const Contact& ct = list.contacts[c];
-    if (tooDeep_[c] > 0 && deepContact < 0) deepContact = c;
-    const double k = contactStiffness_[c];
-    scene.stiffness[ct.body1] += k;
-    scene.stiffness[ct.body2] += k;
-    scene.force[ct.body1] -= force2_[c];
-    scene.force[ct.body2] += force2_[c];
-    scene.torque[ct.body1] += torque1_[c];
-    scene.torque[ct.body2] += torque2_[c];
-    active += active_[c];
-    if (haveSlack) quietPairs += quietCount_[c];
+  for (const ThreadTally& tt : tally) {  // shares in order: the first deep contact is the first found
+    active += tt.active;
+    quietPairs += tt.quiet;
+    if (deepContact < 0) deepContact = tt.deepContact;
   }
   activePairs_ = active;
   quietPairs_ = quietPairs;

@@ -43,6 +43,7 @@
 // is bit-identical for any number of threads.
 #include "scene/Body.hpp"
 #include "scene/Engine.hpp"
+#include "scene/OrderedReduction.hpp"
 #include "scene/PlanarFeatures.hpp"
 #include "scene/Shape.hpp"
 
@@ -144,7 +145,25 @@ class ContactLaw : public Engine {
   std::vector<int> evaluable_;  // per contact: pairs before the twins
   std::uint64_t orderRevision_ = kNoRevision;
   bool orderPlanar_ = false;  // the planar setting order_ was built for
+  // The pairs the law walks, per contact: those of order_ whose gap (a twin:
+  // its first twin's) is within the largest slack the contact has had since
+  // the list was built, in order_'s order. A pair past it has not been near
+  // enough to touch since the first run after the build, which walks every
+  // pair and releases the springs of those apart: nothing to measure or to
+  // release. The walk is redone when the bound passes the next gap left out.
+  std::vector<int> walk_;           // per listed pair (a contact's walk at its firstPair)
+  std::vector<int> walkEvaluable_;  // per contact: walked pairs before the twins
+  std::vector<int> walkCount_;      // per contact: walked pairs, twins included
+  std::vector<double> walkBound_;   // per contact: the slack walked to, INFINITY before the first run
+  std::vector<double> nextGap_;     // per contact: the smallest gap left out of the walk
+  // The parallel, fixed-order sum of the contacts' terms into the bodies.
+  OrderedReduction reduction_;
+  struct alignas(64) ThreadTally {  // a line each: no false sharing
+    long active = 0, quiet = 0, deepContact = -1;
+  };
+  std::vector<ThreadTally> tally_;  // per thread
   void buildOrder(const Scene& scene);
+  void selectWalk(const Scene& scene, long contact, double bound);
   void updateTravel(const Scene& scene);
   void reducePairs(Scene& scene);
 };
