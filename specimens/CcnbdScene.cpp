@@ -241,6 +241,9 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   if (o.method == SolutionMethod::Hybrid) put("handover_ratio", o.handoverRatio);
   scene.info["seed"] = std::to_string(o.specimen.mesh.seed);
   scene.info["target_cells"] = std::to_string(o.specimen.mesh.targetCells);
+  // Scenes in the mesher's order carry no key, as before the Hilbert order existed.
+  if (o.specimen.mesh.cellOrder != CellOrder::Mesher)
+    scene.info["cell_order"] = cellOrderName(o.specimen.mesh.cellOrder);
 
   t.loader = &loader;
   t.failure = &failure;

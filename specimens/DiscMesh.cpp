@@ -205,6 +205,60 @@ Attempt meshAtSpacing(const DiscGeometry& g, const DiscMeshOptions& o, double s,
   return out;
 }
 
+// Index of (x, y) in [0, 2^bits)^2 along a Hilbert curve.
+std::uint64_t hilbertIndex(std::uint32_t x, std::uint32_t y, int bits) {
+  std::uint64_t d = 0;
+  for (std::uint32_t s = 1u << (bits - 1); s > 0; s >>= 1) {
+    const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += static_cast<std::uint64_t>(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) {
+        x = s - 1 - x;
+        y = s - 1 - y;
+      }
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
+// Renumbers the triangles along a Hilbert curve through their centroids, so
+// that cells near each other in the disc are near each other in memory
+// (CellOrder). The curve is laid in the notch frame, before the turn to the
+// notch angle, so every angle numbers its cells alike.
+void orderAlongHilbertCurve(TriangleMesh& mesh) {
+  const std::size_t n = mesh.triangles.size();
+  std::vector<Eigen::Vector2d> centre(n);
+  Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (std::size_t t = 0; t < n; ++t) {
+    const auto& tri = mesh.triangles[t];
+    centre[t] = (mesh.points[tri[0]] + mesh.points[tri[1]] + mesh.points[tri[2]]) / 3.0;
+    lo = lo.cwiseMin(centre[t]);
+    hi = hi.cwiseMax(centre[t]);
+  }
+  constexpr int bits = 16;
+  const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  std::vector<std::pair<std::uint64_t, int>> key(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    const Eigen::Vector2d u = (centre[t] - lo) / extent * ((1u << bits) - 1);
+    key[t] = {hilbertIndex(static_cast<std::uint32_t>(u.x()), static_cast<std::uint32_t>(u.y()), bits),
+              static_cast<int>(t)};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<int> newIndex(n);
+  std::vector<std::array<int, 3>> triangles(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    newIndex[key[k].second] = static_cast<int>(k);
+    triangles[k] = mesh.triangles[key[k].second];
+  }
+  mesh.triangles = std::move(triangles);
+  for (auto& pr : mesh.neighbourPairs) {
+    pr = {newIndex[pr[0]], newIndex[pr[1]]};
+    if (pr[0] > pr[1]) std::swap(pr[0], pr[1]);
+  }
+  std::sort(mesh.neighbourPairs.begin(), mesh.neighbourPairs.end());
+}
+
 }  // namespace
 
 NotchFrame notchFrame(const DiscGeometry& g) {
@@ -302,6 +356,7 @@ TriangleMesh meshDisc(const DiscGeometry& user, const DiscMeshOptions& o) {
                    : "at this size the count moves in steps larger than 3 %: choose another targetCells or seed"));
   }
 
+  if (o.cellOrder == CellOrder::Hilbert) orderAlongHilbertCurve(best.mesh);
   // Rotate from the notch frame (axis +y) to the disc frame (axis at beta), and
   // scale from the reference diameter to the user's.
   TriangleMesh mesh = std::move(best.mesh);

@@ -27,6 +27,20 @@ struct DiscGeometry {
 // The commands' range of targetCells (--particles).
 inline constexpr long kMinTargetCells = 50, kMaxTargetCells = 200000;
 
+// How the cells are numbered. The numbering is the order of every per-body
+// array and of the interaction lists, so it sets both the memory layout and
+// the order floating-point sums are taken in:
+//   Hilbert  along a Hilbert curve through the cells' centroids: neighbours
+//            near in memory, so a thread's share of the bodies is one patch of
+//            the disc and two threads hardly share a cache line (issue 14:
+//            two threads ran 1.6x faster than in the mesher's order);
+//   Mesher   the order CGAL's triangulation lists its faces in, scattered over
+//            the disc: the order of every run before issue 14, kept so those
+//            results can be reproduced to the bit (`--cell-order mesher`).
+// The two give the same specimen, cells and bonds; results differ at rounding.
+enum class CellOrder : std::uint8_t { Hilbert, Mesher };
+inline const char* cellOrderName(CellOrder o) { return o == CellOrder::Hilbert ? "hilbert" : "mesher"; }
+
 struct DiscMeshOptions {
   int targetCells = 3164;  // triangles; the result lands within +-3 % (the paper has 3,164)
   // Seeds the random interior points (see meshDisc): the same seed gives the same
@@ -37,6 +51,7 @@ struct DiscMeshOptions {
   // program that means a larger mesh raises it (bench_size_scaling builds
   // 300,000 cells, in about a minute and 3 GB with the scene).
   long maxTargetCells = kMaxTargetCells;
+  CellOrder cellOrder = CellOrder::Hilbert;
 };
 
 struct TriangleMesh {

@@ -22,6 +22,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -135,6 +136,71 @@ TEST(CcnbdTest, PlanarMirrorHalvesThePairsAndKeepsTheDeformation) {
   EXPECT_LT(worst, 1e-2 * scale);
   EXPECT_LT(static_cast<double>(pairs[1]), 0.56 * static_cast<double>(pairs[0]));
   EXPECT_GT(static_cast<double>(pairs[1]), 0.44 * static_cast<double>(pairs[0]));
+}
+
+// The cell order is a renumbering: the same disc loaded the same way in the
+// Hilbert and in the mesher's order moves the same, body for body (matched by
+// their starting positions, which are bit-identical), up to the rounding of
+// sums taken in another order. How far rounding alone carries a loaded disc in
+// 3000 steps is measured, not guessed: the mesher's order again with every
+// body moved by one ulp in x. The two orders may differ by no more than about
+// that (within 10x, for chance).
+TEST(CcnbdTest, CellOrderChangesNothingButTheRounding) {
+  dsem::testing::ScopedThreads one(1);
+  struct Run {
+    std::map<std::pair<double, double>, Vec3> moved;  // by starting (x, y)
+    double load = 0, cmod = 0;
+    std::size_t pairs = 0;
+  };
+  enum { kHilbert, kMesher, kNudged };
+  Run run[3];
+  for (int r : {kHilbert, kMesher, kNudged}) {
+    Scene scene;
+    CcnbdSceneOptions o = smallDisc();
+    o.compressionCountsTowardFailure = false;  // no breaks: a smooth comparison
+    o.specimen.mesh.cellOrder = r == kHilbert ? CellOrder::Hilbert : CellOrder::Mesher;
+    const CcnbdScene t = buildCcnbdScene(scene, o);
+    std::vector<Vec3> start;
+    for (const Body& b : scene.bodies) start.push_back(b.position);
+    if (r == kNudged)
+      for (Body& b : scene.bodies) b.position.x() = std::nextafter(b.position.x(), INFINITY);
+    scene.prepare();
+    for (int s = 0; s < 3000; ++s) scene.step();
+    for (std::size_t i = 0; i < start.size(); ++i)
+      run[r].moved[{start[i].x(), start[i].y()}] = scene.bodies[i].position - start[i];
+    run[r].load = t.loader->load();
+    run[r].cmod = t.cmod->cmod();
+    run[r].pairs = scene.contacts.pairs.size();
+    EXPECT_TRUE(scene.bonds.breaks.empty());
+  }
+  // The largest difference of body displacements between two runs, relative to the largest displacement.
+  auto displacementDifference = [](const Run& a, const Run& b) {
+    double worst = 0, scale = 0;
+    for (const auto& [where, d] : b.moved) {
+      const auto it = a.moved.find(where);
+      if (it == a.moved.end()) return double{INFINITY};  // a body starts where none of the other run does
+      worst = std::max(worst, (it->second - d).norm());
+      scale = std::max(scale, d.norm());
+    }
+    return worst / scale;
+  };
+  const Run &h = run[kHilbert], &m = run[kMesher], &n = run[kNudged];
+  ASSERT_EQ(h.moved.size(), m.moved.size());
+  const double orderLoad = std::abs(h.load - m.load) / m.load, nudgeLoad = std::abs(n.load - m.load) / m.load;
+  const double orderCmod = std::abs(h.cmod - m.cmod) / std::abs(m.cmod),
+               nudgeCmod = std::abs(n.cmod - m.cmod) / std::abs(m.cmod);
+  const double orderMove = displacementDifference(h, m), nudgeMove = displacementDifference(n, m);
+  std::printf(
+      "[ figures ] after 3000 steps: load %.12g (Hilbert) %.12g (mesher) %.12g (mesher, nudged) N; relative "
+      "differences from the mesher's order: Hilbert load %.2g, CMOD %.2g, displacements %.2g; one-ulp nudge load "
+      "%.2g, CMOD %.2g, displacements %.2g\n",
+      h.load, m.load, n.load, orderLoad, orderCmod, orderMove, nudgeLoad, nudgeCmod, nudgeMove);
+  EXPECT_GT(m.load, 20.0);  // really loaded
+  EXPECT_EQ(h.pairs, m.pairs);
+  EXPECT_LT(nudgeLoad, 1e-3);  // the loaded disc is not chaotic at this scale
+  EXPECT_LE(orderLoad, 10 * nudgeLoad);
+  EXPECT_LE(orderCmod, 10 * nudgeCmod);
+  EXPECT_LE(orderMove, 10 * nudgeMove);
 }
 
 // Skipping pairs whose rebuild gap exceeds their bodies' relative motion, and

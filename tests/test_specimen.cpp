@@ -24,6 +24,7 @@
 
 namespace {
 
+using dsem::CellOrder;
 using dsem::DiscGeometry;
 using dsem::DiscMeshOptions;
 using dsem::TriangleMesh;
@@ -300,6 +301,58 @@ TEST(DiscMesh, NotchRotationRotatesTheWholeMesh) {
   }
   EXPECT_EQ(m30.triangles, m0.triangles);
   std::printf("  beta 90 vs 0: same %zu triangles, points rotated to %.1e m\n", m0.triangles.size(), worst);
+}
+
+// The Hilbert numbering (the default) is a renumbering of the mesher's cells
+// and nothing more: the same points, the same triangles, the same neighbour
+// pairs through the permutation. What it buys: cut the numbering in two equal
+// halves, as two threads share the bodies out, and few neighbour pairs cross
+// the cut, the seam of two patches of the disc rather than pairs all over it.
+TEST(DiscMesh, HilbertOrderRenumbersTheSameCellsAndKeepsNeighboursNear) {
+  DiscGeometry g;
+  DiscMeshOptions o;
+  o.targetCells = 1000;
+  o.cellOrder = CellOrder::Hilbert;
+  const TriangleMesh h = dsem::meshDisc(g, o);
+  o.cellOrder = CellOrder::Mesher;
+  const TriangleMesh m = dsem::meshDisc(g, o);
+  ASSERT_EQ(h.points.size(), m.points.size());
+  bool samePoints = true;
+  for (std::size_t k = 0; k < h.points.size(); ++k) samePoints = samePoints && h.points[k] == m.points[k];
+  EXPECT_TRUE(samePoints);
+  ASSERT_EQ(h.triangles.size(), m.triangles.size());
+  std::map<std::array<int, 3>, int> mesherIndex;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) mesherIndex[m.triangles[t]] = static_cast<int>(t);
+  std::vector<int> toMesher(h.triangles.size(), -1);
+  for (std::size_t t = 0; t < h.triangles.size(); ++t) {
+    const auto it = mesherIndex.find(h.triangles[t]);
+    ASSERT_NE(it, mesherIndex.end()) << "Hilbert triangle " << t << " is not a mesher triangle";
+    toMesher[t] = it->second;
+  }
+  std::set<int> hit(toMesher.begin(), toMesher.end());
+  EXPECT_EQ(hit.size(), m.triangles.size());  // a permutation
+  std::vector<std::array<int, 2>> mapped;
+  for (const auto& pr : h.neighbourPairs) {
+    EXPECT_LT(pr[0], pr[1]);
+    mapped.push_back({std::min(toMesher[pr[0]], toMesher[pr[1]]), std::max(toMesher[pr[0]], toMesher[pr[1]])});
+  }
+  std::sort(mapped.begin(), mapped.end());
+  EXPECT_EQ(mapped, m.neighbourPairs);
+  EXPECT_TRUE(std::is_sorted(h.neighbourPairs.begin(), h.neighbourPairs.end()));
+  auto crossing = [](const TriangleMesh& mesh) {
+    const int half = static_cast<int>(mesh.triangles.size()) / 2;
+    int n = 0;
+    for (const auto& pr : mesh.neighbourPairs) n += (pr[0] < half) != (pr[1] < half) ? 1 : 0;
+    return static_cast<double>(n) / static_cast<double>(mesh.neighbourPairs.size());
+  };
+  const double hilbertCross = crossing(h), mesherCross = crossing(m);
+  std::printf(
+      "[ figures ] %zu cells, %zu neighbour pairs; pairs across the halves of the numbering: "
+      "Hilbert %.1f %%, mesher %.1f %%\n",
+      h.triangles.size(), h.neighbourPairs.size(), 100 * hilbertCross, 100 * mesherCross);
+  // A straight seam across a disc of about sqrt(1000) cells' width: a few per cent.
+  EXPECT_LT(hilbertCross, 0.08);
+  EXPECT_LT(hilbertCross, 0.5 * mesherCross);
 }
 
 TEST(DiscMesh, BadInputsThrowClearMessages) {
