@@ -118,22 +118,9 @@ void BondStrainUpdater::run(Scene& scene) {
         nb, team, bodies, 0, [&](long k) { return bonds[k].body1; }, [&](long k) { return bonds[k].body2; });
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    const int t = omp_get_thread_num();
 #pragma omp for schedule(static)
     for (long i = 0; i < bodies; ++i) rotation_[i] = scene.bodies[i].orientation.toRotationMatrix();
-    // A smaller team than asked for (nested, or limited): thread 0 does it all, in order.
-    const bool split = omp_get_num_threads() == team;
-    const auto [begin, end] = split ? threadShare(nb, t, team) : std::pair<long, long>{0, t == 0 ? nb : 0};
-    for (long k = begin; k < end; ++k) measure(k);
-    if (split) reduction_.addOwn(t, add);
-#pragma omp barrier
-    if (t == 0) {
-      if (split) {
-        reduction_.addWaiting(add);
-      } else {
-        for (long k = 0; k < nb; ++k) add(k, 0), add(k, 1);
-      }
-    }
+    reduction_.measureAndAdd([&](long k, int) { measure(k); }, add);
   }
 }
 

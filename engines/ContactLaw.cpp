@@ -453,7 +453,10 @@ void ContactLaw::buildOrder(const Scene& scene) {
   order_.resize(list.pairs.size());
   evaluable_.resize(list.contacts.size());
   const bool twins = planar && planarPairs_.size() == list.pairs.size();
-  for (std::size_t c = 0; c < list.contacts.size(); ++c) {
+  const long nc = static_cast<long>(list.contacts.size());
+  // Contact by contact, independent: in parallel (it runs after every rebuild).
+#pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
+  for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
     int* order = order_.data() + ct.firstPair;
     const PlanarPair* reduced = twins ? planarPairs_.data() + ct.firstPair : nullptr;
@@ -473,8 +476,8 @@ void ContactLaw::buildOrder(const Scene& scene) {
   // The first run walks every pair.
   walk_ = order_;
   walkEvaluable_ = evaluable_;
-  walkCount_.resize(list.contacts.size());
-  for (std::size_t c = 0; c < list.contacts.size(); ++c) walkCount_[c] = list.contacts[c].pairCount;
+  walkCount_.resize(nc);
+  for (long c = 0; c < nc; ++c) walkCount_[c] = list.contacts[c].pairCount;
   walkBound_.assign(list.contacts.size(), INFINITY);
   nextGap_.assign(list.contacts.size(), INFINITY);
 }
@@ -641,26 +644,15 @@ void ContactLaw::run(Scene& scene) {
   tally.assign(team, ThreadTally{});
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    const int t = omp_get_thread_num();
-    // A smaller team than asked for (nested, or limited): thread 0 does it all, in order.
-    const bool split = omp_get_num_threads() == team;
-    const auto [begin, end] = split ? threadShare(nc, t, team) : std::pair<long, long>{0, t == 0 ? nc : 0};
-    ThreadTally& mine = tally[split ? t : 0];
-    for (long c = begin; c < end; ++c) {
-      measure(c);
-      if (tooDeep_[c] > 0 && mine.deepContact < 0) mine.deepContact = c;
-      mine.active += active_[c];
-      if (haveSlack) mine.quiet += quietCount_[c];
-    }
-    if (split) reduction_.addOwn(t, add);
-#pragma omp barrier
-    if (t == 0) {
-      if (split) {
-        reduction_.addWaiting(add);
-      } else {
-        for (long c = 0; c < nc; ++c) add(c, 0), add(c, 1);
-      }
-    }
+    reduction_.measureAndAdd(
+        [&](long c, int t) {
+          measure(c);
+          ThreadTally& mine = tally[t];
+          if (tooDeep_[c] > 0 && mine.deepContact < 0) mine.deepContact = c;
+          mine.active += active_[c];
+          if (haveSlack) mine.quiet += quietCount_[c];
+        },
+        add);
   }
   long active = 0, quietPairs = 0;
   long deepContact = -1;

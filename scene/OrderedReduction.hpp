@@ -86,6 +86,26 @@ class OrderedReduction {
       if (w & 2) add(k, 1);
     }
   }
+  // Both phases, called by every thread of a parallel region of the planned
+  // team: thread t calls measure(k, t) for each k of its share, in order, and
+  // adds its own terms; after a barrier, thread 0 adds the waiting ones. A
+  // smaller team than planned (nested, or limited): thread 0 does it all, in
+  // order, as measure(k, 0).
+  template <class Measure, class Add>
+  void measureAndAdd(Measure measure, Add add) const {
+    const int t = omp_get_thread_num();
+    const bool split = omp_get_num_threads() == threads_;
+    const auto [begin, end] = split ? threadShare(n_, t, threads_) : std::pair<long, long>{0, t == 0 ? n_ : 0};
+    for (long k = begin; k < end; ++k) measure(k, split ? t : 0);
+    if (split) addOwn(t, add);
+#pragma omp barrier
+    if (t != 0) return;
+    if (split) {
+      addWaiting(add);
+    } else {
+      for (long k = 0; k < n_; ++k) add(k, 0), add(k, 1);
+    }
+  }
   // Terms that waited at the last plan (a measure of the seams).
   std::size_t waitingInteractions() const { return waitingList_.size(); }
 

@@ -1,5 +1,6 @@
 #include "scene/PlanarFeatures.hpp"
 
+#include "scene/Parallel.hpp"
 #include "scene/Scene.hpp"
 
 #include <algorithm>
@@ -206,19 +207,27 @@ PlanarPair PlanarFeatures::reduce(const WorldGeometry& g, const FeaturePair& pai
 
 void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, ContactList& list,
                        std::vector<PlanarPair>& out, bool mergeTwins, long& reduced, long& twins) {
-  out.resize(list.pairs.size());
-  reduced = 0;
-  for (std::size_t k = 0; k < list.pairs.size(); ++k) {
+  // Pair by pair, then contact by contact, each independent of the others: in
+  // parallel (after a rebuild the whole list is reduced at once, while every
+  // other engine waits). Counts are integers: their sums do not depend on the order.
+  const long np = static_cast<long>(list.pairs.size()), nc = static_cast<long>(list.contacts.size());
+  out.resize(np);
+  long reducedCount = 0, twinCount = 0;
+#pragma omp parallel for schedule(static) reduction(+ : reducedCount) if (np >= 16 * parallelThresholds.contacts)
+  for (long k = 0; k < np; ++k) {
     out[k] = features.reduce(g, list.pairs[k]);
     out[k].weight = list.pairs[k].weight;
-    reduced += out[k].kind != PlanarKind::General ? 1 : 0;
+    reducedCount += out[k].kind != PlanarKind::General ? 1 : 0;
   }
+  reduced = reducedCount;
   twins = 0;
   if (!mergeTwins) return;
-  for (const Contact& c : list.contacts) {
+#pragma omp parallel for schedule(static) reduction(+ : twinCount) if (nc >= parallelThresholds.contacts)
+  for (long ci = 0; ci < nc; ++ci) {
+    const Contact& c = list.contacts[ci];
     FeaturePair* pairs = list.pairs.data() + c.firstPair;
     PlanarPair* r = out.data() + c.firstPair;
-    twins += features.mergeTwins(pairs, r, c.pairCount);
+    twinCount += features.mergeTwins(pairs, r, c.pairCount);
     // The Collider carries a spring over to a pair listed at zero gap; where
     // rounding gave the first of a set a gap and a twin none, the set keeps
     // the twin's spring.
@@ -228,6 +237,7 @@ void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, C
         if (first.isZero(0) && !pairs[k].shear.isZero(0)) first = pairs[k].shear;
       }
   }
+  twins = twinCount;
 }
 
 }  // namespace dsem
