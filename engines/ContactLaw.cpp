@@ -473,7 +473,13 @@ void ContactLaw::buildOrder(const Scene& scene) {
   }
   orderRevision_ = list.revision;
   orderPlanar_ = planar;
-  // The first run walks every pair.
+  walkEverything(scene);
+}
+
+void ContactLaw::walkEverything(const Scene& scene) {
+  const ContactList& list = scene.contacts;
+  const long nc = static_cast<long>(list.contacts.size());
+  walkSpringEdits_ = list.springEdits;
   walk_ = order_;
   walkEvaluable_ = evaluable_;
   walkCount_.resize(nc);
@@ -568,6 +574,8 @@ void ContactLaw::run(Scene& scene) {
   if (orderRevision_ != list.revision || orderPlanar_ != planar || order_.size() != list.pairs.size() ||
       evaluable_.size() != list.contacts.size())
     buildOrder(scene);
+  else if (walkSpringEdits_ != list.springEdits)
+    walkEverything(scene);  // someone else wrote springs: any pair may have one
 
   const bool haveSlack = list.slack.size() == list.contacts.size();  // else evaluate every pair
   if (haveSlack)

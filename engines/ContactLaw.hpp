@@ -164,6 +164,9 @@ class ContactLaw : public Engine {
   std::vector<ThreadTally> tally_;  // per thread
   void buildOrder(const Scene& scene);
   void selectWalk(const Scene& scene, long contact, double bound);
+  // The walk of the first run after a build: every pair (and walkBound_ reset).
+  void walkEverything(const Scene& scene);
+  std::uint64_t walkSpringEdits_ = 0;  // ContactList::springEdits the walk was chosen at
   void updateTravel(const Scene& scene);
   void reducePairs(Scene& scene);
 };

@@ -596,6 +596,7 @@ void QuasiStaticSolver::commit(Scene& scene) {
       const PlanarPair& pl = reduced_[c.firstPair + k];
       if (pl.kind == PlanarKind::Twin) list.pairs[c.firstPair + k].shear = list.pairs[c.firstPair + pl.v[0]].shear;
     }
+  ++list.springEdits;  // springs of pairs the contact law had left behind may have changed
   saveStart(scene);
 }
 

@@ -68,14 +68,18 @@ void findNotchGauge(const DiscGeometry& g, Specimen& sp) {
       return std::abs(p.dot(f.normal) - side * hw) <= tol && std::abs(p.dot(f.axis)) <= a + tol;
     };
     double best = std::numeric_limits<double>::infinity();
+    int bestTriangle = -1;
     for (std::size_t t = 0; t < m.triangles.size(); ++t)
       for (int e = 0; e < 3; ++e) {
         const Vec2& p = m.points[m.triangles[t][e]];
         const Vec2& q = m.points[m.triangles[t][(e + 1) % 3]];
         if (!onFace(p) || !onFace(q)) continue;
         const double d = distanceToSegment(centre, p, q);
-        if (d < best) {  // strict: ties keep the lower triangle index
+        // Ties keep the lower index in the mesher's order, whatever the cell order.
+        if (d < best ||
+            (d == best && bestTriangle >= 0 && m.mesherIndexOf(static_cast<int>(t)) < m.mesherIndexOf(bestTriangle))) {
           best = d;
+          bestTriangle = static_cast<int>(t);
           sp.notchBodies[k] = sp.particleBodies[t];
         }
       }
@@ -84,18 +88,22 @@ void findNotchGauge(const DiscGeometry& g, Specimen& sp) {
   }
 }
 
-// The rim points furthest along -x and +x, and a triangle holding each (the
-// lowest index on ties).
+// The rim points furthest along -x and +x, and a triangle holding each (on
+// ties, the lowest index in the mesher's order: the same cell in either cell
+// order, though a rim point is a corner of two or three).
 void findLateralGauge(Specimen& sp) {
   const TriangleMesh& m = sp.mesh;
   for (int k = 0; k < 2; ++k) {
     const double side = k == 0 ? -1.0 : 1.0;
     double best = -std::numeric_limits<double>::infinity();
+    int bestTriangle = -1;
     for (std::size_t t = 0; t < m.triangles.size(); ++t)
       for (int v : m.triangles[t]) {
         const double x = side * m.points[v].x();
-        if (x > best) {
+        if (x > best ||
+            (x == best && bestTriangle >= 0 && m.mesherIndexOf(static_cast<int>(t)) < m.mesherIndexOf(bestTriangle))) {
           best = x;
+          bestTriangle = static_cast<int>(t);
           sp.lateralBodies[k] = sp.particleBodies[t];
           sp.lateralPoints[k] = Vec3(m.points[v].x(), m.points[v].y(), 0.0);
         }

@@ -247,9 +247,11 @@ void orderAlongHilbertCurve(TriangleMesh& mesh) {
   std::sort(key.begin(), key.end());
   std::vector<int> newIndex(n);
   std::vector<std::array<int, 3>> triangles(n);
+  mesh.mesherIndex.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     newIndex[key[k].second] = static_cast<int>(k);
     triangles[k] = mesh.triangles[key[k].second];
+    mesh.mesherIndex[k] = key[k].second;
   }
   mesh.triangles = std::move(triangles);
   for (auto& pr : mesh.neighbourPairs) {

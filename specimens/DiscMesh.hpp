@@ -33,7 +33,7 @@ inline constexpr long kMinTargetCells = 50, kMaxTargetCells = 200000;
 //   Hilbert  along a Hilbert curve through the cells' centroids: neighbours
 //            near in memory, so a thread's share of the bodies is one patch of
 //            the disc and two threads hardly share a cache line (issue 14:
-//            two threads ran 1.6x faster than in the mesher's order);
+//            two threads ran a step 1.8x faster than in the mesher's order);
 //   Mesher   the order CGAL's triangulation lists its faces in, scattered over
 //            the disc: the order of every run before issue 14, kept so those
 //            results can be reproduced to the bit (`--cell-order mesher`).
@@ -58,6 +58,11 @@ struct TriangleMesh {
   std::vector<Eigen::Vector2d> points;
   std::vector<std::array<int, 3>> triangles;       // counter-clockwise
   std::vector<std::array<int, 2>> neighbourPairs;  // triangle indices sharing an edge, first < second
+  // Per triangle, its index in the mesher's order (CellOrder); empty when the
+  // triangles are in that order. Choices that break ties by index (the gauge
+  // cells) use it, so that both orders choose the same cell.
+  std::vector<int> mesherIndex;
+  int mesherIndexOf(int t) const { return mesherIndex.empty() ? t : mesherIndex[t]; }
   // The domain that was meshed: the rim is the regular polygon of this many
   // segments inscribed in the circle of diameter D (one vertex at polar angle
   // 90 deg + beta), so the meshed area is (n/2) R^2 sin(2 pi / n) - 2 a w.

@@ -614,6 +614,33 @@ TEST(CcnbdSpecimen, CellsTouchAcrossSharedFacesAndOverlapNowhere) {
               pairs, worstBonded, 1e3 * minOther, 2e3 * r);
 }
 
+// The gauges hang on the same cells in either cell order: ties (a rim point
+// is a corner of two or three cells) are broken by the mesher's index, not by
+// the numbering. Same cell: the same body position, bit for bit.
+TEST(CcnbdSpecimen, GaugeCellsAreTheSameInEitherCellOrder) {
+  for (const bool notch : {true, false}) {
+    std::array<std::array<Vec3, 2>, 2> gauge{};  // [order][side]: the gauge body's position
+    std::array<std::array<Vec3, 2>, 2> point{};
+    for (int order = 0; order < 2; ++order) {
+      Built b;
+      b.opt.mesh.targetCells = 600;
+      b.opt.mesh.notch = notch;
+      b.opt.mesh.cellOrder = order == 0 ? CellOrder::Hilbert : CellOrder::Mesher;
+      b.sp = dsem::buildCcnbdSpecimen(b.scene, b.opt);
+      for (int k = 0; k < 2; ++k) {
+        const int body = notch ? b.sp.notchBodies[k] : b.sp.lateralBodies[k];
+        ASSERT_GE(body, 0);
+        gauge[order][k] = b.scene.bodies[body].position;
+        point[order][k] = notch ? b.sp.notchPoints[k] : b.sp.lateralPoints[k];
+      }
+    }
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_EQ(gauge[0][k], gauge[1][k]) << (notch ? "notch" : "lateral") << " gauge " << k;
+      EXPECT_EQ(point[0][k], point[1][k]) << (notch ? "notch" : "lateral") << " gauge point " << k;
+    }
+  }
+}
+
 TEST(CcnbdSpecimen, NotchGaugeBodiesFaceTheNotchCentre) {
   for (double beta : {0.0, 70.0}) {
     const auto b = build(600, beta);
