@@ -39,8 +39,13 @@
 // without it; it follows Collider::skipDistantPairs (off: every pair is measured).
 //
 // Forces are computed per contact in parallel into per-contact slots, then added
-// to the bodies in contact order by one thread: the sum, and so the trajectory,
-// is bit-identical for any number of threads.
+// to the bodies in contact order (OrderedReduction: in parallel, each body's
+// terms in the serial order): the sum, and so the trajectory, is bit-identical
+// for any number of threads.
+//
+// Each contact's pairs are walked only as far as they could have touched since
+// the list was built (walk_ below): the first run after a build, or after
+// another engine wrote springs (ContactList::springEdits), walks them all.
 #include "scene/Body.hpp"
 #include "scene/Engine.hpp"
 #include "scene/OrderedReduction.hpp"
