@@ -304,6 +304,44 @@ TEST(QuasiStatic, HybridHandsOverJustBeforeTheFirstBreakWithTheQuasiStaticVeloci
               kinetic);
 }
 
+// The contact law walks only the pairs that could have touched since the list
+// was built (ContactLaw.hpp); the quasi-static solver writes the springs of
+// every pair it commits, pairs just apart included, and the law then walks
+// them all again. Exact: a hybrid run with the Collider's skipping of distant
+// pairs on (the walk bounded) and off (every pair walked), through the handover
+// and 300 dynamic steps, ends with the same bits.
+TEST(QuasiStatic, SkippingDistantPairsIsBitIdenticalThroughTheHandover) {
+  std::vector<double> state[2];
+  long handover[2] = {-1, -1};
+  for (int skip : {1, 0}) {
+    Scene scene;
+    CcnbdSceneOptions o = smallDisc(SolutionMethod::Hybrid, 150);
+    o.handoverRatio = 1;
+    const CcnbdScene t = buildCcnbdScene(scene, o);
+    scene.findEngine<Collider>()->skipDistantPairs = skip == 1;
+    scene.prepare();
+    for (long k = 0; k < 1000 && handover[skip] < 0; ++k) {
+      scene.step();
+      if (t.solver->handoverDue()) {
+        handover[skip] = scene.clock.step;
+        handOverToDynamics(scene);
+      }
+    }
+    ASSERT_GE(handover[skip], 0);
+    scene.prepare();
+    for (int k = 0; k < 300; ++k) scene.step();
+    for (const Body& b : scene.bodies)
+      for (int k = 0; k < 3; ++k) state[skip].push_back(b.position[k]), state[skip].push_back(b.velocity[k]);
+    for (const FeaturePair& fp : scene.contacts.pairs)
+      for (int k = 0; k < 3; ++k) state[skip].push_back(fp.shear[k]);
+  }
+  EXPECT_EQ(handover[0], handover[1]);
+  ASSERT_EQ(state[0].size(), state[1].size());
+  EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
+  std::printf("[ figures  ] hybrid, skipping on and off: handover after step %ld, %zu numbers compared\n", handover[1],
+              state[1].size());
+}
+
 TEST(QuasiStatic, ASavedStaticRunResumesExactly) {
   Scene a;
   CcnbdSceneOptions o = smallDisc(SolutionMethod::Static, 150);
