@@ -120,18 +120,11 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
     inRange(n >= 0, "--seed must be >= 0");
     t.specimen.mesh.seed = static_cast<std::uint64_t>(n);
   });
-  textFlag(app, "--cell-order", "hilbert|mesher",
-           std::string("how the cells are numbered: along a Hilbert curve (neighbours near in memory),\n"
-                       "or in the mesher's order, that of every run before issue 14 (default ") +
-               cellOrderName(t.specimen.mesh.cellOrder) + ")",
-           [&t](const std::string& name) {
-             if (name == "hilbert")
-               t.specimen.mesh.cellOrder = CellOrder::Hilbert;
-             else if (name == "mesher")
-               t.specimen.mesh.cellOrder = CellOrder::Mesher;
-             else
-               throw UsageError("--cell-order must be hilbert or mesher, not '" + name + "'");
-           });
+  choiceFlag(app, "--cell-order", {"hilbert", "mesher"},
+             std::string("how the cells are numbered: along a Hilbert curve (neighbours near in memory),\n"
+                         "or in the mesher's order, that of every run before issue 14 (default ") +
+                 cellOrderName(t.specimen.mesh.cellOrder) + ")",
+             [&t](std::size_t k) { t.specimen.mesh.cellOrder = k == 0 ? CellOrder::Hilbert : CellOrder::Mesher; });
   textFlag(app, "--criterion", "linear|quadratic",
            std::string("bond failure: paper Eq. 2 (linear) or Eq. 1 (quadratic) (default ") +
                criterionName(t.criterion) + ")",

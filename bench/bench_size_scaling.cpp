@@ -52,7 +52,7 @@ long residentKiB() {
 
 struct SizeResult {
   long cells = 0, particles = 0, steps = 0, rebuilds = 0, pairs = 0, touching = 0;
-  double seconds = 0, colliderSeconds = 0, contactSeconds = 0, bytesPerParticle = 0;
+  double seconds = 0, colliderSeconds = 0, bytesPerParticle = 0;
 };
 
 SizeResult measure(long cells, long steps) {
@@ -79,13 +79,11 @@ SizeResult measure(long cells, long steps) {
   const auto t0 = Clock::now();
   std::vector<double> perEngine(scene.engines.size(), 0.0);
   for (; r.steps < steps; ++r.steps) dsem::bench::timedStep(scene, perEngine);
-  for (std::size_t k = 0; k < scene.engines.size(); ++k)
-    std::fprintf(stderr, "  %ld cells: %-18s %8.1f us/step\n", cells, scene.engines[k]->name().c_str(),
-                 1e6 * perEngine[k] / static_cast<double>(steps));
   r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   for (std::size_t k = 0; k < scene.engines.size(); ++k) {
+    std::fprintf(stderr, "  %ld cells: %-18s %8.1f us/step\n", cells, scene.engines[k]->name().c_str(),
+                 1e6 * perEngine[k] / static_cast<double>(steps));
     if (scene.engines[k]->name() == "Collider") r.colliderSeconds += perEngine[k];
-    if (scene.engines[k]->name() == "ContactLaw") r.contactSeconds += perEngine[k];
   }
   r.rebuilds = collider ? collider->rebuildCount() - rebuilds0 : 0;
   r.pairs = static_cast<long>(scene.contacts.pairs.size());

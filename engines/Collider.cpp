@@ -362,7 +362,7 @@ void Collider::rebuild(Scene& scene) {
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const long begin = m * t / nt, end = m * (t + 1) / nt;
+    const auto [begin, end] = threadShare(m, t, nt);
     auto& pairs = pairsOf[t];
     auto& cs = contactsOf[t];
     for (long c = begin; c < end; ++c) {

@@ -480,12 +480,12 @@ void ContactLaw::walkEverything(const Scene& scene) {
   const ContactList& list = scene.contacts;
   const long nc = static_cast<long>(list.contacts.size());
   walkSpringEdits_ = list.springEdits;
-  walk_ = order_;
-  walkEvaluable_ = evaluable_;
+  // Sized for selectWalk, which fills a contact's entries; until then the walk is order_.
+  walk_.resize(list.pairs.size());
+  walkEvaluable_.resize(nc);
   walkCount_.resize(nc);
-  for (long c = 0; c < nc; ++c) walkCount_[c] = list.contacts[c].pairCount;
-  walkBound_.assign(list.contacts.size(), INFINITY);
-  nextGap_.assign(list.contacts.size(), INFINITY);
+  nextGap_.resize(nc);
+  walkBound_.assign(nc, INFINITY);
 }
 
 void ContactLaw::selectWalk(const Scene& scene, long c, double bound) {
@@ -615,7 +615,8 @@ void ContactLaw::run(Scene& scene) {
       else
         walkBound_[c] = slack;
     }
-    const VisitOrder visit{walk_.data() + ct.firstPair, walkEvaluable_[c], walkCount_[c]};
+    const VisitOrder visit = firstWalk ? VisitOrder{order_.data() + ct.firstPair, evaluable_[c], ct.pairCount}
+                                       : VisitOrder{walk_.data() + ct.firstPair, walkEvaluable_[c], walkCount_[c]};
     const ContactLoads loads = planarPairs ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base,
                                                                 quiet, visit, segmentMeanForcePoint)
                                            : contactLoads(g, ct, pairs, slack, base, quiet, visit);

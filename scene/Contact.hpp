@@ -48,10 +48,11 @@ struct ContactList {
   // Counts the lists' rebuilds in this run (not saved): whoever derives data from
   // `pairs` (the contact law's planar reduction) knows when to derive it again.
   std::uint64_t revision = 0;
-  // Counts writes of springs by anyone but the contact law and the Collider's
-  // carry-over (the quasi-static solver's commit; not saved): the contact law
-  // walks only pairs it may have given a spring (ContactLaw.hpp), and walks
-  // every pair again when this changes.
+  // The rule for every code that writes springs, other than the contact law
+  // itself and the Collider's rebuild (which bumps `revision`): bump this
+  // after writing (today: the quasi-static solver's commit; not saved). The
+  // contact law walks only pairs it may have given a spring (ContactLaw.hpp)
+  // and walks every pair again when this changes.
   std::uint64_t springEdits = 0;
 };
 

@@ -13,6 +13,8 @@
 // it wait until every thread is done (phase B, one thread, share after share).
 // With interactions sorted by their first body, as the contact list and the
 // bond list are, the waiting terms are the few at the seams between shares.
+#include "scene/Parallel.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -22,17 +24,6 @@
 #include <vector>
 
 namespace dsem {
-
-// Thread t's share of [0, n) among T threads: contiguous, in order, sizes
-// differing by at most one.
-inline std::pair<long, long> threadShare(long n, int t, int threads) {
-  const long q = n / threads, r = n % threads;
-  const long begin = t * q + std::min<long>(t, r);
-  return {begin, begin + q + (t < r ? 1 : 0)};
-}
-
-// How many threads a loop of n items runs on: all, or one below the fork threshold.
-inline int teamFor(long n, long threshold) { return n >= threshold ? omp_get_max_threads() : 1; }
 
 class OrderedReduction {
  public:
@@ -106,8 +97,6 @@ class OrderedReduction {
       for (long k = 0; k < n_; ++k) add(k, 0), add(k, 1);
     }
   }
-  // Terms that waited at the last plan (a measure of the seams).
-  std::size_t waitingInteractions() const { return waitingList_.size(); }
 
  private:
   long n_ = -1;

@@ -2,12 +2,29 @@
 // Below these sizes a loop runs on one thread: forking costs more than it saves.
 // Results never depend on them (every parallel loop writes disjoint slots and
 // reductions run in a fixed order); tests set them to 0 to force the parallel path.
+#include <omp.h>
+
+#include <algorithm>
+#include <utility>
+
 namespace dsem {
 
 struct ParallelThresholds {
   long bodies = 1024;
   long contacts = 256;
+  long pairs = 4096;  // feature pairs, per pair of work (the planar reduction)
 };
 inline ParallelThresholds parallelThresholds;
+
+// Thread t's share of [0, n) among T threads: contiguous, in order, sizes
+// differing by at most one.
+inline std::pair<long, long> threadShare(long n, int t, int threads) {
+  const long q = n / threads, r = n % threads;
+  const long begin = t * q + std::min<long>(t, r);
+  return {begin, begin + q + (t < r ? 1 : 0)};
+}
+
+// How many threads a loop of n items runs on: all, or one below the fork threshold.
+inline int teamFor(long n, long threshold) { return n >= threshold ? omp_get_max_threads() : 1; }
 
 }  // namespace dsem

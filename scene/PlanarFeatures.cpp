@@ -213,7 +213,7 @@ void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, C
   const long np = static_cast<long>(list.pairs.size()), nc = static_cast<long>(list.contacts.size());
   out.resize(np);
   long reducedCount = 0, twinCount = 0;
-#pragma omp parallel for schedule(static) reduction(+ : reducedCount) if (np >= 16 * parallelThresholds.contacts)
+#pragma omp parallel for schedule(static) reduction(+ : reducedCount) if (np >= parallelThresholds.pairs)
   for (long k = 0; k < np; ++k) {
     out[k] = features.reduce(g, list.pairs[k]);
     out[k].weight = list.pairs[k].weight;

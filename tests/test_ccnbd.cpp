@@ -415,6 +415,7 @@ TEST(CcnbdCli, BadInputIsRefusedBeforeAnythingIsWritten) {
       {"--kn -1e7", "--kn must be > 0"},
       {"--bn 50kN", "--bn"},  // a force is not a modulus
       {"--criterion cubic", "--criterion must be linear or quadratic"},
+      {"--cell-order random", "--cell-order must be hilbert or mesher"},
       {"--particles 5", "--particles must be in"},
       {"--beta", "--beta needs a value"},
       {"--frobnicate 3", "unknown flag '--frobnicate'"},
