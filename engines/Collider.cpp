@@ -177,11 +177,15 @@ void Collider::classifyMirrorSides(const Scene& scene) {
 double Collider::measureMotion(const Scene& scene, std::vector<double>& turn) const {
   const long n = static_cast<long>(scene.bodies.size());
   turn.resize(n);
+  if (shapeAxisRadii_.size() != scene.shapes.size()) {
+    shapeAxisRadii_.clear();
+    for (const Shape& shape : scene.shapes) shapeAxisRadii_.push_back(coreAxisRadii(shape));
+  }
   double worst = 0;
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
-    turn[i] = turnChord(b.orientation, refOrientation_[i], scene.shapes[b.shape].coreRadius);
+    turn[i] = turnChord(b.orientation, refOrientation_[i], shapeAxisRadii_[b.shape], scene.shapes[b.shape].coreRadius);
     const double d = (b.position - refPosition_[i]).norm() + turn[i];
     worst = std::max(worst, d);
   }
@@ -215,7 +219,7 @@ void Collider::updateSlack(Scene& scene) const {
   }
   list.slack.resize(nc);
   // A feature pair's distance shrinks by at most the relative displacement of
-  // its two points: |dx1 - dx2| + 2 |vec(q1 q10^-1)| rho1 + 2 |vec(q2 q20^-1)| rho2.
+  // its two points: |dx1 - dx2| plus the two bodies' turn chords (turnChord).
   // The small margin covers the rounding of the distance kernels.
   const double margin = 1e-9 * skin_;
 #pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)

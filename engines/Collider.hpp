@@ -67,9 +67,11 @@ class Collider : public Engine {
   void broadPhase(const Scene& scene);
   void updateSlack(Scene& scene) const;
   // Largest core-point displacement since the rebuild; fills each body's turn
-  // chord at its core radius (turnChord).
+  // chord (turnChord, axis by axis: a prism turning about its long axis moves
+  // its core points by its width, not its length).
   double measureMotion(const Scene& scene, std::vector<double>& turn) const;
   std::vector<double> turn_;  // per body, this step
+  mutable std::vector<Vec3> shapeAxisRadii_;  // per shape: coreAxisRadii, for the turn bounds (filled on first use)
   // The bodies of the listed contacts, sorted: those whose geometry the steps read.
   void collectBodiesInContact(const Scene& scene);
 

@@ -537,6 +537,8 @@ void ContactLaw::updateTravel(const Scene& scene) {
     for (long i = 0; i < n; ++i)
       coordinateScale_[i] = lastPosition_[i].norm() + scene.shapes[scene.bodies[i].shape].coreRadius;
     travelRevision_ = list.revision;
+    shapeAxisRadii_.clear();
+    for (const Shape& shape : scene.shapes) shapeAxisRadii_.push_back(coreAxisRadii(shape));
     return;
   }
   // The Collider's bound on a core point's motion, from pose to pose: |dx| plus
@@ -547,10 +549,11 @@ void ContactLaw::updateTravel(const Scene& scene) {
   for (long i = 0; i < n; ++i) {
     const Vec3& x = g.posedPosition[i];
     const Quat& q = g.posedOrientation[i];
-    const double rho = scene.shapes[scene.bodies[i].shape].coreRadius;
+    const int shape = scene.bodies[i].shape;
+    const double rho = scene.shapes[shape].coreRadius;
     coordinateScale_[i] = x.norm() + rho;
     stepMove_[i] = x - lastPosition_[i];
-    stepTurn_[i] = turnChord(q, lastOrientation_[i], rho) + kRounding * coordinateScale_[i];
+    stepTurn_[i] = turnChord(q, lastOrientation_[i], shapeAxisRadii_[shape], rho) + kRounding * coordinateScale_[i];
     lastPosition_[i] = x;
     lastOrientation_[i] = q;
   }

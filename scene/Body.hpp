@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdint>
 #include "scene/Types.hpp"
 
@@ -47,6 +48,18 @@ struct Body {
 // Collider's skin and slack, the contact law's quiet pairs).
 inline double turnChord(const Quat& q, const Quat& q0, double radius) {
   return 2.0 * (q * q0.conjugate()).vec().norm() * radius;
+}
+
+// The same bound, tighter for a body long along one of its axes that turns
+// about that axis (a CCNBD prism, 30 mm long and 1.5 mm across, turning about
+// z in a planar run: 15 times tighter). A point p of the core (body frame)
+// moves by exactly 2 |w x p|, w = vec(q0^-1 q) the turn in the body frame, and
+// |w x p| <= sum_i |w_i| |e_i x p|: `axisRadii` holds, per body axis e_i, the
+// largest distance of a core vertex from that axis (coreAxisRadii). The
+// smaller of this and the plain chord at `radius`: both bound the motion.
+inline double turnChord(const Quat& q, const Quat& q0, const Vec3& axisRadii, double radius) {
+  const Vec3 w = (q0.conjugate() * q).vec();
+  return 2.0 * std::min(w.norm() * radius, w.cwiseAbs().dot(axisRadii));
 }
 
 struct Material {

@@ -265,4 +265,14 @@ PrincipalFrame finalizeShape(Shape& s) {
   return {p.centroid, R};
 }
 
+Vec3 coreAxisRadii(const Shape& s) {
+  Vec3 r = Vec3::Zero();
+  for (const Vec3& v : s.vertices) {
+    r.x() = std::max(r.x(), std::hypot(v.y(), v.z()));
+    r.y() = std::max(r.y(), std::hypot(v.x(), v.z()));
+    r.z() = std::max(r.z(), std::hypot(v.x(), v.y()));
+  }
+  return r;
+}
+
 }  // namespace dsem

@@ -70,4 +70,9 @@ struct PrincipalFrame {
 };
 PrincipalFrame finalizeShape(Shape& s);
 
+// Per body axis (x, y, z of the shape's frame), the largest distance of a core
+// vertex from that axis through the origin: the radii turnChord's axis-wise
+// bound (scene/Body.hpp) needs. Each is at most coreRadius.
+Vec3 coreAxisRadii(const Shape& s);
+
 }  // namespace dsem

@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <iostream>
+#include <numbers>
 #include <random>
 #include <set>
 #include <tuple>
@@ -161,6 +164,72 @@ TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
   std::cout << "[ figures  ] " << steps << " steps, " << staleChecks << " checks at >= 90 % of the skin budget, dt "
             << scene.clock.dt << ", max touching feature pairs " << maxContacts << ", rebuilds "
             << collider.rebuildCount() << "\n";
+}
+
+// The turn bounds the Collider's skin and slack and the contact law's quiet
+// pairs rest on (turnChord, scene/Body.hpp), against the true motion of every
+// core vertex (rotated here, vertex by vertex): the axis-wise bound is never
+// below it, for any turn; it is the exact largest chord for a turn about a body
+// axis; and for a CCNBD-like prism (30 mm long, about 1.5 mm across) turning
+// about its long axis it is its width's chord, not its length's.
+TEST(Collider, AxisWiseTurnBoundHoldsForEveryCoreVertexAndIsExactAboutABodyAxis) {
+  PrincipalFrame frame;
+  const Shape prism =
+      triangularPrismShape(Vec3(0, 0, 0), Vec3(1.6e-3, 0.2e-3, 0), Vec3(0.5e-3, 1.4e-3, 0), 0.03, 5e-5, &frame);
+  const Shape box = boxShape(Vec3(0.003, 0.001, 0.0005), 1e-4);
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto randomUnit = [&]() {
+    Vec3 v;
+    do v = Vec3(u(rng), u(rng), u(rng));
+    while (v.norm() < 0.1 || v.norm() > 1);
+    return v.normalized();
+  };
+  auto trueChord = [](const Shape& s, const Quat& q, const Quat& q0) {
+    double worst = 0;
+    for (const Vec3& p : s.vertices) worst = std::max(worst, (q * p - q0 * p).norm());
+    return worst;
+  };
+  long checks = 0;
+  double tightestGeneral = INFINITY;
+  for (const Shape* s : {&prism, &box}) {
+    const Vec3 radii = coreAxisRadii(*s);
+    for (int i = 0; i < 3; ++i) EXPECT_LE(radii[i], s->coreRadius * (1 + 1e-15));
+    for (int trial = 0; trial < 20000; ++trial) {
+      const Quat q0(Eigen::AngleAxisd(std::numbers::pi * u(rng), randomUnit()));
+      // Any turn, from a hair to a whole revolution.
+      const double angle = trial % 2 ? 1e-6 * u(rng) : std::numbers::pi * u(rng);
+      const Quat turn(Eigen::AngleAxisd(angle, randomUnit()));
+      const Quat q = turn * q0;
+      const double exact = trueChord(*s, q, q0);
+      const double bound = turnChord(q, q0, radii, s->coreRadius);
+      // The true chord of a hair's turn is a difference of nearly equal points: its own rounding.
+      const double rounding = 1e-15 * s->coreRadius;
+      ASSERT_GE(bound, exact * (1 - 1e-12) - rounding) << "trial " << trial;
+      EXPECT_LE(bound, turnChord(q, q0, s->coreRadius) * (1 + 1e-12) + rounding);  // never looser than the plain chord
+      if (exact > 0) tightestGeneral = std::min(tightestGeneral, bound / exact);
+      // A turn about body axis k (the body frame's e_k, seen in the world at q0).
+      const int k = trial % 3;
+      const Quat aboutAxis(Eigen::AngleAxisd(angle, q0 * Vec3::Unit(k)));
+      const Quat qa = aboutAxis * q0;
+      const double exactAxis = trueChord(*s, qa, q0);
+      EXPECT_NEAR(turnChord(qa, q0, radii, s->coreRadius), exactAxis, 1e-9 * exactAxis + rounding) << "trial " << trial;
+      checks += 2;
+    }
+  }
+  // The prism's long axis is one of its principal axes (z in the input frame).
+  const Vec3 longAxis = frame.rotation.transpose() * Vec3::UnitZ();
+  int k;
+  longAxis.cwiseAbs().maxCoeff(&k);
+  const Vec3 radii = coreAxisRadii(prism);
+  EXPECT_LT(radii[k], 2e-3);             // about its width: the triangle's circumradius at most
+  EXPECT_GT(prism.coreRadius, 0.015);    // half its length, and more
+  const Quat q0 = Quat::Identity();
+  const Quat q(Eigen::AngleAxisd(1e-4, Vec3::Unit(k)));
+  EXPECT_LT(turnChord(q, q0, radii, prism.coreRadius), turnChord(q, q0, prism.coreRadius) / 7.5);
+  std::cout << "[ figures  ] " << checks << " turns checked; prism radii about its axes " << radii.transpose()
+            << " m, core radius " << prism.coreRadius << " m; smallest bound / true chord for a general turn "
+            << tightestGeneral << "\n";
 }
 
 // The broad phase's other paths: a large plate (tested against every body by its
