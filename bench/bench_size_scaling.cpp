@@ -3,10 +3,16 @@
 // square root of the cell count, the notch's length with it; its width, the
 // sweep radius and the thickness stay), loaded into its elastic range, timed
 // over the same number of explicit steps at each size. Each size runs in its
-// own child process so that its resident memory is its own. Costs are
-// relative to the first size listed.
+// own child process so that its resident memory is its own.
 //
-//   bench_size_scaling [--threads N] [--cells N,N,...] [--steps N]
+//   bench_size_scaling [--threads N] [--cells N,N,...] [--steps N] [--rounds N]
+//
+// Each size's cost is relative to the first size's measured just before and
+// just after it (the mean of the two, each the median of three short runs by
+// time; lines "ref", whose ratios are against the round's first reference),
+// since this machine's speed drifts while a large size runs.
+// --rounds R runs the whole list R times over and ends with the median over
+// the rounds of each size's ratio.
 //
 // Loading: an affine compression of the whole disc and its platens along the
 // loading axis, eps_yy = -3e-4 (about the mean platen strain of the default
@@ -92,6 +98,46 @@ SizeResult measure(long cells, long steps) {
   return r;
 }
 
+// Runs measure() in a child process, so that each size's resident memory is its own.
+bool measureInChild(long cells, long steps, SizeResult& r) {
+  int pipeEnds[2];
+  if (pipe(pipeEnds) != 0) {
+    std::perror("bench_size_scaling: pipe");
+    return false;
+  }
+  const pid_t child = fork();
+  if (child < 0) {
+    std::perror("bench_size_scaling: fork");
+    return false;
+  }
+  if (child == 0) {
+    close(pipeEnds[0]);
+    SizeResult mine;
+    try {
+      mine = measure(cells, steps);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_size_scaling: %ld cells: %s\n", cells, e.what());
+      _exit(1);
+    }
+    if (write(pipeEnds[1], &mine, sizeof mine) != static_cast<ssize_t>(sizeof mine)) _exit(1);
+    _exit(0);
+  }
+  close(pipeEnds[1]);
+  const bool got = read(pipeEnds[0], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
+  close(pipeEnds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (WIFSIGNALED(status))
+      std::fprintf(stderr, "bench_size_scaling: the run at %ld cells was killed by signal %d (out of memory?)\n", cells,
+                   WTERMSIG(status));
+    else
+      std::fprintf(stderr, "bench_size_scaling: the run at %ld cells failed\n", cells);
+    return false;
+  }
+  return true;
+}
+
 std::vector<long> parseList(const char* text) {
   std::vector<long> out;
   std::stringstream in(text);
@@ -104,7 +150,7 @@ std::vector<long> parseList(const char* text) {
 
 int main(int argc, char** argv) {
   std::vector<long> sizes{3000, 10000, 30000, 100000, 300000};
-  long steps = 100, threads = 0;
+  long steps = 100, threads = 0, rounds = 1;
   try {
     for (int i = 1; i < argc; ++i) {
       const bool hasValue = i + 1 < argc;
@@ -114,73 +160,93 @@ int main(int argc, char** argv) {
         sizes = parseList(argv[++i]);
       else if (!std::strcmp(argv[i], "--steps") && hasValue)
         steps = dsem::cli::parseInteger("--steps", argv[++i]);
+      else if (!std::strcmp(argv[i], "--rounds") && hasValue)
+        rounds = dsem::cli::parseInteger("--rounds", argv[++i]);
       else
         throw dsem::cli::UsageError(std::string("unknown or incomplete option ") + argv[i]);
     }
-    if (steps < 1 || threads < 0 || sizes.empty())
-      throw dsem::cli::UsageError("--steps must be >= 1, --threads >= 0 and --cells not empty");
+    if (steps < 1 || threads < 0 || rounds < 1 || sizes.empty())
+      throw dsem::cli::UsageError("--steps and --rounds must be >= 1, --threads >= 0 and --cells not empty");
   } catch (const std::exception& e) {
     std::fprintf(stderr,
-                 "bench_size_scaling: %s\nusage: bench_size_scaling [--threads N] [--cells N,N,...] [--steps N]\n",
+                 "bench_size_scaling: %s\nusage: bench_size_scaling [--threads N] [--cells N,N,...] [--steps N] [--rounds N]\n",
                  e.what());
     return 2;
   }
   if (threads > 0) omp_set_num_threads(static_cast<int>(threads));
-  std::printf("bench_size_scaling: %d thread(s), the CCNBD disc at the default cell size, eps_yy = -3e-4\n",
-              omp_get_max_threads());
-  std::printf("%9s %9s %8s %10s %9s %14s %10s %12s %12s %9s %9s\n", "cells", "particles", "steps", "pairs", "touching",
-              "particle-st/s", "cost/first", "(no coll.)", "bytes/part.", "collider", "rebuilds");
-  double firstCost = 0, firstCostWithoutCollider = 0;
-  for (long cells : sizes) {
-    int pipeEnds[2];
-    if (pipe(pipeEnds) != 0) {
-      std::perror("bench_size_scaling: pipe");
-      return 1;
-    }
-    const pid_t child = fork();
-    if (child < 0) {
-      std::perror("bench_size_scaling: fork");
-      return 1;
-    }
-    if (child == 0) {
-      close(pipeEnds[0]);
-      SizeResult r;
-      try {
-        r = measure(cells, steps);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "bench_size_scaling: %ld cells: %s\n", cells, e.what());
-        _exit(1);
-      }
-      if (write(pipeEnds[1], &r, sizeof r) != static_cast<ssize_t>(sizeof r)) _exit(1);
-      _exit(0);
-    }
-    close(pipeEnds[1]);
-    SizeResult r;
-    const bool got = read(pipeEnds[0], &r, sizeof r) == static_cast<ssize_t>(sizeof r);
-    close(pipeEnds[0]);
-    int status = 0;
-    waitpid(child, &status, 0);
-    if (!got || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      if (WIFSIGNALED(status))
-        std::fprintf(stderr, "bench_size_scaling: the run at %ld cells was killed by signal %d (out of memory?)\n",
-                     cells, WTERMSIG(status));
-      else
-        std::fprintf(stderr, "bench_size_scaling: the run at %ld cells failed\n", cells);
-      return 1;
-    }
-    const double rate = static_cast<double>(r.particles) * static_cast<double>(r.steps) / r.seconds;
-    const double cost = 1.0 / rate;
+  std::printf("bench_size_scaling: %d thread(s), the CCNBD disc at the default cell size, eps_yy = -3e-4, %ld round(s)\n",
+              omp_get_max_threads(), rounds);
+  std::printf("%5s %9s %9s %8s %10s %9s %14s %10s %12s %12s %9s %9s\n", "round", "cells", "particles", "steps", "pairs",
+              "touching", "particle-st/s", "cost/first", "(no coll.)", "bytes/part.", "collider", "rebuilds");
+  // Per size, per round: the cost per particle-step relative to the first
+  // size's, with and without the Collider.
+  std::vector<std::vector<double>> costs(sizes.size()), costsWithoutCollider(sizes.size());
+  struct Cost {
+    double all = 0, withoutCollider = 0;
+  };
+  auto costOf = [](const SizeResult& r) {
+    const double particleSteps = static_cast<double>(r.particles) * static_cast<double>(r.steps);
     // Without the Collider: its rebuilds come as the bodies move, at a rate
-    // this artificial loading does not share with a loaded run.
-    const double costWithoutCollider = (r.seconds - r.colliderSeconds) / (static_cast<double>(r.particles) * r.steps);
-    if (firstCost == 0) {
-      firstCost = cost;
-      firstCostWithoutCollider = costWithoutCollider;
-    }
-    std::printf("%9ld %9ld %8ld %10ld %9ld %14.4g %10.3f %12.3f %12.0f %8.1f%% %9ld\n", r.cells, r.particles, r.steps,
-                r.pairs, r.touching, rate, cost / firstCost, costWithoutCollider / firstCostWithoutCollider,
+    // this artificial loading need not share with a loaded run.
+    return Cost{r.seconds / particleSteps, (r.seconds - r.colliderSeconds) / particleSteps};
+  };
+  auto print = [](const char* label, const SizeResult& r, const Cost& c, const Cost& first) {
+    std::printf("%5s %9ld %9ld %8ld %10ld %9ld %14.4g %10.3f %12.3f %12.0f %8.1f%% %9ld\n", label, r.cells, r.particles,
+                r.steps, r.pairs, r.touching, 1.0 / c.all, c.all / first.all, c.withoutCollider / first.withoutCollider,
                 r.bytesPerParticle, 100 * r.colliderSeconds / r.seconds, r.rebuilds);
     std::fflush(stdout);
+  };
+  // The machine's speed drifts from minute to minute, and a large size runs
+  // for a minute: each size is compared with the first size run just before
+  // and just after it (the mean of the two), and each of those is the median
+  // of three short runs.
+  // A "ref" line's ratios are against the round's first reference: the drift.
+  Cost roundFirst;
+  auto reference = [&](Cost& c, bool first) {
+    std::vector<SizeResult> runs(3);
+    for (SizeResult& r : runs)
+      if (!measureInChild(sizes[0], steps, r)) return false;
+    std::sort(runs.begin(), runs.end(), [](const SizeResult& a, const SizeResult& b) { return a.seconds < b.seconds; });
+    c = costOf(runs[1]);  // the median run of the three, by its time
+    if (first) roundFirst = c;
+    print("ref", runs[1], c, roundFirst);
+    return true;
+  };
+  for (long round = 1; round <= rounds; ++round) {
+    char label[24];
+    std::snprintf(label, sizeof label, "%ld", round);
+    Cost before;
+    if (!reference(before, true)) return 1;
+    costs[0].push_back(1.0);
+    costsWithoutCollider[0].push_back(1.0);
+    for (std::size_t s = 1; s < sizes.size(); ++s) {
+      SizeResult r;
+      if (!measureInChild(sizes[s], steps, r)) return 1;
+      Cost after;
+      if (!reference(after, false)) return 1;
+      const Cost mean{0.5 * (before.all + after.all), 0.5 * (before.withoutCollider + after.withoutCollider)};
+      const Cost c = costOf(r);
+      costs[s].push_back(c.all / mean.all);
+      costsWithoutCollider[s].push_back(c.withoutCollider / mean.withoutCollider);
+      print(label, r, c, mean);
+      before = after;
+    }
+  }
+  if (rounds > 1) {
+    // The machine's speed drifts from minute to minute: each round's ratios
+    // come from sizes run minutes apart, and the median over rounds is the
+    // figure least moved by one slow minute.
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      const std::size_t n = v.size();
+      return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    };
+    std::printf("median over %ld rounds: cost per particle-step / the first size's around it (without the Collider)\n",
+                rounds);
+    for (std::size_t s = 0; s < sizes.size(); ++s)
+      std::printf("%15ld cells %10.3f %12.3f   (with the Collider, rounds: %.3f to %.3f)\n", sizes[s], median(costs[s]),
+                  median(costsWithoutCollider[s]), *std::min_element(costs[s].begin(), costs[s].end()),
+                  *std::max_element(costs[s].begin(), costs[s].end()));
   }
   return 0;
 }

@@ -71,7 +71,10 @@ class Collider : public Engine {
   // its core points by its width, not its length).
   double measureMotion(const Scene& scene, std::vector<double>& turn) const;
   std::vector<double> turn_;  // per body, this step
-  mutable std::vector<Vec3> shapeAxisRadii_;  // per shape: coreAxisRadii, for the turn bounds (filled on first use)
+  // Per shape: coreAxisRadii, for the turn bounds. Filled by prepare() (and by
+  // measureMotion when shapes were added since, which is const).
+  mutable std::vector<Vec3> shapeAxisRadii_;
+  void fillShapeAxisRadii(const Scene& scene) const;
   // The bodies of the listed contacts, sorted: those whose geometry the steps read.
   void collectBodiesInContact(const Scene& scene);
 

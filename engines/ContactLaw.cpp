@@ -70,6 +70,7 @@ void ContactLaw::checkOwnParameters(const Scene*) const {
 void ContactLaw::prepare(Scene& scene) {
   checkParameters(&scene);
   materialCount_ = static_cast<int>(scene.materials.size());
+  fillShapeAxisRadii(scene);
   table_.resize(static_cast<std::size_t>(materialCount_) * materialCount_);
   for (int i = 0; i < materialCount_; ++i)
     for (int j = 0; j < materialCount_; ++j)
@@ -103,6 +104,11 @@ void ContactLaw::prepare(Scene& scene) {
     scene.geometry.updatePositions(scene);
     planarFeatures_.classify(scene);
   }
+}
+
+void ContactLaw::fillShapeAxisRadii(const Scene& scene) {
+  shapeAxisRadii_.resize(scene.shapes.size());
+  for (std::size_t s = 0; s < scene.shapes.size(); ++s) shapeAxisRadii_[s] = coreAxisRadii(scene.shapes[s]);
 }
 
 void ContactLaw::reducePairs(Scene& scene) {
@@ -537,13 +543,13 @@ void ContactLaw::updateTravel(const Scene& scene) {
     for (long i = 0; i < n; ++i)
       coordinateScale_[i] = lastPosition_[i].norm() + scene.shapes[scene.bodies[i].shape].coreRadius;
     travelRevision_ = list.revision;
-    shapeAxisRadii_.clear();
-    for (const Shape& shape : scene.shapes) shapeAxisRadii_.push_back(coreAxisRadii(shape));
     return;
   }
+  // prepare() fills them; a shape added since without prepare() is read here first.
+  if (shapeAxisRadii_.size() != scene.shapes.size()) fillShapeAxisRadii(scene);
   // The Collider's bound on a core point's motion, from pose to pose: |dx| plus
-  // the turn chord at the core radius, padded by a few roundings of the point's
-  // coordinates, which the sum over many steps would otherwise gather.
+  // the turn chord (axis by axis, turnChord), padded by a few roundings of the
+  // point's coordinates, which the sum over many steps would otherwise gather.
   constexpr double kRounding = 8 * std::numeric_limits<double>::epsilon();
 #pragma omp parallel for schedule(static) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {

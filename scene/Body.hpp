@@ -44,8 +44,8 @@ struct Body {
 
 // How far any point within `radius` of a body's centre moves when the body turns
 // from q0 to q: the chord 2 sin(theta/2) radius, and 2 sin(theta/2) = 2 |vec(q q0^-1)|.
-// With the centre's own displacement it bounds every core point's motion (the
-// Collider's skin and slack, the contact law's quiet pairs).
+// With the centre's own displacement it bounds every core point's motion. The
+// engines use the axis-wise bound below, which is never looser.
 inline double turnChord(const Quat& q, const Quat& q0, double radius) {
   return 2.0 * (q * q0.conjugate()).vec().norm() * radius;
 }

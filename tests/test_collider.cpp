@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <numbers>
 #include <random>
@@ -197,7 +198,7 @@ TEST(Collider, AxisWiseTurnBoundHoldsForEveryCoreVertexAndIsExactAboutABodyAxis)
     for (int i = 0; i < 3; ++i) EXPECT_LE(radii[i], s->coreRadius * (1 + 1e-15));
     for (int trial = 0; trial < 20000; ++trial) {
       const Quat q0(Eigen::AngleAxisd(std::numbers::pi * u(rng), randomUnit()));
-      // Any turn, from a hair to a whole revolution.
+      // Any turn: up to 1e-6 rad, or up to half a revolution either way.
       const double angle = trial % 2 ? 1e-6 * u(rng) : std::numbers::pi * u(rng);
       const Quat turn(Eigen::AngleAxisd(angle, randomUnit()));
       const Quat q = turn * q0;
@@ -230,6 +231,89 @@ TEST(Collider, AxisWiseTurnBoundHoldsForEveryCoreVertexAndIsExactAboutABodyAxis)
   std::cout << "[ figures  ] " << checks << " turns checked; prism radii about its axes " << radii.transpose()
             << " m, core radius " << prism.coreRadius << " m; smallest bound / true chord for a general turn "
             << tightestGeneral << "\n";
+}
+
+// Long prisms in a planar run, spinning fast about their long axes (z) while
+// they converge: the case the axis-wise turn bound is 15 times tighter for,
+// so the list is rebuilt far less often. Whatever the bound lets the
+// Collider and the contact law leave out must be what brute force leaves
+// out: the listed touching pairs equal brute force at regular intervals and
+// whenever the list is stalest, and the same run with the per-pair skipping
+// off (every listed pair measured every step) ends with the same bits.
+TEST(Collider, SpinningPrismsInThePlaneAreListedLikeBruteForceAndSkippedExactly) {
+  auto build = [](Scene& scene, bool skipDistantPairs) {
+    std::mt19937_64 rng(2027);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const int mat = scene.addMaterial(Material{2650, 1e6, 1e6, 0.5, 0.3});
+    const double spacing = 1.8e-3, r = 1e-4, height = 0.03;
+    const int side = 8;  // 64 prisms
+    for (int ix = 0; ix < side; ++ix)
+      for (int iy = 0; iy < side; ++iy) {
+        Vec3 corner[3];
+        for (int k = 0; k < 3; ++k) {
+          const double angle = 2.0943951023931953 * k + 0.5 * u(rng);
+          corner[k] = (0.9e-3 - r) * Vec3(std::cos(angle), std::sin(angle), 0);
+        }
+        PrincipalFrame frame;
+        const int sh = scene.addShape(triangularPrismShape(corner[0], corner[1], corner[2], height, r, &frame));
+        const Vec3 centre = Vec3(ix * spacing, iy * spacing, -0.5 * height) + frame.centroid;
+        const int b = scene.addBody(sh, mat, centre, Quat(frame.rotation));
+        Body& body = scene.bodies[b];
+        body.velocity = -0.5 * (Vec3(body.position.x(), body.position.y(), 0) - Vec3::Constant(3.5 * spacing)) / 0.004 +
+                        0.02 * Vec3(u(rng), u(rng), 0);
+        body.velocity.z() = 0;
+        body.angularVelocity = Vec3(0, 0, 300 * u(rng));
+      }
+    scene.addEngine<ForceResetter>();
+    auto& collider = scene.addEngine<Collider>();
+    collider.skipDistantPairs = skipDistantPairs;
+    scene.addEngine<ContactLaw>().planar = true;
+    scene.addEngine<NewtonIntegrator>().planar = true;
+    scene.prepare();
+    return &collider;
+  };
+  Scene scene, reference;
+  Collider& collider = *build(scene, true);
+  build(reference, false);
+  const Shape& shape0 = scene.shapes[0];
+  ASSERT_LT(coreAxisRadii(shape0).minCoeff(), shape0.coreRadius / 10);  // long and thin, as meant
+  std::size_t maxContacts = 0;
+  long seenRebuilds = collider.rebuildCount(), staleChecks = 0;
+  bool staleCheckedThisInterval = false;
+  const int steps = static_cast<int>(4e-3 / scene.clock.dt), every = std::max(1, steps / 25);
+  for (int s = 0; s <= steps; ++s) {
+    scene.engines[0]->run(scene);
+    collider.run(scene);
+    if (collider.rebuildCount() != seenRebuilds)
+      seenRebuilds = collider.rebuildCount(), staleCheckedThisInterval = false;
+    const bool stale =
+        !staleCheckedThisInterval && collider.maxDisplacementSinceRebuild(scene) > 0.45 * collider.skin();
+    if (s % every == 0 || stale) {
+      if (stale) staleCheckedThisInterval = true, ++staleChecks;
+      const auto expected = bruteForceContacts(scene);
+      ASSERT_EQ(colliderContacts(scene), expected) << "at step " << s;
+      maxContacts = std::max(maxContacts, expected.size());
+    }
+    scene.step();  // the Collider again: nothing has moved since, so it changes nothing
+    reference.step();
+  }
+  EXPECT_GT(maxContacts, 100u);          // in contact
+  EXPECT_GT(collider.rebuildCount(), 2);  // rebuilt, and checked when stalest
+  EXPECT_GT(staleChecks, collider.rebuildCount() / 2);
+  ASSERT_EQ(scene.bodies.size(), reference.bodies.size());
+  long differing = 0;
+  for (std::size_t b = 0; b < scene.bodies.size(); ++b) {
+    const Body& x = scene.bodies[b];
+    const Body& y = reference.bodies[b];
+    differing += std::memcmp(x.position.data(), y.position.data(), sizeof(double) * 3) != 0 ||
+                 std::memcmp(x.velocity.data(), y.velocity.data(), sizeof(double) * 3) != 0 ||
+                 std::memcmp(x.angularVelocity.data(), y.angularVelocity.data(), sizeof(double) * 3) != 0 ||
+                 std::memcmp(x.orientation.coeffs().data(), y.orientation.coeffs().data(), sizeof(double) * 4) != 0;
+  }
+  EXPECT_EQ(differing, 0) << "bodies whose state differs with the skipping off";
+  std::cout << "[ figures  ] " << steps << " steps, dt " << scene.clock.dt << ", max touching feature pairs "
+            << maxContacts << ", rebuilds " << collider.rebuildCount() << ", checks when stalest " << staleChecks
+            << "\n";
 }
 
 // The broad phase's other paths: a large plate (tested against every body by its
