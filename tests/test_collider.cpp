@@ -105,6 +105,40 @@ std::set<Key> colliderContacts(const Scene& s) {
   return out;
 }
 
+struct BruteForceChecks {
+  std::size_t maxContacts = 0;  // most touching feature pairs seen
+  long staleChecks = 0;         // comparisons made when the list was stalest
+};
+
+// Steps the scene steps + 1 times. Before each step, at the configuration the
+// contact law sees (after the Collider ran), the listed touching pairs must
+// equal brute force: every `every` steps, and once per rebuild interval when
+// the list is most stale (bodies have used up 90 % of the half skin the
+// rebuild rule allows). afterStep() runs after each step.
+template <class AfterStep>
+void stepComparingWithBruteForce(Scene& scene, Collider& collider, int steps, int every, BruteForceChecks& checks,
+                                 AfterStep afterStep) {
+  long seenRebuilds = collider.rebuildCount();
+  bool staleCheckedThisInterval = false;
+  for (int s = 0; s <= steps; ++s) {
+    scene.engines[0]->run(scene);
+    collider.run(scene);
+    if (collider.rebuildCount() != seenRebuilds)
+      seenRebuilds = collider.rebuildCount(), staleCheckedThisInterval = false;
+    const bool stale =
+        !staleCheckedThisInterval && collider.maxDisplacementSinceRebuild(scene) > 0.45 * collider.skin();
+    if (s % every == 0 || stale) {
+      if (stale) staleCheckedThisInterval = true, ++checks.staleChecks;
+      const auto expected = bruteForceContacts(scene);
+      const auto listed = colliderContacts(scene);
+      ASSERT_EQ(listed, expected) << "at step " << s;
+      checks.maxContacts = std::max(checks.maxContacts, expected.size());
+    }
+    scene.step();
+    afterStep();
+  }
+}
+
 TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
   Scene scene;
   std::mt19937_64 rng(2024);
@@ -133,31 +167,14 @@ TEST(Collider, ContactSetEqualsBruteForceOverAMovingPacking) {
   scene.addEngine<ContactLaw>();
   scene.addEngine<NewtonIntegrator>();
   scene.prepare();
-  std::size_t maxContacts = 0;
-  long seenRebuilds = collider.rebuildCount(), staleChecks = 0;
-  bool staleCheckedThisInterval = false;
   // 3.6 ms of simulated time, compared with brute force 30 times at regular
   // intervals and once per rebuild interval when the list is most stale.
   const int steps = static_cast<int>(3.6e-3 / scene.clock.dt), every = steps / 30;
-  for (int s = 0; s <= steps; ++s) {
-    // Compare at the same configuration the contact law sees: after the collider ran.
-    scene.engines[0]->run(scene);
-    collider.run(scene);
-    if (collider.rebuildCount() != seenRebuilds)
-      seenRebuilds = collider.rebuildCount(), staleCheckedThisInterval = false;
-    // Besides regular samples, once per rebuild interval when the list is most
-    // stale: bodies have used up 90 % of the half skin the rebuild rule allows.
-    const bool stale =
-        !staleCheckedThisInterval && collider.maxDisplacementSinceRebuild(scene) > 0.45 * collider.skin();
-    if (s % every == 0 || stale) {
-      if (stale) staleCheckedThisInterval = true, ++staleChecks;
-      const auto expected = bruteForceContacts(scene);
-      const auto listed = colliderContacts(scene);
-      ASSERT_EQ(listed, expected) << "at step " << s;
-      maxContacts = std::max(maxContacts, expected.size());
-    }
-    scene.step();
-  }
+  BruteForceChecks checks;
+  stepComparingWithBruteForce(scene, collider, steps, every, checks, [] {});
+  if (HasFatalFailure()) return;
+  const std::size_t maxContacts = checks.maxContacts;
+  const long staleChecks = checks.staleChecks;
   EXPECT_GT(maxContacts, 200u);                         // the packing really is in contact
   EXPECT_GT(collider.rebuildCount(), 3);                // the Verlet list was rebuilt
   EXPECT_GT(staleChecks, collider.rebuildCount() / 2);  // and checked when stalest
@@ -277,26 +294,14 @@ TEST(Collider, SpinningPrismsInThePlaneAreListedLikeBruteForceAndSkippedExactly)
   build(reference, false);
   const Shape& shape0 = scene.shapes[0];
   ASSERT_LT(coreAxisRadii(shape0).minCoeff(), shape0.coreRadius / 10);  // long and thin, as meant
-  std::size_t maxContacts = 0;
-  long seenRebuilds = collider.rebuildCount(), staleChecks = 0;
-  bool staleCheckedThisInterval = false;
   const int steps = static_cast<int>(4e-3 / scene.clock.dt), every = std::max(1, steps / 25);
-  for (int s = 0; s <= steps; ++s) {
-    scene.engines[0]->run(scene);
-    collider.run(scene);
-    if (collider.rebuildCount() != seenRebuilds)
-      seenRebuilds = collider.rebuildCount(), staleCheckedThisInterval = false;
-    const bool stale =
-        !staleCheckedThisInterval && collider.maxDisplacementSinceRebuild(scene) > 0.45 * collider.skin();
-    if (s % every == 0 || stale) {
-      if (stale) staleCheckedThisInterval = true, ++staleChecks;
-      const auto expected = bruteForceContacts(scene);
-      ASSERT_EQ(colliderContacts(scene), expected) << "at step " << s;
-      maxContacts = std::max(maxContacts, expected.size());
-    }
-    scene.step();  // the Collider again: nothing has moved since, so it changes nothing
-    reference.step();
-  }
+  BruteForceChecks checks;
+  // The reference steps alongside; the checked scene runs its Collider twice a
+  // step (once to compare, once in step()), which changes nothing: nothing has moved.
+  stepComparingWithBruteForce(scene, collider, steps, every, checks, [&] { reference.step(); });
+  if (HasFatalFailure()) return;
+  const std::size_t maxContacts = checks.maxContacts;
+  const long staleChecks = checks.staleChecks;
   EXPECT_GT(maxContacts, 100u);          // in contact
   EXPECT_GT(collider.rebuildCount(), 2);  // rebuilt, and checked when stalest
   EXPECT_GT(staleChecks, collider.rebuildCount() / 2);
