@@ -4,9 +4,10 @@
 // per-pair Verlet test lets through, those the cheap bound lets through, and those
 // that touch, by kind.
 //
-//   bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1]
+//   bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1] [--two-per-register 0|1]
 //
-// --planar-kernels overrides the scene's ContactLaw::planar (A/B of the kernels).
+// --planar-kernels overrides the scene's ContactLaw::planar (A/B of the kernels),
+// --two-per-register ContactLaw::twoPairsPerRegister (A/B of the paired loads).
 #include "bench/TimedStep.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
@@ -121,12 +122,13 @@ void printPlanarFunnel(dsem::Scene& scene, bool mergeTwins) {
 int main(int argc, char** argv) {
   if (argc < 2 || argc % 2 != 0 || argv[1][0] == '-') {
     std::fprintf(stderr,
-                 "usage: bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1]\n");
+                 "usage: bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1] "
+                 "[--two-per-register 0|1]\n");
     return 2;
   }
   long steps = 2000;
   int repeat = 1;
-  int planarKernels = -1;
+  int planarKernels = -1, twoPerRegister = -1;
   for (int i = 2; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--steps"))
       steps = std::atol(argv[i + 1]);
@@ -136,6 +138,8 @@ int main(int argc, char** argv) {
       repeat = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--planar-kernels"))
       planarKernels = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--two-per-register"))
+      twoPerRegister = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "bench_scene_step: unknown option %s\n", argv[i]);
       return 2;
@@ -151,6 +155,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     if (auto* law = scene->findEngine<dsem::ContactLaw>(); law && planarKernels >= 0) law->planar = planarKernels != 0;
+    if (auto* law = scene->findEngine<dsem::ContactLaw>(); law && twoPerRegister >= 0)
+      law->twoPairsPerRegister = twoPerRegister != 0;
     scene->prepare();
     long moving = 0;
     for (const auto& b : scene->bodies) moving += b.isFixed(dsem::kDofAll) ? 0 : 1;

@@ -17,6 +17,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace dsem {
 
 double clampedRestitution(double zeta) {
@@ -277,6 +281,110 @@ struct PairSetting {
   out.torque2.z() += cross2(arm2, f);
 }
 
+#if defined(__SSE2__)
+// loadPlanarPair for two pairs of one contact at once, one per lane of an SSE2
+// register (x86-64's baseline): lane by lane the same operations in the same
+// order, and the loads added to `out` pair after pair, so the bits are those
+// of two calls of loadPlanarPair. Half the instructions: loadPlanarPair works
+// on (x, y) pairs and spends its scalar steps one at a time.
+struct PlanarLoadBatch {
+  __m128d r1, reach, halfSmaller, half, kn, kt, friction, damping, dt, zero, sign;
+  __m128d p1x, p1y, p2x, p2y, v1x, v1y, v2x, v2y, w1, w2;
+  explicit PlanarLoadBatch(const PairSetting& s)
+      : r1(_mm_set1_pd(s.r1)),
+        reach(_mm_set1_pd(s.r1 + s.r2)),
+        halfSmaller(_mm_set1_pd(0.5 * std::min(s.r1, s.r2))),
+        half(_mm_set1_pd(0.5)),
+        kn(_mm_set1_pd(s.pp.kn)),
+        kt(_mm_set1_pd(s.pp.kt)),
+        friction(_mm_set1_pd(s.pp.friction)),
+        damping(_mm_set1_pd(s.damping)),
+        dt(_mm_set1_pd(s.dt)),
+        zero(_mm_setzero_pd()),
+        sign(_mm_set1_pd(-0.0)),
+        p1x(_mm_set1_pd(s.b1.position.x())),
+        p1y(_mm_set1_pd(s.b1.position.y())),
+        p2x(_mm_set1_pd(s.b2.position.x())),
+        p2y(_mm_set1_pd(s.b2.position.y())),
+        v1x(_mm_set1_pd(s.b1.velocity.x())),
+        v1y(_mm_set1_pd(s.b1.velocity.y())),
+        v2x(_mm_set1_pd(s.b2.velocity.x())),
+        v2y(_mm_set1_pd(s.b2.velocity.y())),
+        w1(_mm_set1_pd(s.b1.angularVelocity.z())),
+        w2(_mm_set1_pd(s.b2.angularVelocity.z())) {}
+};
+
+[[gnu::always_inline]] inline void loadPlanarPairs2(const PairSetting& s, const PlanarLoadBatch& c,
+                                                    const ClosestPoints2& cp0, const ClosestPoints2& cp1,
+                                                    FeaturePair& fp0, FeaturePair& fp1, int weight0, int weight1,
+                                                    ContactLoads& out) {
+  auto lanes = [](const double* a, const double* b, __m128d& x, __m128d& y) {  // (x, y) of two points -> x's, y's
+    const __m128d u = _mm_loadu_pd(a), v = _mm_loadu_pd(b);
+    x = _mm_unpacklo_pd(u, v);
+    y = _mm_unpackhi_pd(u, v);
+  };
+  const __m128d distance = _mm_sqrt_pd(_mm_set_pd(cp1.squaredDistance, cp0.squaredDistance));
+  const __m128d delta = _mm_sub_pd(c.reach, distance);
+  if (const int deep = _mm_movemask_pd(_mm_cmplt_pd(distance, c.halfSmaller))) {
+    alignas(16) double d[2];
+    _mm_store_pd(d, delta);
+    for (int lane = 0; lane < 2; ++lane)
+      if (deep & (1 << lane)) out.deepest = std::max(out.deepest, d[lane] / (s.r1 + s.r2));
+  }
+  __m128d fx, fy, sx, sy, shx, shy;
+  lanes(cp0.onFirst.data(), cp1.onFirst.data(), fx, fy);
+  lanes(cp0.onSecond.data(), cp1.onSecond.data(), sx, sy);
+  lanes(fp0.shear.data(), fp1.shear.data(), shx, shy);
+  const __m128d nx = _mm_div_pd(_mm_sub_pd(sx, fx), distance), ny = _mm_div_pd(_mm_sub_pd(sy, fy), distance);
+  const __m128d along = _mm_sub_pd(c.r1, _mm_mul_pd(c.half, delta));
+  const __m128d px = _mm_add_pd(fx, _mm_mul_pd(along, nx)), py = _mm_add_pd(fy, _mm_mul_pd(along, ny));
+  const __m128d a1x = _mm_sub_pd(px, c.p1x), a1y = _mm_sub_pd(py, c.p1y);
+  const __m128d a2x = _mm_sub_pd(px, c.p2x), a2y = _mm_sub_pd(py, c.p2y);
+  // (v2 + w2 (-a2y, a2x)) - (v1 + w1 (-a1y, a1x))
+  const __m128d vx = _mm_sub_pd(_mm_add_pd(c.v2x, _mm_mul_pd(c.w2, _mm_xor_pd(a2y, c.sign))),
+                                _mm_add_pd(c.v1x, _mm_mul_pd(c.w1, _mm_xor_pd(a1y, c.sign))));
+  const __m128d vy = _mm_sub_pd(_mm_add_pd(c.v2y, _mm_mul_pd(c.w2, a2x)), _mm_add_pd(c.v1y, _mm_mul_pd(c.w1, a1x)));
+  const __m128d vn = _mm_add_pd(_mm_mul_pd(vx, nx), _mm_mul_pd(vy, ny));
+  const __m128d sd = _mm_add_pd(_mm_mul_pd(shx, nx), _mm_mul_pd(shy, ny));
+  shx = _mm_sub_pd(shx, _mm_mul_pd(sd, nx));
+  shy = _mm_sub_pd(shy, _mm_mul_pd(sd, ny));
+  shx = _mm_add_pd(shx, _mm_mul_pd(_mm_sub_pd(vx, _mm_mul_pd(vn, nx)), c.dt));
+  shy = _mm_add_pd(shy, _mm_mul_pd(_mm_sub_pd(vy, _mm_mul_pd(vn, ny)), c.dt));
+  const __m128d elastic = _mm_mul_pd(c.kn, delta);
+  const __m128d cap = _mm_mul_pd(c.friction, elastic);
+  const __m128d shearForce =
+      _mm_mul_pd(c.kt, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(shx, shx), _mm_mul_pd(shy, shy))));
+  const __m128d slides = _mm_cmpgt_pd(shearForce, cap);
+  if (_mm_movemask_pd(slides)) {  // Coulomb: scaled back to the cap where it slides
+    const __m128d ratio = _mm_div_pd(cap, shearForce);
+    shx = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shx, ratio)), _mm_andnot_pd(slides, shx));
+    shy = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shy, ratio)), _mm_andnot_pd(slides, shy));
+  }
+  _mm_storeu_pd(fp0.shear.data(), _mm_unpacklo_pd(shx, shy));
+  _mm_storeu_pd(fp1.shear.data(), _mm_unpackhi_pd(shx, shy));
+  fp0.shear.z() = 0.0;
+  fp1.shear.z() = 0.0;
+  // max(0, x) as std::max(0.0, x): x where 0 < x, else +0 (NaN included).
+  const __m128d fn = _mm_max_pd(_mm_sub_pd(elastic, _mm_mul_pd(c.damping, vn)), c.zero);
+  const __m128d weight = _mm_set_pd(weight1, weight0);
+  const __m128d forceX = _mm_mul_pd(weight, _mm_sub_pd(_mm_mul_pd(fn, nx), _mm_mul_pd(c.kt, shx)));
+  const __m128d forceY = _mm_mul_pd(weight, _mm_sub_pd(_mm_mul_pd(fn, ny), _mm_mul_pd(c.kt, shy)));
+  const __m128d turn1 = _mm_sub_pd(_mm_mul_pd(a1x, forceY), _mm_mul_pd(a1y, forceX));
+  const __m128d turn2 = _mm_sub_pd(_mm_mul_pd(a2x, forceY), _mm_mul_pd(a2y, forceX));
+  alignas(16) double fxs[2], fys[2], t1s[2], t2s[2];
+  _mm_store_pd(fxs, forceX);
+  _mm_store_pd(fys, forceY);
+  _mm_store_pd(t1s, turn1);
+  _mm_store_pd(t2s, turn2);
+  for (int lane = 0; lane < 2; ++lane) {  // pair after pair, as the sums always ran
+    out.force2.x() += fxs[lane];
+    out.force2.y() += fys[lane];
+    out.torque1.z() -= t1s[lane];
+    out.torque2.z() += t2s[lane];
+  }
+}
+#endif
+
 inline void releaseSpring(FeaturePair& fp) {
   // A pair apart has no spring. Zeroing it only when it is not zero already
   // leaves the cache lines of the many pairs apart clean.
@@ -395,7 +503,7 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
 
 ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, const PlanarPair* planar,
                                 double slack, const PairSetting& base, QuietPairs& quiet, VisitOrder visit,
-                                bool segmentMeanForcePoint) {
+                                bool segmentMeanForcePoint, [[maybe_unused]] bool twoPairsPerRegister) {
   static thread_local std::vector<Touching2> touch2;
   static thread_local std::vector<Touching3> touch3;
   if (touch2.size() < static_cast<std::size_t>(ct.pairCount)) {
@@ -430,7 +538,18 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
   out.touching = touching;
   if (touching > 0) {
     const PairSetting s = withDamping(base, touching);
-    for (int j = 0; j < count2; ++j) {
+    int j = 0;
+#if defined(__SSE2__)
+    if (twoPairsPerRegister && !segmentMeanForcePoint && count2 >= 2) {
+      const PlanarLoadBatch batch(s);
+      for (; j + 1 < count2; j += 2) {
+        const int k0 = touch2[j].pair, k1 = touch2[j + 1].pair;
+        loadPlanarPairs2(s, batch, touch2[j].cp, touch2[j + 1].cp, pairs[k0], pairs[k1], planar[k0].weight,
+                         planar[k1].weight, out);
+      }
+    }
+#endif
+    for (; j < count2; ++j) {
       const int k = touch2[j].pair;
       if (segmentMeanForcePoint && planar[k].kind == PlanarKind::SegmentSegment) {
         auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
@@ -627,7 +746,8 @@ void ContactLaw::run(Scene& scene) {
     const VisitOrder visit = firstWalk ? VisitOrder{order_.data() + ct.firstPair, evaluable_[c], ct.pairCount}
                                        : VisitOrder{walk_.data() + ct.firstPair, walkEvaluable_[c], walkCount_[c]};
     const ContactLoads loads = planarPairs ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base,
-                                                                quiet, visit, segmentMeanForcePoint)
+                                                                quiet, visit, segmentMeanForcePoint,
+                                                                twoPairsPerRegister)
                                            : contactLoads(g, ct, pairs, slack, base, quiet, visit);
     if (haveSlack) quietCount_[c] = quiet.skipped;
     if (firstWalk && slack < INFINITY) selectWalk(scene, c, slack);

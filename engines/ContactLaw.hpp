@@ -99,6 +99,11 @@ class ContactLaw : public Engine {
   // Planar mode: measure and load twin pairs once (PlanarFeatures.hpp). Off
   // only to compare against (a test, a benchmark); not saved.
   bool mergeTwins = true;
+  // Planar mode: load the touching pairs two at a time, one per lane of an
+  // SSE2 register, lane by lane the operations of one at a time: the same
+  // bits, fewer instructions. Off only to compare against (a test, a
+  // benchmark); not saved. No effect where SSE2 is missing.
+  bool twoPairsPerRegister = true;
   // Planar mode: load a pair of two level edges at the overlap-weighted mean of
   // its end-to-segment closest points (equilibrium::segmentForcePoints), as
   // the QuasiStaticSolver does, instead of at its closest points. The closest

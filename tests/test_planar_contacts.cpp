@@ -420,6 +420,39 @@ TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
   EXPECT_GT(sprung, 0);
 }
 
+// The contact law loads touching planar pairs two at a time, one per lane of
+// an SSE2 register, lane by lane the operations of loadPlanarPair. The same
+// fast run (bonds breaking, pairs sliding, the list rebuilt) with it on and
+// off: every body's state and every spring the same to the bit.
+TEST(PlanarContactLaw, TwoPairsPerRegisterGiveTheBitsOfOneAtATime) {
+  std::vector<double> state[2];
+  long breaks[2] = {0, 0}, rebuilds[2] = {0, 0};
+  for (int paired : {0, 1}) {
+    Scene scene;
+    CcnbdSceneOptions o = smallDisc();
+    o.strainRate = 60;
+    buildCcnbdScene(scene, o);
+    scene.findEngine<ContactLaw>()->twoPairsPerRegister = paired == 1;
+    scene.run(1500);
+    for (const Body& b : scene.bodies) {
+      state[paired].insert(state[paired].end(), b.position.data(), b.position.data() + 3);
+      state[paired].insert(state[paired].end(), b.velocity.data(), b.velocity.data() + 3);
+      state[paired].insert(state[paired].end(), b.angularVelocity.data(), b.angularVelocity.data() + 3);
+      state[paired].insert(state[paired].end(), b.orientation.coeffs().data(), b.orientation.coeffs().data() + 4);
+    }
+    for (const FeaturePair& p : scene.contacts.pairs)
+      state[paired].insert(state[paired].end(), p.shear.data(), p.shear.data() + 3);
+    breaks[paired] = static_cast<long>(scene.bonds.breaks.size());
+    rebuilds[paired] = scene.findEngine<Collider>()->rebuildCount();
+  }
+  std::printf("[ figures ] 1,500 fast steps: %zu numbers, %ld breaks, %ld rebuilds\n", state[1].size(), breaks[1],
+              rebuilds[1]);
+  EXPECT_GT(breaks[1], 0);
+  EXPECT_GE(rebuilds[1], 2);
+  ASSERT_EQ(state[0].size(), state[1].size());
+  EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
+}
+
 TEST(PlanarContactLaw, PlanarModeWithoutPlanarMotionIsRefused) {
   Scene scene;
   CcnbdSceneOptions o = smallDisc(60);
