@@ -203,6 +203,8 @@ struct ContactLoads {
   Vec3 force2 = Vec3::Zero(), torque1 = Vec3::Zero(), torque2 = Vec3::Zero();
   double deepest = 0;  // overlap / (r1 + r2) of a pair whose cores are too close, else 0
   int touching = 0;    // feature pairs in contact, mirror images counted
+  int paired = 0;      // planar pairs loaded two per register (loadPlanarPairs2)
+  int pairedSliding = 0;  // of those, how many slid (Coulomb)
 };
 
 struct PairSetting {
@@ -285,8 +287,10 @@ struct PairSetting {
 // loadPlanarPair for two pairs of one contact at once, one per lane of an SSE2
 // register (x86-64's baseline): lane by lane the same operations in the same
 // order, and the loads added to `out` pair after pair, so the bits are those
-// of two calls of loadPlanarPair. Half the instructions: loadPlanarPair works
-// on (x, y) pairs and spends its scalar steps one at a time.
+// of two calls of loadPlanarPair, as long as the compiler fuses no multiply
+// and add (baseline x86-64 has no FMA; a build with FMA could fuse these and
+// Eigen's differently). Fewer instructions: loadPlanarPair works on (x, y)
+// pairs and spends its scalar steps one at a time (-9 % for the whole law).
 struct PlanarLoadBatch {
   __m128d r1, reach, halfSmaller, half, kn, kt, friction, damping, dt, zero, sign;
   __m128d p1x, p1y, p2x, p2y, v1x, v1y, v2x, v2y, w1, w2;
@@ -355,7 +359,9 @@ struct PlanarLoadBatch {
   const __m128d shearForce =
       _mm_mul_pd(c.kt, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(shx, shx), _mm_mul_pd(shy, shy))));
   const __m128d slides = _mm_cmpgt_pd(shearForce, cap);
-  if (_mm_movemask_pd(slides)) {  // Coulomb: scaled back to the cap where it slides
+  out.paired += 2;
+  if (const int sliding = _mm_movemask_pd(slides)) {  // Coulomb: scaled back to the cap where it slides
+    out.pairedSliding += (sliding & 1) + (sliding >> 1);
     const __m128d ratio = _mm_div_pd(cap, shearForce);
     shx = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shx, ratio)), _mm_andnot_pd(slides, shx));
     shy = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shy, ratio)), _mm_andnot_pd(slides, shy));
@@ -710,7 +716,7 @@ void ContactLaw::run(Scene& scene) {
     updateTravel(scene);
   else
     travelRevision_ = kNoRevision;
-  auto measure = [&](long c) {
+  auto measure = [&](long c, ThreadTally& mine) {
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];
     const Body& b2 = scene.bodies[ct.body2];
@@ -758,6 +764,8 @@ void ContactLaw::run(Scene& scene) {
     active_[c] = loads.touching;
     // Here, not in the reduction: this thread has the two bodies' lines already.
     contactStiffness_[c] = loads.touching * stiffest_[b1.material * materialCount_ + b2.material];
+    mine.paired += loads.paired;
+    mine.pairedSliding += loads.pairedSliding;
   };
   // Each contact's terms to its two bodies, in the serial order (OrderedReduction).
   auto add = [&](long c, int side) {
@@ -784,23 +792,27 @@ void ContactLaw::run(Scene& scene) {
   {
     reduction_.measureAndAdd(
         [&](long c, int t) {
-          measure(c);
           ThreadTally& mine = tally[t];
+          measure(c, mine);
           if (tooDeep_[c] > 0 && mine.deepContact < 0) mine.deepContact = c;
           mine.active += active_[c];
           if (haveSlack) mine.quiet += quietCount_[c];
         },
         add);
   }
-  long active = 0, quietPairs = 0;
+  long active = 0, quietPairs = 0, paired = 0, pairedSliding = 0;
   long deepContact = -1;
   for (const ThreadTally& tt : tally) {  // shares in order: the first deep contact is the first found
     active += tt.active;
     quietPairs += tt.quiet;
+    paired += tt.paired;
+    pairedSliding += tt.pairedSliding;
     if (deepContact < 0) deepContact = tt.deepContact;
   }
   activePairs_ = active;
   quietPairs_ = quietPairs;
+  pairedLoads_ = paired;
+  pairedSliding_ = pairedSliding;
   if (deepContact >= 0) {
     const Contact& ct = list.contacts[deepContact];
     std::ostringstream msg;

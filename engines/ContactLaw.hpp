@@ -99,10 +99,13 @@ class ContactLaw : public Engine {
   // Planar mode: measure and load twin pairs once (PlanarFeatures.hpp). Off
   // only to compare against (a test, a benchmark); not saved.
   bool mergeTwins = true;
-  // Planar mode: load the touching pairs two at a time, one per lane of an
-  // SSE2 register, lane by lane the operations of one at a time: the same
-  // bits, fewer instructions. Off only to compare against (a test, a
-  // benchmark); not saved. No effect where SSE2 is missing.
+  // Planar mode: load the touching pairs measured in the plane two at a
+  // time, one per lane of an SSE2 register, lane by lane the operations of
+  // one at a time: the same bits (with no fused multiply-add, as on baseline
+  // x86-64), fewer instructions. Pairs on the 3D kernels are loaded one at a
+  // time, and so is every pair when segmentMeanForcePoint is on. Off only to
+  // compare against (a test, a benchmark); not saved. No effect where SSE2 is
+  // missing.
   bool twoPairsPerRegister = true;
   // Planar mode: load a pair of two level edges at the overlap-weighted mean of
   // its end-to-segment closest points (equilibrium::segmentForcePoints), as
@@ -121,6 +124,10 @@ class ContactLaw : public Engine {
   // Listed feature pairs left out at the last run because they were measured
   // apart and their bodies have not moved enough since (see above).
   long quietPairs() const { return quietPairs_; }
+  // Touching pairs loaded two per register at the last run, and how many of
+  // them slid (twoPairsPerRegister).
+  long pairedLoads() const { return pairedLoads_; }
+  long pairedSliding() const { return pairedSliding_; }
 
  private:
   std::vector<PairParameters> table_;  // materials x materials
@@ -132,6 +139,7 @@ class ContactLaw : public Engine {
   std::vector<double> contactStiffness_;          // per contact: its pairs' share of the time-step bound
   long activePairs_ = 0;
   long quietPairs_ = 0;
+  long pairedLoads_ = 0, pairedSliding_ = 0;
   // Quiet-pair bookkeeping: the poses at the last run, the bound on relative
   // motion summed per contact since the contact list was built, and per pair the
   // travel below which it cannot touch (0: measure it).
@@ -171,7 +179,7 @@ class ContactLaw : public Engine {
   // The parallel, fixed-order sum of the contacts' terms into the bodies.
   OrderedReduction reduction_;
   struct alignas(64) ThreadTally {  // a line each: no false sharing
-    long active = 0, quiet = 0, deepContact = -1;
+    long active = 0, quiet = 0, deepContact = -1, paired = 0, pairedSliding = 0;
   };
   std::vector<ThreadTally> tally_;  // per thread
   void buildOrder(const Scene& scene);

@@ -423,17 +423,32 @@ TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
 // The contact law loads touching planar pairs two at a time, one per lane of
 // an SSE2 register, lane by lane the operations of loadPlanarPair. The same
 // fast run (bonds breaking, pairs sliding, the list rebuilt) with it on and
-// off: every body's state and every spring the same to the bit.
+// off: every body's state and every spring the same to the bit. (A lane too
+// deep stops the run, so that branch is not reached here.)
 TEST(PlanarContactLaw, TwoPairsPerRegisterGiveTheBitsOfOneAtATime) {
   std::vector<double> state[2];
   long breaks[2] = {0, 0}, rebuilds[2] = {0, 0};
+  long paired1[2] = {0, 0};  // with the option on: pair loads made two at a time, and of them sliding
   for (int paired : {0, 1}) {
     Scene scene;
     CcnbdSceneOptions o = smallDisc();
     o.strainRate = 60;
     buildCcnbdScene(scene, o);
-    scene.findEngine<ContactLaw>()->twoPairsPerRegister = paired == 1;
-    scene.run(1500);
+    ContactLaw& law = *scene.findEngine<ContactLaw>();
+    law.twoPairsPerRegister = paired == 1;
+    ASSERT_TRUE(law.planar && !law.segmentMeanForcePoint);  // the paths the option pairs
+    long pairedLoads = 0, pairedSliding = 0;
+    for (int step = 0; step < 1500; ++step) {
+      scene.step();
+      pairedLoads += law.pairedLoads();
+      pairedSliding += law.pairedSliding();
+    }
+    if (paired) {
+      paired1[0] = pairedLoads;
+      paired1[1] = pairedSliding;
+    } else {
+      EXPECT_EQ(pairedLoads, 0);
+    }
     for (const Body& b : scene.bodies) {
       state[paired].insert(state[paired].end(), b.position.data(), b.position.data() + 3);
       state[paired].insert(state[paired].end(), b.velocity.data(), b.velocity.data() + 3);
@@ -445,8 +460,12 @@ TEST(PlanarContactLaw, TwoPairsPerRegisterGiveTheBitsOfOneAtATime) {
     breaks[paired] = static_cast<long>(scene.bonds.breaks.size());
     rebuilds[paired] = scene.findEngine<Collider>()->rebuildCount();
   }
-  std::printf("[ figures ] 1,500 fast steps: %zu numbers, %ld breaks, %ld rebuilds\n", state[1].size(), breaks[1],
-              rebuilds[1]);
+  std::printf(
+      "[ figures ] 1,500 fast steps: %zu numbers, %ld breaks, %ld rebuilds; %ld pair loads two at a time, %ld of them "
+      "sliding\n",
+      state[1].size(), breaks[1], rebuilds[1], paired1[0], paired1[1]);
+  EXPECT_GT(paired1[0], 0);  // the paired code ran
+  EXPECT_GT(paired1[1], 0);  // and some of its lanes slid
   EXPECT_GT(breaks[1], 0);
   EXPECT_GE(rebuilds[1], 2);
   ASSERT_EQ(state[0].size(), state[1].size());
