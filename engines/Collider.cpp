@@ -100,14 +100,9 @@ void Collider::checkOwnParameters(const Scene* scene) const {
     if (!q.coeffs().allFinite()) rules.fail("reference_orientations", "a reference orientation is not finite");
 }
 
-void Collider::fillShapeAxisRadii(const Scene& scene) const {
-  shapeAxisRadii_.resize(scene.shapes.size());
-  for (std::size_t s = 0; s < scene.shapes.size(); ++s) shapeAxisRadii_[s] = coreAxisRadii(scene.shapes[s]);
-}
-
 void Collider::prepare(Scene& scene) {
   checkParameters(&scene);
-  fillShapeAxisRadii(scene);  // before anything measures motion, a restored scene included
+  shapeAxisRadii_ = coreAxisRadii(scene.shapes);  // before anything measures motion, a restored scene included
   if (skin_ <= 0 || autoSkin_) {
     autoSkin_ = true;
     double minSweep = std::numeric_limits<double>::infinity(), minSize = minSweep;
@@ -184,7 +179,7 @@ double Collider::measureMotion(const Scene& scene, std::vector<double>& turn) co
   const long n = static_cast<long>(scene.bodies.size());
   turn.resize(n);
   // prepare() fills them; a shape added since without prepare() is read here first.
-  if (shapeAxisRadii_.size() != scene.shapes.size()) fillShapeAxisRadii(scene);
+  if (shapeAxisRadii_.size() != scene.shapes.size()) shapeAxisRadii_ = coreAxisRadii(scene.shapes);
   double worst = 0;
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {

@@ -74,7 +74,6 @@ class Collider : public Engine {
   // Per shape: coreAxisRadii, for the turn bounds. Filled by prepare() (and by
   // measureMotion when shapes were added since, which is const).
   mutable std::vector<Vec3> shapeAxisRadii_;
-  void fillShapeAxisRadii(const Scene& scene) const;
   // The bodies of the listed contacts, sorted: those whose geometry the steps read.
   void collectBodiesInContact(const Scene& scene);
 

@@ -74,7 +74,7 @@ void ContactLaw::checkOwnParameters(const Scene*) const {
 void ContactLaw::prepare(Scene& scene) {
   checkParameters(&scene);
   materialCount_ = static_cast<int>(scene.materials.size());
-  fillShapeAxisRadii(scene);
+  shapeAxisRadii_ = coreAxisRadii(scene.shapes);
   table_.resize(static_cast<std::size_t>(materialCount_) * materialCount_);
   for (int i = 0; i < materialCount_; ++i)
     for (int j = 0; j < materialCount_; ++j)
@@ -108,11 +108,6 @@ void ContactLaw::prepare(Scene& scene) {
     scene.geometry.updatePositions(scene);
     planarFeatures_.classify(scene);
   }
-}
-
-void ContactLaw::fillShapeAxisRadii(const Scene& scene) {
-  shapeAxisRadii_.resize(scene.shapes.size());
-  for (std::size_t s = 0; s < scene.shapes.size(); ++s) shapeAxisRadii_[s] = coreAxisRadii(scene.shapes[s]);
 }
 
 void ContactLaw::reducePairs(Scene& scene) {
@@ -671,7 +666,7 @@ void ContactLaw::updateTravel(const Scene& scene) {
     return;
   }
   // prepare() fills them; a shape added since without prepare() is read here first.
-  if (shapeAxisRadii_.size() != scene.shapes.size()) fillShapeAxisRadii(scene);
+  if (shapeAxisRadii_.size() != scene.shapes.size()) shapeAxisRadii_ = coreAxisRadii(scene.shapes);
   // The Collider's bound on a core point's motion, from pose to pose: |dx| plus
   // the turn chord (axis by axis, turnChord), padded by a few roundings of the
   // point's coordinates, which the sum over many steps would otherwise gather.

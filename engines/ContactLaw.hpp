@@ -148,7 +148,6 @@ class ContactLaw : public Engine {
   std::vector<Vec3> stepMove_;           // per body: translation since the last run
   std::vector<double> stepTurn_;         // per body: bound on a core point's turn since the last run
   std::vector<Vec3> shapeAxisRadii_;     // per shape: coreAxisRadii, for stepTurn_ (filled by prepare())
-  void fillShapeAxisRadii(const Scene& scene);
   std::vector<double> coordinateScale_;  // per body: |x| + core radius, the scale kernels round at
   std::vector<double> travel_;           // per contact
   std::vector<float> quietUntil_;        // per listed pair

@@ -275,4 +275,11 @@ Vec3 coreAxisRadii(const Shape& s) {
   return r;
 }
 
+std::vector<Vec3> coreAxisRadii(const std::vector<Shape>& shapes) {
+  std::vector<Vec3> radii;
+  radii.reserve(shapes.size());
+  for (const Shape& s : shapes) radii.push_back(coreAxisRadii(s));
+  return radii;
+}
+
 }  // namespace dsem

@@ -74,5 +74,7 @@ PrincipalFrame finalizeShape(Shape& s);
 // vertex from that axis through the origin: the radii turnChord's axis-wise
 // bound (scene/Body.hpp) needs. Each is at most coreRadius.
 Vec3 coreAxisRadii(const Shape& s);
+// coreAxisRadii of every shape, in order: the per-shape table the engines keep.
+std::vector<Vec3> coreAxisRadii(const std::vector<Shape>& shapes);
 
 }  // namespace dsem
