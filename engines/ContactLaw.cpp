@@ -406,6 +406,7 @@ struct Touching3 {
 };
 struct Touching2 {
   int pair;
+  int weight;  // PlanarPair::weight, so that pass 2 need not read the reduction again
   ClosestPoints2 cp;
 };
 
@@ -471,11 +472,10 @@ PairSetting withDamping(const PairSetting& base, int touching) {
 
 // A contact's pairs in the order the law visits them (ContactLaw::buildOrder):
 // grouped by kind of problem, so that the branches on the kind go the same way
-// pair after pair, then the twins.
+// pair after pair. Twins are not visited (ContactList::syncTwinSprings).
 struct VisitOrder {
   const int* order;  // pair indices within the contact
   int evaluable;     // the non-twin pairs, order[0, evaluable)
-  int count;         // the twins follow, order[evaluable, count)
 };
 
 ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, double slack,
@@ -502,15 +502,64 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
   return out;
 }
 
+// Pass 2 of a planar contact: loads the touching pairs pass 1 found, the
+// planar ones (touch2) before the 3D ones (touch3), each list in visit order.
+ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* pairs, const PlanarPair* planar, int touching,
+                          const Touching2* touch2, int count2, const Touching3* touch3, int count3,
+                          const PairSetting& base, bool segmentMeanForcePoint,
+                          [[maybe_unused]] bool twoPairsPerRegister) {
+  ContactLoads out;
+  out.touching = touching;
+  if (touching == 0) return out;
+  const PairSetting s = withDamping(base, touching);
+  int j = 0;
+#if defined(__SSE2__)
+  if (twoPairsPerRegister && !segmentMeanForcePoint && count2 >= 2) {
+    const PlanarLoadBatch batch(s);
+    for (; j + 1 < count2; j += 2)
+      loadPlanarPairs2(s, batch, touch2[j].cp, touch2[j + 1].cp, pairs[touch2[j].pair], pairs[touch2[j + 1].pair],
+                       touch2[j].weight, touch2[j + 1].weight, out);
+  }
+#endif
+  for (; j < count2; ++j) {
+    const int k = touch2[j].pair;
+    if (segmentMeanForcePoint && planar[k].kind == PlanarKind::SegmentSegment) {
+      auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
+      equilibrium::Closest<double> c{touch2[j].cp.onFirst, touch2[j].cp.onSecond};
+      const auto m = equilibrium::segmentForcePoints<double>(planar[k], xy, base.r1 + base.r2, c);
+      loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], touch2[j].weight, out,
+                     &m.onFirst);
+    } else {
+      loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], touch2[j].weight, out);
+    }
+  }
+  for (int j3 = 0; j3 < count3; ++j3) loadPair(s, touch3[j3].cp, pairs[touch3[j3].pair], out);
+  return out;
+}
+
+struct TouchBuffers {  // per thread; they only grow
+  std::vector<Touching2> touch2;
+  std::vector<Touching3> touch3;
+  void fit(int pairCount) {
+    if (touch2.size() < static_cast<std::size_t>(pairCount)) {
+      touch2.resize(pairCount);
+      touch3.resize(pairCount);
+    }
+  }
+};
+TouchBuffers& touchBuffers() {
+  static thread_local TouchBuffers buffers;
+  return buffers;
+}
+
+// A planar contact: pass 1 over its pairs in visit order, then pass 2 (loadTouching).
 ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, const PlanarPair* planar,
                                 double slack, const PairSetting& base, QuietPairs& quiet, VisitOrder visit,
-                                bool segmentMeanForcePoint, [[maybe_unused]] bool twoPairsPerRegister) {
-  static thread_local std::vector<Touching2> touch2;
-  static thread_local std::vector<Touching3> touch3;
-  if (touch2.size() < static_cast<std::size_t>(ct.pairCount)) {
-    touch2.resize(ct.pairCount);
-    touch3.resize(ct.pairCount);
-  }
+                                bool segmentMeanForcePoint, bool twoPairsPerRegister) {
+  TouchBuffers& buffers = touchBuffers();
+  buffers.fit(ct.pairCount);
+  Touching2* touch2 = buffers.touch2.data();
+  Touching3* touch3 = buffers.touch3.data();
   int touching = 0, count2 = 0, count3 = 0;
   const double reach = base.r1 + base.r2, reach2 = reach * reach;
   for (int i = 0; i < visit.evaluable; ++i) {
@@ -525,7 +574,7 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
         const ClosestPoints2 cp = planarClosestPoints(g, planar[k]);
         touched = cp.squaredDistance < reach2 && cp.squaredDistance > 0;
         if (touched)
-          touch2[count2++] = {k, cp};
+          touch2[count2++] = {k, planar[k].weight, cp};
         else if (cp.squaredDistance > quiet.worthWaiting2)
           quiet.apart(k, quietDistance(g, planar[k], cp), reach);
       }
@@ -535,41 +584,10 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
     else
       releaseSpring(fp);
   }
-  ContactLoads out;
-  out.touching = touching;
-  if (touching > 0) {
-    const PairSetting s = withDamping(base, touching);
-    int j = 0;
-#if defined(__SSE2__)
-    if (twoPairsPerRegister && !segmentMeanForcePoint && count2 >= 2) {
-      const PlanarLoadBatch batch(s);
-      for (; j + 1 < count2; j += 2) {
-        const int k0 = touch2[j].pair, k1 = touch2[j + 1].pair;
-        loadPlanarPairs2(s, batch, touch2[j].cp, touch2[j + 1].cp, pairs[k0], pairs[k1], planar[k0].weight,
-                         planar[k1].weight, out);
-      }
-    }
-#endif
-    for (; j < count2; ++j) {
-      const int k = touch2[j].pair;
-      if (segmentMeanForcePoint && planar[k].kind == PlanarKind::SegmentSegment) {
-        auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
-        equilibrium::Closest<double> c{touch2[j].cp.onFirst, touch2[j].cp.onSecond};
-        const auto m = equilibrium::segmentForcePoints<double>(planar[k], xy, base.r1 + base.r2, c);
-        loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], planar[k].weight, out,
-                       &m.onFirst);
-      } else {
-        loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], planar[k].weight, out);
-      }
-    }
-    for (int j = 0; j < count3; ++j) loadPair(s, touch3[j].cp, pairs[touch3[j].pair], out);
-  }
-  for (int j = visit.evaluable; j < visit.count; ++j) {  // the twins take their first twin's spring
-    FeaturePair& twin = pairs[visit.order[j]];
-    const Vec3& spring = pairs[planar[visit.order[j]].v[0]].shear;
-    if (twin.shear != spring) twin.shear = spring;  // as releaseSpring: leave clean lines clean
-  }
-  return out;
+  // The twins' copies of their first twin's spring are left behind
+  // (ContactList::syncTwinSprings).
+  return loadTouching(g, pairs, planar, touching, touch2, count2, touch3, count3, base, segmentMeanForcePoint,
+                      twoPairsPerRegister);
 }
 
 }  // namespace
@@ -609,7 +627,6 @@ void ContactLaw::walkEverything(const Scene& scene) {
   // Sized for selectWalk, which fills a contact's entries; until then the walk is order_.
   walk_.resize(list.pairs.size());
   walkEvaluable_.resize(nc);
-  walkCount_.resize(nc);
   nextGap_.resize(nc);
   walkBound_.assign(nc, INFINITY);
 }
@@ -620,7 +637,6 @@ void ContactLaw::selectWalk(const Scene& scene, long c, double bound) {
   const FeaturePair* pairs = list.pairs.data() + ct.firstPair;
   const int* order = order_.data() + ct.firstPair;
   int* walk = walk_.data() + ct.firstPair;
-  const bool twins = planar && planarPairs_.size() == list.pairs.size();
   double next = INFINITY;
   int n = 0;
   auto take = [&](int k, float gap) {
@@ -630,11 +646,7 @@ void ContactLaw::selectWalk(const Scene& scene, long c, double bound) {
       next = std::min(next, static_cast<double>(gap));
   };
   for (int i = 0; i < evaluable_[c]; ++i) take(order[i], pairs[order[i]].gap);
-  walkEvaluable_[c] = n;
-  // A twin is walked, to copy its first twin's spring, while its first twin is.
-  for (int i = evaluable_[c]; i < ct.pairCount && twins; ++i)
-    take(order[i], pairs[planarPairs_[ct.firstPair + order[i]].v[0]].gap);
-  walkCount_[c] = n;
+  walkEvaluable_[c] = n;  // twins are never walked (ContactList::syncTwinSprings)
   walkBound_[c] = bound;
   nextGap_[c] = next;
 }
@@ -711,7 +723,31 @@ void ContactLaw::run(Scene& scene) {
     updateTravel(scene);
   else
     travelRevision_ = kNoRevision;
+  // Contact c + kPrefetchAhead's lines, while contact c is measured (prefetchFromPairs).
+  const bool prefetch = static_cast<long>(list.pairs.size()) >= prefetchFromPairs;
+  prefetched_ = prefetch;
+  constexpr long kPrefetchAhead = 8;
+  auto prefetchContact = [&](long c) {
+    auto lines = [](const void* begin, std::size_t bytes) {
+      const char* p = static_cast<const char*>(begin);
+      for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(p + offset);
+    };
+    const Contact& ct = list.contacts[c];
+    const int b2 = ct.body2;  // body1 is the last contacts' (the list is sorted by it)
+    lines(&scene.bodies[b2], sizeof(Body));
+    lines(g.vertex.data() + g.vertexBegin[b2], sizeof(Vec3) * (g.vertexBegin[b2 + 1] - g.vertexBegin[b2]));
+    lines(list.pairs.data() + ct.firstPair, sizeof(FeaturePair) * ct.pairCount);
+    if (planarPairs) lines(planarPairs + ct.firstPair, sizeof(PlanarPair) * ct.pairCount);
+    if (haveSlack) {
+      __builtin_prefetch(&stepMove_[b2]);
+      __builtin_prefetch(&stepTurn_[b2]);
+      __builtin_prefetch(&coordinateScale_[b2]);
+      lines(quietUntil_.data() + ct.firstPair, sizeof(float) * ct.pairCount);
+      lines(walk_.data() + ct.firstPair, sizeof(int) * ct.pairCount);  // order_ at a first walk: once a build
+    }
+  };
   auto measure = [&](long c, ThreadTally& mine) {
+    if (prefetch && c + kPrefetchAhead < nc) prefetchContact(c + kPrefetchAhead);
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];
     const Body& b2 = scene.bodies[ct.body2];
@@ -744,8 +780,8 @@ void ContactLaw::run(Scene& scene) {
       else
         walkBound_[c] = slack;
     }
-    const VisitOrder visit = firstWalk ? VisitOrder{order_.data() + ct.firstPair, evaluable_[c], ct.pairCount}
-                                       : VisitOrder{walk_.data() + ct.firstPair, walkEvaluable_[c], walkCount_[c]};
+    const VisitOrder visit = firstWalk ? VisitOrder{order_.data() + ct.firstPair, evaluable_[c]}
+                                       : VisitOrder{walk_.data() + ct.firstPair, walkEvaluable_[c]};
     const ContactLoads loads = planarPairs ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base,
                                                                 quiet, visit, segmentMeanForcePoint,
                                                                 twoPairsPerRegister)
@@ -804,6 +840,8 @@ void ContactLaw::run(Scene& scene) {
     pairedSliding += tt.pairedSliding;
     if (deepContact < 0) deepContact = tt.deepContact;
   }
+  // The first twins' springs moved on; their twins' copies did not.
+  if (planarPairs && twinPairCount_ > 0) list.twinSpringsStale = true;
   activePairs_ = active;
   quietPairs_ = quietPairs;
   pairedLoads_ = paired;

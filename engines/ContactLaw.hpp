@@ -107,6 +107,15 @@ class ContactLaw : public Engine {
   // compare against (a test, a benchmark); not saved. No effect where SSE2 is
   // missing.
   bool twoPairsPerRegister = true;
+  // From this many listed feature pairs on, each contact's data (the second
+  // body, its vertices and motion bounds, the contact's pair records, their
+  // reductions, thresholds and walk) is prefetched a few contacts ahead. Past
+  // the caches (a disc of 10,000 cells and more) the records are read at
+  // indices the hardware prefetcher does not follow, the visit order jumping
+  // between kinds, and the second body is anywhere in memory; below, every
+  // line is in cache already and the prefetches only cost (docs/performance.md,
+  // "Prefetching past the caches"). No effect on any result; not saved.
+  long prefetchFromPairs = 400000;
   // Planar mode: load a pair of two level edges at the overlap-weighted mean of
   // its end-to-segment closest points (equilibrium::segmentForcePoints), as
   // the QuasiStaticSolver does, instead of at its closest points. The closest
@@ -128,6 +137,8 @@ class ContactLaw : public Engine {
   // them slid (twoPairsPerRegister).
   long pairedLoads() const { return pairedLoads_; }
   long pairedSliding() const { return pairedSliding_; }
+  // Whether the last run prefetched (prefetchFromPairs).
+  bool prefetched() const { return prefetched_; }
 
  private:
   std::vector<PairParameters> table_;  // materials x materials
@@ -140,6 +151,7 @@ class ContactLaw : public Engine {
   long activePairs_ = 0;
   long quietPairs_ = 0;
   long pairedLoads_ = 0, pairedSliding_ = 0;
+  bool prefetched_ = false;
   // Quiet-pair bookkeeping: the poses at the last run, the bound on relative
   // motion summed per contact since the contact list was built, and per pair the
   // travel below which it cannot touch (0: measure it).
@@ -164,15 +176,15 @@ class ContactLaw : public Engine {
   std::vector<int> evaluable_;  // per contact: pairs before the twins
   std::uint64_t orderRevision_ = kNoRevision;
   bool orderPlanar_ = false;  // the planar setting order_ was built for
-  // The pairs the law walks, per contact: those of order_ whose gap (a twin:
-  // its first twin's) is within the largest slack the contact has had since
-  // the list was built, in order_'s order. A pair past it has not been near
+  // The pairs the law walks, per contact: those of order_ before the twins
+  // whose gap is within the largest slack the contact has had since the list
+  // was built, in order_'s order (twins are never walked:
+  // ContactList::syncTwinSprings). A pair past it has not been near
   // enough to touch since the first run after the build, which walks every
   // pair and releases the springs of those apart: nothing to measure or to
   // release. The walk is redone when the bound passes the next gap left out.
   std::vector<int> walk_;           // per listed pair (a contact's walk at its firstPair)
-  std::vector<int> walkEvaluable_;  // per contact: walked pairs before the twins
-  std::vector<int> walkCount_;      // per contact: walked pairs, twins included
+  std::vector<int> walkEvaluable_;  // per contact: walked pairs
   std::vector<double> walkBound_;   // per contact: the slack walked to, INFINITY before the first run
   std::vector<double> nextGap_;     // per contact: the smallest gap left out of the walk
   // The parallel, fixed-order sum of the contacts' terms into the bodies.

@@ -5,6 +5,7 @@
 // numbered across the whole scene by WorldGeometry.
 #include <Eigen/Core>
 #include <cstdint>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 #include "scene/Types.hpp"
@@ -54,6 +55,26 @@ struct ContactList {
   // contact law walks only pairs it may have given a spring (ContactLaw.hpp)
   // and walks every pair again when this changes.
   std::uint64_t springEdits = 0;
+  // Twins (scene/PlanarFeatures.hpp) share the spring of the first pair of
+  // their set: per listed pair, the index of the pair whose spring it holds a
+  // copy of, or -1; set by reduceContactList for list revision `twinRevision`
+  // (not saved). The contact law loads only the first of a set and leaves
+  // the twins' copies behind (copying them every step cost 8 % of its time at
+  // 100,000 cells), marking the list stale; whoever reads the springs of
+  // twins (the Collider's carry-over, the scene file, a test) calls
+  // syncTwinSprings() first. The copies then hold what a copy every step
+  // would have left.
+  std::vector<int> springOf;
+  std::uint64_t twinRevision = ~std::uint64_t{0};
+  bool twinSpringsStale = false;
+  void syncTwinSprings() {
+    if (!twinSpringsStale) return;
+    if (twinRevision != revision || springOf.size() != pairs.size())
+      throw std::logic_error("ContactList: twins' springs are stale but their map belongs to another list");
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      if (springOf[k] >= 0 && pairs[k].shear != pairs[springOf[k]].shear) pairs[k].shear = pairs[springOf[k]].shear;
+    twinSpringsStale = false;
+  }
 };
 
 }  // namespace dsem

@@ -210,6 +210,9 @@ void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, C
   // Pair by pair, then contact by contact, each independent of the others: in
   // parallel (after a rebuild the whole list is reduced at once, while every
   // other engine waits). Counts are integers: their sums do not depend on the order.
+  // The merge below reads twins' springs: bring them up to date (a second
+  // reduction of one list, by the quasi-static solver after the contact law).
+  list.syncTwinSprings();
   const long np = static_cast<long>(list.pairs.size()), nc = static_cast<long>(list.contacts.size());
   out.resize(np);
   long reducedCount = 0, twinCount = 0;
@@ -221,6 +224,8 @@ void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, C
   }
   reduced = reducedCount;
   twins = 0;
+  list.springOf.assign(np, -1);
+  list.twinRevision = list.revision;
   if (!mergeTwins) return;
 #pragma omp parallel for schedule(static) reduction(+ : twinCount) if (nc >= parallelThresholds.contacts)
   for (long ci = 0; ci < nc; ++ci) {
@@ -235,6 +240,7 @@ void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, C
       if (r[k].kind == PlanarKind::Twin) {
         Vec3& first = pairs[r[k].v[0]].shear;
         if (first.isZero(0) && !pairs[k].shear.isZero(0)) first = pairs[k].shear;
+        list.springOf[c.firstPair + k] = c.firstPair + r[k].v[0];
       }
   }
   twins = twinCount;

@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -401,6 +402,10 @@ TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
   scene.run(1500);
   EXPECT_GE(scene.findEngine<Collider>()->rebuildCount(), 2);
   EXPECT_FALSE(scene.bonds.breaks.empty());
+  // The law leaves the twins' copies behind; whoever reads them (a scene
+  // file, the Collider's carry-over) brings them up to date first.
+  EXPECT_TRUE(scene.contacts.twinSpringsStale);
+  scene.contacts.syncTwinSprings();
   PlanarFeatures planar;
   planar.classify(scene);
   long twins = 0, sprung = 0;
@@ -425,6 +430,19 @@ TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
 // fast run (bonds breaking, pairs sliding, the list rebuilt) with it on and
 // off: every body's state and every spring the same to the bit. (A lane too
 // deep stops the run, so that branch is not reached here.)
+// Every body's state and every spring, for a bit-for-bit comparison of two runs.
+std::vector<double> everyStateNumber(const Scene& scene) {
+  std::vector<double> state;
+  for (const Body& b : scene.bodies) {
+    state.insert(state.end(), b.position.data(), b.position.data() + 3);
+    state.insert(state.end(), b.velocity.data(), b.velocity.data() + 3);
+    state.insert(state.end(), b.angularVelocity.data(), b.angularVelocity.data() + 3);
+    state.insert(state.end(), b.orientation.coeffs().data(), b.orientation.coeffs().data() + 4);
+  }
+  for (const FeaturePair& p : scene.contacts.pairs) state.insert(state.end(), p.shear.data(), p.shear.data() + 3);
+  return state;
+}
+
 TEST(PlanarContactLaw, TwoPairsPerRegisterGiveTheBitsOfOneAtATime) {
   std::vector<double> state[2];
   long breaks[2] = {0, 0}, rebuilds[2] = {0, 0};
@@ -449,14 +467,7 @@ TEST(PlanarContactLaw, TwoPairsPerRegisterGiveTheBitsOfOneAtATime) {
     } else {
       EXPECT_EQ(pairedLoads, 0);
     }
-    for (const Body& b : scene.bodies) {
-      state[paired].insert(state[paired].end(), b.position.data(), b.position.data() + 3);
-      state[paired].insert(state[paired].end(), b.velocity.data(), b.velocity.data() + 3);
-      state[paired].insert(state[paired].end(), b.angularVelocity.data(), b.angularVelocity.data() + 3);
-      state[paired].insert(state[paired].end(), b.orientation.coeffs().data(), b.orientation.coeffs().data() + 4);
-    }
-    for (const FeaturePair& p : scene.contacts.pairs)
-      state[paired].insert(state[paired].end(), p.shear.data(), p.shear.data() + 3);
+    state[paired] = everyStateNumber(scene);
     breaks[paired] = static_cast<long>(scene.bonds.breaks.size());
     rebuilds[paired] = scene.findEngine<Collider>()->rebuildCount();
   }
@@ -468,6 +479,36 @@ TEST(PlanarContactLaw, TwoPairsPerRegisterGiveTheBitsOfOneAtATime) {
   EXPECT_GT(paired1[1], 0);  // and some of its lanes slid
   EXPECT_GT(breaks[1], 0);
   EXPECT_GE(rebuilds[1], 2);
+  ASSERT_EQ(state[0].size(), state[1].size());
+  EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
+}
+
+// Prefetching reads nothing the law uses: on (from any size) and off, the
+// same bits, through breaks and rebuilds (so through first walks and walks
+// selected again), on two threads where the shares' seams are prefetched
+// across.
+TEST(PlanarContactLaw, PrefetchingChangesNoBit) {
+  std::vector<double> state[2];
+  long breaks = 0, rebuilds = 0;
+  for (int on : {0, 1}) {
+    Scene scene;
+    CcnbdSceneOptions o = smallDisc();
+    o.strainRate = 60;
+    buildCcnbdScene(scene, o);
+    ContactLaw& law = *scene.findEngine<ContactLaw>();
+    law.prefetchFromPairs = on ? 0 : std::numeric_limits<long>::max();
+    dsem::testing::ScopedThreads two(2);
+    dsem::testing::ScopedForceParallel split;  // a small disc: else its loops run on one thread
+    for (int step = 0; step < 1500; ++step) scene.step();
+    EXPECT_EQ(law.prefetched(), on == 1);
+    state[on] = everyStateNumber(scene);
+    breaks = static_cast<long>(scene.bonds.breaks.size());
+    rebuilds = scene.findEngine<Collider>()->rebuildCount();
+  }
+  std::printf("[ figures ] 1,500 fast steps with and without prefetching: %zu numbers, %ld breaks, %ld rebuilds\n",
+              state[1].size(), breaks, rebuilds);
+  EXPECT_GT(breaks, 0);
+  EXPECT_GE(rebuilds, 2);
   ASSERT_EQ(state[0].size(), state[1].size());
   EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
 }
