@@ -5,14 +5,15 @@
 // over the same number of explicit steps at each size. Each size runs in its
 // own child process so that its resident memory is its own.
 //
-//   bench_size_scaling [--threads N] [--cells N,N,...] [--steps N] [--rounds N]
+//   bench_size_scaling [--threads N] [--cells N,N,...] [--steps N] [--rounds N] [--prefetch-from N]
 //
 // Each size's cost is relative to the first size's measured just before and
 // just after it (the mean of the two, each the median of three short runs by
 // time; lines "ref", whose ratios are against the round's first reference),
 // since this machine's speed drifts while a large size runs.
 // --rounds R runs the whole list R times over and ends with the median over
-// the rounds of each size's ratio.
+// the rounds of each size's ratio. --prefetch-from N sets the contact law's
+// ContactLaw::prefetchFromPairs (0: prefetch at every size; for A/B runs).
 //
 // Loading: an affine compression of the whole disc and its platens along the
 // loading axis, eps_yy = -3e-4 (about the mean platen strain of the default
@@ -61,6 +62,8 @@ struct SizeResult {
   double seconds = 0, colliderSeconds = 0, bytesPerParticle = 0;
 };
 
+long prefetchFromPairs = -1;  // --prefetch-from; -1: the contact law's default
+
 SizeResult measure(long cells, long steps) {
   const long before = residentKiB();
   dsem::Scene scene;
@@ -74,6 +77,8 @@ SizeResult measure(long cells, long steps) {
   const dsem::CcnbdScene built = dsem::buildCcnbdScene(scene, options);
   constexpr double strain = -3e-4;
   for (auto& b : scene.bodies) b.position.y() *= 1.0 + strain;
+  if (auto* law = scene.findEngine<dsem::ContactLaw>(); law && prefetchFromPairs >= 0)
+    law->prefetchFromPairs = prefetchFromPairs;
   scene.prepare();
   scene.run(5);  // the first steps settle the scratch buffers
   auto* collider = scene.findEngine<dsem::Collider>();
@@ -93,7 +98,11 @@ SizeResult measure(long cells, long steps) {
   }
   r.rebuilds = collider ? collider->rebuildCount() - rebuilds0 : 0;
   r.pairs = static_cast<long>(scene.contacts.pairs.size());
-  if (const auto* law = scene.findEngine<dsem::ContactLaw>()) r.touching = law->activePairs();
+  if (const auto* law = scene.findEngine<dsem::ContactLaw>()) {
+    r.touching = law->activePairs();
+    std::fprintf(stderr, "  %ld cells: the contact law %s\n", cells,
+                 law->prefetched() ? "prefetched (ContactLaw::prefetchFromPairs)" : "did not prefetch");
+  }
   r.bytesPerParticle = 1024.0 * static_cast<double>(residentKiB() - before) / static_cast<double>(r.particles);
   return r;
 }
@@ -162,6 +171,8 @@ int main(int argc, char** argv) {
         steps = dsem::cli::parseInteger("--steps", argv[++i]);
       else if (!std::strcmp(argv[i], "--rounds") && hasValue)
         rounds = dsem::cli::parseInteger("--rounds", argv[++i]);
+      else if (!std::strcmp(argv[i], "--prefetch-from") && hasValue)
+        prefetchFromPairs = dsem::cli::parseInteger("--prefetch-from", argv[++i]);
       else
         throw dsem::cli::UsageError(std::string("unknown or incomplete option ") + argv[i]);
     }
@@ -169,13 +180,16 @@ int main(int argc, char** argv) {
       throw dsem::cli::UsageError("--steps and --rounds must be >= 1, --threads >= 0 and --cells not empty");
   } catch (const std::exception& e) {
     std::fprintf(stderr,
-                 "bench_size_scaling: %s\nusage: bench_size_scaling [--threads N] [--cells N,N,...] [--steps N] [--rounds N]\n",
+                 "bench_size_scaling: %s\nusage: bench_size_scaling [--threads N] [--cells N,N,...] [--steps N] [--rounds N] "
+                 "[--prefetch-from N]\n",
                  e.what());
     return 2;
   }
   if (threads > 0) omp_set_num_threads(static_cast<int>(threads));
-  std::printf("bench_size_scaling: %d thread(s), the CCNBD disc at the default cell size, eps_yy = -3e-4, %ld round(s)\n",
+  std::printf("bench_size_scaling: %d thread(s), the CCNBD disc at the default cell size, eps_yy = -3e-4, %ld round(s)",
               omp_get_max_threads(), rounds);
+  if (prefetchFromPairs >= 0) std::printf(", prefetching from %ld listed pairs", prefetchFromPairs);
+  std::printf("\n");
   std::printf("%5s %9s %9s %8s %10s %9s %14s %10s %12s %12s %9s %9s\n", "round", "cells", "particles", "steps", "pairs",
               "touching", "particle-st/s", "cost/first", "(no coll.)", "bytes/part.", "collider", "rebuilds");
   // Per size, per round: the cost per particle-step relative to the first

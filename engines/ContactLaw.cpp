@@ -727,27 +727,31 @@ void ContactLaw::run(Scene& scene) {
   const bool prefetch = static_cast<long>(list.pairs.size()) >= prefetchFromPairs;
   prefetched_ = prefetch;
   constexpr long kPrefetchAhead = 8;
-  auto prefetchContact = [&](long c) {
-    auto lines = [](const void* begin, std::size_t bytes) {
-      const char* p = static_cast<const char*>(begin);
-      for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(p + offset);
-    };
-    const Contact& ct = list.contacts[c];
-    const int b2 = ct.body2;  // body1 is the last contacts' (the list is sorted by it)
-    lines(&scene.bodies[b2], sizeof(Body));
-    lines(g.vertex.data() + g.vertexBegin[b2], sizeof(Vec3) * (g.vertexBegin[b2 + 1] - g.vertexBegin[b2]));
-    lines(list.pairs.data() + ct.firstPair, sizeof(FeaturePair) * ct.pairCount);
-    if (planarPairs) lines(planarPairs + ct.firstPair, sizeof(PlanarPair) * ct.pairCount);
-    if (haveSlack) {
-      __builtin_prefetch(&stepMove_[b2]);
-      __builtin_prefetch(&stepTurn_[b2]);
-      __builtin_prefetch(&coordinateScale_[b2]);
-      lines(quietUntil_.data() + ct.firstPair, sizeof(float) * ct.pairCount);
-      lines(walk_.data() + ct.firstPair, sizeof(int) * ct.pairCount);  // order_ at a first walk: once a build
-    }
-  };
   auto measure = [&](long c, ThreadTally& mine) {
-    if (prefetch && c + kPrefetchAhead < nc) prefetchContact(c + kPrefetchAhead);
+    // Inline here: in a lambda of its own, g++ 12 dropped every prefetch
+    // (objdump -d finds none in the object file at -O1 and above).
+    if (prefetch && c + kPrefetchAhead < nc) {
+      // A line every 64 bytes from `begin` (a range's last line may be left
+      // out): fewer prefetches than the exact lines of each range, which
+      // measured slower at 100,000 cells and at 3,000.
+      auto lines = [](const void* begin, std::size_t bytes) {
+        const char* p = static_cast<const char*>(begin);
+        for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(p + offset);
+      };
+      const Contact& ahead = list.contacts[c + kPrefetchAhead];
+      const int far = ahead.body2;  // body1 is the last contacts' (the list is sorted by it)
+      lines(&scene.bodies[far], 160);                    // position to material: what the law reads of it
+      lines(g.vertex.data() + g.vertexBegin[far], 288);  // 12 vertices, a hexagonal prism's
+      lines(list.pairs.data() + ahead.firstPair, sizeof(FeaturePair) * ahead.pairCount);
+      if (planarPairs) lines(planarPairs + ahead.firstPair, sizeof(PlanarPair) * ahead.pairCount);
+      if (haveSlack) {
+        __builtin_prefetch(&stepMove_[far]);
+        __builtin_prefetch(&stepTurn_[far]);
+        __builtin_prefetch(&coordinateScale_[far]);
+        lines(quietUntil_.data() + ahead.firstPair, sizeof(float) * ahead.pairCount);
+        lines(walk_.data() + ahead.firstPair, sizeof(int) * ahead.pairCount);  // order_ at a first walk
+      }
+    }
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];
     const Body& b2 = scene.bodies[ct.body2];

@@ -114,7 +114,8 @@ class ContactLaw : public Engine {
   // indices the hardware prefetcher does not follow, the visit order jumping
   // between kinds, and the second body is anywhere in memory; below, every
   // line is in cache already and the prefetches only cost (docs/performance.md,
-  // "Prefetching past the caches"). No effect on any result; not saved.
+  // "Twins' springs when read, and prefetching past the caches"). No effect on
+  // any result; not saved.
   long prefetchFromPairs = 400000;
   // Planar mode: load a pair of two level edges at the overlap-weighted mean of
   // its end-to-segment closest points (equilibrium::segmentForcePoints), as
