@@ -73,6 +73,9 @@ void ContactLaw::checkOwnParameters(const Scene*) const {
 
 void ContactLaw::prepare(Scene& scene) {
   checkParameters(&scene);
+  // A planar run may have left twins' copies behind; from here on the law
+  // may read them (planar switched off: every pair is its own).
+  scene.contacts.syncTwinSprings();
   materialCount_ = static_cast<int>(scene.materials.size());
   shapeAxisRadii_ = coreAxisRadii(scene.shapes);
   table_.resize(static_cast<std::size_t>(materialCount_) * materialCount_);
@@ -711,6 +714,7 @@ void ContactLaw::run(Scene& scene) {
   if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
     throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
   if (planar && (planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size())) reducePairs(scene);
+  if (!planar) list.syncTwinSprings();  // switched off without prepare(): twins are pairs of their own again
   const PlanarPair* planarPairs = planar ? planarPairs_.data() : nullptr;
   if (orderRevision_ != list.revision || orderPlanar_ != planar || order_.size() != list.pairs.size() ||
       evaluable_.size() != list.contacts.size())
@@ -741,7 +745,8 @@ void ContactLaw::run(Scene& scene) {
       const Contact& ahead = list.contacts[c + kPrefetchAhead];
       const int far = ahead.body2;  // body1 is the last contacts' (the list is sorted by it)
       lines(&scene.bodies[far], 160);                    // position to material: what the law reads of it
-      lines(g.vertex.data() + g.vertexBegin[far], 288);  // 12 vertices, a hexagonal prism's
+      const std::size_t vertexBytes = sizeof(Vec3) * (g.vertexBegin[far + 1] - g.vertexBegin[far]);
+      lines(g.vertex.data() + g.vertexBegin[far], std::min<std::size_t>(vertexBytes, 288));  // up to 12 vertices
       lines(list.pairs.data() + ahead.firstPair, sizeof(FeaturePair) * ahead.pairCount);
       if (planarPairs) lines(planarPairs + ahead.firstPair, sizeof(PlanarPair) * ahead.pairCount);
       if (haveSlack) {

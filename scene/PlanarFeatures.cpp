@@ -224,9 +224,12 @@ void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, C
   }
   reduced = reducedCount;
   twins = 0;
+  // A reduction without merging leaves the map to one with: the contact law
+  // merges (and leaves twins' copies behind) or does not, whatever another
+  // engine's reduction of the same list did.
+  if (!mergeTwins) return;
   list.springOf.assign(np, -1);
   list.twinRevision = list.revision;
-  if (!mergeTwins) return;
 #pragma omp parallel for schedule(static) reduction(+ : twinCount) if (nc >= parallelThresholds.contacts)
   for (long ci = 0; ci < nc; ++ci) {
     const Contact& c = list.contacts[ci];

@@ -443,16 +443,22 @@ std::vector<double> everyStateNumber(const Scene& scene) {
   return state;
 }
 
+// The fast 150-cell disc of the bit tests below (60 /s: bonds break and the
+// list is rebuilt within 1,500 steps); returns its contact law.
+ContactLaw& buildFastSmallDisc(Scene& scene) {
+  CcnbdSceneOptions o = smallDisc();
+  o.strainRate = 60;
+  buildCcnbdScene(scene, o);
+  return *scene.findEngine<ContactLaw>();
+}
+
 TEST(PlanarContactLaw, TwoPairsPerRegisterGiveTheBitsOfOneAtATime) {
   std::vector<double> state[2];
   long breaks[2] = {0, 0}, rebuilds[2] = {0, 0};
   long paired1[2] = {0, 0};  // with the option on: pair loads made two at a time, and of them sliding
   for (int paired : {0, 1}) {
     Scene scene;
-    CcnbdSceneOptions o = smallDisc();
-    o.strainRate = 60;
-    buildCcnbdScene(scene, o);
-    ContactLaw& law = *scene.findEngine<ContactLaw>();
+    ContactLaw& law = buildFastSmallDisc(scene);
     law.twoPairsPerRegister = paired == 1;
     ASSERT_TRUE(law.planar && !law.segmentMeanForcePoint);  // the paths the option pairs
     long pairedLoads = 0, pairedSliding = 0;
@@ -492,10 +498,7 @@ TEST(PlanarContactLaw, PrefetchingChangesNoBit) {
   long breaks = 0, rebuilds = 0;
   for (int on : {0, 1}) {
     Scene scene;
-    CcnbdSceneOptions o = smallDisc();
-    o.strainRate = 60;
-    buildCcnbdScene(scene, o);
-    ContactLaw& law = *scene.findEngine<ContactLaw>();
+    ContactLaw& law = buildFastSmallDisc(scene);
     law.prefetchFromPairs = on ? 0 : std::numeric_limits<long>::max();
     dsem::testing::ScopedThreads two(2);
     dsem::testing::ScopedForceParallel split;  // a small disc: else its loops run on one thread
@@ -508,6 +511,38 @@ TEST(PlanarContactLaw, PrefetchingChangesNoBit) {
   std::printf("[ figures ] 1,500 fast steps with and without prefetching: %zu numbers, %ld breaks, %ld rebuilds\n",
               state[1].size(), breaks, rebuilds);
   EXPECT_GT(breaks, 0);
+  EXPECT_GE(rebuilds, 2);
+  ASSERT_EQ(state[0].size(), state[1].size());
+  EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
+}
+
+// The contact law leaves twins' copies of their first twin's spring behind
+// (ContactList::syncTwinSprings), and the Collider brings them up to date
+// before it carries springs over to a new list. Through breaks and rebuilds,
+// a run left stale and one brought up to date after every step (what the
+// law did before) agree to the bit, springs included.
+TEST(PlanarContactLaw, TwinsCopiedWhenReadMatchTwinsCopiedEveryStep) {
+  std::vector<double> state[2];
+  long rebuilds = 0, staleSteps = 0, twins = 0;
+  for (int everyStep : {0, 1}) {
+    Scene scene;
+    const ContactLaw& law = buildFastSmallDisc(scene);
+    for (int step = 0; step < 1500; ++step) {
+      scene.step();
+      if (everyStep)
+        scene.contacts.syncTwinSprings();
+      else
+        staleSteps += scene.contacts.twinSpringsStale ? 1 : 0;
+    }
+    scene.contacts.syncTwinSprings();
+    state[everyStep] = everyStateNumber(scene);
+    rebuilds = scene.findEngine<Collider>()->rebuildCount();
+    twins = law.twinPairs();
+  }
+  std::printf("[ figures ] 1,500 fast steps: %ld twins, stale after %ld steps, %ld rebuilds, %zu numbers\n", twins,
+              staleSteps, rebuilds, state[0].size());
+  EXPECT_GT(twins, 0);
+  EXPECT_EQ(staleSteps, 1500);
   EXPECT_GE(rebuilds, 2);
   ASSERT_EQ(state[0].size(), state[1].size());
   EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
