@@ -171,8 +171,10 @@ int main(int argc, char** argv) {
         steps = dsem::cli::parseInteger("--steps", argv[++i]);
       else if (!std::strcmp(argv[i], "--rounds") && hasValue)
         rounds = dsem::cli::parseInteger("--rounds", argv[++i]);
-      else if (!std::strcmp(argv[i], "--prefetch-from") && hasValue)
+      else if (!std::strcmp(argv[i], "--prefetch-from") && hasValue) {
         prefetchFromPairs = dsem::cli::parseInteger("--prefetch-from", argv[++i]);
+        if (prefetchFromPairs < 0) throw dsem::cli::UsageError("--prefetch-from must be >= 0");
+      }
       else
         throw dsem::cli::UsageError(std::string("unknown or incomplete option ") + argv[i]);
     }

@@ -413,6 +413,21 @@ struct Touching2 {
   ClosestPoints2 cp;
 };
 
+struct TouchBuffers {  // per thread; they only grow
+  std::vector<Touching2> touch2;
+  std::vector<Touching3> touch3;
+  void fit(int pairCount) {
+    if (touch2.size() < static_cast<std::size_t>(pairCount)) {
+      touch2.resize(pairCount);
+      touch3.resize(pairCount);
+    }
+  }
+};
+TouchBuffers& touchBuffers() {
+  static thread_local TouchBuffers buffers;
+  return buffers;
+}
+
 // A float at or below x, so that a threshold rounds towards "measure sooner".
 inline float floatAtOrBelow(double x) {
   float f = static_cast<float>(x);
@@ -483,8 +498,9 @@ struct VisitOrder {
 
 ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, double slack,
                           const PairSetting& base, QuietPairs& quiet, VisitOrder visit) {
-  static thread_local std::vector<Touching3> touch;
-  if (touch.size() < static_cast<std::size_t>(ct.pairCount)) touch.resize(ct.pairCount);
+  TouchBuffers& buffers = touchBuffers();
+  buffers.fit(ct.pairCount);
+  Touching3* touch = buffers.touch3.data();
   int touching = 0, count = 0;
   const double reach = base.r1 + base.r2;
   for (int i = 0; i < visit.evaluable; ++i) {
@@ -538,21 +554,6 @@ ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* pairs, const Plan
   }
   for (int j3 = 0; j3 < count3; ++j3) loadPair(s, touch3[j3].cp, pairs[touch3[j3].pair], out);
   return out;
-}
-
-struct TouchBuffers {  // per thread; they only grow
-  std::vector<Touching2> touch2;
-  std::vector<Touching3> touch3;
-  void fit(int pairCount) {
-    if (touch2.size() < static_cast<std::size_t>(pairCount)) {
-      touch2.resize(pairCount);
-      touch3.resize(pairCount);
-    }
-  }
-};
-TouchBuffers& touchBuffers() {
-  static thread_local TouchBuffers buffers;
-  return buffers;
 }
 
 // A planar contact: pass 1 over its pairs in visit order, then pass 2 (loadTouching).
@@ -610,9 +611,7 @@ void ContactLaw::buildOrder(const Scene& scene) {
     int n = 0;
     for (int k = 0; k < ct.pairCount; ++k)
       if (!reduced || reduced[k].kind != PlanarKind::Twin) order[n++] = k;
-    evaluable_[c] = n;
-    for (int k = 0; k < ct.pairCount; ++k)
-      if (reduced && reduced[k].kind == PlanarKind::Twin) order[n++] = k;
+    evaluable_[c] = n;  // twins are not visited (ContactList::syncTwinSprings)
     // The list keeps each contact's pairs by feature kind already; the planar
     // kinds interleave within edge-edge pairs.
     if (reduced)

@@ -172,9 +172,10 @@ class ContactLaw : public Engine {
   long planarPairCount_ = 0;
   long twinPairCount_ = 0;
   std::uint64_t travelRevision_ = kNoRevision;  // the contact list revision travel_ belongs to
-  // The order pairs are visited in, per contact: by kind, twins last.
-  std::vector<int> order_;      // per listed pair: an index within its contact
-  std::vector<int> evaluable_;  // per contact: pairs before the twins
+  // The order pairs are visited in, per contact: by kind; twins are not
+  // visited (ContactList::syncTwinSprings).
+  std::vector<int> order_;      // per listed pair slot: an index within its contact
+  std::vector<int> evaluable_;  // per contact: how many of its slots order_ fills (its pairs but the twins)
   std::uint64_t orderRevision_ = kNoRevision;
   bool orderPlanar_ = false;  // the planar setting order_ was built for
   // The pairs the law walks, per contact: those of order_ before the twins
