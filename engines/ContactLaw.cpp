@@ -755,6 +755,13 @@ void ContactLaw::run(Scene& scene) {
         lines(quietUntil_.data() + ahead.firstPair, sizeof(float) * ahead.pairCount);
         lines(walk_.data() + ahead.firstPair, sizeof(int) * ahead.pairCount);  // order_ at a first walk
       }
+      if (planarPairs) {  // the faces of a cap pair: their normals and corner lists
+        const int faceBegin = g.faceBegin[far], faceEnd = g.faceBegin[far + 1];
+        lines(g.normal.data() + faceBegin, sizeof(Vec3) * (faceEnd - faceBegin));
+        lines(g.faceCornerBegin.data() + faceBegin, sizeof(int) * (faceEnd - faceBegin + 1));
+        const int cornerBegin = g.faceCornerBegin[faceBegin], cornerEnd = g.faceCornerBegin[faceEnd];
+        lines(g.faceCorner.data() + cornerBegin, sizeof(int) * (cornerEnd - cornerBegin));
+      }
     }
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];

@@ -108,8 +108,8 @@ class ContactLaw : public Engine {
   // missing.
   bool twoPairsPerRegister = true;
   // From this many listed feature pairs on, each contact's data (the second
-  // body, its vertices and motion bounds, the contact's pair records, their
-  // reductions, thresholds and walk) is prefetched a few contacts ahead. Past
+  // body, its vertices, faces and motion bounds, the contact's pair records,
+  // their reductions, thresholds and walk) is prefetched a few contacts ahead. Past
   // the caches (a disc of 10,000 cells and more) the records are read at
   // indices the hardware prefetcher does not follow, the visit order jumping
   // between kinds, and the second body is anywhere in memory; below, every

@@ -8,12 +8,29 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace dsem {
 
 using Vec2 = Eigen::Vector2d;
 
 inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// std::clamp(v, 0.0, 1.0), which libstdc++ defines as min(max(v, 0), 1),
+// without a branch: g++ 12 compiled the max as a compare and jump, and which
+// way it goes (the closest point past an end of a segment or not) is as good
+// as random from pair to pair. SSE2's maxsd(0, v) is 0 > v ? 0 : v and
+// minsd(1, x) is 1 < x ? 1 : x, the same as std::max(v, 0.0) and
+// std::min(x, 1.0) for every input, NaN and -0 included.
+inline double clampToUnit(double v) {
+#if defined(__SSE2__)
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(1.0), _mm_max_sd(_mm_setzero_pd(), _mm_set_sd(v))));
+#else
+  return std::clamp(v, 0.0, 1.0);
+#endif
+}
 
 struct ClosestPoints2 {
   Vec2 onFirst, onSecond;
@@ -25,7 +42,7 @@ inline Vec2 closestOnSegment2(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 d = b - a;
   const double dd = d.squaredNorm();
   if (dd <= 0) return a;
-  return a + std::clamp((p - a).dot(d) / dd, 0.0, 1.0) * d;
+  return a + clampToUnit((p - a).dot(d) / dd) * d;
 }
 
 // segmentSegment of scene/Distance.hpp for two segments in one plane.
@@ -37,12 +54,12 @@ inline ClosestPoints2 segmentSegment2(const Vec2& p0, const Vec2& p1, const Vec2
     s = t = 0;
   } else if (a <= 0) {
     s = 0;
-    t = std::clamp(f / e, 0.0, 1.0);
+    t = clampToUnit(f / e);
   } else {
     const double c = d1.dot(w);
     if (e <= 0) {
       t = 0;
-      s = std::clamp(-c / a, 0.0, 1.0);
+      s = clampToUnit(-c / a);
     } else {
       const double b = d1.dot(d2);
       const double denom = a * e - b * b;
@@ -51,17 +68,17 @@ inline ClosestPoints2 segmentSegment2(const Vec2& p0, const Vec2& p1, const Vec2
         const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(1.0, std::max(s0, s1));
         const bool overlap = lo <= hi;
         s = overlap ? 0.5 * (lo + hi) : (std::min(s0, s1) > 1.0 ? 1.0 : 0.0);
-        t = std::clamp((b * s + f) / e, 0.0, 1.0);
-        if (!overlap) s = std::clamp((b * t - c) / a, 0.0, 1.0);
+        t = clampToUnit((b * s + f) / e);
+        if (!overlap) s = clampToUnit((b * t - c) / a);
       } else {
-        s = std::clamp((b * f - c * e) / denom, 0.0, 1.0);
+        s = clampToUnit((b * f - c * e) / denom);
         t = (b * s + f) / e;
         if (t < 0) {
           t = 0;
-          s = std::clamp(-c / a, 0.0, 1.0);
+          s = clampToUnit(-c / a);
         } else if (t > 1) {
           t = 1;
-          s = std::clamp((b - c) / a, 0.0, 1.0);
+          s = clampToUnit((b - c) / a);
         }
       }
     }
@@ -96,25 +113,35 @@ inline double segmentSegmentLowerBound2(const Vec2& p0, const Vec2& p1, const Ve
 // normal's z: +1 when the corners run counter-clockwise seen from +z. A point
 // inside the face is at distance zero (the 3D kernel gives the out-of-plane
 // distance, zero for a point in the plane).
+//
+// One pass over the edges finds both whether the point is inside and the
+// nearest point of the boundary: a point in contact is outside, and then every
+// edge is measured anyway. A first pass that stopped at the first edge the
+// point is outside of cost a mispredicted branch a call (where it stops is as
+// good as random) and the corners read twice. The nearest point is the same
+// as such a two-pass search's: the edges in the same order, the same
+// arithmetic, the first of equal distances kept.
 template <class CornerAt>
 inline ClosestPoints2 pointOnLevelFace2(const Vec2& p, const CornerAt& cornerAt, int count, double orientation) {
-  bool inside = true;
-  for (int k = 0; k < count && inside; ++k) {
-    const Vec2 a = cornerAt(k), b = cornerAt(k + 1 == count ? 0 : k + 1);
-    inside = orientation * cross2(b - a, p - a) >= 0;
-  }
   ClosestPoints2 r;
   r.onFirst = p;
   r.onSecond = p;
   r.squaredDistance = 0;
-  if (inside) return r;
+  if (count <= 0) return r;  // no edge: inside, as the two-pass search said
+  bool inside = true;
   double best = INFINITY;
+  Vec2 nearest = p;
+  Vec2 a = cornerAt(0);
   for (int k = 0; k < count; ++k) {
-    const Vec2 a = cornerAt(k), b = cornerAt(k + 1 == count ? 0 : k + 1);
+    const Vec2 b = cornerAt(k + 1 == count ? 0 : k + 1);
+    inside &= orientation * cross2(b - a, p - a) >= 0;  // & not &&: no branch
     const Vec2 q = closestOnSegment2(p, a, b);
     const double d2 = (q - p).squaredNorm();
-    if (d2 < best) best = d2, r.onSecond = q;
+    if (d2 < best) best = d2, nearest = q;
+    a = b;
   }
+  if (inside) return r;
+  r.onSecond = nearest;
   r.squaredDistance = best;
   return r;
 }

@@ -22,10 +22,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -146,6 +148,99 @@ TEST(PlanarDistance, SegmentLowerBoundIsBelowTheDistanceAndTightWhenNearlyParall
       worstTooHigh, worstLoose);
   EXPECT_LE(worstTooHigh, 1e-16);  // rounding at coordinates of 0.04 m; the quiet margin is 1e-13 m
   EXPECT_LT(worstLoose, 1e-3);
+}
+
+// clampToUnit is std::clamp(v, 0.0, 1.0) without a branch: the same bits for
+// every input, the signs of zero, infinities, NaN and the neighbours of 0 and
+// 1 included (std::clamp is the reference, compared bit for bit).
+TEST(PlanarDistance, BranchFreeClampHasTheBitsOfStdClamp) {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.5, inf, -inf, nan, -nan, tiny, -tiny,
+                                std::nextafter(1.0, 2.0), std::nextafter(1.0, 0.0), 2.0, -1e-300, 1e300};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-0.5, 1.5);
+  for (int i = 0; i < 10000; ++i) values.push_back(u(rng));
+  int differing = 0, clamped = 0;
+  for (const double v : values) {
+    const double expected = std::clamp(v, 0.0, 1.0), got = clampToUnit(v);
+    differing += std::memcmp(&expected, &got, sizeof(double)) != 0;
+    clamped += !(v >= 0.0 && v <= 1.0);
+  }
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(clamped, 2500);  // both ends are reached, not only the pass-through
+}
+
+// pointOnLevelFace2 searches the edges once; the reference is the search it
+// replaced: an inside test that stops at the first edge the point is outside
+// of, then every edge for the nearest point. Points around random convex
+// polygons, many exactly at a corner's distance from two edges (a tie, where the
+// first edge must win): the same closest point and distance, bit for bit.
+TEST(PlanarDistance, OnePassCapSearchEqualsTheTwoPassSearch) {
+  auto twoPass = [](const Vec2& p, const std::vector<Vec2>& c, double orientation) {
+    const int count = static_cast<int>(c.size());
+    bool inside = true;
+    for (int k = 0; k < count && inside; ++k) {
+      const Vec2 a = c[k], b = c[k + 1 == count ? 0 : k + 1];
+      inside = orientation * cross2(b - a, p - a) >= 0;
+    }
+    ClosestPoints2 r{p, p, 0};
+    if (inside) return r;
+    double best = INFINITY;
+    for (int k = 0; k < count; ++k) {
+      const Vec2 a = c[k], b = c[k + 1 == count ? 0 : k + 1];
+      const Vec2 q = closestOnSegment2(p, a, b);
+      const double d2 = (q - p).squaredNorm();
+      if (d2 < best) best = d2, r.onSecond = q;
+    }
+    r.squaredDistance = best;
+    return r;
+  };
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  int compared = 0, differing = 0, inside = 0, atCorner = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int count = 3 + trial % 6;
+    std::vector<double> angles(count);
+    for (double& a : angles) a = 2 * std::numbers::pi * u(rng);
+    std::sort(angles.begin(), angles.end());
+    const Vec2 centre(0.0375 * (2 * u(rng) - 1), 0.0375 * (2 * u(rng) - 1));
+    const double radius = 1e-3 * (0.5 + u(rng));
+    const bool clockwise = trial % 2 == 1;
+    std::vector<Vec2> corners;
+    for (int k = 0; k < count; ++k) {
+      const double a = clockwise ? -angles[k] : angles[k];
+      corners.push_back(centre + radius * Vec2(std::cos(a), std::sin(a)));
+    }
+    const double orientation = clockwise ? -1.0 : 1.0;
+    for (int probe = 0; probe < 8; ++probe) {
+      Vec2 p;
+      if (probe < 3) {  // straight out from a corner: nearest to it, a tie of its two edges
+        const Vec2& c = corners[probe % count];
+        p = c + 1e-4 * u(rng) * (c - centre).normalized();
+        ++atCorner;
+      } else if (probe == 3) {
+        p = centre + 0.3 * radius * Vec2(u(rng) - 0.5, u(rng) - 0.5);  // inside
+      } else {
+        const double a = 2 * std::numbers::pi * u(rng);
+        p = centre + radius * (0.2 + 1.5 * u(rng)) * Vec2(std::cos(a), std::sin(a));
+      }
+      const ClosestPoints2 expected = twoPass(p, corners, orientation);
+      const ClosestPoints2 got =
+          pointOnLevelFace2(p, [&](int k) -> Vec2 { return corners[k]; }, count, orientation);
+      const double e[5] = {expected.onFirst.x(), expected.onFirst.y(), expected.onSecond.x(), expected.onSecond.y(),
+                           expected.squaredDistance};
+      const double g[5] = {got.onFirst.x(), got.onFirst.y(), got.onSecond.x(), got.onSecond.y(),
+                           got.squaredDistance};
+      differing += std::memcmp(e, g, sizeof e) != 0;
+      inside += expected.squaredDistance == 0;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(compared, 32000);
+  EXPECT_GT(inside, 4000);  // the inside case is covered (probe 3 and some of the rest)
+  EXPECT_EQ(atCorner, 12000);
 }
 
 TEST(PlanarFeatures, OtherShapesAndOtherLevelsKeepThe3DKernel) {
