@@ -12,6 +12,7 @@
 #include "io/SceneArchive.hpp"
 #include "io/VtkRecorder.hpp"
 #include "scene/Format.hpp"
+#include "scene/HugePages.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/BrazilianDisc.hpp"
 #include "specimens/DiscMesh.hpp"
@@ -556,6 +557,7 @@ void writeSummary(const Scene& scene, const SceneRunOptions& o, const RunEngines
       {"build_wall_s", o.buildWall},
       {"particle_steps_per_s", run.particleStepsPerSecond(scene)},
       {"threads", static_cast<long>(omp_get_max_threads())},
+      {"huge_pages_requested", hugePagesRequested()},
       {"target_load_N", loader ? loader->targetLoad : 0.0},
       {"scene", o.source}};
   const auto methodInfo = scene.info.find("method");

@@ -1,5 +1,6 @@
 // The dsem command line: `dsem <subcommand> [flags]`.
 #include "apps/Commands.hpp"
+#include "scene/HugePages.hpp"
 #include "scene/Scene.hpp"
 
 #include <cstdio>
@@ -28,6 +29,7 @@ const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
+  dsem::preferHugePages(argv);  // scene/HugePages.hpp: may start dsem again, with huge pages
   if (argc < 2) {
     std::fputs(kUsage, stderr);
     return 2;

@@ -7,6 +7,7 @@
 #include "apps/MaterialFiles.hpp"
 #include "bench/TimedStep.hpp"
 #include "engines/PlatenLoader.hpp"
+#include "scene/HugePages.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/CcnbdScene.hpp"
 
@@ -20,6 +21,7 @@
 #include <vector>
 
 int main(int argc, char** argv) {
+  dsem::preferHugePages(argv);  // as dsem does (scene/HugePages.hpp)
   double beta = 0;
   long maxSteps = 0;
   int cells = 3164;

@@ -7,6 +7,7 @@
 //
 //   bench_scene_files [--steps N] [--repeat N] [--dir DIR] [--particles N]
 #include "io/SceneArchive.hpp"
+#include "scene/HugePages.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/CcnbdScene.hpp"
 
@@ -47,6 +48,7 @@ void measure(const dsem::Scene& scene, const char* label, const std::string& dir
 }  // namespace
 
 int main(int argc, char** argv) {
+  dsem::preferHugePages(argv);  // as dsem does (scene/HugePages.hpp)
   long steps = 2000;
   int repeat = 3, cells = 3164;
   std::string dir = "/tmp";

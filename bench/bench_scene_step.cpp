@@ -13,6 +13,7 @@
 #include "engines/ContactLaw.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/FeatureDistance.hpp"
+#include "scene/HugePages.hpp"
 #include "scene/PlanarFeatures.hpp"
 #include "scene/Scene.hpp"
 
@@ -120,6 +121,7 @@ void printPlanarFunnel(dsem::Scene& scene, bool mergeTwins) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  dsem::preferHugePages(argv);  // as dsem does (scene/HugePages.hpp)
   if (argc < 2 || argc % 2 != 0 || argv[1][0] == '-') {
     std::fprintf(stderr,
                  "usage: bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1] "

@@ -28,6 +28,7 @@
 #include "bench/TimedStep.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
+#include "scene/HugePages.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/CcnbdScene.hpp"
 
@@ -104,6 +105,9 @@ SizeResult measure(long cells, long steps) {
                  law->prefetched() ? "prefetched (ContactLaw::prefetchFromPairs)" : "did not prefetch");
   }
   r.bytesPerParticle = 1024.0 * static_cast<double>(residentKiB() - before) / static_cast<double>(r.particles);
+  if (const long huge = dsem::hugePageBytes(); huge >= 0)
+    std::fprintf(stderr, "  %ld cells: %.0f of %.0f MB resident in huge pages (scene/HugePages.hpp)\n", cells,
+                 huge / 1048576.0, residentKiB() / 1024.0);
   return r;
 }
 
@@ -158,6 +162,7 @@ std::vector<long> parseList(const char* text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  dsem::preferHugePages(argv);  // as dsem does (scene/HugePages.hpp)
   std::vector<long> sizes{3000, 10000, 30000, 100000, 300000};
   long steps = 100, threads = 0, rounds = 1;
   try {
@@ -174,17 +179,17 @@ int main(int argc, char** argv) {
       else if (!std::strcmp(argv[i], "--prefetch-from") && hasValue) {
         prefetchFromPairs = dsem::cli::parseInteger("--prefetch-from", argv[++i]);
         if (prefetchFromPairs < 0) throw dsem::cli::UsageError("--prefetch-from must be >= 0");
-      }
-      else
+      } else
         throw dsem::cli::UsageError(std::string("unknown or incomplete option ") + argv[i]);
     }
     if (steps < 1 || threads < 0 || rounds < 1 || sizes.empty())
       throw dsem::cli::UsageError("--steps and --rounds must be >= 1, --threads >= 0 and --cells not empty");
   } catch (const std::exception& e) {
-    std::fprintf(stderr,
-                 "bench_size_scaling: %s\nusage: bench_size_scaling [--threads N] [--cells N,N,...] [--steps N] [--rounds N] "
-                 "[--prefetch-from N]\n",
-                 e.what());
+    std::fprintf(
+        stderr,
+        "bench_size_scaling: %s\nusage: bench_size_scaling [--threads N] [--cells N,N,...] [--steps N] [--rounds N] "
+        "[--prefetch-from N]\n",
+        e.what());
     return 2;
   }
   if (threads > 0) omp_set_num_threads(static_cast<int>(threads));

@@ -13,6 +13,7 @@
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
+#include "scene/HugePages.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/CcnbdScene.hpp"
 
@@ -91,6 +92,7 @@ Outcome run(int cells, double load, const Knobs& k, double critical) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  dsem::preferHugePages(argv);  // as dsem does (scene/HugePages.hpp)
   int cells = 300;
   double load = 1500;
   for (int i = 1; i + 1 < argc; i += 2) {

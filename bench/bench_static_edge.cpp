@@ -19,6 +19,7 @@
 #include "engines/HistoryRecorder.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
+#include "scene/HugePages.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/CcnbdScene.hpp"
 
@@ -102,6 +103,7 @@ Outcome run(int cells, const Knobs& k) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  dsem::preferHugePages(argv);  // as dsem does (scene/HugePages.hpp)
   int cells = 300;
   double load = 2000;
   for (int i = 1; i + 1 < argc; i += 2) {

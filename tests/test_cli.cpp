@@ -1,10 +1,12 @@
 // The `dsem` command line: the demo runs and summarises; bad input gives one
 // clear message and a non-zero exit.
 #include "TestSupport.hpp"
+#include "scene/HugePages.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -49,6 +51,40 @@ TEST(Cli, BadInputIsOneClearErrorAndNonZeroExit) {
     EXPECT_NE(r.status, 0) << c.args;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << " -> " << r.output;
   }
+}
+
+// The tunable dsem adds to GLIBC_TUNABLES before it starts itself again
+// (scene/HugePages.hpp): added to what is there, never over a choice made.
+TEST(HugePages, TheTunableIsAddedToWhatIsSetAndNeverOverridden) {
+  EXPECT_EQ(dsem::hugePageTunables(nullptr), "glibc.malloc.hugetlb=1");
+  EXPECT_EQ(dsem::hugePageTunables(""), "glibc.malloc.hugetlb=1");
+  EXPECT_EQ(dsem::hugePageTunables("glibc.malloc.check=3"), "glibc.malloc.check=3:glibc.malloc.hugetlb=1");
+  EXPECT_EQ(dsem::hugePageTunables("glibc.malloc.hugetlb=0"), "");
+  EXPECT_EQ(dsem::hugePageTunables("glibc.malloc.check=3:glibc.malloc.hugetlb=1"), "");
+}
+
+// dsem asks for huge pages by starting itself again with the tunable, unless
+// DSEM_HUGE_PAGES=0; where the pages live changes no number of a run.
+TEST(HugePages, DsemRequestsThemAndTheyChangeNoNumber) {
+  std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string line;
+  if (!std::getline(mode, line) || line.find("[never]") != std::string::npos)
+    GTEST_SKIP() << "this kernel gives no transparent huge pages";
+  dsem::testing::TempDir dir;
+  const std::string args = "ccnbd --particles 150 --until-load 1kN --no-vtk --no-pictures --quiet --threads 2 --out ";
+  const CommandResult with = runDsem(args + dir.file("with"), "env -u GLIBC_TUNABLES -u DSEM_HUGE_PAGES");
+  const CommandResult without = runDsem(args + dir.file("without"), "env -u GLIBC_TUNABLES DSEM_HUGE_PAGES=0");
+  ASSERT_EQ(with.status, 0) << with.output;
+  ASSERT_EQ(without.status, 0) << without.output;
+  const std::string summaryWith = dsem::testing::slurp(dir.file("with") + "/summary.json");
+  const std::string summaryWithout = dsem::testing::slurp(dir.file("without") + "/summary.json");
+  EXPECT_NE(summaryWith.find("\"huge_pages_requested\": true"), std::string::npos) << summaryWith;
+  EXPECT_NE(summaryWithout.find("\"huge_pages_requested\": false"), std::string::npos) << summaryWithout;
+  const std::string history = dsem::testing::slurp(dir.file("with") + "/history.csv");
+  EXPECT_GT(history.size(), 1000u);
+  EXPECT_EQ(history, dsem::testing::slurp(dir.file("without") + "/history.csv"));
+  EXPECT_EQ(dsem::testing::slurp(dir.file("with") + "/cracks.csv"),
+            dsem::testing::slurp(dir.file("without") + "/cracks.csv"));
 }
 
 TEST(Cli, StaticMethodRunsAPlatenTestAndRefusesBadSettings) {
