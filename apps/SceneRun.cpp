@@ -557,7 +557,7 @@ void writeSummary(const Scene& scene, const SceneRunOptions& o, const RunEngines
       {"build_wall_s", o.buildWall},
       {"particle_steps_per_s", run.particleStepsPerSecond(scene)},
       {"threads", static_cast<long>(omp_get_max_threads())},
-      {"huge_pages_requested", hugePagesRequested()},
+      {"huge_pages", hugePageState()},
       {"target_load_N", loader ? loader->targetLoad : 0.0},
       {"scene", o.source}};
   const auto methodInfo = scene.info.find("method");

@@ -28,8 +28,10 @@ const char* kUsage =
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  dsem::preferHugePages(argv);  // scene/HugePages.hpp: may start dsem again, with huge pages
+DSEM_HUGE_PAGES_AT_START  // scene/HugePages.hpp: starts again with huge pages requested
+
+    int
+    main(int argc, char** argv) {
   if (argc < 2) {
     std::fputs(kUsage, stderr);
     return 2;

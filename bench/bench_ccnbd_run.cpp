@@ -20,8 +20,10 @@
 #include <string>
 #include <vector>
 
-int main(int argc, char** argv) {
-  dsem::preferHugePages(argv);  // as dsem does (scene/HugePages.hpp)
+DSEM_HUGE_PAGES_AT_START  // scene/HugePages.hpp: starts again with huge pages requested
+
+    int
+    main(int argc, char** argv) {
   double beta = 0;
   long maxSteps = 0;
   int cells = 3164;

@@ -120,8 +120,10 @@ void printPlanarFunnel(dsem::Scene& scene, bool mergeTwins) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  dsem::preferHugePages(argv);  // as dsem does (scene/HugePages.hpp)
+DSEM_HUGE_PAGES_AT_START  // scene/HugePages.hpp: starts again with huge pages requested
+
+    int
+    main(int argc, char** argv) {
   if (argc < 2 || argc % 2 != 0 || argv[1][0] == '-') {
     std::fprintf(stderr,
                  "usage: bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1] "

@@ -102,8 +102,10 @@ Outcome run(int cells, const Knobs& k) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  dsem::preferHugePages(argv);  // as dsem does (scene/HugePages.hpp)
+DSEM_HUGE_PAGES_AT_START  // scene/HugePages.hpp: starts again with huge pages requested
+
+    int
+    main(int argc, char** argv) {
   int cells = 300;
   double load = 2000;
   for (int i = 1; i + 1 < argc; i += 2) {

@@ -1,5 +1,7 @@
 #include "scene/HugePages.hpp"
 
+#include <fcntl.h>
+#include <sys/auxv.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -9,8 +11,37 @@
 namespace dsem {
 
 namespace {
+
 constexpr const char* kTunable = "glibc.malloc.hugetlb";
+constexpr const char* kStarted = "DSEM_HUGE_PAGES_STARTED";
+
+// The bracketed word of /sys/kernel/mm/transparent_hugepage/enabled into
+// `mode` (size bytes), with read(2) only: preferHugePages runs before the C++
+// runtime is up. False when it cannot tell.
+bool readMode(char* mode, std::size_t size) {
+  const int fd = open("/sys/kernel/mm/transparent_hugepage/enabled", O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  char text[128];
+  const ssize_t n = read(fd, text, sizeof text - 1);
+  close(fd);
+  if (n <= 0) return false;
+  text[n] = '\0';
+  const char* open = std::strchr(text, '[');
+  const char* shut = open ? std::strchr(open, ']') : nullptr;
+  if (!shut || static_cast<std::size_t>(shut - open - 1) >= size) return false;
+  std::memcpy(mode, open + 1, shut - open - 1);
+  mode[shut - open - 1] = '\0';
+  return true;
 }
+
+bool tunableOn(const char* tunables) {
+  const char* at = tunables ? std::strstr(tunables, kTunable) : nullptr;
+  if (!at) return false;
+  at += std::strlen(kTunable);
+  return at[0] == '=' && at[1] != '\0' && at[1] != '0';
+}
+
+}  // namespace
 
 std::string hugePageTunables(const char* existing) {
   if (existing && std::strstr(existing, kTunable)) return "";
@@ -19,32 +50,59 @@ std::string hugePageTunables(const char* existing) {
 }
 
 void preferHugePages(char** argv) {
+  if (!argv || !argv[0]) return;
+  if (std::getenv(kStarted)) return;  // the second start: never a third
   if (const char* choice = std::getenv("DSEM_HUGE_PAGES"); choice && std::strcmp(choice, "0") == 0) return;
+  if (getauxval(AT_SECURE)) return;  // the loader would drop the tunable
   if (const char* preload = std::getenv("LD_PRELOAD"); preload && std::strstr(preload, "vgpreload")) return;
-  {
-    std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
-    std::string line;
-    if (!std::getline(mode, line) || line.find("[never]") != std::string::npos) return;
-  }
+  char exe[4096];
+  const ssize_t length = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (length <= 0) return;
+  exe[length] = '\0';
+  const char* base = std::strrchr(exe, '/');
+  if (std::strncmp(base ? base + 1 : exe, "ld-", 3) == 0) return;  // run through the loader by name
+  char mode[16];
+  if (!readMode(mode, sizeof mode) || std::strcmp(mode, "madvise") != 0) return;
   const char* present = std::getenv("GLIBC_TUNABLES");
+  if (present && std::strstr(present, kTunable)) return;
+  // hugePageTunables without the C++ heap: "<present>:" + the tunable.
+  char value[4096];
+  const char* add = "glibc.malloc.hugetlb=1";
+  const std::size_t have = present ? std::strlen(present) : 0;
+  if (have + std::strlen(add) + 2 > sizeof value) return;
+  value[0] = '\0';
+  if (have > 0) {
+    std::memcpy(value, present, have);
+    value[have] = ':';
+    value[have + 1] = '\0';
+  }
+  std::strcat(value, add);
+  char before[4096];
   const bool wasSet = present != nullptr;
-  const std::string before = wasSet ? present : "";
-  const std::string value = hugePageTunables(present);
-  if (value.empty() || setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  if (wasSet) {
+    if (have + 1 > sizeof before) return;
+    std::memcpy(before, present, have + 1);
+  }
+  if (setenv(kStarted, "1", 1) != 0 || setenv("GLIBC_TUNABLES", value, 1) != 0) return;
   execv("/proc/self/exe", argv);
   // Still here: it could not start again. Go on as it is, the environment as it was.
+  unsetenv(kStarted);
   if (wasSet)
-    setenv("GLIBC_TUNABLES", before.c_str(), 1);
+    setenv("GLIBC_TUNABLES", before, 1);
   else
     unsetenv("GLIBC_TUNABLES");
 }
 
-bool hugePagesRequested() {
-  const char* tunables = std::getenv("GLIBC_TUNABLES");
-  const char* at = tunables ? std::strstr(tunables, kTunable) : nullptr;
-  if (!at) return false;
-  at += std::strlen(kTunable);
-  return at[0] == '=' && at[1] != '\0' && at[1] != '0';
+std::string hugePageMode() {
+  char mode[16];
+  return readMode(mode, sizeof mode) ? std::string(mode) : std::string();
+}
+
+std::string hugePageState() {
+  const std::string mode = hugePageMode();
+  if (mode == "always") return "always";
+  if (mode != "madvise") return "unavailable";
+  return tunableOn(std::getenv("GLIBC_TUNABLES")) ? "requested" : "not requested";
 }
 
 long hugePageBytes() {

@@ -10,8 +10,13 @@
 // only on request (transparent_hugepage = madvise, Debian's default), glibc's
 // malloc asks for them when the tunable glibc.malloc.hugetlb=1 is set, and
 // tunables are read once, when a program starts: so a program that wants them
-// sets the tunable and starts itself again. Where a page lives changes no
-// number a run computes.
+// sets the tunable and starts itself again. It does so from the ELF
+// .preinit_array, before any library has initialised (OpenMP would already have
+// bound its threads, and the binding would outlive the exec). Where a page
+// lives changes no number a run computes. DSEM_HUGE_PAGES=0 turns it off (for
+// a debugger, or to compare with the 4 KiB pages of earlier measurements).
+#include <unistd.h>
+
 #include <string>
 
 namespace dsem {
@@ -21,20 +26,44 @@ namespace dsem {
 // tunable is set already, to any value (the user's choice stands).
 std::string hugePageTunables(const char* existing);
 
-// Call first in main(), before anything else has run: starts the program again
-// (the same process, execv of /proc/self/exe with the same arguments) with the
-// tunable added, unless it is set already, DSEM_HUGE_PAGES=0 is set, the
-// program runs under valgrind (which would not follow the exec), or the kernel
-// gives no huge pages (transparent_hugepage = never). Returns when it does not
-// start the program again, or when starting it failed.
+// Starts the program again (execv of /proc/self/exe, the same arguments, the
+// same process) with the tunable added, unless: it is set already;
+// DSEM_HUGE_PAGES=0; this is the second start (DSEM_HUGE_PAGES_STARTED, so it
+// never loops, even where the loader drops tunables, as for a setuid
+// program); the program runs under valgrind (which would not follow the exec)
+// or through the dynamic loader by name; or the kernel's mode is not madvise
+// (never: no huge pages; always: it gives them unasked). Returns when it does
+// not start again, or when starting failed. Only C library calls: it runs
+// before the C++ runtime is initialised.
 void preferHugePages(char** argv);
 
-// Whether this process's malloc was asked for huge pages: GLIBC_TUNABLES sets
-// glibc.malloc.hugetlb to a value other than 0.
-bool hugePagesRequested();
+// The kernel's mode for transparent huge pages ("always", "madvise", "never",
+// or "" when it cannot tell), and what this process has: "requested" (madvise
+// mode and the tunable set to a value other than 0), "not requested",
+// "always" (the kernel's own) or "unavailable".
+std::string hugePageMode();
+std::string hugePageState();
 
 // How much of this process's memory is in transparent huge pages, bytes
 // (AnonHugePages of /proc/self/smaps_rollup); -1 when it cannot tell.
 long hugePageBytes();
 
 }  // namespace dsem
+
+// Put once in the file that defines main(): starts the program again with huge
+// pages requested, before any library initialises (preferHugePages). A
+// sanitizer build does nothing: its allocator is not glibc's.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define DSEM_HUGE_PAGES_AT_START
+#else
+#define DSEM_HUGE_PAGES_AT_START                                                                                  \
+  namespace {                                                                                                     \
+  /* The C library sets environ after the .preinit_array has run: the loader's envp stands in. */                 \
+  void dsemHugePagesAtStart(int, char** argv, char** envp) {                                                      \
+    if (!environ) environ = envp;                                                                                 \
+    dsem::preferHugePages(argv);                                                                                  \
+  }                                                                                                               \
+  [[gnu::section(".preinit_array"), gnu::used]] void (*const dsemHugePagesEntry)(int, char**,                     \
+                                                                                 char**) = &dsemHugePagesAtStart; \
+  }
+#endif

@@ -66,20 +66,21 @@ TEST(HugePages, TheTunableIsAddedToWhatIsSetAndNeverOverridden) {
 // dsem asks for huge pages by starting itself again with the tunable, unless
 // DSEM_HUGE_PAGES=0; where the pages live changes no number of a run.
 TEST(HugePages, DsemRequestsThemAndTheyChangeNoNumber) {
-  std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
-  std::string line;
-  if (!std::getline(mode, line) || line.find("[never]") != std::string::npos)
-    GTEST_SKIP() << "this kernel gives no transparent huge pages";
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer build has its own allocator and does not ask";
+#endif
+  if (dsem::hugePageMode() != "madvise") GTEST_SKIP() << "the kernel's huge-page mode is not madvise";
   dsem::testing::TempDir dir;
   const std::string args = "ccnbd --particles 150 --until-load 1kN --no-vtk --no-pictures --quiet --threads 2 --out ";
-  const CommandResult with = runDsem(args + dir.file("with"), "env -u GLIBC_TUNABLES -u DSEM_HUGE_PAGES");
-  const CommandResult without = runDsem(args + dir.file("without"), "env -u GLIBC_TUNABLES DSEM_HUGE_PAGES=0");
+  const std::string clean = "env -u GLIBC_TUNABLES -u DSEM_HUGE_PAGES_STARTED -u LD_PRELOAD";
+  const CommandResult with = runDsem(args + dir.file("with"), clean + " -u DSEM_HUGE_PAGES");
+  const CommandResult without = runDsem(args + dir.file("without"), clean + " DSEM_HUGE_PAGES=0");
   ASSERT_EQ(with.status, 0) << with.output;
   ASSERT_EQ(without.status, 0) << without.output;
   const std::string summaryWith = dsem::testing::slurp(dir.file("with") + "/summary.json");
   const std::string summaryWithout = dsem::testing::slurp(dir.file("without") + "/summary.json");
-  EXPECT_NE(summaryWith.find("\"huge_pages_requested\": true"), std::string::npos) << summaryWith;
-  EXPECT_NE(summaryWithout.find("\"huge_pages_requested\": false"), std::string::npos) << summaryWithout;
+  EXPECT_NE(summaryWith.find("\"huge_pages\": \"requested\""), std::string::npos) << summaryWith;
+  EXPECT_NE(summaryWithout.find("\"huge_pages\": \"not requested\""), std::string::npos) << summaryWithout;
   const std::string history = dsem::testing::slurp(dir.file("with") + "/history.csv");
   EXPECT_GT(history.size(), 1000u);
   EXPECT_EQ(history, dsem::testing::slurp(dir.file("without") + "/history.csv"));

@@ -156,8 +156,22 @@ TEST(PlanarDistance, SegmentLowerBoundIsBelowTheDistanceAndTightWhenNearlyParall
 TEST(PlanarDistance, BranchFreeClampHasTheBitsOfStdClamp) {
   const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
   const double tiny = std::numeric_limits<double>::denorm_min();
-  std::vector<double> values = {0.0, -0.0, 1.0, -1.0, 0.5, inf, -inf, nan, -nan, tiny, -tiny,
-                                std::nextafter(1.0, 2.0), std::nextafter(1.0, 0.0), 2.0, -1e-300, 1e300};
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                1.0,
+                                -1.0,
+                                0.5,
+                                inf,
+                                -inf,
+                                nan,
+                                -nan,
+                                tiny,
+                                -tiny,
+                                std::nextafter(1.0, 2.0),
+                                std::nextafter(1.0, 0.0),
+                                2.0,
+                                -1e-300,
+                                1e300};
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-0.5, 1.5);
   for (int i = 0; i < 10000; ++i) values.push_back(u(rng));
@@ -174,8 +188,11 @@ TEST(PlanarDistance, BranchFreeClampHasTheBitsOfStdClamp) {
 // pointOnLevelFace2 searches the edges once; the reference is the search it
 // replaced: an inside test that stops at the first edge the point is outside
 // of, then every edge for the nearest point. Points around random convex
-// polygons, many exactly at a corner's distance from two edges (a tie, where the
-// first edge must win): the same closest point and distance, bit for bit.
+// polygons, many straight out from a corner, where the corner's two edges give
+// the same point up to rounding and the first of equal distances must win
+// (with <= instead of < for the nearest, 17 of these differ), and the edge
+// cases: no corners, a repeated corner (an edge of length zero), a NaN point.
+// The same closest point and distance, bit for bit.
 TEST(PlanarDistance, OnePassCapSearchEqualsTheTwoPassSearch) {
   auto twoPass = [](const Vec2& p, const std::vector<Vec2>& c, double orientation) {
     const int count = static_cast<int>(c.size());
@@ -198,7 +215,7 @@ TEST(PlanarDistance, OnePassCapSearchEqualsTheTwoPassSearch) {
   };
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
-  int compared = 0, differing = 0, inside = 0, atCorner = 0;
+  int compared = 0, differing = 0, inside = 0;
   for (int trial = 0; trial < 4000; ++trial) {
     const int count = 3 + trial % 6;
     std::vector<double> angles(count);
@@ -218,7 +235,6 @@ TEST(PlanarDistance, OnePassCapSearchEqualsTheTwoPassSearch) {
       if (probe < 3) {  // straight out from a corner: nearest to it, a tie of its two edges
         const Vec2& c = corners[probe % count];
         p = c + 1e-4 * u(rng) * (c - centre).normalized();
-        ++atCorner;
       } else if (probe == 3) {
         p = centre + 0.3 * radius * Vec2(u(rng) - 0.5, u(rng) - 0.5);  // inside
       } else {
@@ -226,21 +242,34 @@ TEST(PlanarDistance, OnePassCapSearchEqualsTheTwoPassSearch) {
         p = centre + radius * (0.2 + 1.5 * u(rng)) * Vec2(std::cos(a), std::sin(a));
       }
       const ClosestPoints2 expected = twoPass(p, corners, orientation);
-      const ClosestPoints2 got =
-          pointOnLevelFace2(p, [&](int k) -> Vec2 { return corners[k]; }, count, orientation);
+      const ClosestPoints2 got = pointOnLevelFace2(
+          p, [&](int k) -> Vec2 { return corners[k]; }, count, orientation);
       const double e[5] = {expected.onFirst.x(), expected.onFirst.y(), expected.onSecond.x(), expected.onSecond.y(),
                            expected.squaredDistance};
-      const double g[5] = {got.onFirst.x(), got.onFirst.y(), got.onSecond.x(), got.onSecond.y(),
-                           got.squaredDistance};
+      const double g[5] = {got.onFirst.x(), got.onFirst.y(), got.onSecond.x(), got.onSecond.y(), got.squaredDistance};
       differing += std::memcmp(e, g, sizeof e) != 0;
       inside += expected.squaredDistance == 0;
       ++compared;
     }
   }
-  EXPECT_EQ(differing, 0);
-  EXPECT_EQ(compared, 32000);
+  // The edge cases, against the same reference.
+  const std::vector<Vec2> square = {{0, 0}, {1e-3, 0}, {1e-3, 0}, {1e-3, 1e-3}, {0, 1e-3}};  // a repeated corner
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Vec2& p : {Vec2(2e-3, 5e-4), Vec2(1.5e-3, -1e-4), Vec2(5e-4, 5e-4), Vec2(nan, 0.0), Vec2(nan, nan)}) {
+    for (const int count : {0, 1, 2, 5}) {
+      const std::vector<Vec2> corners(square.begin(), square.begin() + count);
+      const ClosestPoints2 expected = twoPass(p, corners, 1.0);
+      const ClosestPoints2 got = pointOnLevelFace2(
+          p, [&](int k) -> Vec2 { return corners[k]; }, count, 1.0);
+      const double e[5] = {expected.onFirst.x(), expected.onFirst.y(), expected.onSecond.x(), expected.onSecond.y(),
+                           expected.squaredDistance};
+      const double g[5] = {got.onFirst.x(), got.onFirst.y(), got.onSecond.x(), got.onSecond.y(), got.squaredDistance};
+      differing += std::memcmp(e, g, sizeof e) != 0;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(differing, 0) << "of " << compared;
   EXPECT_GT(inside, 4000);  // the inside case is covered (probe 3 and some of the rest)
-  EXPECT_EQ(atCorner, 12000);
 }
 
 TEST(PlanarFeatures, OtherShapesAndOtherLevelsKeepThe3DKernel) {
