@@ -3,13 +3,14 @@
 //
 // A step reads every listed feature pair, every body and every bond once, and
 // past the caches (a disc of 10,000 cells and more) the second body of each
-// contact and its vertices and faces sit anywhere in memory: with 4 KiB pages
-// nearly every such read is also a TLB miss. Backed by 2 MiB pages the contact
-// law took 11 % less time at 300,000 cells and 3 % less at 3,000
-// (docs/performance.md, "Huge pages"). Where the kernel hands out huge pages
-// only on request (transparent_hugepage = madvise, Debian's default), glibc's
-// malloc asks for them when the tunable glibc.malloc.hugetlb=1 is set, and
-// tunables are read once, when a program starts: so a program that wants them
+// contact and its vertices and faces sit anywhere in memory, so many of those
+// reads also miss the TLB with 4 KiB pages (the likely reason; this VM has no
+// counters to show it). Backed by 2 MiB pages the contact law took less time
+// at each size measured, most at the largest (docs/performance.md, "Huge
+// pages", with the figures). Where the kernel hands out huge pages only on
+// request (transparent_hugepage = madvise, Debian's default), glibc's malloc
+// asks for them when the tunable glibc.malloc.hugetlb=1 is set, and tunables
+// are read once, when a program starts: so a program that wants them
 // sets the tunable and starts itself again. It does so from the ELF
 // .preinit_array, before any library has initialised (OpenMP would already have
 // bound its threads, and the binding would outlive the exec). Where a page
