@@ -755,7 +755,7 @@ void ContactLaw::run(Scene& scene) {
         lines(quietUntil_.data() + ahead.firstPair, sizeof(float) * ahead.pairCount);
         lines(walk_.data() + ahead.firstPair, sizeof(int) * ahead.pairCount);  // order_ at a first walk
       }
-      if (planarPairs) {  // the faces of a cap pair: their normals and corner lists
+      if (planarPairs) {  // its faces, for the cap kernels: their normals and corner lists
         const int faceBegin = g.faceBegin[far], faceEnd = g.faceBegin[far + 1];
         lines(g.normal.data() + faceBegin, sizeof(Vec3) * (faceEnd - faceBegin));
         lines(g.faceCornerBegin.data() + faceBegin, sizeof(int) * (faceEnd - faceBegin + 1));
