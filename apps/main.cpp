@@ -28,10 +28,9 @@ const char* kUsage =
 
 }  // namespace
 
-DSEM_HUGE_PAGES_AT_START  // scene/HugePages.hpp: starts again with huge pages requested
+DSEM_HUGE_PAGES_AT_START;  // scene/HugePages.hpp: starts again with huge pages requested
 
-    int
-    main(int argc, char** argv) {
+int main(int argc, char** argv) {
   if (argc < 2) {
     std::fputs(kUsage, stderr);
     return 2;

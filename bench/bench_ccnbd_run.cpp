@@ -20,10 +20,9 @@
 #include <string>
 #include <vector>
 
-DSEM_HUGE_PAGES_AT_START  // scene/HugePages.hpp: starts again with huge pages requested
+DSEM_HUGE_PAGES_AT_START;  // scene/HugePages.hpp: starts again with huge pages requested
 
-    int
-    main(int argc, char** argv) {
+int main(int argc, char** argv) {
   double beta = 0;
   long maxSteps = 0;
   int cells = 3164;

@@ -47,10 +47,9 @@ void measure(const dsem::Scene& scene, const char* label, const std::string& dir
 
 }  // namespace
 
-DSEM_HUGE_PAGES_AT_START  // scene/HugePages.hpp: starts again with huge pages requested
+DSEM_HUGE_PAGES_AT_START;  // scene/HugePages.hpp: starts again with huge pages requested
 
-    int
-    main(int argc, char** argv) {
+int main(int argc, char** argv) {
   long steps = 2000;
   int repeat = 3, cells = 3164;
   std::string dir = "/tmp";

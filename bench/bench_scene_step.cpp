@@ -120,10 +120,9 @@ void printPlanarFunnel(dsem::Scene& scene, bool mergeTwins) {
 
 }  // namespace
 
-DSEM_HUGE_PAGES_AT_START  // scene/HugePages.hpp: starts again with huge pages requested
+DSEM_HUGE_PAGES_AT_START;  // scene/HugePages.hpp: starts again with huge pages requested
 
-    int
-    main(int argc, char** argv) {
+int main(int argc, char** argv) {
   if (argc < 2 || argc % 2 != 0 || argv[1][0] == '-') {
     std::fprintf(stderr,
                  "usage: bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1] "

@@ -161,10 +161,9 @@ std::vector<long> parseList(const char* text) {
 
 }  // namespace
 
-DSEM_HUGE_PAGES_AT_START  // scene/HugePages.hpp: starts again with huge pages requested
+DSEM_HUGE_PAGES_AT_START;  // scene/HugePages.hpp: starts again with huge pages requested
 
-    int
-    main(int argc, char** argv) {
+int main(int argc, char** argv) {
   std::vector<long> sizes{3000, 10000, 30000, 100000, 300000};
   long steps = 100, threads = 0, rounds = 1;
   try {

@@ -102,10 +102,9 @@ Outcome run(int cells, const Knobs& k) {
 
 }  // namespace
 
-DSEM_HUGE_PAGES_AT_START  // scene/HugePages.hpp: starts again with huge pages requested
+DSEM_HUGE_PAGES_AT_START;  // scene/HugePages.hpp: starts again with huge pages requested
 
-    int
-    main(int argc, char** argv) {
+int main(int argc, char** argv) {
   int cells = 300;
   double load = 2000;
   for (int i = 1; i + 1 < argc; i += 2) {

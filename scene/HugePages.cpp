@@ -4,6 +4,7 @@
 #include <sys/auxv.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -43,10 +44,16 @@ bool tunableOn(const char* tunables) {
 
 }  // namespace
 
+bool hugePageTunables(const char* existing, char* out, std::size_t size) {
+  if (existing && std::strstr(existing, kTunable)) return false;
+  const int n = existing && *existing ? std::snprintf(out, size, "%s:%s=1", existing, kTunable)
+                                      : std::snprintf(out, size, "%s=1", kTunable);
+  return n > 0 && static_cast<std::size_t>(n) < size;
+}
+
 std::string hugePageTunables(const char* existing) {
-  if (existing && std::strstr(existing, kTunable)) return "";
-  const std::string add = std::string(kTunable) + "=1";
-  return existing && *existing ? std::string(existing) + ":" + add : add;
+  char value[4096];
+  return hugePageTunables(existing, value, sizeof value) ? std::string(value) : std::string();
 }
 
 void preferHugePages(char** argv) {
@@ -64,25 +71,10 @@ void preferHugePages(char** argv) {
   char mode[16];
   if (!readMode(mode, sizeof mode) || std::strcmp(mode, "madvise") != 0) return;
   const char* present = std::getenv("GLIBC_TUNABLES");
-  if (present && std::strstr(present, kTunable)) return;
-  // hugePageTunables without the C++ heap: "<present>:" + the tunable.
-  char value[4096];
-  const char* add = "glibc.malloc.hugetlb=1";
-  const std::size_t have = present ? std::strlen(present) : 0;
-  if (have + std::strlen(add) + 2 > sizeof value) return;
-  value[0] = '\0';
-  if (have > 0) {
-    std::memcpy(value, present, have);
-    value[have] = ':';
-    value[have + 1] = '\0';
-  }
-  std::strcat(value, add);
-  char before[4096];
+  char value[4096], before[4096];
+  if (!hugePageTunables(present, value, sizeof value)) return;
   const bool wasSet = present != nullptr;
-  if (wasSet) {
-    if (have + 1 > sizeof before) return;
-    std::memcpy(before, present, have + 1);
-  }
+  if (wasSet && std::snprintf(before, sizeof before, "%s", present) >= static_cast<int>(sizeof before)) return;
   if (setenv(kStarted, "1", 1) != 0 || setenv("GLIBC_TUNABLES", value, 1) != 0) return;
   execv("/proc/self/exe", argv);
   // Still here: it could not start again. Go on as it is, the environment as it was.

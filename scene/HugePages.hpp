@@ -18,13 +18,17 @@
 // a debugger, or to compare with the 4 KiB pages of earlier measurements).
 #include <unistd.h>
 
+#include <cstddef>
 #include <string>
 
 namespace dsem {
 
 // The GLIBC_TUNABLES value that adds glibc.malloc.hugetlb=1 to `existing` (the
 // present value, null when unset), or "" when there is nothing to add: the
-// tunable is set already, to any value (the user's choice stands).
+// tunable is set already, to any value (the user's choice stands). The first
+// form writes it into `out` (false: nothing to add, or no room), without the
+// C++ heap, for preferHugePages.
+bool hugePageTunables(const char* existing, char* out, std::size_t size);
 std::string hugePageTunables(const char* existing);
 
 // Starts the program again (execv of /proc/self/exe, the same arguments, the
@@ -51,11 +55,12 @@ long hugePageBytes();
 
 }  // namespace dsem
 
-// Put once in the file that defines main(): starts the program again with huge
-// pages requested, before any library initialises (preferHugePages). A
-// sanitizer build does nothing: its allocator is not glibc's.
+// Put once, as `DSEM_HUGE_PAGES_AT_START;`, in the file that defines main():
+// starts the program again with huge pages requested, before any library
+// initialises (preferHugePages). A sanitizer build does nothing: its
+// allocator is not glibc's. (The static_assert only takes the semicolon.)
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define DSEM_HUGE_PAGES_AT_START
+#define DSEM_HUGE_PAGES_AT_START static_assert(true)
 #else
 #define DSEM_HUGE_PAGES_AT_START                                                                                  \
   namespace {                                                                                                     \
@@ -66,5 +71,6 @@ long hugePageBytes();
   }                                                                                                               \
   [[gnu::section(".preinit_array"), gnu::used]] void (*const dsemHugePagesEntry)(int, char**,                     \
                                                                                  char**) = &dsemHugePagesAtStart; \
-  }
+  }                                                                                                               \
+  static_assert(true)
 #endif
