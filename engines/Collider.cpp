@@ -400,7 +400,7 @@ void Collider::rebuild(Scene& scene) {
 
   // Carry tangential springs over: both lists are sorted by body pair, and each
   // contact's pairs by key. Twins carry theirs too, so bring them up to date.
-  scene.contacts.syncTwinSprings();
+  scene.contacts.syncSprings();
   const ContactList& old = scene.contacts;
   std::size_t o = 0;
   for (const Contact& c : fresh.contacts) {
@@ -422,6 +422,7 @@ void Collider::rebuild(Scene& scene) {
   }
   fresh.revision = scene.contacts.revision + 1;
   fresh.twinSpringsStale = false;  // every spring is its own until the list is reduced
+  fresh.heldSpringsStale = false;  // and in `pairs` until the contact law takes them up
   std::swap(scene.contacts, fresh);  // fresh_ keeps the old lists' capacity for next time
   scene.contacts.slack.clear();      // the bounds belonged to the old list; run() sets new ones
   collectBodiesInContact(scene);

@@ -75,7 +75,7 @@ void ContactLaw::prepare(Scene& scene) {
   checkParameters(&scene);
   // A planar run may have left twins' copies behind; from here on the law
   // may read them (planar switched off: every pair is its own).
-  scene.contacts.syncTwinSprings();
+  scene.contacts.syncSprings();
   materialCount_ = static_cast<int>(scene.materials.size());
   shapeAxisRadii_ = coreAxisRadii(scene.shapes);
   table_.resize(static_cast<std::size_t>(materialCount_) * materialCount_);
@@ -254,7 +254,7 @@ struct PairSetting {
 // The same for a pair measured in the plane (planar mode: velocities in x, y,
 // spins about z): loadPair with the z components, all zero, left out.
 [[gnu::always_inline]] inline void loadPlanarPair(const PairSetting& s, const ClosestPoints2& cp, double distance,
-                                                  FeaturePair& fp, int weight, ContactLoads& out,
+                                                  Vec2& spring, int weight, ContactLoads& out,
                                                   const Vec2* forceFirst = nullptr) {
   const double delta = s.r1 + s.r2 - distance;
   if (distance < 0.5 * std::min(s.r1, s.r2)) out.deepest = std::max(out.deepest, delta / (s.r1 + s.r2));
@@ -265,14 +265,14 @@ struct PairSetting {
   const Vec2 vRel = (s.b2.velocity.head<2>() + w2 * Vec2(-arm2.y(), arm2.x())) -
                     (s.b1.velocity.head<2>() + w1 * Vec2(-arm1.y(), arm1.x()));
   const double vn = vRel.dot(n);
-  Vec2 shear = fp.shear.head<2>();
+  Vec2 shear = spring;
   shear -= shear.dot(n) * n;
   shear += (vRel - vn * n) * s.dt;
   const double elastic = s.pp.kn * delta;
   const double cap = s.pp.friction * elastic;
   const double shearForce = s.pp.kt * shear.norm();
   if (shearForce > cap) shear *= cap / shearForce;
-  fp.shear = Vec3(shear.x(), shear.y(), 0.0);
+  spring = shear;  // z is zero (ContactList::syncSprings writes it)
   const double fn = std::max(0.0, elastic - s.damping * vn);
   const Vec2 f = static_cast<double>(weight) * (fn * n - s.pp.kt * shear);  // on body2, with its mirror and twins
   out.force2.x() += f.x();
@@ -318,7 +318,7 @@ struct PlanarLoadBatch {
 
 [[gnu::always_inline]] inline void loadPlanarPairs2(const PairSetting& s, const PlanarLoadBatch& c,
                                                     const ClosestPoints2& cp0, const ClosestPoints2& cp1,
-                                                    FeaturePair& fp0, FeaturePair& fp1, int weight0, int weight1,
+                                                    Vec2& spring0, Vec2& spring1, int weight0, int weight1,
                                                     ContactLoads& out) {
   auto lanes = [](const double* a, const double* b, __m128d& x, __m128d& y) {  // (x, y) of two points -> x's, y's
     const __m128d u = _mm_loadu_pd(a), v = _mm_loadu_pd(b);
@@ -336,7 +336,7 @@ struct PlanarLoadBatch {
   __m128d fx, fy, sx, sy, shx, shy;
   lanes(cp0.onFirst.data(), cp1.onFirst.data(), fx, fy);
   lanes(cp0.onSecond.data(), cp1.onSecond.data(), sx, sy);
-  lanes(fp0.shear.data(), fp1.shear.data(), shx, shy);
+  lanes(spring0.data(), spring1.data(), shx, shy);
   const __m128d nx = _mm_div_pd(_mm_sub_pd(sx, fx), distance), ny = _mm_div_pd(_mm_sub_pd(sy, fy), distance);
   const __m128d along = _mm_sub_pd(c.r1, _mm_mul_pd(c.half, delta));
   const __m128d px = _mm_add_pd(fx, _mm_mul_pd(along, nx)), py = _mm_add_pd(fy, _mm_mul_pd(along, ny));
@@ -364,10 +364,8 @@ struct PlanarLoadBatch {
     shx = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shx, ratio)), _mm_andnot_pd(slides, shx));
     shy = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shy, ratio)), _mm_andnot_pd(slides, shy));
   }
-  _mm_storeu_pd(fp0.shear.data(), _mm_unpacklo_pd(shx, shy));
-  _mm_storeu_pd(fp1.shear.data(), _mm_unpackhi_pd(shx, shy));
-  fp0.shear.z() = 0.0;
-  fp1.shear.z() = 0.0;
+  _mm_storeu_pd(spring0.data(), _mm_unpacklo_pd(shx, shy));
+  _mm_storeu_pd(spring1.data(), _mm_unpackhi_pd(shx, shy));
   // max(0, x) as std::max(0.0, x): x where 0 < x, else +0 (NaN included).
   const __m128d fn = _mm_max_pd(_mm_sub_pd(elastic, _mm_mul_pd(c.damping, vn)), c.zero);
   const __m128d weight = _mm_set_pd(weight1, weight0);
@@ -394,6 +392,10 @@ inline void releaseSpring(FeaturePair& fp) {
   // leaves the cache lines of the many pairs apart clean.
   if (fp.shear.x() != 0 || fp.shear.y() != 0 || fp.shear.z() != 0) fp.shear.setZero();
 }
+// The same for a held spring, whose z the write-back zeroes (ContactList::syncSprings).
+inline void releaseSpring(Vec2& spring) {
+  if (spring.x() != 0 || spring.y() != 0) spring.setZero();
+}
 
 double dampingCoefficient(const Body& b1, const Body& b2, const PairParameters& pp, int touching) {
   const double invMassSum = b1.inverseMass() + b2.inverseMass();
@@ -408,7 +410,7 @@ struct Touching3 {
   ClosestPoints cp;
 };
 struct Touching2 {
-  int pair;
+  int slot;    // within the contact's slots
   int weight;  // PlanarPair::weight, so that pass 2 need not read the reduction again
   ClosestPoints2 cp;
 };
@@ -445,16 +447,21 @@ struct QuietPairs {
   // shorter than about one step's relative motion saves nothing and costs the
   // bookkeeping (at first touch, nearly every bonded face is apart by rounding).
   double worthWaiting2 = INFINITY;
+  bool active = false;  // the Collider skips distant pairs (planar slots hold their own thresholds)
   int skipped = 0;
-  bool skip(int k) {
-    if (!until || !(travel < static_cast<double>(until[k]))) return false;
+  bool skipAt(float threshold) {
+    if (!active || !(travel < static_cast<double>(threshold))) return false;
     ++skipped;
     return true;
   }
-  // Pair k was measured `distance` apart (beyond reach): it cannot touch before
+  bool skip(int k) { return until && skipAt(until[k]); }
+  // A pair was measured `distance` apart (beyond reach): it cannot touch before
   // the contact's travel has grown by distance - reach.
+  void apartAt(float& threshold, double distance, double reach) {
+    if (active && distance >= reach) threshold = floatAtOrBelow(travel + (distance - reach) - margin);
+  }
   void apart(int k, double distance, double reach) {
-    if (until && distance >= reach) until[k] = floatAtOrBelow(travel + (distance - reach) - margin);
+    if (until) apartAt(until[k], distance, reach);
   }
 };
 
@@ -462,23 +469,23 @@ struct QuietPairs {
 // Only vertex-face pairs set a quiet threshold: an edge-edge distance of
 // nearly parallel edges can be too long by more than rounding (see
 // segmentSegmentLowerBound2), and the threshold must never be.
-inline bool touches(const WorldGeometry& g, const FeaturePair& fp, int k, double reach, ClosestPoints& cp,
+inline bool touches(const WorldGeometry& g, const FeaturePair& fp, float* threshold, double reach, ClosestPoints& cp,
                     QuietPairs& quiet) {
   if (!featuresMayTouch(g, fp.kind, fp.first, fp.second, reach)) return false;
   cp = featureClosestPoints(g, fp.kind, fp.first, fp.second);
   if (cp.distance < reach && cp.distance > 0) return true;
-  if (fp.kind != FeatureKind::EdgeEdge && cp.distance * cp.distance > quiet.worthWaiting2)
-    quiet.apart(k, cp.distance, reach);
+  if (threshold && fp.kind != FeatureKind::EdgeEdge && cp.distance * cp.distance > quiet.worthWaiting2)
+    quiet.apartAt(*threshold, cp.distance, reach);
   return false;
 }
 
 // The distance a planar pair found apart may be trusted to, for its quiet
 // threshold: the kernel's own for a point against anything (accurate to
 // rounding), the lower bound for two segments.
-inline double quietDistance(const WorldGeometry& g, const PlanarPair& pl, const ClosestPoints2& cp) {
-  if (pl.kind != PlanarKind::SegmentSegment) return std::sqrt(cp.squaredDistance);
-  auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
-  return segmentSegmentLowerBound2(xy(pl.v[0]), xy(pl.v[1]), xy(pl.v[2]), xy(pl.v[3]));
+inline double quietDistance(const WorldGeometry& g, PlanarKind kind, const int* v, const ClosestPoints2& cp) {
+  if (kind != PlanarKind::SegmentSegment) return std::sqrt(cp.squaredDistance);
+  auto xy = [&](int i) -> Vec2 { return g.vertex[i].head<2>(); };
+  return segmentSegmentLowerBound2(xy(v[0]), xy(v[1]), xy(v[2]), xy(v[3]));
 }
 
 // The setting of pass 2: the damping coefficient shared by the touching pairs.
@@ -490,7 +497,7 @@ PairSetting withDamping(const PairSetting& base, int touching) {
 
 // A contact's pairs in the order the law visits them (ContactLaw::buildOrder):
 // grouped by kind of problem, so that the branches on the kind go the same way
-// pair after pair. Twins are not visited (ContactList::syncTwinSprings).
+// pair after pair. Twins are not visited (ContactList::syncSprings).
 struct VisitOrder {
   const int* order;  // pair indices within the contact
   int evaluable;     // the non-twin pairs, order[0, evaluable)
@@ -506,7 +513,8 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
   for (int i = 0; i < visit.evaluable; ++i) {
     const int k = visit.order[i];
     FeaturePair& fp = pairs[k];
-    if (static_cast<double>(fp.gap) <= slack && !quiet.skip(k) && touches(g, fp, k, reach, touch[count].cp, quiet)) {
+    if (static_cast<double>(fp.gap) <= slack && !quiet.skip(k) &&
+        touches(g, fp, quiet.until ? quiet.until + k : nullptr, reach, touch[count].cp, quiet)) {
       touch[count++].pair = k;
       touching += fp.weight;
     } else {
@@ -522,9 +530,10 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
 }
 
 // Pass 2 of a planar contact: loads the touching pairs pass 1 found, the
-// planar ones (touch2) before the 3D ones (touch3), each list in visit order.
-ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* pairs, const PlanarPair* planar, int touching,
-                          const Touching2* touch2, int count2, const Touching3* touch3, int count3,
+// planar ones (touch2, their springs held in `springs`) before the 3D ones
+// (touch3, springs in the listed records `listed`), each list in visit order.
+ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* listed, const PlanarSlot* slots, Vec2* springs,
+                          int touching, const Touching2* touch2, int count2, const Touching3* touch3, int count3,
                           const PairSetting& base, bool segmentMeanForcePoint,
                           [[maybe_unused]] bool twoPairsPerRegister) {
   ContactLoads out;
@@ -536,29 +545,33 @@ ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* pairs, const Plan
   if (twoPairsPerRegister && !segmentMeanForcePoint && count2 >= 2) {
     const PlanarLoadBatch batch(s);
     for (; j + 1 < count2; j += 2)
-      loadPlanarPairs2(s, batch, touch2[j].cp, touch2[j + 1].cp, pairs[touch2[j].pair], pairs[touch2[j + 1].pair],
+      loadPlanarPairs2(s, batch, touch2[j].cp, touch2[j + 1].cp, springs[touch2[j].slot], springs[touch2[j + 1].slot],
                        touch2[j].weight, touch2[j + 1].weight, out);
   }
 #endif
   for (; j < count2; ++j) {
-    const int k = touch2[j].pair;
-    if (segmentMeanForcePoint && planar[k].kind == PlanarKind::SegmentSegment) {
+    const PlanarSlot& slot = slots[touch2[j].slot];
+    Vec2& spring = springs[touch2[j].slot];
+    if (segmentMeanForcePoint && slot.kind == PlanarKind::SegmentSegment) {
       auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
       equilibrium::Closest<double> c{touch2[j].cp.onFirst, touch2[j].cp.onSecond};
-      const auto m = equilibrium::segmentForcePoints<double>(planar[k], xy, base.r1 + base.r2, c);
-      loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], touch2[j].weight, out,
+      const PlanarPair pl{slot.kind, slot.weight, {slot.v[0], slot.v[1], slot.v[2], slot.v[3]}};
+      const auto m = equilibrium::segmentForcePoints<double>(pl, xy, base.r1 + base.r2, c);
+      loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), spring, touch2[j].weight, out,
                      &m.onFirst);
     } else {
-      loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), pairs[k], touch2[j].weight, out);
+      loadPlanarPair(s, touch2[j].cp, std::sqrt(touch2[j].cp.squaredDistance), spring, touch2[j].weight, out);
     }
   }
-  for (int j3 = 0; j3 < count3; ++j3) loadPair(s, touch3[j3].cp, pairs[touch3[j3].pair], out);
+  for (int j3 = 0; j3 < count3; ++j3) loadPair(s, touch3[j3].cp, listed[touch3[j3].pair], out);
   return out;
 }
 
-// A planar contact: pass 1 over its pairs in visit order, then pass 2 (loadTouching).
-ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, const PlanarPair* planar,
-                                double slack, const PairSetting& base, QuietPairs& quiet, VisitOrder visit,
+// A planar contact: pass 1 over the `count` slots it walks (visit order), then
+// pass 2 (loadTouching). `listed` is the whole list's pairs (ContactList::pairs),
+// read for the pairs on the 3D kernels only.
+ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* listed, PlanarSlot* slots,
+                                Vec2* springs, int count, double slack, const PairSetting& base, QuietPairs& quiet,
                                 bool segmentMeanForcePoint, bool twoPairsPerRegister) {
   TouchBuffers& buffers = touchBuffers();
   buffers.fit(ct.pairCount);
@@ -566,52 +579,58 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
   Touching3* touch3 = buffers.touch3.data();
   int touching = 0, count2 = 0, count3 = 0;
   const double reach = base.r1 + base.r2, reach2 = reach * reach;
-  for (int i = 0; i < visit.evaluable; ++i) {
-    const int k = visit.order[i];
-    FeaturePair& fp = pairs[k];
+  for (int i = 0; i < count; ++i) {
+    PlanarSlot& slot = slots[i];
     bool touched = false;
-    if (static_cast<double>(fp.gap) <= slack && !quiet.skip(k)) {
-      if (planar[k].kind == PlanarKind::General) {
-        touched = touches(g, fp, k, reach, touch3[count3].cp, quiet);
-        if (touched) touch3[count3++].pair = k;
+    if (static_cast<double>(slot.gap) <= slack && !quiet.skipAt(slot.quietUntil)) {
+      if (slot.kind == PlanarKind::General) {
+        touched = touches(g, listed[slot.pair], quiet.active ? &slot.quietUntil : nullptr, reach, touch3[count3].cp,
+                          quiet);
+        if (touched) touch3[count3++].pair = slot.pair;
       } else {
-        const ClosestPoints2 cp = planarClosestPoints(g, planar[k]);
+        const ClosestPoints2 cp = planarClosestPoints(g, slot.kind, slot.v);
         touched = cp.squaredDistance < reach2 && cp.squaredDistance > 0;
         if (touched)
-          touch2[count2++] = {k, planar[k].weight, cp};
+          touch2[count2++] = {i, slot.weight, cp};
         else if (cp.squaredDistance > quiet.worthWaiting2)
-          quiet.apart(k, quietDistance(g, planar[k], cp), reach);
+          quiet.apartAt(slot.quietUntil, quietDistance(g, slot.kind, slot.v, cp), reach);
       }
     }
     if (touched)
-      touching += planar[k].weight;
+      touching += slot.weight;
+    else if (slot.kind == PlanarKind::General)
+      releaseSpring(listed[slot.pair]);
     else
-      releaseSpring(fp);
+      releaseSpring(springs[i]);
   }
   // The twins' copies of their first twin's spring are left behind
-  // (ContactList::syncTwinSprings).
-  return loadTouching(g, pairs, planar, touching, touch2, count2, touch3, count3, base, segmentMeanForcePoint,
-                      twoPairsPerRegister);
+  // (ContactList::syncSprings).
+  return loadTouching(g, listed, slots, springs, touching, touch2, count2, touch3, count3, base,
+                      segmentMeanForcePoint, twoPairsPerRegister);
 }
 
 }  // namespace
 
-void ContactLaw::buildOrder(const Scene& scene) {
+void ContactLaw::buildOrder(Scene& scene) {
   const ContactList& list = scene.contacts;
   order_.resize(list.pairs.size());
   evaluable_.resize(list.contacts.size());
+  contactConstants_.resize(list.contacts.size());
   const bool twins = planar && planarPairs_.size() == list.pairs.size();
   const long nc = static_cast<long>(list.contacts.size());
   // Contact by contact, independent: in parallel (it runs after every rebuild).
 #pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
+    const Body &b1 = scene.bodies[ct.body1], &b2 = scene.bodies[ct.body2];
+    contactConstants_[c] = {scene.shapes[b1.shape].sweepRadius, scene.shapes[b2.shape].sweepRadius,
+                            b1.material * materialCount_ + b2.material};
     int* order = order_.data() + ct.firstPair;
     const PlanarPair* reduced = twins ? planarPairs_.data() + ct.firstPair : nullptr;
     int n = 0;
     for (int k = 0; k < ct.pairCount; ++k)
       if (!reduced || reduced[k].kind != PlanarKind::Twin) order[n++] = k;
-    evaluable_[c] = n;  // twins are not visited (ContactList::syncTwinSprings)
+    evaluable_[c] = n;  // twins are not visited (ContactList::syncSprings)
     // The list keeps each contact's pairs by feature kind already; the planar
     // kinds interleave within edge-edge pairs.
     if (reduced)
@@ -619,11 +638,90 @@ void ContactLaw::buildOrder(const Scene& scene) {
   }
   orderRevision_ = list.revision;
   orderPlanar_ = planar;
+  if (twins) buildSlots(scene);
   walkEverything(scene);
 }
 
-void ContactLaw::walkEverything(const Scene& scene) {
-  const ContactList& list = scene.contacts;
+void ContactLaw::buildSlots(Scene& scene) {
+  ContactList& list = scene.contacts;
+  list.syncSprings();  // the springs are taken up from the listed pairs
+  const long np = static_cast<long>(list.pairs.size()), nc = static_cast<long>(list.contacts.size());
+  slots_.resize(np);
+  list.heldSpring.resize(np);
+  list.heldPair.assign(np, -1);
+  contactHasGeneral_.assign(nc, 0);
+  bool tooMany = false;
+#pragma omp parallel for schedule(static) reduction(|| : tooMany) if (nc >= parallelThresholds.contacts)
+  for (long c = 0; c < nc; ++c) {
+    const Contact& ct = list.contacts[c];
+    if (evaluable_[c] > 65536) {
+      tooMany = true;
+      continue;
+    }
+    for (int i = 0; i < evaluable_[c]; ++i) {
+      const int pair = ct.firstPair + order_[ct.firstPair + i];
+      const PlanarPair& pl = planarPairs_[pair];
+      PlanarSlot& slot = slots_[ct.firstPair + i];
+      slot = PlanarSlot{pl.kind, pl.weight, static_cast<std::uint16_t>(i), list.pairs[pair].gap, 0.0f, pair,
+                        {pl.v[0], pl.v[1], pl.v[2], pl.v[3]}};
+      if (pl.kind == PlanarKind::General) contactHasGeneral_[c] = 1;
+      list.heldPair[ct.firstPair + i] = pl.kind == PlanarKind::General ? -1 : pair;
+      list.heldSpring[ct.firstPair + i] = list.pairs[pair].shear.head<2>();
+    }
+  }
+  if (tooMany)
+    throw std::invalid_argument("ContactLaw.planar: a body pair lists more than 65,536 feature pairs to measure");
+  list.heldRevision = list.revision;
+  list.heldSpringsStale = false;
+  slotSpringEdits_ = list.springEdits;
+}
+
+void ContactLaw::arrangeSlots(Scene& scene, long c, double bound, bool gather) {
+  ContactList& list = scene.contacts;
+  const Contact& ct = list.contacts[c];
+  const int n = evaluable_[c];
+  PlanarSlot* slots = slots_.data() + ct.firstPair;
+  Vec2* springs = list.heldSpring.data() + ct.firstPair;
+  int* owners = list.heldPair.data() + ct.firstPair;
+  struct Scratch {  // per thread; it only grows
+    std::vector<PlanarSlot> slots;
+    std::vector<Vec2> springs;
+    std::vector<int> byRank;
+  };
+  static thread_local Scratch scratch;
+  if (scratch.slots.size() < static_cast<std::size_t>(n)) {
+    scratch.slots.resize(n);
+    scratch.springs.resize(n);
+    scratch.byRank.resize(n);
+  }
+  int walked = 0;
+  double next = INFINITY;
+  for (int i = 0; i < n; ++i) {
+    scratch.slots[i] = slots[i];
+    scratch.springs[i] = springs[i];
+    scratch.byRank[slots[i].rank] = i;
+    if (static_cast<double>(slots[i].gap) <= bound)
+      ++walked;
+    else
+      next = std::min(next, static_cast<double>(slots[i].gap));
+  }
+  // In visit order, the walked pairs first: the order of walk_ (selectWalk).
+  int front = 0, back = walked;
+  for (int r = 0; r < n; ++r) {
+    const int from = scratch.byRank[r];
+    const PlanarSlot& slot = scratch.slots[from];
+    const int to = static_cast<double>(slot.gap) <= bound ? front++ : back++;
+    slots[to] = slot;
+    springs[to] = gather && slot.kind != PlanarKind::General ? list.pairs[slot.pair].shear.head<2>()
+                                                             : scratch.springs[from];
+    owners[to] = slot.kind == PlanarKind::General ? -1 : slot.pair;
+  }
+  walkEvaluable_[c] = walked;
+  nextGap_[c] = next;
+}
+
+void ContactLaw::walkEverything(Scene& scene) {
+  ContactList& list = scene.contacts;
   const long nc = static_cast<long>(list.contacts.size());
   walkSpringEdits_ = list.springEdits;
   // Sized for selectWalk, which fills a contact's entries; until then the walk is order_.
@@ -631,9 +729,25 @@ void ContactLaw::walkEverything(const Scene& scene) {
   walkEvaluable_.resize(nc);
   nextGap_.resize(nc);
   walkBound_.assign(nc, INFINITY);
+  // Planar slots in visit order, every one walked, and the springs another
+  // engine wrote taken up (a no-op after buildSlots, which gathered them).
+  if (planar && slots_.size() == list.pairs.size() && list.heldRevision == list.revision &&
+      walkSpringEdits_ != slotSpringEdits_) {
+    // Whoever wrote them wrote the held ones back first (ContactList::syncSprings).
+    if (list.heldSpringsStale)
+      throw std::logic_error("ContactLaw: springs were written (ContactList::springEdits) over held ones");
+#pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
+    for (long c = 0; c < nc; ++c) arrangeSlots(scene, c, INFINITY, true);
+  }
+  slotSpringEdits_ = walkSpringEdits_;
 }
 
-void ContactLaw::selectWalk(const Scene& scene, long c, double bound) {
+void ContactLaw::selectWalk(Scene& scene, long c, double bound) {
+  if (planar) {
+    arrangeSlots(scene, c, bound, false);
+    walkBound_[c] = bound;
+    return;
+  }
   const ContactList& list = scene.contacts;
   const Contact& ct = list.contacts[c];
   const FeaturePair* pairs = list.pairs.data() + ct.firstPair;
@@ -648,7 +762,7 @@ void ContactLaw::selectWalk(const Scene& scene, long c, double bound) {
       next = std::min(next, static_cast<double>(gap));
   };
   for (int i = 0; i < evaluable_[c]; ++i) take(order[i], pairs[order[i]].gap);
-  walkEvaluable_[c] = n;  // twins are never walked (ContactList::syncTwinSprings)
+  walkEvaluable_[c] = n;  // twins are never walked (ContactList::syncSprings)
   walkBound_[c] = bound;
   nextGap_[c] = next;
 }
@@ -666,16 +780,15 @@ void ContactLaw::updateTravel(const Scene& scene) {
     // A new list: nothing is known quiet, travel counts from here.
     travel_.assign(list.contacts.size(), 0.0);
     quietUntil_.assign(list.pairs.size(), 0.0f);
+    for (PlanarSlot& slot : slots_) slot.quietUntil = 0.0f;
     quietCount_.assign(list.contacts.size(), 0);
     lastPosition_ = g.posedPosition;
     lastOrientation_ = g.posedOrientation;
     lastPosition_.resize(n, Vec3::Zero());
     lastOrientation_.resize(n, Quat::Identity());
-    stepMove_.assign(n, Vec3::Zero());
-    stepTurn_.assign(n, 0.0);
-    coordinateScale_.resize(n);
+    bodyStep_.assign(n, BodyStep{});
     for (long i = 0; i < n; ++i)
-      coordinateScale_[i] = lastPosition_[i].norm() + scene.shapes[scene.bodies[i].shape].coreRadius;
+      bodyStep_[i].scale = lastPosition_[i].norm() + scene.shapes[scene.bodies[i].shape].coreRadius;
     travelRevision_ = list.revision;
     return;
   }
@@ -691,9 +804,10 @@ void ContactLaw::updateTravel(const Scene& scene) {
     const Quat& q = g.posedOrientation[i];
     const int shape = scene.bodies[i].shape;
     const double rho = scene.shapes[shape].coreRadius;
-    coordinateScale_[i] = x.norm() + rho;
-    stepMove_[i] = x - lastPosition_[i];
-    stepTurn_[i] = turnChord(q, lastOrientation_[i], shapeAxisRadii_[shape], rho) + kRounding * coordinateScale_[i];
+    BodyStep& step = bodyStep_[i];
+    step.scale = x.norm() + rho;
+    step.move = x - lastPosition_[i];
+    step.turn = turnChord(q, lastOrientation_[i], shapeAxisRadii_[shape], rho) + kRounding * step.scale;
     lastPosition_[i] = x;
     lastOrientation_[i] = q;
   }
@@ -713,10 +827,12 @@ void ContactLaw::run(Scene& scene) {
   if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
     throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
   if (planar && (planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size())) reducePairs(scene);
-  if (!planar) list.syncTwinSprings();  // switched off without prepare(): twins are pairs of their own again
+  if (!planar) list.syncSprings();  // switched off without prepare(): twins are pairs of their own again
   const PlanarPair* planarPairs = planar ? planarPairs_.data() : nullptr;
   if (orderRevision_ != list.revision || orderPlanar_ != planar || order_.size() != list.pairs.size() ||
-      evaluable_.size() != list.contacts.size())
+      evaluable_.size() != list.contacts.size() ||
+      (planarPairs && (list.heldRevision != list.revision || slots_.size() != list.pairs.size() ||
+                       list.heldPair.size() != list.pairs.size())))
     buildOrder(scene);
   else if (walkSpringEdits_ != list.springEdits)
     walkEverything(scene);  // someone else wrote springs: any pair may have one
@@ -746,14 +862,21 @@ void ContactLaw::run(Scene& scene) {
       lines(&scene.bodies[far], 160);                    // position to material: what the law reads of it
       const std::size_t vertexBytes = sizeof(Vec3) * (g.vertexBegin[far + 1] - g.vertexBegin[far]);
       lines(g.vertex.data() + g.vertexBegin[far], std::min<std::size_t>(vertexBytes, 288));  // up to 12 vertices
-      lines(list.pairs.data() + ahead.firstPair, sizeof(FeaturePair) * ahead.pairCount);
-      if (planarPairs) lines(planarPairs + ahead.firstPair, sizeof(PlanarPair) * ahead.pairCount);
+      if (planarPairs) {  // the slots it will walk, their springs, and listed records only for 3D kernels
+        const long a = c + kPrefetchAhead;
+        const int walked = walkBound_[a] == INFINITY ? evaluable_[a] : walkEvaluable_[a];
+        lines(slots_.data() + ahead.firstPair, sizeof(PlanarSlot) * walked);
+        lines(list.heldSpring.data() + ahead.firstPair, sizeof(Vec2) * walked);
+        if (contactHasGeneral_[a]) lines(list.pairs.data() + ahead.firstPair, sizeof(FeaturePair) * ahead.pairCount);
+      } else {
+        lines(list.pairs.data() + ahead.firstPair, sizeof(FeaturePair) * ahead.pairCount);
+      }
       if (haveSlack) {
-        __builtin_prefetch(&stepMove_[far]);
-        __builtin_prefetch(&stepTurn_[far]);
-        __builtin_prefetch(&coordinateScale_[far]);
-        lines(quietUntil_.data() + ahead.firstPair, sizeof(float) * ahead.pairCount);
-        lines(walk_.data() + ahead.firstPair, sizeof(int) * ahead.pairCount);  // order_ at a first walk
+        __builtin_prefetch(&bodyStep_[far]);
+        if (!planarPairs) {
+          lines(quietUntil_.data() + ahead.firstPair, sizeof(float) * ahead.pairCount);
+          lines(walk_.data() + ahead.firstPair, sizeof(int) * ahead.pairCount);  // order_ at a first walk
+        }
       }
       if (planarPairs) {  // its faces, for the cap kernels: their normals and corner lists
         const int faceBegin = g.faceBegin[far], faceEnd = g.faceBegin[far + 1];
@@ -766,24 +889,21 @@ void ContactLaw::run(Scene& scene) {
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];
     const Body& b2 = scene.bodies[ct.body2];
-    const PairSetting base{b1,
-                           b2,
-                           scene.shapes[b1.shape].sweepRadius,
-                           scene.shapes[b2.shape].sweepRadius,
-                           table_[b1.material * materialCount_ + b2.material],
-                           0.0,
-                           dt};
+    const ContactConstants& constants = contactConstants_[c];
+    const PairSetting base{b1, b2, constants.r1, constants.r2, table_[constants.parameters], 0.0, dt};
     FeaturePair* pairs = list.pairs.data() + ct.firstPair;
     const double slack = haveSlack ? list.slack[c] : INFINITY;
     QuietPairs quiet;
     if (haveSlack) {
-      travel_[c] += (stepMove_[ct.body1] - stepMove_[ct.body2]).norm() + stepTurn_[ct.body1] + stepTurn_[ct.body2];
-      quiet.until = quietUntil_.data() + ct.firstPair;
+      const BodyStep &step1 = bodyStep_[ct.body1], &step2 = bodyStep_[ct.body2];
+      travel_[c] += (step1.move - step2.move).norm() + step1.turn + step2.turn;
+      quiet.active = true;
+      if (!planarPairs) quiet.until = quietUntil_.data() + ct.firstPair;
       quiet.travel = travel_[c];
       // The distance kernels round at the scale of the coordinates and of the features.
       const double reach = base.r1 + base.r2, waitBeyond = (1 + 1e-6) * reach;
       quiet.margin = 1e-9 * reach + 64 * std::numeric_limits<double>::epsilon() *
-                                        (coordinateScale_[ct.body1] + coordinateScale_[ct.body2]);
+                                        (step1.scale + step2.scale);
       quiet.worthWaiting2 = waitBeyond * waitBeyond;
     }
     // The first run after a build walks every pair (the walk is order_); from
@@ -797,10 +917,12 @@ void ContactLaw::run(Scene& scene) {
     }
     const VisitOrder visit = firstWalk ? VisitOrder{order_.data() + ct.firstPair, evaluable_[c]}
                                        : VisitOrder{walk_.data() + ct.firstPair, walkEvaluable_[c]};
-    const ContactLoads loads = planarPairs ? planarContactLoads(g, ct, pairs, planarPairs + ct.firstPair, slack, base,
-                                                                quiet, visit, segmentMeanForcePoint,
-                                                                twoPairsPerRegister)
-                                           : contactLoads(g, ct, pairs, slack, base, quiet, visit);
+    // Planar: the slots are in visit order already, the walked ones first (arrangeSlots).
+    const ContactLoads loads =
+        planarPairs ? planarContactLoads(g, ct, list.pairs.data(), slots_.data() + ct.firstPair,
+                                         list.heldSpring.data() + ct.firstPair, visit.evaluable, slack, base, quiet,
+                                         segmentMeanForcePoint, twoPairsPerRegister)
+                    : contactLoads(g, ct, pairs, slack, base, quiet, visit);
     if (haveSlack) quietCount_[c] = quiet.skipped;
     if (firstWalk && slack < INFINITY) selectWalk(scene, c, slack);
     force2_[c] = loads.force2;
@@ -809,7 +931,7 @@ void ContactLaw::run(Scene& scene) {
     tooDeep_[c] = loads.deepest;
     active_[c] = loads.touching;
     // Here, not in the reduction: this thread has the two bodies' lines already.
-    contactStiffness_[c] = loads.touching * stiffest_[b1.material * materialCount_ + b2.material];
+    contactStiffness_[c] = loads.touching * stiffest_[constants.parameters];
     mine.paired += loads.paired;
     mine.pairedSliding += loads.pairedSliding;
   };
@@ -857,6 +979,7 @@ void ContactLaw::run(Scene& scene) {
   }
   // The first twins' springs moved on; their twins' copies did not.
   if (planarPairs && twinPairCount_ > 0) list.twinSpringsStale = true;
+  if (planarPairs) list.heldSpringsStale = true;  // the listed pairs' springs lag behind the held ones
   activePairs_ = active;
   quietPairs_ = quietPairs;
   pairedLoads_ = paired;

@@ -46,6 +46,18 @@
 // Each contact's pairs are walked only as far as they could have touched since
 // the list was built (walk_ below): the first run after a build, or after
 // another engine wrote springs (ContactList::springEdits), walks them all.
+//
+// Held springs (planar mode): what the law reads of a pair at every step (its
+// reduction, gap and quiet threshold: PlanarSlot, 32 bytes) and its in-plane
+// spring (16 bytes, ContactList::heldSpring) sit in slots of the contact's own
+// range, the pairs it walks first, in the order it visits them, the rest
+// after them; twins have none. A step then streams the few lines of the pairs
+// it walks, not the listed records (40 bytes each, with their reductions
+// beside them and twins in between), which past the caches is where the
+// time of a large disc went (docs/performance.md). The springs go back into
+// the listed pairs whenever anyone reads them (ContactList::syncSprings).
+// The order of visits, and with it every sum, is the one the listed records
+// gave: the same bits.
 #include "scene/Body.hpp"
 #include "scene/Engine.hpp"
 #include "scene/OrderedReduction.hpp"
@@ -74,6 +86,18 @@ int faceToFaceTouchingPairs(const Shape& shape);
 // Stiffness (N/m) one feature pair counts for in the time-step limit: the larger
 // of Kn and Kt, raised to account for the damping's narrowing of leapfrog's limit.
 double stabilityStiffness(const PairParameters& p);
+
+// Planar mode: one walked pair as the law reads it at every step (held springs above).
+struct PlanarSlot {
+  PlanarKind kind = PlanarKind::General;
+  std::uint8_t weight = 1;  // PlanarPair::weight
+  std::uint16_t rank = 0;   // its place in the contact's visit order
+  float gap = 0;            // FeaturePair::gap
+  float quietUntil = 0;     // the travel below which it cannot touch (0: measure it)
+  int pair = -1;            // the listed pair (an index into ContactList::pairs)
+  int v[4] = {0, 0, 0, 0};  // PlanarPair::v
+};
+static_assert(sizeof(PlanarSlot) == 32, "two slots a cache line");
 
 class ContactLaw : public Engine {
  public:
@@ -158,10 +182,21 @@ class ContactLaw : public Engine {
   // travel below which it cannot touch (0: measure it).
   std::vector<Vec3> lastPosition_;
   std::vector<Quat> lastOrientation_;
-  std::vector<Vec3> stepMove_;           // per body: translation since the last run
-  std::vector<double> stepTurn_;         // per body: bound on a core point's turn since the last run
-  std::vector<Vec3> shapeAxisRadii_;     // per shape: coreAxisRadii, for stepTurn_ (filled by prepare())
-  std::vector<double> coordinateScale_;  // per body: |x| + core radius, the scale kernels round at
+  // Per body, on one cache line: a contact's second body is anywhere in memory.
+  struct alignas(64) BodyStep {
+    Vec3 move = Vec3::Zero();  // translation since the last run
+    double turn = 0;           // bound on a core point's turn since the last run
+    double scale = 0;          // |x| + core radius, the scale kernels round at
+  };
+  std::vector<BodyStep> bodyStep_;
+  std::vector<Vec3> shapeAxisRadii_;  // per shape: coreAxisRadii, for BodyStep::turn (filled by prepare())
+  // Per contact, from its bodies' shapes and materials when the list was
+  // built: read in contact order, where the shapes would be read anywhere.
+  struct ContactConstants {
+    double r1 = 0, r2 = 0;  // sweep radii
+    int parameters = 0;     // index into table_ and stiffest_
+  };
+  std::vector<ContactConstants> contactConstants_;
   std::vector<double> travel_;           // per contact
   std::vector<float> quietUntil_;        // per listed pair
   std::vector<int> quietCount_;          // per contact, at the last run
@@ -173,7 +208,7 @@ class ContactLaw : public Engine {
   long twinPairCount_ = 0;
   std::uint64_t travelRevision_ = kNoRevision;  // the contact list revision travel_ belongs to
   // The order pairs are visited in, per contact: by kind; twins are not
-  // visited (ContactList::syncTwinSprings).
+  // visited (ContactList::syncSprings).
   std::vector<int> order_;      // per listed pair slot: an index within its contact
   std::vector<int> evaluable_;  // per contact: how many of its slots order_ fills (its pairs but the twins)
   std::uint64_t orderRevision_ = kNoRevision;
@@ -181,7 +216,7 @@ class ContactLaw : public Engine {
   // The pairs the law walks, per contact: those of order_ before the twins
   // whose gap is within the largest slack the contact has had since the list
   // was built, in order_'s order (twins are never walked:
-  // ContactList::syncTwinSprings). A pair past it has not been near
+  // ContactList::syncSprings). A pair past it has not been near
   // enough to touch since the first run after the build, which walks every
   // pair and releases the springs of those apart: nothing to measure or to
   // release. The walk is redone when the bound passes the next gap left out.
@@ -195,11 +230,21 @@ class ContactLaw : public Engine {
     long active = 0, quiet = 0, deepContact = -1, paired = 0, pairedSliding = 0;
   };
   std::vector<ThreadTally> tally_;  // per thread
-  void buildOrder(const Scene& scene);
-  void selectWalk(const Scene& scene, long contact, double bound);
+  void buildOrder(Scene& scene);
+  void selectWalk(Scene& scene, long contact, double bound);
   // The walk of the first run after a build: every pair (and walkBound_ reset).
-  void walkEverything(const Scene& scene);
+  void walkEverything(Scene& scene);
   std::uint64_t walkSpringEdits_ = 0;  // ContactList::springEdits the walk was chosen at
+  // Planar mode: per listed pair slot, the slots of each contact's range
+  // (held springs above); per contact, whether any of its pairs keeps the 3D
+  // kernels (then its listed records are read, and prefetched, as well).
+  std::vector<PlanarSlot> slots_;
+  std::vector<char> contactHasGeneral_;
+  std::uint64_t slotSpringEdits_ = 0;  // ContactList::springEdits the held springs were taken up at
+  void buildSlots(Scene& scene);
+  // A contact's slots in visit order again, the walked ones (gap <= bound)
+  // first; with `gather`, their springs taken up from the listed pairs.
+  void arrangeSlots(Scene& scene, long contact, double bound, bool gather);
   void updateTravel(const Scene& scene);
   void reducePairs(Scene& scene);
 };

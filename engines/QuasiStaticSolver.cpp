@@ -206,6 +206,7 @@ void QuasiStaticSolver::applyCorrection(Scene& scene, const Eigen::VectorXd& du,
 
 void QuasiStaticSolver::refreshList(Scene& scene) {
   ContactList& list = scene.contacts;
+  list.syncSprings();  // the springs the contact law holds (a hybrid run) are read below
   if (reducedRevision_ != list.revision || reduced_.size() != list.pairs.size()) {
     long reduced = 0, twins = 0;
     reduceContactList(features_, scene.geometry, list, reduced_, contactLaw_->mergeTwins, reduced, twins);
@@ -589,6 +590,7 @@ double QuasiStaticSolver::worstBond(Scene& scene, int& which) {
 
 void QuasiStaticSolver::commit(Scene& scene) {
   ContactList& list = scene.contacts;
+  list.syncSprings();  // written below: nothing held may be written back over them later
   for (std::size_t k = 0; k < list.pairs.size(); ++k)
     if (reduced_[k].kind != PlanarKind::Twin) list.pairs[k].shear = trialSprings_[k];
   for (const Contact& c : list.contacts)

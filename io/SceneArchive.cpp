@@ -483,11 +483,11 @@ const char* sceneFormatName(SceneFormat f) {
 }
 
 std::string sceneToBytes(const Scene& scene, SceneFormat format) {
-  // The twins' copies of their first twin's spring may lag behind
-  // (ContactList::syncTwinSprings): the file holds every spring as a copy at
-  // every step would have left it. A refresh of copies, not a change of
+  // The springs the contact law holds and the twins' copies may lag behind
+  // (ContactList::syncSprings): the file holds every spring as a law writing
+  // every listed pair at every step would have left it. A refresh of copies, not a change of
   // state, so done on the caller's scene (a no-op unless a run left it stale).
-  const_cast<ContactList&>(scene.contacts).syncTwinSprings();
+  const_cast<ContactList&>(scene.contacts).syncSprings();
   switch (format) {
     case SceneFormat::Xml:
       return xmlText(scene);

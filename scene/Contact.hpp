@@ -60,14 +60,35 @@ struct ContactList {
   // copy of, or -1; set by reduceContactList for list revision `twinRevision`
   // (not saved). The contact law loads only the first of a set and leaves
   // the twins' copies behind (copying them every step cost 8 % of its time at
-  // 100,000 cells), marking the list stale; whoever reads the springs of
-  // twins (the Collider's carry-over, the scene file, a test) calls
-  // syncTwinSprings() first. The copies then hold what a copy every step
-  // would have left.
+  // 100,000 cells), marking the list stale.
   std::vector<int> springOf;
   std::uint64_t twinRevision = ~std::uint64_t{0};
   bool twinSpringsStale = false;
-  void syncTwinSprings() {
+  // Springs held outside `pairs`: in planar mode the contact law keeps the
+  // in-plane springs of the pairs it walks in slots of its own order, beside
+  // the rest of what it reads per pair, so that a step streams those and not
+  // the listed records (ContactLaw.hpp, "held springs"). Per slot (as many as
+  // listed pairs): the spring (x, y; z is zero for every pair the law has
+  // walked) and the listed pair it belongs to, or -1; for list revision
+  // `heldRevision` (not saved).
+  std::vector<Eigen::Vector2d> heldSpring;
+  std::vector<int> heldPair;
+  std::uint64_t heldRevision = ~std::uint64_t{0};
+  bool heldSpringsStale = false;
+  // The rule for every code that reads springs from `pairs` (the Collider's
+  // carry-over, the scene file, the quasi-static solver, a test): call this
+  // first. It writes the held springs back and gives twins the spring of their
+  // set, which is what `pairs` would hold had the law written every listed
+  // pair at every step. A refresh of copies, not a change of state. Whoever
+  // then writes springs bumps springEdits, and the law takes them up again.
+  void syncSprings() {
+    if (heldSpringsStale) {
+      if (heldRevision != revision || heldPair.size() != pairs.size() || heldSpring.size() != pairs.size())
+        throw std::logic_error("ContactList: held springs are stale but belong to another list");
+      for (std::size_t s = 0; s < heldPair.size(); ++s)
+        if (heldPair[s] >= 0) pairs[heldPair[s]].shear = Vec3(heldSpring[s].x(), heldSpring[s].y(), 0.0);
+      heldSpringsStale = false;
+    }
     if (!twinSpringsStale) return;
     if (twinRevision != revision || springOf.size() != pairs.size())
       throw std::logic_error("ContactList: twins' springs are stale but their map belongs to another list");

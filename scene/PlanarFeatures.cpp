@@ -212,7 +212,7 @@ void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, C
   // other engine waits). Counts are integers: their sums do not depend on the order.
   // The merge below reads twins' springs: bring them up to date (a second
   // reduction of one list, by the quasi-static solver after the contact law).
-  list.syncTwinSprings();
+  list.syncSprings();
   const long np = static_cast<long>(list.pairs.size()), nc = static_cast<long>(list.contacts.size());
   out.resize(np);
   long reducedCount = 0, twinCount = 0;

@@ -95,35 +95,37 @@ class PlanarFeatures {
 void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, ContactList& list,
                        std::vector<PlanarPair>& out, bool mergeTwins, long& reduced, long& twins);
 
-// Closest points (in the plane) of a reduced pair; not for General pairs.
-[[gnu::always_inline]] inline ClosestPoints2 planarClosestPoints(const WorldGeometry& g, const PlanarPair& pl) {
-  auto xy = [&](int v) -> Vec2 { return g.vertex[v].head<2>(); };
+// Closest points (in the plane) of a reduced pair of kind `kind` on vertices
+// (or faces) `v` (PlanarPair::v); not for General pairs.
+[[gnu::always_inline]] inline ClosestPoints2 planarClosestPoints(const WorldGeometry& g, PlanarKind kind,
+                                                                 const int* v) {
+  auto xy = [&](int i) -> Vec2 { return g.vertex[i].head<2>(); };
   ClosestPoints2 cp;
-  switch (pl.kind) {
+  switch (kind) {
     case PlanarKind::PointSegment: {
-      const Vec2 p = xy(pl.v[0]);
-      cp = {p, closestOnSegment2(p, xy(pl.v[1]), xy(pl.v[2])), 0};
+      const Vec2 p = xy(v[0]);
+      cp = {p, closestOnSegment2(p, xy(v[1]), xy(v[2])), 0};
       break;
     }
     case PlanarKind::SegmentPoint: {
-      const Vec2 p = xy(pl.v[2]);
-      cp = {closestOnSegment2(p, xy(pl.v[0]), xy(pl.v[1])), p, 0};
+      const Vec2 p = xy(v[2]);
+      cp = {closestOnSegment2(p, xy(v[0]), xy(v[1])), p, 0};
       break;
     }
     case PlanarKind::PointPoint:
-      cp = {xy(pl.v[0]), xy(pl.v[1]), 0};
+      cp = {xy(v[0]), xy(v[1]), 0};
       break;
     case PlanarKind::SegmentSegment:
-      return segmentSegment2(xy(pl.v[0]), xy(pl.v[1]), xy(pl.v[2]), xy(pl.v[3]));
+      return segmentSegment2(xy(v[0]), xy(v[1]), xy(v[2]), xy(v[3]));
     case PlanarKind::PointCap:
     case PlanarKind::CapPoint:
     default: {  // General and Twin pairs never come here (the contact law sorts them out)
-      const bool capFirst = pl.kind == PlanarKind::CapPoint;
-      const int face = capFirst ? pl.v[0] : pl.v[1];
+      const bool capFirst = kind == PlanarKind::CapPoint;
+      const int face = capFirst ? v[0] : v[1];
       const int* corner = g.faceCorner.data() + g.faceCornerBegin[face];
       const int corners = g.faceCornerBegin[face + 1] - g.faceCornerBegin[face];
       cp = pointOnLevelFace2(
-          xy(capFirst ? pl.v[1] : pl.v[0]), [&](int c) -> Vec2 { return xy(corner[c]); }, corners,
+          xy(capFirst ? v[1] : v[0]), [&](int c) -> Vec2 { return xy(corner[c]); }, corners,
           g.normal[face].z() > 0 ? 1.0 : -1.0);
       if (capFirst) std::swap(cp.onFirst, cp.onSecond);
       return cp;
@@ -131,6 +133,10 @@ void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, C
   }
   cp.squaredDistance = (cp.onSecond - cp.onFirst).squaredNorm();
   return cp;
+}
+
+[[gnu::always_inline]] inline ClosestPoints2 planarClosestPoints(const WorldGeometry& g, const PlanarPair& pl) {
+  return planarClosestPoints(g, pl.kind, pl.v);
 }
 
 }  // namespace dsem

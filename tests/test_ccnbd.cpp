@@ -237,6 +237,7 @@ TEST(CcnbdTest, SkippingDistantPairsIsBitIdentical) {
       scene.prepare();
       std::vector<double>& state = skip ? with : without;
       state = stateAfter(scene, 1500);
+      scene.contacts.syncSprings();  // the springs the contact law holds, into the listed pairs
       for (const FeaturePair& fp : scene.contacts.pairs)
         for (int k = 0; k < 3; ++k) state.push_back(fp.shear[k]);
       if (skip) {

@@ -430,6 +430,7 @@ TEST_F(ContactLawSeparation, ForceAndTangentialSpringVanishAfterSeparation) {
     maxPush = std::max(maxPush, fSmall);
     if (active > 0) {
       touched = true;
+      scene.contacts.syncSprings();  // the springs the contact law holds, into the listed pairs
       for (const FeaturePair& p : scene.contacts.pairs)
         if (p.shear.norm() > 0) loadedSpring = true;
     }
@@ -442,6 +443,7 @@ TEST_F(ContactLawSeparation, ForceAndTangentialSpringVanishAfterSeparation) {
     EXPECT_EQ(scene.force[large], Vec3::Zero()) << "step " << k;
     EXPECT_EQ(scene.torque[small], Vec3::Zero()) << "step " << k;
     EXPECT_EQ(scene.torque[large], Vec3::Zero()) << "step " << k;
+    scene.contacts.syncSprings();
     for (const FeaturePair& p : scene.contacts.pairs) ASSERT_EQ(p.shear, Vec3::Zero()) << "step " << k;
     if (::testing::Test::HasFailure()) break;
   }

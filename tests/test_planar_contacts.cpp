@@ -529,7 +529,7 @@ TEST(PlanarContactLaw, MergingTwinsKeepsTheRunAndTheirSprings) {
   // The law leaves the twins' copies behind; whoever reads them (a scene
   // file, the Collider's carry-over) brings them up to date first.
   EXPECT_TRUE(scene.contacts.twinSpringsStale);
-  scene.contacts.syncTwinSprings();
+  scene.contacts.syncSprings();
   PlanarFeatures planar;
   planar.classify(scene);
   long twins = 0, sprung = 0;
@@ -563,6 +563,8 @@ std::vector<double> everyStateNumber(const Scene& scene) {
     state.insert(state.end(), b.angularVelocity.data(), b.angularVelocity.data() + 3);
     state.insert(state.end(), b.orientation.coeffs().data(), b.orientation.coeffs().data() + 4);
   }
+  // The springs the contact law holds, into the listed pairs (a refresh of copies).
+  const_cast<ContactList&>(scene.contacts).syncSprings();
   for (const FeaturePair& p : scene.contacts.pairs) state.insert(state.end(), p.shear.data(), p.shear.data() + 3);
   return state;
 }
@@ -641,7 +643,7 @@ TEST(PlanarContactLaw, PrefetchingChangesNoBit) {
 }
 
 // The contact law leaves twins' copies of their first twin's spring behind
-// (ContactList::syncTwinSprings), and the Collider brings them up to date
+// (ContactList::syncSprings), and the Collider brings them up to date
 // before it carries springs over to a new list. Through breaks and rebuilds,
 // a run left stale and one brought up to date after every step (what the
 // law did before) agree to the bit, springs included.
@@ -654,11 +656,11 @@ TEST(PlanarContactLaw, TwinsCopiedWhenReadMatchTwinsCopiedEveryStep) {
     for (int step = 0; step < 1500; ++step) {
       scene.step();
       if (everyStep)
-        scene.contacts.syncTwinSprings();
+        scene.contacts.syncSprings();
       else
         staleSteps += scene.contacts.twinSpringsStale ? 1 : 0;
     }
-    scene.contacts.syncTwinSprings();
+    scene.contacts.syncSprings();
     state[everyStep] = everyStateNumber(scene);
     rebuilds = scene.findEngine<Collider>()->rebuildCount();
     twins = law.twinPairs();
@@ -668,6 +670,45 @@ TEST(PlanarContactLaw, TwinsCopiedWhenReadMatchTwinsCopiedEveryStep) {
   EXPECT_GT(twins, 0);
   EXPECT_EQ(staleSteps, 1500);
   EXPECT_GE(rebuilds, 2);
+  ASSERT_EQ(state[0].size(), state[1].size());
+  EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
+}
+
+// The law holds the springs of the pairs it walks in slots of its own, in
+// the order it visits them (ContactLaw.hpp, "held springs"), and writes them
+// back into the listed pairs when anyone reads them. A run whose springs are
+// written back and taken up again after every step (ContactList::springEdits,
+// as after the quasi-static solver's commit: every contact's slots back in
+// visit order and every pair walked once more) agrees to the bit with a run
+// left alone, through breaks and rebuilds.
+TEST(PlanarContactLaw, HeldSpringsWrittenBackAndTakenUpEveryStepChangeNoBit) {
+  std::vector<double> state[2];
+  long rebuilds[2] = {0, 0}, staleSteps = 0, sprung = 0, outOfPlane = 0;
+  for (int roundTrip : {0, 1}) {
+    Scene scene;
+    buildFastSmallDisc(scene);
+    for (int step = 0; step < 1500; ++step) {
+      scene.step();
+      if (!roundTrip) continue;
+      staleSteps += scene.contacts.heldSpringsStale ? 1 : 0;
+      scene.contacts.syncSprings();
+      ++scene.contacts.springEdits;
+    }
+    state[roundTrip] = everyStateNumber(scene);
+    rebuilds[roundTrip] = scene.findEngine<Collider>()->rebuildCount();
+    for (const FeaturePair& p : scene.contacts.pairs) {
+      sprung += roundTrip && p.shear.norm() > 0;
+      outOfPlane += p.shear.z() != 0;
+    }
+    EXPECT_FALSE(scene.bonds.breaks.empty());
+  }
+  std::printf("[ figures ] 1,500 fast steps: held springs stale after %ld steps, %ld rebuilds, %ld springs set\n",
+              staleSteps, rebuilds[1], sprung);
+  EXPECT_EQ(staleSteps, 1500);
+  EXPECT_GE(rebuilds[0], 2);
+  EXPECT_EQ(rebuilds[0], rebuilds[1]);
+  EXPECT_GT(sprung, 0);
+  EXPECT_EQ(outOfPlane, 0);
   ASSERT_EQ(state[0].size(), state[1].size());
   EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
 }

@@ -332,6 +332,7 @@ TEST(QuasiStatic, SkippingDistantPairsIsBitIdenticalThroughTheHandover) {
     for (int k = 0; k < 300; ++k) scene.step();
     for (const Body& b : scene.bodies)
       for (int k = 0; k < 3; ++k) state[skip].push_back(b.position[k]), state[skip].push_back(b.velocity[k]);
+    scene.contacts.syncSprings();  // the springs the contact law holds, into the listed pairs
     for (const FeaturePair& fp : scene.contacts.pairs)
       for (int k = 0; k < 3; ++k) state[skip].push_back(fp.shear[k]);
   }
@@ -373,6 +374,7 @@ TEST(QuasiStatic, OneAndTwoThreadsGiveTheSameBits) {
     scene.run(8);
     for (const Body& b : scene.bodies)
       for (int k = 0; k < 3; ++k) state[threads - 1].push_back(b.position[k]);
+    scene.contacts.syncSprings();
     for (const auto& p : scene.contacts.pairs)
       for (int k = 0; k < 3; ++k) state[threads - 1].push_back(p.shear[k]);
   }

@@ -133,6 +133,7 @@ TEST_P(SceneFormats, EveryFieldOfABrokenLoadedDiscComesBackBitIdentical) {
   ASSERT_GT(scene.bonds.breaks.size(), 5u);
   ASSERT_GT(scene.contacts.pairs.size(), 1000u);
   long springs = 0;
+  scene.contacts.syncSprings();  // the springs the contact law holds, into the listed pairs
   for (const auto& p : scene.contacts.pairs) springs += p.shear.squaredNorm() > 0 ? 1 : 0;
   ASSERT_GT(springs, 10) << "the test needs tangential springs in use";
   const std::string bytes = sceneToBytes(scene, GetParam());
