@@ -84,11 +84,9 @@ void ContactLaw::prepare(Scene& scene) {
       table_[i * materialCount_ + j] = combine(scene.materials[i], scene.materials[j]);
   stiffest_.resize(table_.size());
   for (std::size_t k = 0; k < table_.size(); ++k) stiffest_[k] = stabilityStiffness(table_[k]);
-  planarRevision_ = kNoRevision;  // reduce at the first run
   reduction_ = OrderedReduction{};
   travelRevision_ = kNoRevision;  // nothing is known quiet yet
   orderRevision_ = kNoRevision;
-  planarPairs_.clear();
   planarPairCount_ = 0;
   twinPairCount_ = 0;
   if (planar) {
@@ -111,12 +109,6 @@ void ContactLaw::prepare(Scene& scene) {
     scene.geometry.updatePositions(scene);
     planarFeatures_.classify(scene);
   }
-}
-
-void ContactLaw::reducePairs(Scene& scene) {
-  reduceContactList(planarFeatures_, scene.geometry, scene.contacts, planarPairs_, mergeTwins, planarPairCount_,
-                    twinPairCount_);
-  planarRevision_ = scene.contacts.revision;
 }
 
 int faceToFaceTouchingPairs(const Shape& s) {
@@ -612,55 +604,66 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
 }  // namespace
 
 void ContactLaw::buildOrder(Scene& scene) {
-  const ContactList& list = scene.contacts;
-  order_.resize(list.pairs.size());
-  evaluable_.resize(list.contacts.size());
-  contactConstants_.resize(list.contacts.size());
-  const bool twins = planar && planarPairs_.size() == list.pairs.size();
-  const long nc = static_cast<long>(list.contacts.size());
+  ContactList& list = scene.contacts;
+  const long np = static_cast<long>(list.pairs.size()), nc = static_cast<long>(list.contacts.size());
+  evaluable_.resize(nc);
+  contactConstants_.resize(nc);
+  if (planar) {
+    startReduction(list, mergeTwins);  // the springs are taken up from the listed pairs below
+    order_.clear();
+    slots_.resize(np);
+    list.heldSpring.resize(np);
+    list.heldPair.assign(np, -1);
+    contactHasGeneral_.assign(nc, 0);
+  } else {
+    order_.resize(np);
+  }
+  const WorldGeometry& g = scene.geometry;
+  long reducedCount = 0, twinCount = 0;
+  bool tooMany = false;
   // Contact by contact, independent: in parallel (it runs after every rebuild).
-#pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
+#pragma omp parallel for schedule(static) reduction(+ : reducedCount, twinCount) reduction(|| : tooMany) \
+    if (nc >= parallelThresholds.contacts)
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
     const Body &b1 = scene.bodies[ct.body1], &b2 = scene.bodies[ct.body2];
     contactConstants_[c] = {scene.shapes[b1.shape].sweepRadius, scene.shapes[b2.shape].sweepRadius,
                             b1.material * materialCount_ + b2.material};
-    int* order = order_.data() + ct.firstPair;
-    const PlanarPair* reduced = twins ? planarPairs_.data() + ct.firstPair : nullptr;
+    if (!planar) {
+      int* order = order_.data() + ct.firstPair;
+      for (int k = 0; k < ct.pairCount; ++k) order[k] = k;
+      evaluable_[c] = ct.pairCount;
+      continue;
+    }
+    // Planar: the contact's reduction, its visit order, then its slots.
+    struct Scratch {  // per thread; it only grows
+      std::vector<PlanarPair> reduced;
+      std::vector<int> order;
+    };
+    static thread_local Scratch scratch;
+    if (scratch.reduced.size() < static_cast<std::size_t>(ct.pairCount)) {
+      scratch.reduced.resize(ct.pairCount);
+      scratch.order.resize(ct.pairCount);
+    }
+    const PlanarPair* reduced = scratch.reduced.data();
+    int* order = scratch.order.data();
+    const PlanarReduction counts = reduceContact(planarFeatures_, g, list, ct, scratch.reduced.data(), mergeTwins);
+    reducedCount += counts.reduced;
+    twinCount += counts.twins;
     int n = 0;
     for (int k = 0; k < ct.pairCount; ++k)
-      if (!reduced || reduced[k].kind != PlanarKind::Twin) order[n++] = k;
+      if (reduced[k].kind != PlanarKind::Twin) order[n++] = k;
     evaluable_[c] = n;  // twins are not visited (ContactList::syncSprings)
     // The list keeps each contact's pairs by feature kind already; the planar
     // kinds interleave within edge-edge pairs.
-    if (reduced)
-      std::stable_sort(order, order + evaluable_[c], [&](int a, int b) { return reduced[a].kind < reduced[b].kind; });
-  }
-  orderRevision_ = list.revision;
-  orderPlanar_ = planar;
-  if (twins) buildSlots(scene);
-  walkEverything(scene);
-}
-
-void ContactLaw::buildSlots(Scene& scene) {
-  ContactList& list = scene.contacts;
-  list.syncSprings();  // the springs are taken up from the listed pairs
-  const long np = static_cast<long>(list.pairs.size()), nc = static_cast<long>(list.contacts.size());
-  slots_.resize(np);
-  list.heldSpring.resize(np);
-  list.heldPair.assign(np, -1);
-  contactHasGeneral_.assign(nc, 0);
-  bool tooMany = false;
-#pragma omp parallel for schedule(static) reduction(|| : tooMany) if (nc >= parallelThresholds.contacts)
-  for (long c = 0; c < nc; ++c) {
-    const Contact& ct = list.contacts[c];
-    if (evaluable_[c] > 65536) {
+    std::stable_sort(order, order + n, [&](int a, int b) { return reduced[a].kind < reduced[b].kind; });
+    if (n > 65536) {
       tooMany = true;
       continue;
     }
-    for (int i = 0; i < evaluable_[c]; ++i) {
-      const int pair = ct.firstPair + order_[ct.firstPair + i];
-      const PlanarPair& pl = planarPairs_[pair];
+    for (int i = 0; i < n; ++i) {
+      const int pair = ct.firstPair + order[i];
+      const PlanarPair& pl = reduced[order[i]];
       PlanarSlot& slot = slots_[ct.firstPair + i];
       slot = PlanarSlot{pl.kind, pl.weight, static_cast<std::uint16_t>(i), list.pairs[pair].gap, 0.0f, pair,
                         {pl.v[0], pl.v[1], pl.v[2], pl.v[3]}};
@@ -671,9 +674,16 @@ void ContactLaw::buildSlots(Scene& scene) {
   }
   if (tooMany)
     throw std::invalid_argument("ContactLaw.planar: a body pair lists more than 65,536 feature pairs to measure");
-  list.heldRevision = list.revision;
-  list.heldSpringsStale = false;
-  slotSpringEdits_ = list.springEdits;
+  if (planar) {
+    planarPairCount_ = reducedCount;
+    twinPairCount_ = twinCount;
+    list.heldRevision = list.revision;
+    list.heldSpringsStale = false;
+    slotSpringEdits_ = list.springEdits;
+  }
+  orderRevision_ = list.revision;
+  orderPlanar_ = planar;
+  walkEverything(scene);
 }
 
 void ContactLaw::arrangeSlots(Scene& scene, long c, double bound, bool gather) {
@@ -725,12 +735,12 @@ void ContactLaw::walkEverything(Scene& scene) {
   const long nc = static_cast<long>(list.contacts.size());
   walkSpringEdits_ = list.springEdits;
   // Sized for selectWalk, which fills a contact's entries; until then the walk is order_.
-  walk_.resize(list.pairs.size());
+  walk_.resize(planar ? 0 : list.pairs.size());  // planar: the slots are the walk (arrangeSlots)
   walkEvaluable_.resize(nc);
   nextGap_.resize(nc);
   walkBound_.assign(nc, INFINITY);
   // Planar slots in visit order, every one walked, and the springs another
-  // engine wrote taken up (a no-op after buildSlots, which gathered them).
+  // engine wrote taken up (a no-op after buildOrder, which gathered them).
   if (planar && slots_.size() == list.pairs.size() && list.heldRevision == list.revision &&
       walkSpringEdits_ != slotSpringEdits_) {
     // Whoever wrote them wrote the held ones back first (ContactList::syncSprings).
@@ -775,11 +785,11 @@ void ContactLaw::updateTravel(const Scene& scene) {
   const WorldGeometry& g = scene.geometry;
   const long n = static_cast<long>(scene.bodies.size());
   if (travelRevision_ != list.revision || travel_.size() != list.contacts.size() ||
-      quietUntil_.size() != list.pairs.size() || lastPosition_.size() != static_cast<std::size_t>(n) ||
+      quietUntil_.size() != (planar ? 0 : list.pairs.size()) || lastPosition_.size() != static_cast<std::size_t>(n) ||
       g.posedPosition.size() != static_cast<std::size_t>(n)) {
     // A new list: nothing is known quiet, travel counts from here.
     travel_.assign(list.contacts.size(), 0.0);
-    quietUntil_.assign(list.pairs.size(), 0.0f);
+    quietUntil_.assign(planar ? 0 : list.pairs.size(), 0.0f);  // planar: in the slots
     for (PlanarSlot& slot : slots_) slot.quietUntil = 0.0f;
     quietCount_.assign(list.contacts.size(), 0);
     lastPosition_ = g.posedPosition;
@@ -826,13 +836,12 @@ void ContactLaw::run(Scene& scene) {
   const double dt = scene.clock.dt;
   if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
     throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
-  if (planar && (planarRevision_ != list.revision || planarPairs_.size() != list.pairs.size())) reducePairs(scene);
   if (!planar) list.syncSprings();  // switched off without prepare(): twins are pairs of their own again
-  const PlanarPair* planarPairs = planar ? planarPairs_.data() : nullptr;
-  if (orderRevision_ != list.revision || orderPlanar_ != planar || order_.size() != list.pairs.size() ||
-      evaluable_.size() != list.contacts.size() ||
-      (planarPairs && (list.heldRevision != list.revision || slots_.size() != list.pairs.size() ||
-                       list.heldPair.size() != list.pairs.size())))
+  const bool planarSlots = planar;  // measured from the planar slots (held springs)
+  if (orderRevision_ != list.revision || orderPlanar_ != planar || evaluable_.size() != list.contacts.size() ||
+      (!planar && order_.size() != list.pairs.size()) ||
+      (planar && (list.heldRevision != list.revision || slots_.size() != list.pairs.size() ||
+                  list.heldPair.size() != list.pairs.size() || list.heldSpring.size() != list.pairs.size())))
     buildOrder(scene);
   else if (walkSpringEdits_ != list.springEdits)
     walkEverything(scene);  // someone else wrote springs: any pair may have one
@@ -862,7 +871,7 @@ void ContactLaw::run(Scene& scene) {
       lines(&scene.bodies[far], 160);                    // position to material: what the law reads of it
       const std::size_t vertexBytes = sizeof(Vec3) * (g.vertexBegin[far + 1] - g.vertexBegin[far]);
       lines(g.vertex.data() + g.vertexBegin[far], std::min<std::size_t>(vertexBytes, 288));  // up to 12 vertices
-      if (planarPairs) {  // the slots it will walk, their springs, and listed records only for 3D kernels
+      if (planarSlots) {  // the slots it will walk, their springs, and listed records only for 3D kernels
         const long a = c + kPrefetchAhead;
         const int walked = walkBound_[a] == INFINITY ? evaluable_[a] : walkEvaluable_[a];
         lines(slots_.data() + ahead.firstPair, sizeof(PlanarSlot) * walked);
@@ -873,12 +882,12 @@ void ContactLaw::run(Scene& scene) {
       }
       if (haveSlack) {
         __builtin_prefetch(&bodyStep_[far]);
-        if (!planarPairs) {
+        if (!planarSlots) {
           lines(quietUntil_.data() + ahead.firstPair, sizeof(float) * ahead.pairCount);
           lines(walk_.data() + ahead.firstPair, sizeof(int) * ahead.pairCount);  // order_ at a first walk
         }
       }
-      if (planarPairs) {  // its faces, for the cap kernels: their normals and corner lists
+      if (planarSlots) {  // its faces, for the cap kernels: their normals and corner lists
         const int faceBegin = g.faceBegin[far], faceEnd = g.faceBegin[far + 1];
         lines(g.normal.data() + faceBegin, sizeof(Vec3) * (faceEnd - faceBegin));
         lines(g.faceCornerBegin.data() + faceBegin, sizeof(int) * (faceEnd - faceBegin + 1));
@@ -898,7 +907,7 @@ void ContactLaw::run(Scene& scene) {
       const BodyStep &step1 = bodyStep_[ct.body1], &step2 = bodyStep_[ct.body2];
       travel_[c] += (step1.move - step2.move).norm() + step1.turn + step2.turn;
       quiet.active = true;
-      if (!planarPairs) quiet.until = quietUntil_.data() + ct.firstPair;
+      if (!planarSlots) quiet.until = quietUntil_.data() + ct.firstPair;
       quiet.travel = travel_[c];
       // The distance kernels round at the scale of the coordinates and of the features.
       const double reach = base.r1 + base.r2, waitBeyond = (1 + 1e-6) * reach;
@@ -915,14 +924,14 @@ void ContactLaw::run(Scene& scene) {
       else
         walkBound_[c] = slack;
     }
-    const VisitOrder visit = firstWalk ? VisitOrder{order_.data() + ct.firstPair, evaluable_[c]}
-                                       : VisitOrder{walk_.data() + ct.firstPair, walkEvaluable_[c]};
+    const int walked = firstWalk ? evaluable_[c] : walkEvaluable_[c];
     // Planar: the slots are in visit order already, the walked ones first (arrangeSlots).
     const ContactLoads loads =
-        planarPairs ? planarContactLoads(g, ct, list.pairs.data(), slots_.data() + ct.firstPair,
-                                         list.heldSpring.data() + ct.firstPair, visit.evaluable, slack, base, quiet,
+        planarSlots ? planarContactLoads(g, ct, list.pairs.data(), slots_.data() + ct.firstPair,
+                                         list.heldSpring.data() + ct.firstPair, walked, slack, base, quiet,
                                          segmentMeanForcePoint, twoPairsPerRegister)
-                    : contactLoads(g, ct, pairs, slack, base, quiet, visit);
+                    : contactLoads(g, ct, pairs, slack, base, quiet,
+                                   VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked});
     if (haveSlack) quietCount_[c] = quiet.skipped;
     if (firstWalk && slack < INFINITY) selectWalk(scene, c, slack);
     force2_[c] = loads.force2;
@@ -978,8 +987,8 @@ void ContactLaw::run(Scene& scene) {
     if (deepContact < 0) deepContact = tt.deepContact;
   }
   // The first twins' springs moved on; their twins' copies did not.
-  if (planarPairs && twinPairCount_ > 0) list.twinSpringsStale = true;
-  if (planarPairs) list.heldSpringsStale = true;  // the listed pairs' springs lag behind the held ones
+  if (planarSlots && twinPairCount_ > 0) list.twinSpringsStale = true;
+  if (planarSlots) list.heldSpringsStale = true;  // the listed pairs' springs lag behind the held ones
   activePairs_ = active;
   quietPairs_ = quietPairs;
   pairedLoads_ = paired;

@@ -198,17 +198,16 @@ class ContactLaw : public Engine {
   };
   std::vector<ContactConstants> contactConstants_;
   std::vector<double> travel_;           // per contact
-  std::vector<float> quietUntil_;        // per listed pair
+  std::vector<float> quietUntil_;        // per listed pair (not planar)
   std::vector<int> quietCount_;          // per contact, at the last run
   PlanarFeatures planarFeatures_;
-  std::vector<PlanarPair> planarPairs_;  // per listed feature pair
   static constexpr std::uint64_t kNoRevision = ~std::uint64_t{0};
-  std::uint64_t planarRevision_ = kNoRevision;  // the contact list revision planarPairs_ reduces
   long planarPairCount_ = 0;
   long twinPairCount_ = 0;
   std::uint64_t travelRevision_ = kNoRevision;  // the contact list revision travel_ belongs to
   // The order pairs are visited in, per contact: by kind; twins are not
-  // visited (ContactList::syncSprings).
+  // visited (ContactList::syncSprings). Planar mode keeps it in the slots
+  // (PlanarSlot::rank) and order_, walk_ and quietUntil_ stay empty.
   std::vector<int> order_;      // per listed pair slot: an index within its contact
   std::vector<int> evaluable_;  // per contact: how many of its slots order_ fills (its pairs but the twins)
   std::uint64_t orderRevision_ = kNoRevision;
@@ -241,12 +240,10 @@ class ContactLaw : public Engine {
   std::vector<PlanarSlot> slots_;
   std::vector<char> contactHasGeneral_;
   std::uint64_t slotSpringEdits_ = 0;  // ContactList::springEdits the held springs were taken up at
-  void buildSlots(Scene& scene);
   // A contact's slots in visit order again, the walked ones (gap <= bound)
   // first; with `gather`, their springs taken up from the listed pairs.
   void arrangeSlots(Scene& scene, long contact, double bound, bool gather);
   void updateTravel(const Scene& scene);
-  void reducePairs(Scene& scene);
 };
 
 }  // namespace dsem

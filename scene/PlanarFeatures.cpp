@@ -205,47 +205,58 @@ PlanarPair PlanarFeatures::reduce(const WorldGeometry& g, const FeaturePair& pai
   return r;
 }
 
-void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, ContactList& list,
-                       std::vector<PlanarPair>& out, bool mergeTwins, long& reduced, long& twins) {
-  // Pair by pair, then contact by contact, each independent of the others: in
-  // parallel (after a rebuild the whole list is reduced at once, while every
-  // other engine waits). Counts are integers: their sums do not depend on the order.
-  // The merge below reads twins' springs: bring them up to date (a second
+PlanarReduction reduceContact(const PlanarFeatures& features, const WorldGeometry& g, ContactList& list,
+                              const Contact& c, PlanarPair* out, bool mergeTwins) {
+  PlanarReduction counts;
+  FeaturePair* pairs = list.pairs.data() + c.firstPair;
+  for (int k = 0; k < c.pairCount; ++k) {
+    out[k] = features.reduce(g, pairs[k]);
+    out[k].weight = pairs[k].weight;
+    counts.reduced += out[k].kind != PlanarKind::General ? 1 : 0;
+  }
+  if (!mergeTwins) return counts;
+  counts.twins = features.mergeTwins(pairs, out, c.pairCount);
+  // The Collider carries a spring over to a pair listed at zero gap; where
+  // rounding gave the first of a set a gap and a twin none, the set keeps
+  // the twin's spring.
+  for (int k = 0; k < c.pairCount; ++k)
+    if (out[k].kind == PlanarKind::Twin) {
+      Vec3& first = pairs[out[k].v[0]].shear;
+      if (first.isZero(0) && !pairs[k].shear.isZero(0)) first = pairs[k].shear;
+      list.springOf[c.firstPair + k] = c.firstPair + out[k].v[0];
+    }
+  return counts;
+}
+
+void startReduction(ContactList& list, bool mergeTwins) {
+  // The merge reads twins' springs: bring them up to date (a second
   // reduction of one list, by the quasi-static solver after the contact law).
   list.syncSprings();
-  const long np = static_cast<long>(list.pairs.size()), nc = static_cast<long>(list.contacts.size());
-  out.resize(np);
-  long reducedCount = 0, twinCount = 0;
-#pragma omp parallel for schedule(static) reduction(+ : reducedCount) if (np >= parallelThresholds.pairs)
-  for (long k = 0; k < np; ++k) {
-    out[k] = features.reduce(g, list.pairs[k]);
-    out[k].weight = list.pairs[k].weight;
-    reducedCount += out[k].kind != PlanarKind::General ? 1 : 0;
-  }
-  reduced = reducedCount;
-  twins = 0;
   // A reduction without merging leaves the map to one with: the contact law
   // merges (and leaves twins' copies behind) or does not, whatever another
   // engine's reduction of the same list did.
   if (!mergeTwins) return;
-  list.springOf.assign(np, -1);
+  list.springOf.assign(list.pairs.size(), -1);
   list.twinRevision = list.revision;
-#pragma omp parallel for schedule(static) reduction(+ : twinCount) if (nc >= parallelThresholds.contacts)
+}
+
+void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, ContactList& list,
+                       std::vector<PlanarPair>& out, bool mergeTwins, long& reduced, long& twins) {
+  // Contact by contact, each independent of the others: in parallel (after a
+  // rebuild the whole list is reduced at once, while every other engine
+  // waits). Counts are integers: their sums do not depend on the order.
+  startReduction(list, mergeTwins);
+  const long nc = static_cast<long>(list.contacts.size());
+  out.resize(list.pairs.size());
+  long reducedCount = 0, twinCount = 0;
+#pragma omp parallel for schedule(static) reduction(+ : reducedCount, twinCount) if (nc >= parallelThresholds.contacts)
   for (long ci = 0; ci < nc; ++ci) {
     const Contact& c = list.contacts[ci];
-    FeaturePair* pairs = list.pairs.data() + c.firstPair;
-    PlanarPair* r = out.data() + c.firstPair;
-    twinCount += features.mergeTwins(pairs, r, c.pairCount);
-    // The Collider carries a spring over to a pair listed at zero gap; where
-    // rounding gave the first of a set a gap and a twin none, the set keeps
-    // the twin's spring.
-    for (int k = 0; k < c.pairCount; ++k)
-      if (r[k].kind == PlanarKind::Twin) {
-        Vec3& first = pairs[r[k].v[0]].shear;
-        if (first.isZero(0) && !pairs[k].shear.isZero(0)) first = pairs[k].shear;
-        list.springOf[c.firstPair + k] = c.firstPair + r[k].v[0];
-      }
+    const PlanarReduction counts = reduceContact(features, g, list, c, out.data() + c.firstPair, mergeTwins);
+    reducedCount += counts.reduced;
+    twinCount += counts.twins;
   }
+  reduced = reducedCount;
   twins = twinCount;
 }
 

@@ -94,6 +94,16 @@ class PlanarFeatures {
 // The contact law and the quasi-static solver both read the list through it.
 void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, ContactList& list,
                        std::vector<PlanarPair>& out, bool mergeTwins, long& reduced, long& twins);
+// The same in parts, for a reduction that keeps no list of its own (the
+// contact law's planar slots): startReduction once, then reduceContact for
+// each contact, which writes its pairCount reduced pairs to `out` and
+// returns how many reduced to the plane and how many are twins.
+struct PlanarReduction {
+  int reduced = 0, twins = 0;
+};
+void startReduction(ContactList& list, bool mergeTwins);
+PlanarReduction reduceContact(const PlanarFeatures& features, const WorldGeometry& g, ContactList& list,
+                              const Contact& c, PlanarPair* out, bool mergeTwins);
 
 // Closest points (in the plane) of a reduced pair of kind `kind` on vertices
 // (or faces) `v` (PlanarPair::v); not for General pairs.
