@@ -1,6 +1,7 @@
 #include "engines/FailureChecker.hpp"
 
 #include "engines/BondStrainUpdater.hpp"
+#include "scene/Parallel.hpp"
 #include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
@@ -70,7 +71,16 @@ void breakBond(Scene& scene, int k) {
 
 void FailureChecker::run(Scene& scene) {
   auto& bonds = scene.bonds.bonds;
-  for (int k = 0; k < static_cast<int>(bonds.size()); ++k) {
+  const long nb = static_cast<long>(bonds.size());
+  // Most steps break nothing: find the first bond past the threshold in
+  // parallel (a read-only scan), then break from there on in bond order,
+  // one thread, as a serial loop would. A break changes only its own bond,
+  // so the breaks and their order are the serial loop's.
+  long first = nb;
+#pragma omp parallel for schedule(static) reduction(min : first) if (nb >= parallelThresholds.contacts)
+  for (long k = 0; k < nb; ++k)
+    if (k < first && !bonds[k].broken && exceeds(bonds[k].strainNormal, bonds[k].strainTangential)) first = k;
+  for (int k = static_cast<int>(first); k < static_cast<int>(nb); ++k) {
     Bond& b = bonds[k];
     if (b.broken || !exceeds(b.strainNormal, b.strainTangential)) continue;
     breakBond(scene, k);
