@@ -421,8 +421,8 @@ void Collider::rebuild(Scene& scene) {
     }
   }
   fresh.revision = scene.contacts.revision + 1;
-  fresh.twinSpringsStale = false;  // every spring is its own until the list is reduced
-  fresh.heldSpringsStale = false;  // and in `pairs` until the contact law takes them up
+  fresh.twinSpringsStale = false;    // every spring is its own until the list is reduced
+  fresh.heldSpringsStale = false;    // and in `pairs` until the contact law takes them up
   std::swap(scene.contacts, fresh);  // fresh_ keeps the old lists' capacity for next time
   scene.contacts.slack.clear();      // the bounds belonged to the old list; run() sets new ones
   collectBodiesInContact(scene);

@@ -191,9 +191,9 @@ namespace {
 
 struct ContactLoads {
   Vec3 force2 = Vec3::Zero(), torque1 = Vec3::Zero(), torque2 = Vec3::Zero();
-  double deepest = 0;  // overlap / (r1 + r2) of a pair whose cores are too close, else 0
-  int touching = 0;    // feature pairs in contact, mirror images counted
-  int paired = 0;      // planar pairs loaded two per register (loadPlanarPairs2)
+  double deepest = 0;     // overlap / (r1 + r2) of a pair whose cores are too close, else 0
+  int touching = 0;       // feature pairs in contact, mirror images counted
+  int paired = 0;         // planar pairs loaded two per register (loadPlanarPairs2)
   int pairedSliding = 0;  // of those, how many slid (Coulomb)
 };
 
@@ -309,9 +309,8 @@ struct PlanarLoadBatch {
 };
 
 [[gnu::always_inline]] inline void loadPlanarPairs2(const PairSetting& s, const PlanarLoadBatch& c,
-                                                    const ClosestPoints2& cp0, const ClosestPoints2& cp1,
-                                                    Vec2& spring0, Vec2& spring1, int weight0, int weight1,
-                                                    ContactLoads& out) {
+                                                    const ClosestPoints2& cp0, const ClosestPoints2& cp1, Vec2& spring0,
+                                                    Vec2& spring1, int weight0, int weight1, ContactLoads& out) {
   auto lanes = [](const double* a, const double* b, __m128d& x, __m128d& y) {  // (x, y) of two points -> x's, y's
     const __m128d u = _mm_loadu_pd(a), v = _mm_loadu_pd(b);
     x = _mm_unpacklo_pd(u, v);
@@ -346,8 +345,7 @@ struct PlanarLoadBatch {
   shy = _mm_add_pd(shy, _mm_mul_pd(_mm_sub_pd(vy, _mm_mul_pd(vn, ny)), c.dt));
   const __m128d elastic = _mm_mul_pd(c.kn, delta);
   const __m128d cap = _mm_mul_pd(c.friction, elastic);
-  const __m128d shearForce =
-      _mm_mul_pd(c.kt, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(shx, shx), _mm_mul_pd(shy, shy))));
+  const __m128d shearForce = _mm_mul_pd(c.kt, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(shx, shx), _mm_mul_pd(shy, shy))));
   const __m128d slides = _mm_cmpgt_pd(shearForce, cap);
   out.paired += 2;
   if (const int sliding = _mm_movemask_pd(slides)) {  // Coulomb: scaled back to the cap where it slides
@@ -576,8 +574,8 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
     bool touched = false;
     if (static_cast<double>(slot.gap) <= slack && !quiet.skipAt(slot.quietUntil)) {
       if (slot.kind == PlanarKind::General) {
-        touched = touches(g, listed[slot.pair], quiet.active ? &slot.quietUntil : nullptr, reach, touch3[count3].cp,
-                          quiet);
+        touched =
+            touches(g, listed[slot.pair], quiet.active ? &slot.quietUntil : nullptr, reach, touch3[count3].cp, quiet);
         if (touched) touch3[count3++].pair = slot.pair;
       } else {
         const ClosestPoints2 cp = planarClosestPoints(g, slot.kind, slot.v);
@@ -597,8 +595,8 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
   }
   // The twins' copies of their first twin's spring are left behind
   // (ContactList::syncSprings).
-  return loadTouching(g, listed, slots, springs, touching, touch2, count2, touch3, count3, base,
-                      segmentMeanForcePoint, twoPairsPerRegister);
+  return loadTouching(g, listed, slots, springs, touching, touch2, count2, touch3, count3, base, segmentMeanForcePoint,
+                      twoPairsPerRegister);
 }
 
 }  // namespace
@@ -665,8 +663,8 @@ void ContactLaw::buildOrder(Scene& scene) {
       const int pair = ct.firstPair + order[i];
       const PlanarPair& pl = reduced[order[i]];
       PlanarSlot& slot = slots_[ct.firstPair + i];
-      slot = PlanarSlot{pl.kind, pl.weight, static_cast<std::uint16_t>(i), list.pairs[pair].gap, 0.0f, pair,
-                        {pl.v[0], pl.v[1], pl.v[2], pl.v[3]}};
+      slot = PlanarSlot{pl.kind, pl.weight, static_cast<std::uint16_t>(i),       list.pairs[pair].gap,
+                        0.0f,    pair,      {pl.v[0], pl.v[1], pl.v[2], pl.v[3]}};
       if (pl.kind == PlanarKind::General) contactHasGeneral_[c] = 1;
       list.heldPair[ct.firstPair + i] = pl.kind == PlanarKind::General ? -1 : pair;
       list.heldSpring[ct.firstPair + i] = list.pairs[pair].shear.head<2>();
@@ -722,8 +720,8 @@ void ContactLaw::arrangeSlots(Scene& scene, long c, double bound, bool gather) {
     const PlanarSlot& slot = scratch.slots[from];
     const int to = static_cast<double>(slot.gap) <= bound ? front++ : back++;
     slots[to] = slot;
-    springs[to] = gather && slot.kind != PlanarKind::General ? list.pairs[slot.pair].shear.head<2>()
-                                                             : scratch.springs[from];
+    springs[to] =
+        gather && slot.kind != PlanarKind::General ? list.pairs[slot.pair].shear.head<2>() : scratch.springs[from];
     owners[to] = slot.kind == PlanarKind::General ? -1 : slot.pair;
   }
   walkEvaluable_[c] = walked;
@@ -867,8 +865,8 @@ void ContactLaw::run(Scene& scene) {
         for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(p + offset);
       };
       const Contact& ahead = list.contacts[c + kPrefetchAhead];
-      const int far = ahead.body2;  // body1 is the last contacts' (the list is sorted by it)
-      lines(&scene.bodies[far], 160);                    // position to material: what the law reads of it
+      const int far = ahead.body2;     // body1 is the last contacts' (the list is sorted by it)
+      lines(&scene.bodies[far], 160);  // position to material: what the law reads of it
       const std::size_t vertexBytes = sizeof(Vec3) * (g.vertexBegin[far + 1] - g.vertexBegin[far]);
       lines(g.vertex.data() + g.vertexBegin[far], std::min<std::size_t>(vertexBytes, 288));  // up to 12 vertices
       if (planarSlots) {  // the slots it will walk, their springs, and listed records only for 3D kernels
@@ -911,8 +909,7 @@ void ContactLaw::run(Scene& scene) {
       quiet.travel = travel_[c];
       // The distance kernels round at the scale of the coordinates and of the features.
       const double reach = base.r1 + base.r2, waitBeyond = (1 + 1e-6) * reach;
-      quiet.margin = 1e-9 * reach + 64 * std::numeric_limits<double>::epsilon() *
-                                        (step1.scale + step2.scale);
+      quiet.margin = 1e-9 * reach + 64 * std::numeric_limits<double>::epsilon() * (step1.scale + step2.scale);
       quiet.worthWaiting2 = waitBeyond * waitBeyond;
     }
     // The first run after a build walks every pair (the walk is order_); from

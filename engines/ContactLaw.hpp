@@ -197,9 +197,9 @@ class ContactLaw : public Engine {
     int parameters = 0;     // index into table_ and stiffest_
   };
   std::vector<ContactConstants> contactConstants_;
-  std::vector<double> travel_;           // per contact
-  std::vector<float> quietUntil_;        // per listed pair (not planar)
-  std::vector<int> quietCount_;          // per contact, at the last run
+  std::vector<double> travel_;     // per contact
+  std::vector<float> quietUntil_;  // per listed pair (not planar)
+  std::vector<int> quietCount_;    // per contact, at the last run
   PlanarFeatures planarFeatures_;
   static constexpr std::uint64_t kNoRevision = ~std::uint64_t{0};
   long planarPairCount_ = 0;
