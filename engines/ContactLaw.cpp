@@ -401,7 +401,7 @@ struct Touching3 {
 };
 struct Touching2 {
   int slot;    // within the contact's slots
-  int weight;  // PlanarPair::weight, so that pass 2 need not read the reduction again
+  int weight;  // PlanarSlot::weight, so that pass 2 need not read the slot again
   ClosestPoints2 cp;
 };
 
@@ -732,7 +732,7 @@ void ContactLaw::walkEverything(Scene& scene) {
   ContactList& list = scene.contacts;
   const long nc = static_cast<long>(list.contacts.size());
   walkSpringEdits_ = list.springEdits;
-  // Sized for selectWalk, which fills a contact's entries; until then the walk is order_.
+  // Sized for selectWalk, which fills a contact's entries; until then the walk is order_ (planar: the slots).
   walk_.resize(planar ? 0 : list.pairs.size());  // planar: the slots are the walk (arrangeSlots)
   walkEvaluable_.resize(nc);
   nextGap_.resize(nc);
@@ -856,7 +856,9 @@ void ContactLaw::run(Scene& scene) {
   auto measure = [&](long c, ThreadTally& mine) {
     // Inline here: in a lambda of its own, g++ 12 dropped every prefetch
     // (objdump -d finds none in the object file at -O1 and above).
-    if (prefetch && c + kPrefetchAhead < nc) {
+    // Within this thread's share only: the lines of another thread's
+    // contacts are of no use here, and their walks are being rewritten.
+    if (prefetch && c + kPrefetchAhead < mine.shareEnd) {
       // A line every 64 bytes from `begin` (a range's last line may be left
       // out): fewer prefetches than the exact lines of each range, which
       // measured slower at 100,000 cells and at 3,000.
@@ -912,7 +914,7 @@ void ContactLaw::run(Scene& scene) {
       quiet.margin = 1e-9 * reach + 64 * std::numeric_limits<double>::epsilon() * (step1.scale + step2.scale);
       quiet.worthWaiting2 = waitBeyond * waitBeyond;
     }
-    // The first run after a build walks every pair (the walk is order_); from
+    // The first run after a build walks every pair (the walk is order_, or all the slots); from
     // the next on, only those within its slack and any larger one since.
     const bool firstWalk = walkBound_[c] == INFINITY;
     if (!firstWalk && slack > walkBound_[c]) {
@@ -962,6 +964,7 @@ void ContactLaw::run(Scene& scene) {
         [&](long c) { return list.contacts[c].body2; });
   std::vector<ThreadTally>& tally = tally_;
   tally.assign(team, ThreadTally{});
+  for (int t = 0; t < team; ++t) tally[t].shareEnd = threadShare(nc, t, team).second;
 #pragma omp parallel num_threads(team) if (team > 1)
   {
     reduction_.measureAndAdd(

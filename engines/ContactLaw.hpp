@@ -44,8 +44,9 @@
 // for any number of threads.
 //
 // Each contact's pairs are walked only as far as they could have touched since
-// the list was built (walk_ below): the first run after a build, or after
-// another engine wrote springs (ContactList::springEdits), walks them all.
+// the list was built (walk_ below; in planar mode the slots, see held
+// springs): the first run after a build, or after another engine wrote
+// springs (ContactList::springEdits), walks them all.
 //
 // Held springs (planar mode): what the law reads of a pair at every step (its
 // reduction, gap and quiet threshold: PlanarSlot, 32 bytes) and its in-plane
@@ -57,7 +58,8 @@
 // time of a large disc went (docs/performance.md). The springs go back into
 // the listed pairs whenever anyone reads them (ContactList::syncSprings).
 // The order of visits, and with it every sum, is the one the listed records
-// gave: the same bits.
+// gave: the same bits. In planar mode the slots are the walk (walk_, order_
+// and quietUntil_ below serve the 3D mode).
 #include "scene/Body.hpp"
 #include "scene/Engine.hpp"
 #include "scene/OrderedReduction.hpp"
@@ -87,7 +89,9 @@ int faceToFaceTouchingPairs(const Shape& shape);
 // of Kn and Kt, raised to account for the damping's narrowing of leapfrog's limit.
 double stabilityStiffness(const PairParameters& p);
 
-// Planar mode: one walked pair as the law reads it at every step (held springs above).
+// Planar mode: one pair as the law reads it at every step it walks it (held
+// springs above). A body pair may list up to 65,536 pairs that are not twins
+// (`rank`); buildOrder refuses more with an error that says so.
 struct PlanarSlot {
   PlanarKind kind = PlanarKind::General;
   std::uint8_t weight = 1;  // PlanarPair::weight
@@ -133,7 +137,8 @@ class ContactLaw : public Engine {
   bool twoPairsPerRegister = true;
   // From this many listed feature pairs on, each contact's data (the second
   // body, its vertices, faces and motion bounds, the contact's pair records,
-  // their reductions, thresholds and walk) is prefetched a few contacts ahead. Past
+  // thresholds and walk; in planar mode its walked slots and held springs
+  // instead of the records) is prefetched a few contacts ahead. Past
   // the caches (a disc of 10,000 cells and more) the records are read at
   // indices the hardware prefetcher does not follow, the visit order jumping
   // between kinds, and the second body is anywhere in memory; below, every
@@ -227,6 +232,7 @@ class ContactLaw : public Engine {
   OrderedReduction reduction_;
   struct alignas(64) ThreadTally {  // a line each: no false sharing
     long active = 0, quiet = 0, deepContact = -1, paired = 0, pairedSliding = 0;
+    long shareEnd = 0;  // the end of its share of the contacts (it prefetches within it)
   };
   std::vector<ThreadTally> tally_;  // per thread
   void buildOrder(Scene& scene);

@@ -57,7 +57,8 @@ struct ContactList {
   std::uint64_t springEdits = 0;
   // Twins (scene/PlanarFeatures.hpp) share the spring of the first pair of
   // their set: per listed pair, the index of the pair whose spring it holds a
-  // copy of, or -1; set by reduceContactList for list revision `twinRevision`
+  // copy of, or -1; set by reduceContactList (or startReduction and
+  // reduceContact, as the contact law reduces) for list revision `twinRevision`
   // (not saved). The contact law loads only the first of a set and leaves
   // the twins' copies behind (copying them every step cost 8 % of its time at
   // 100,000 cells), marking the list stale.
@@ -75,12 +76,13 @@ struct ContactList {
   std::vector<int> heldPair;
   std::uint64_t heldRevision = ~std::uint64_t{0};
   bool heldSpringsStale = false;
-  // The rule for every code that reads springs from `pairs` (the Collider's
-  // carry-over, the scene file, the quasi-static solver, a test): call this
-  // first. It writes the held springs back and gives twins the spring of their
-  // set, which is what `pairs` would hold had the law written every listed
-  // pair at every step. A refresh of copies, not a change of state. Whoever
-  // then writes springs bumps springEdits, and the law takes them up again.
+  // The rule for every code that reads or writes springs in `pairs` (the
+  // Collider's carry-over, the scene file, the quasi-static solver, a test):
+  // call this first. It writes the held springs back and gives twins the
+  // spring of their set, which is what `pairs` would hold had the law written
+  // every listed pair at every step. A refresh of copies, not a change of
+  // state. Whoever then writes springs bumps springEdits after, and the law
+  // takes them up again (it refuses to if the held ones were still stale).
   void syncSprings() {
     if (heldSpringsStale) {
       if (heldRevision != revision || heldPair.size() != pairs.size() || heldSpring.size() != pairs.size())

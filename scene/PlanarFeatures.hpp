@@ -91,7 +91,8 @@ class PlanarFeatures {
 // the listed weights and, when mergeTwins, the twins marked (each set keeps
 // the spring the Collider carried over to one of them). `reduced` and
 // `twins` return how many pairs reduced to the plane and how many are twins.
-// The contact law and the quasi-static solver both read the list through it.
+// The quasi-static solver reads the list through it; the contact law reduces
+// contact by contact (below).
 void reduceContactList(const PlanarFeatures& features, const WorldGeometry& g, ContactList& list,
                        std::vector<PlanarPair>& out, bool mergeTwins, long& reduced, long& twins);
 // The same in parts, for a reduction that keeps no list of its own (the
