@@ -835,7 +835,6 @@ void ContactLaw::run(Scene& scene) {
   if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
     throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
   if (!planar) list.syncSprings();  // switched off without prepare(): twins are pairs of their own again
-  const bool planarSlots = planar;  // measured from the planar slots (held springs)
   if (orderRevision_ != list.revision || orderPlanar_ != planar || evaluable_.size() != list.contacts.size() ||
       (!planar && order_.size() != list.pairs.size()) ||
       (planar && (list.heldRevision != list.revision || slots_.size() != list.pairs.size() ||
@@ -871,7 +870,7 @@ void ContactLaw::run(Scene& scene) {
       lines(&scene.bodies[far], 160);  // position to material: what the law reads of it
       const std::size_t vertexBytes = sizeof(Vec3) * (g.vertexBegin[far + 1] - g.vertexBegin[far]);
       lines(g.vertex.data() + g.vertexBegin[far], std::min<std::size_t>(vertexBytes, 288));  // up to 12 vertices
-      if (planarSlots) {  // the slots it will walk, their springs, and listed records only for 3D kernels
+      if (planar) {  // the slots it will walk, their springs, and listed records only for 3D kernels
         const long a = c + kPrefetchAhead;
         const int walked = walkBound_[a] == INFINITY ? evaluable_[a] : walkEvaluable_[a];
         lines(slots_.data() + ahead.firstPair, sizeof(PlanarSlot) * walked);
@@ -882,12 +881,12 @@ void ContactLaw::run(Scene& scene) {
       }
       if (haveSlack) {
         __builtin_prefetch(&bodyStep_[far]);
-        if (!planarSlots) {
+        if (!planar) {
           lines(quietUntil_.data() + ahead.firstPair, sizeof(float) * ahead.pairCount);
           lines(walk_.data() + ahead.firstPair, sizeof(int) * ahead.pairCount);  // order_ at a first walk
         }
       }
-      if (planarSlots) {  // its faces, for the cap kernels: their normals and corner lists
+      if (planar) {  // its faces, for the cap kernels: their normals and corner lists
         const int faceBegin = g.faceBegin[far], faceEnd = g.faceBegin[far + 1];
         lines(g.normal.data() + faceBegin, sizeof(Vec3) * (faceEnd - faceBegin));
         lines(g.faceCornerBegin.data() + faceBegin, sizeof(int) * (faceEnd - faceBegin + 1));
@@ -907,7 +906,7 @@ void ContactLaw::run(Scene& scene) {
       const BodyStep &step1 = bodyStep_[ct.body1], &step2 = bodyStep_[ct.body2];
       travel_[c] += (step1.move - step2.move).norm() + step1.turn + step2.turn;
       quiet.active = true;
-      if (!planarSlots) quiet.until = quietUntil_.data() + ct.firstPair;
+      if (!planar) quiet.until = quietUntil_.data() + ct.firstPair;
       quiet.travel = travel_[c];
       // The distance kernels round at the scale of the coordinates and of the features.
       const double reach = base.r1 + base.r2, waitBeyond = (1 + 1e-6) * reach;
@@ -926,11 +925,11 @@ void ContactLaw::run(Scene& scene) {
     const int walked = firstWalk ? evaluable_[c] : walkEvaluable_[c];
     // Planar: the slots are in visit order already, the walked ones first (arrangeSlots).
     const ContactLoads loads =
-        planarSlots ? planarContactLoads(g, ct, list.pairs.data(), slots_.data() + ct.firstPair,
-                                         list.heldSpring.data() + ct.firstPair, walked, slack, base, quiet,
-                                         segmentMeanForcePoint, twoPairsPerRegister)
-                    : contactLoads(g, ct, pairs, slack, base, quiet,
-                                   VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked});
+        planar ? planarContactLoads(g, ct, list.pairs.data(), slots_.data() + ct.firstPair,
+                                    list.heldSpring.data() + ct.firstPair, walked, slack, base, quiet,
+                                    segmentMeanForcePoint, twoPairsPerRegister)
+               : contactLoads(g, ct, pairs, slack, base, quiet,
+                              VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked});
     if (haveSlack) quietCount_[c] = quiet.skipped;
     if (firstWalk && slack < INFINITY) selectWalk(scene, c, slack);
     force2_[c] = loads.force2;
@@ -987,8 +986,8 @@ void ContactLaw::run(Scene& scene) {
     if (deepContact < 0) deepContact = tt.deepContact;
   }
   // The first twins' springs moved on; their twins' copies did not.
-  if (planarSlots && twinPairCount_ > 0) list.twinSpringsStale = true;
-  if (planarSlots) list.heldSpringsStale = true;  // the listed pairs' springs lag behind the held ones
+  if (planar && twinPairCount_ > 0) list.twinSpringsStale = true;
+  if (planar) list.heldSpringsStale = true;  // the listed pairs' springs lag behind the held ones
   activePairs_ = active;
   quietPairs_ = quietPairs;
   pairedLoads_ = paired;

@@ -12,7 +12,6 @@ namespace dsem {
 struct ParallelThresholds {
   long bodies = 1024;
   long contacts = 256;
-  long pairs = 4096;  // feature pairs, per pair of work (the planar reduction)
 };
 inline ParallelThresholds parallelThresholds;
 

@@ -28,7 +28,6 @@ struct ScopedForceParallel {
   ScopedForceParallel() {
     parallelThresholds.bodies = 0;
     parallelThresholds.contacts = 0;
-    parallelThresholds.pairs = 0;
   }
   ~ScopedForceParallel() { parallelThresholds = saved; }
   ScopedForceParallel(const ScopedForceParallel&) = delete;
