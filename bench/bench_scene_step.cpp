@@ -200,6 +200,9 @@ int main(int argc, char** argv) {
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); law && law->planar)
       std::printf("  planar kernels: %ld of %zu listed pairs measured in the plane\n", law->planarPairs(),
                   scene->contacts.pairs.size());
+    if (const auto* law = scene->findEngine<dsem::ContactLaw>(); law && law->pairedLoads() > 0)
+      std::printf("  loads two per register at the last step: %ld, of which %ld slid (Coulomb)\n", law->pairedLoads(),
+                  law->pairedSliding());
   }
   return 0;
 }

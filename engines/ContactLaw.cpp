@@ -205,6 +205,22 @@ struct PairSetting {
   double damping, dt;
 };
 
+// Whether a spring of squared length `squaredLength` certainly stays within
+// the Coulomb cap, kt |xi| <= cap, decided without the square root: when
+// kt^2 |xi|^2 is below cap^2 by a relative 1e-12, so is kt sqrt(|xi|^2) as
+// rounded, whose error is a few parts in 1e16. Only "certainly" counts:
+// near the cap, at a cap too small to square (below 1e-140 N), a kt too
+// large to square, or with a NaN, it says no and the caller takes the
+// square root and compares as before. Either way the same bits, at a
+// division's cost less for the pairs that stick (nearly all of a loaded
+// disc's: the square root waits on the spring and holds up the rest).
+constexpr double kStickFactor = 1.0 - 1e-12;
+constexpr double kSmallestSquaredCap = 1e-280;
+inline bool certainlySticks(double ktSquared, double squaredLength, double cap) {
+  const double capSquared = cap * cap;
+  return capSquared > kSmallestSquaredCap && ktSquared * squaredLength < capSquared * kStickFactor;
+}
+
 // One touching feature pair from its 3D closest points.
 [[gnu::always_inline]] inline void loadPair(const PairSetting& s, const ClosestPoints& cp, FeaturePair& fp,
                                             ContactLoads& out) {
@@ -262,8 +278,10 @@ struct PairSetting {
   shear += (vRel - vn * n) * s.dt;
   const double elastic = s.pp.kn * delta;
   const double cap = s.pp.friction * elastic;
-  const double shearForce = s.pp.kt * shear.norm();
-  if (shearForce > cap) shear *= cap / shearForce;
+  if (!certainlySticks(s.pp.kt * s.pp.kt, shear.squaredNorm(), cap)) {
+    const double shearForce = s.pp.kt * shear.norm();
+    if (shearForce > cap) shear *= cap / shearForce;
+  }
   spring = shear;  // z is zero (ContactList::syncSprings writes it)
   const double fn = std::max(0.0, elastic - s.damping * vn);
   const Vec2 f = static_cast<double>(weight) * (fn * n - s.pp.kt * shear);  // on body2, with its mirror and twins
@@ -282,7 +300,7 @@ struct PairSetting {
 // Eigen's differently). Fewer instructions: loadPlanarPair works on (x, y)
 // pairs and spends its scalar steps one at a time (-9 % for the whole law).
 struct PlanarLoadBatch {
-  __m128d r1, reach, halfSmaller, half, kn, kt, friction, damping, dt, zero, sign;
+  __m128d r1, reach, halfSmaller, half, kn, kt, ktSquared, friction, damping, dt, zero, sign, stick, smallestCap;
   __m128d p1x, p1y, p2x, p2y, v1x, v1y, v2x, v2y, w1, w2;
   explicit PlanarLoadBatch(const PairSetting& s)
       : r1(_mm_set1_pd(s.r1)),
@@ -291,11 +309,14 @@ struct PlanarLoadBatch {
         half(_mm_set1_pd(0.5)),
         kn(_mm_set1_pd(s.pp.kn)),
         kt(_mm_set1_pd(s.pp.kt)),
+        ktSquared(_mm_set1_pd(s.pp.kt * s.pp.kt)),
         friction(_mm_set1_pd(s.pp.friction)),
         damping(_mm_set1_pd(s.damping)),
         dt(_mm_set1_pd(s.dt)),
         zero(_mm_setzero_pd()),
         sign(_mm_set1_pd(-0.0)),
+        stick(_mm_set1_pd(kStickFactor)),
+        smallestCap(_mm_set1_pd(kSmallestSquaredCap)),
         p1x(_mm_set1_pd(s.b1.position.x())),
         p1y(_mm_set1_pd(s.b1.position.y())),
         p2x(_mm_set1_pd(s.b2.position.x())),
@@ -310,7 +331,8 @@ struct PlanarLoadBatch {
 
 [[gnu::always_inline]] inline void loadPlanarPairs2(const PairSetting& s, const PlanarLoadBatch& c,
                                                     const ClosestPoints2& cp0, const ClosestPoints2& cp1, Vec2& spring0,
-                                                    Vec2& spring1, int weight0, int weight1, ContactLoads& out) {
+                                                    Vec2& spring1, int weight0, int weight1, ContactLoads& out,
+                                                    __m128d& force2, __m128d& turns) {
   auto lanes = [](const double* a, const double* b, __m128d& x, __m128d& y) {  // (x, y) of two points -> x's, y's
     const __m128d u = _mm_loadu_pd(a), v = _mm_loadu_pd(b);
     x = _mm_unpacklo_pd(u, v);
@@ -345,14 +367,21 @@ struct PlanarLoadBatch {
   shy = _mm_add_pd(shy, _mm_mul_pd(_mm_sub_pd(vy, _mm_mul_pd(vn, ny)), c.dt));
   const __m128d elastic = _mm_mul_pd(c.kn, delta);
   const __m128d cap = _mm_mul_pd(c.friction, elastic);
-  const __m128d shearForce = _mm_mul_pd(c.kt, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(shx, shx), _mm_mul_pd(shy, shy))));
-  const __m128d slides = _mm_cmpgt_pd(shearForce, cap);
-  out.paired += 2;
-  if (const int sliding = _mm_movemask_pd(slides)) {  // Coulomb: scaled back to the cap where it slides
-    out.pairedSliding += (sliding & 1) + (sliding >> 1);
-    const __m128d ratio = _mm_div_pd(cap, shearForce);
-    shx = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shx, ratio)), _mm_andnot_pd(slides, shx));
-    shy = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shy, ratio)), _mm_andnot_pd(slides, shy));
+  const __m128d squaredLength = _mm_add_pd(_mm_mul_pd(shx, shx), _mm_mul_pd(shy, shy));
+  // certainlySticks, lane by lane: the square root only where a lane may slide.
+  const __m128d capSquared = _mm_mul_pd(cap, cap);
+  const __m128d sticks =
+      _mm_and_pd(_mm_cmpgt_pd(capSquared, c.smallestCap),
+                 _mm_cmplt_pd(_mm_mul_pd(c.ktSquared, squaredLength), _mm_mul_pd(capSquared, c.stick)));
+  if (_mm_movemask_pd(sticks) != 3) {
+    const __m128d shearForce = _mm_mul_pd(c.kt, _mm_sqrt_pd(squaredLength));
+    const __m128d slides = _mm_cmpgt_pd(shearForce, cap);
+    if (const int sliding = _mm_movemask_pd(slides)) {  // Coulomb: scaled back to the cap where it slides
+      out.pairedSliding += (sliding & 1) + (sliding >> 1);
+      const __m128d ratio = _mm_div_pd(cap, shearForce);
+      shx = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shx, ratio)), _mm_andnot_pd(slides, shx));
+      shy = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shy, ratio)), _mm_andnot_pd(slides, shy));
+    }
   }
   _mm_storeu_pd(spring0.data(), _mm_unpacklo_pd(shx, shy));
   _mm_storeu_pd(spring1.data(), _mm_unpackhi_pd(shx, shy));
@@ -363,17 +392,14 @@ struct PlanarLoadBatch {
   const __m128d forceY = _mm_mul_pd(weight, _mm_sub_pd(_mm_mul_pd(fn, ny), _mm_mul_pd(c.kt, shy)));
   const __m128d turn1 = _mm_sub_pd(_mm_mul_pd(a1x, forceY), _mm_mul_pd(a1y, forceX));
   const __m128d turn2 = _mm_sub_pd(_mm_mul_pd(a2x, forceY), _mm_mul_pd(a2y, forceX));
-  alignas(16) double fxs[2], fys[2], t1s[2], t2s[2];
-  _mm_store_pd(fxs, forceX);
-  _mm_store_pd(fys, forceY);
-  _mm_store_pd(t1s, turn1);
-  _mm_store_pd(t2s, turn2);
-  for (int lane = 0; lane < 2; ++lane) {  // pair after pair, as the sums always ran
-    out.force2.x() += fxs[lane];
-    out.force2.y() += fys[lane];
-    out.torque1.z() -= t1s[lane];
-    out.torque2.z() += t2s[lane];
-  }
+  // Pair after pair, as the sums always ran: (force2 x, y) += (fx, fy) and
+  // (torque1 z, torque2 z) += (-turn1, turn2), which is torque1 -= turn1
+  // to the bit (a - b is a + (-b) in IEEE arithmetic).
+  const __m128d minusTurn1 = _mm_xor_pd(turn1, c.sign);
+  force2 = _mm_add_pd(force2, _mm_unpacklo_pd(forceX, forceY));
+  turns = _mm_add_pd(turns, _mm_unpacklo_pd(minusTurn1, turn2));
+  force2 = _mm_add_pd(force2, _mm_unpackhi_pd(forceX, forceY));
+  turns = _mm_add_pd(turns, _mm_unpackhi_pd(minusTurn1, turn2));
 }
 #endif
 
@@ -387,10 +413,14 @@ inline void releaseSpring(Vec2& spring) {
   if (spring.x() != 0 || spring.y() != 0) spring.setZero();
 }
 
-double dampingCoefficient(const Body& b1, const Body& b2, const PairParameters& pp, int touching) {
+// The constant part of a contact's damping coefficient (ContactDamping).
+ContactDamping dampingOf(const Body& b1, const Body& b2, const PairParameters& pp) {
   const double invMassSum = b1.inverseMass() + b2.inverseMass();
   const double mEff = invMassSum > 0 ? 1.0 / invMassSum : 0.0;
-  return 2.0 * pp.dampingRatio * std::sqrt(pp.kn * mEff / touching);
+  ContactDamping d;
+  d.twiceRatio = 2.0 * pp.dampingRatio;
+  d.knEffectiveMass = pp.kn * mEff;
+  return d;
 }
 
 // Pass 1 finds the pairs that touch and how many (the damping share), pass 2
@@ -479,9 +509,9 @@ inline double quietDistance(const WorldGeometry& g, PlanarKind kind, const int* 
 }
 
 // The setting of pass 2: the damping coefficient shared by the touching pairs.
-PairSetting withDamping(const PairSetting& base, int touching) {
+PairSetting withDamping(const PairSetting& base, ContactDamping& damping, int touching) {
   PairSetting s = base;
-  s.damping = dampingCoefficient(base.b1, base.b2, base.pp, touching);
+  s.damping = damping.of(touching);
   return s;
 }
 
@@ -494,7 +524,7 @@ struct VisitOrder {
 };
 
 ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, double slack,
-                          const PairSetting& base, QuietPairs& quiet, VisitOrder visit) {
+                          const PairSetting& base, ContactDamping& damping, QuietPairs& quiet, VisitOrder visit) {
   TouchBuffers& buffers = touchBuffers();
   buffers.fit(ct.pairCount);
   Touching3* touch = buffers.touch3.data();
@@ -514,7 +544,7 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
   ContactLoads out;
   out.touching = touching;
   if (touching == 0) return out;
-  const PairSetting s = withDamping(base, touching);
+  const PairSetting s = withDamping(base, damping, touching);
   for (int j = 0; j < count; ++j) loadPair(s, touch[j].cp, pairs[touch[j].pair], out);
   return out;
 }
@@ -524,19 +554,25 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
 // (touch3, springs in the listed records `listed`), each list in visit order.
 ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* listed, const PlanarSlot* slots, Vec2* springs,
                           int touching, const Touching2* touch2, int count2, const Touching3* touch3, int count3,
-                          const PairSetting& base, bool segmentMeanForcePoint,
+                          const PairSetting& base, ContactDamping& damping, bool segmentMeanForcePoint,
                           [[maybe_unused]] bool twoPairsPerRegister) {
   ContactLoads out;
   out.touching = touching;
   if (touching == 0) return out;
-  const PairSetting s = withDamping(base, touching);
+  const PairSetting s = withDamping(base, damping, touching);
   int j = 0;
 #if defined(__SSE2__)
   if (twoPairsPerRegister && !segmentMeanForcePoint && count2 >= 2) {
     const PlanarLoadBatch batch(s);
+    // The sums in registers: out's are zero still.
+    __m128d force2 = _mm_setzero_pd(), turns = _mm_setzero_pd();
     for (; j + 1 < count2; j += 2)
       loadPlanarPairs2(s, batch, touch2[j].cp, touch2[j + 1].cp, springs[touch2[j].slot], springs[touch2[j + 1].slot],
-                       touch2[j].weight, touch2[j + 1].weight, out);
+                       touch2[j].weight, touch2[j + 1].weight, out, force2, turns);
+    out.paired = j;
+    _mm_storeu_pd(out.force2.data(), force2);  // x, y; z stays zero
+    out.torque1.z() = _mm_cvtsd_f64(turns);
+    out.torque2.z() = _mm_cvtsd_f64(_mm_unpackhi_pd(turns, turns));
   }
 #endif
   for (; j < count2; ++j) {
@@ -561,8 +597,9 @@ ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* listed, const Pla
 // pass 2 (loadTouching). `listed` is the whole list's pairs (ContactList::pairs),
 // read for the pairs on the 3D kernels only.
 ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* listed, PlanarSlot* slots,
-                                Vec2* springs, int count, double slack, const PairSetting& base, QuietPairs& quiet,
-                                bool segmentMeanForcePoint, bool twoPairsPerRegister) {
+                                Vec2* springs, int count, double slack, const PairSetting& base,
+                                ContactDamping& damping, QuietPairs& quiet, bool segmentMeanForcePoint,
+                                bool twoPairsPerRegister) {
   TouchBuffers& buffers = touchBuffers();
   buffers.fit(ct.pairCount);
   Touching2* touch2 = buffers.touch2.data();
@@ -571,32 +608,44 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
   const double reach = base.r1 + base.r2, reach2 = reach * reach;
   for (int i = 0; i < count; ++i) {
     PlanarSlot& slot = slots[i];
-    bool touched = false;
-    if (static_cast<double>(slot.gap) <= slack && !quiet.skipAt(slot.quietUntil)) {
-      if (slot.kind == PlanarKind::General) {
-        touched =
-            touches(g, listed[slot.pair], quiet.active ? &slot.quietUntil : nullptr, reach, touch3[count3].cp, quiet);
-        if (touched) touch3[count3++].pair = slot.pair;
-      } else {
-        const ClosestPoints2 cp = planarClosestPoints(g, slot.kind, slot.v);
-        touched = cp.squaredDistance < reach2 && cp.squaredDistance > 0;
-        if (touched)
-          touch2[count2++] = {i, slot.weight, cp};
-        else if (cp.squaredDistance > quiet.worthWaiting2)
-          quiet.apartAt(slot.quietUntil, quietDistance(g, slot.kind, slot.v, cp), reach);
-      }
+    const bool general = slot.kind == PlanarKind::General;
+    if (!(static_cast<double>(slot.gap) <= slack) || quiet.skipAt(slot.quietUntil)) {
+      if (general)
+        releaseSpring(listed[slot.pair]);
+      else
+        releaseSpring(springs[i]);
+      continue;
     }
-    if (touched)
-      touching += slot.weight;
-    else if (slot.kind == PlanarKind::General)
-      releaseSpring(listed[slot.pair]);
-    else
+    if (general) {
+      if (touches(g, listed[slot.pair], quiet.active ? &slot.quietUntil : nullptr, reach, touch3[count3].cp, quiet)) {
+        touch3[count3++].pair = slot.pair;
+        touching += slot.weight;
+      } else {
+        releaseSpring(listed[slot.pair]);
+      }
+      continue;
+    }
+    // Measured into the next entry of touch2 in place, kept (count2 moves on)
+    // only if it touches: no copy, and no branch on the way for the many
+    // that touch.
+    Touching2& entry = touch2[count2];
+    entry.cp = planarClosestPoints(g, slot.kind, slot.v);
+    entry.slot = i;
+    entry.weight = slot.weight;
+    const double d2 = entry.cp.squaredDistance;
+    const bool touched = d2 < reach2 && d2 > 0;
+    count2 += touched;
+    touching += touched ? entry.weight : 0;
+    if (!touched) {
+      if (d2 > quiet.worthWaiting2)
+        quiet.apartAt(slot.quietUntil, quietDistance(g, slot.kind, slot.v, entry.cp), reach);
       releaseSpring(springs[i]);
+    }
   }
   // The twins' copies of their first twin's spring are left behind
   // (ContactList::syncSprings).
-  return loadTouching(g, listed, slots, springs, touching, touch2, count2, touch3, count3, base, segmentMeanForcePoint,
-                      twoPairsPerRegister);
+  return loadTouching(g, listed, slots, springs, touching, touch2, count2, touch3, count3, base, damping,
+                      segmentMeanForcePoint, twoPairsPerRegister);
 }
 
 }  // namespace
@@ -625,8 +674,9 @@ void ContactLaw::buildOrder(Scene& scene) {
   for (long c = 0; c < nc; ++c) {
     const Contact& ct = list.contacts[c];
     const Body &b1 = scene.bodies[ct.body1], &b2 = scene.bodies[ct.body2];
-    contactConstants_[c] = {scene.shapes[b1.shape].sweepRadius, scene.shapes[b2.shape].sweepRadius,
-                            b1.material * materialCount_ + b2.material};
+    const int parameters = b1.material * materialCount_ + b2.material;
+    contactConstants_[c] = {scene.shapes[b1.shape].sweepRadius, scene.shapes[b2.shape].sweepRadius, parameters,
+                            dampingOf(b1, b2, table_[parameters])};
     if (!planar) {
       int* order = order_.data() + ct.firstPair;
       for (int k = 0; k < ct.pairCount; ++k) order[k] = k;
@@ -897,7 +947,7 @@ void ContactLaw::run(Scene& scene) {
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];
     const Body& b2 = scene.bodies[ct.body2];
-    const ContactConstants& constants = contactConstants_[c];
+    ContactConstants& constants = contactConstants_[c];
     const PairSetting base{b1, b2, constants.r1, constants.r2, table_[constants.parameters], 0.0, dt};
     FeaturePair* pairs = list.pairs.data() + ct.firstPair;
     const double slack = haveSlack ? list.slack[c] : INFINITY;
@@ -926,9 +976,9 @@ void ContactLaw::run(Scene& scene) {
     // Planar: the slots are in visit order already, the walked ones first (arrangeSlots).
     const ContactLoads loads =
         planar ? planarContactLoads(g, ct, list.pairs.data(), slots_.data() + ct.firstPair,
-                                    list.heldSpring.data() + ct.firstPair, walked, slack, base, quiet,
-                                    segmentMeanForcePoint, twoPairsPerRegister)
-               : contactLoads(g, ct, pairs, slack, base, quiet,
+                                    list.heldSpring.data() + ct.firstPair, walked, slack, base, constants.damping,
+                                    quiet, segmentMeanForcePoint, twoPairsPerRegister)
+               : contactLoads(g, ct, pairs, slack, base, constants.damping, quiet,
                               VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked});
     if (haveSlack) quietCount_[c] = quiet.skipped;
     if (firstWalk && slack < INFINITY) selectWalk(scene, c, slack);

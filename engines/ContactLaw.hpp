@@ -66,6 +66,7 @@
 #include "scene/PlanarFeatures.hpp"
 #include "scene/Shape.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 #include <vector>
@@ -102,6 +103,27 @@ struct PlanarSlot {
   int v[4] = {0, 0, 0, 0};  // PlanarPair::v
 };
 static_assert(sizeof(PlanarSlot) == 32, "two slots a cache line");
+
+// A contact's damping coefficient G = 2 zeta sqrt(Kn m_eff / N), kept from
+// step to step: N, its feature pairs in contact, changes seldom, and the
+// three divisions and the square root cost a contact about as much as
+// loading two of its pairs. The same operations in the same order as from
+// scratch: the same bits. m_eff is taken from the bodies' masses and fixed
+// degrees of freedom when the contact list is built (ContactLaw::prepare
+// and every Collider rebuild), which nothing changes during a run.
+struct ContactDamping {
+  double twiceRatio = 0;       // 2 zeta
+  double knEffectiveMass = 0;  // Kn m_eff
+  int touching = 0;            // the N `coefficient` is for; 0: none yet
+  double coefficient = 0;
+  double of(int n) {
+    if (n != touching) {
+      touching = n;
+      coefficient = twiceRatio * std::sqrt(knEffectiveMass / n);
+    }
+    return coefficient;
+  }
+};
 
 class ContactLaw : public Engine {
  public:
@@ -200,6 +222,7 @@ class ContactLaw : public Engine {
   struct ContactConstants {
     double r1 = 0, r2 = 0;  // sweep radii
     int parameters = 0;     // index into table_ and stiffest_
+    ContactDamping damping;
   };
   std::vector<ContactConstants> contactConstants_;
   std::vector<double> travel_;     // per contact
