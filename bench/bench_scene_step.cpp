@@ -5,9 +5,11 @@
 // that touch, by kind.
 //
 //   bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1] [--two-per-register 0|1]
+//                         [--wide-instructions 0|1]
 //
 // --planar-kernels overrides the scene's ContactLaw::planar (A/B of the kernels),
-// --two-per-register ContactLaw::twoPairsPerRegister (A/B of the paired loads).
+// --two-per-register ContactLaw::twoPairsPerRegister (A/B of the paired loads),
+// --wide-instructions ContactLaw::wideInstructions (A/B of the AVX2 code).
 #include "bench/TimedStep.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
@@ -126,12 +128,12 @@ int main(int argc, char** argv) {
   if (argc < 2 || argc % 2 != 0 || argv[1][0] == '-') {
     std::fprintf(stderr,
                  "usage: bench_scene_step FILE [--steps N] [--threads N] [--repeat K] [--planar-kernels 0|1] "
-                 "[--two-per-register 0|1]\n");
+                 "[--two-per-register 0|1] [--wide-instructions 0|1]\n");
     return 2;
   }
   long steps = 2000;
   int repeat = 1;
-  int planarKernels = -1, twoPerRegister = -1;
+  int planarKernels = -1, twoPerRegister = -1, wideInstructions = -1;
   for (int i = 2; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--steps"))
       steps = std::atol(argv[i + 1]);
@@ -143,6 +145,8 @@ int main(int argc, char** argv) {
       planarKernels = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--two-per-register"))
       twoPerRegister = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--wide-instructions"))
+      wideInstructions = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "bench_scene_step: unknown option %s\n", argv[i]);
       return 2;
@@ -160,6 +164,8 @@ int main(int argc, char** argv) {
     if (auto* law = scene->findEngine<dsem::ContactLaw>(); law && planarKernels >= 0) law->planar = planarKernels != 0;
     if (auto* law = scene->findEngine<dsem::ContactLaw>(); law && twoPerRegister >= 0)
       law->twoPairsPerRegister = twoPerRegister != 0;
+    if (auto* law = scene->findEngine<dsem::ContactLaw>(); law && wideInstructions >= 0)
+      law->wideInstructions = wideInstructions != 0;
     scene->prepare();
     long moving = 0;
     for (const auto& b : scene->bodies) moving += b.isFixed(dsem::kDofAll) ? 0 : 1;
@@ -198,8 +204,8 @@ int main(int argc, char** argv) {
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); r == 0 && law && law->planar)
       printPlanarFunnel(*scene, law->mergeTwins);
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); law && law->planar)
-      std::printf("  planar kernels: %ld of %zu listed pairs measured in the plane\n", law->planarPairs(),
-                  scene->contacts.pairs.size());
+      std::printf("  planar kernels: %ld of %zu listed pairs measured in the plane, %s code\n", law->planarPairs(),
+                  scene->contacts.pairs.size(), law->wideInstructionsUsed() ? "AVX2" : "baseline (SSE2)");
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); law && law->pairedLoads() > 0)
       std::printf("  loads two per register at the last step: %ld, of which %ld slid (Coulomb)\n", law->pairedLoads(),
                   law->pairedSliding());

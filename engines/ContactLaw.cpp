@@ -211,9 +211,9 @@ struct PairSetting {
 // rounded, whose error is a few parts in 1e16. Only "certainly" counts:
 // near the cap, at a cap too small to square (below 1e-140 N), a kt too
 // large to square, or with a NaN, it says no and the caller takes the
-// square root and compares as before. Either way the same bits, at a
-// division's cost less for the pairs that stick (nearly all of a loaded
-// disc's: the square root waits on the spring and holds up the rest).
+// square root and compares as before. Either way the same bits. On the
+// loaded disc 95 % of the paired loads stick; the square root it spares
+// them measured within noise (docs/performance.md, seventh session).
 constexpr double kStickFactor = 1.0 - 1e-12;
 constexpr double kSmallestSquaredCap = 1e-280;
 inline bool certainlySticks(double ktSquared, double squaredLength, double cap) {
@@ -552,10 +552,12 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
 // Pass 2 of a planar contact: loads the touching pairs pass 1 found, the
 // planar ones (touch2, their springs held in `springs`) before the 3D ones
 // (touch3, springs in the listed records `listed`), each list in visit order.
-ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* listed, const PlanarSlot* slots, Vec2* springs,
-                          int touching, const Touching2* touch2, int count2, const Touching3* touch3, int count3,
-                          const PairSetting& base, ContactDamping& damping, bool segmentMeanForcePoint,
-                          [[maybe_unused]] bool twoPairsPerRegister) {
+[[gnu::always_inline]] inline ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* listed,
+                                                        const PlanarSlot* slots, Vec2* springs, int touching,
+                                                        const Touching2* touch2, int count2, const Touching3* touch3,
+                                                        int count3, const PairSetting& base, ContactDamping& damping,
+                                                        bool segmentMeanForcePoint,
+                                                        [[maybe_unused]] bool twoPairsPerRegister) {
   ContactLoads out;
   out.touching = touching;
   if (touching == 0) return out;
@@ -596,10 +598,11 @@ ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* listed, const Pla
 // A planar contact: pass 1 over the `count` slots it walks (visit order), then
 // pass 2 (loadTouching). `listed` is the whole list's pairs (ContactList::pairs),
 // read for the pairs on the 3D kernels only.
-ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* listed, PlanarSlot* slots,
-                                Vec2* springs, int count, double slack, const PairSetting& base,
-                                ContactDamping& damping, QuietPairs& quiet, bool segmentMeanForcePoint,
-                                bool twoPairsPerRegister) {
+[[gnu::always_inline]] inline ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct,
+                                                              FeaturePair* listed, PlanarSlot* slots, Vec2* springs,
+                                                              int count, double slack, const PairSetting& base,
+                                                              ContactDamping& damping, QuietPairs& quiet,
+                                                              bool segmentMeanForcePoint, bool twoPairsPerRegister) {
   TouchBuffers& buffers = touchBuffers();
   buffers.fit(ct.pairCount);
   Touching2* touch2 = buffers.touch2.data();
@@ -648,7 +651,43 @@ ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct, Featu
                       segmentMeanForcePoint, twoPairsPerRegister);
 }
 
+// planarContactLoads compiled twice: for x86-64's baseline (SSE2) and for
+// processors with AVX2, whose three-operand encoding of the same SSE
+// operations spares the register copies and reloads of the two-operand one
+// (ContactLaw::wideInstructions). Neither may fuse a multiply and an add
+// (AVX2 does not bring FMA), so both give the same bits.
+using PlanarContactLoadsFn = ContactLoads (*)(const WorldGeometry&, const Contact&, FeaturePair*, PlanarSlot*, Vec2*,
+                                              int, double, const PairSetting&, ContactDamping&, QuietPairs&, bool,
+                                              bool);
+ContactLoads planarContactLoadsBaseline(const WorldGeometry& g, const Contact& ct, FeaturePair* listed,
+                                        PlanarSlot* slots, Vec2* springs, int count, double slack,
+                                        const PairSetting& base, ContactDamping& damping, QuietPairs& quiet,
+                                        bool segmentMeanForcePoint, bool twoPairsPerRegister) {
+  return planarContactLoads(g, ct, listed, slots, springs, count, slack, base, damping, quiet, segmentMeanForcePoint,
+                            twoPairsPerRegister);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+#define DSEM_HAVE_AVX2_LAW 1
+[[gnu::target("avx2")]] ContactLoads planarContactLoadsAvx2(const WorldGeometry& g, const Contact& ct,
+                                                            FeaturePair* listed, PlanarSlot* slots, Vec2* springs,
+                                                            int count, double slack, const PairSetting& base,
+                                                            ContactDamping& damping, QuietPairs& quiet,
+                                                            bool segmentMeanForcePoint, bool twoPairsPerRegister) {
+  return planarContactLoads(g, ct, listed, slots, springs, count, slack, base, damping, quiet, segmentMeanForcePoint,
+                            twoPairsPerRegister);
+}
+#endif
+
 }  // namespace
+
+bool ContactLaw::processorHasWideInstructions() {
+#if defined(DSEM_HAVE_AVX2_LAW)
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
+}
 
 void ContactLaw::buildOrder(Scene& scene) {
   ContactList& list = scene.contacts;
@@ -902,6 +941,11 @@ void ContactLaw::run(Scene& scene) {
   const bool prefetch = static_cast<long>(list.pairs.size()) >= prefetchFromPairs;
   prefetched_ = prefetch;
   constexpr long kPrefetchAhead = 8;
+  PlanarContactLoadsFn planarLoads = planarContactLoadsBaseline;
+#if defined(DSEM_HAVE_AVX2_LAW)
+  if (wideInstructions && processorHasWideInstructions()) planarLoads = planarContactLoadsAvx2;
+#endif
+  wideInstructionsUsed_ = planarLoads != planarContactLoadsBaseline;
   auto measure = [&](long c, ThreadTally& mine) {
     // Inline here: in a lambda of its own, g++ 12 dropped every prefetch
     // (objdump -d finds none in the object file at -O1 and above).
@@ -975,11 +1019,11 @@ void ContactLaw::run(Scene& scene) {
     const int walked = firstWalk ? evaluable_[c] : walkEvaluable_[c];
     // Planar: the slots are in visit order already, the walked ones first (arrangeSlots).
     const ContactLoads loads =
-        planar ? planarContactLoads(g, ct, list.pairs.data(), slots_.data() + ct.firstPair,
-                                    list.heldSpring.data() + ct.firstPair, walked, slack, base, constants.damping,
-                                    quiet, segmentMeanForcePoint, twoPairsPerRegister)
-               : contactLoads(g, ct, pairs, slack, base, constants.damping, quiet,
-                              VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked});
+        planar
+            ? planarLoads(g, ct, list.pairs.data(), slots_.data() + ct.firstPair, list.heldSpring.data() + ct.firstPair,
+                          walked, slack, base, constants.damping, quiet, segmentMeanForcePoint, twoPairsPerRegister)
+            : contactLoads(g, ct, pairs, slack, base, constants.damping, quiet,
+                           VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked});
     if (haveSlack) quietCount_[c] = quiet.skipped;
     if (firstWalk && slack < INFINITY) selectWalk(scene, c, slack);
     force2_[c] = loads.force2;

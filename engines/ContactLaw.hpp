@@ -157,6 +157,16 @@ class ContactLaw : public Engine {
   // compare against (a test, a benchmark); not saved. No effect where SSE2 is
   // missing.
   bool twoPairsPerRegister = true;
+  // Planar mode: on a processor with AVX2, run the per-contact code (the
+  // pairs' kernels and loads) compiled for it: the same SSE2 operations in
+  // the three-operand encoding, fewer instructions (about 4 % of the law on
+  // a loaded disc). No fused multiply-add, so the same bits as x86-64's
+  // baseline code, which runs elsewhere. Off only to compare against (a
+  // test, a benchmark); not saved.
+  bool wideInstructions = true;
+  static bool processorHasWideInstructions();
+  // Whether the last run used the AVX2 code (wideInstructions).
+  bool wideInstructionsUsed() const { return wideInstructionsUsed_; }
   // From this many listed feature pairs on, each contact's data (the second
   // body, its vertices, faces and motion bounds, the contact's pair records,
   // thresholds and walk; in planar mode its walked slots and held springs
@@ -204,6 +214,7 @@ class ContactLaw : public Engine {
   long quietPairs_ = 0;
   long pairedLoads_ = 0, pairedSliding_ = 0;
   bool prefetched_ = false;
+  bool wideInstructionsUsed_ = false;
   // Quiet-pair bookkeeping: the poses at the last run, the bound on relative
   // motion summed per contact since the contact list was built, and per pair the
   // travel below which it cannot touch (0: measure it).

@@ -615,6 +615,35 @@ TEST(PlanarContactLaw, TwoPairsPerRegisterGiveTheBitsOfOneAtATime) {
   EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
 }
 
+// The per-contact code compiled for AVX2 (ContactLaw::wideInstructions) and
+// for x86-64's baseline give the same bits, through breaks, rebuilds and
+// sliding pairs. Where the processor has no AVX2 both runs take the
+// baseline code and the test says so.
+TEST(PlanarContactLaw, AvxCodeGivesTheBitsOfTheBaselineCode) {
+  std::vector<double> state[2];
+  long breaks = 0, rebuilds = 0;
+  bool used[2] = {false, false};
+  for (int wide : {0, 1}) {
+    Scene scene;
+    ContactLaw& law = buildFastSmallDisc(scene);
+    law.wideInstructions = wide == 1;
+    for (int step = 0; step < 1500; ++step) scene.step();
+    used[wide] = law.wideInstructionsUsed();
+    state[wide] = everyStateNumber(scene);
+    breaks = static_cast<long>(scene.bonds.breaks.size());
+    rebuilds = scene.findEngine<Collider>()->rebuildCount();
+  }
+  std::printf("[ figures ] 1,500 fast steps, AVX2 code %s: %zu numbers, %ld breaks, %ld rebuilds\n",
+              used[1] ? "used" : "not available on this processor (both runs baseline)", state[1].size(), breaks,
+              rebuilds);
+  EXPECT_FALSE(used[0]);
+  EXPECT_EQ(used[1], ContactLaw::processorHasWideInstructions());
+  EXPECT_GT(breaks, 0);
+  EXPECT_GE(rebuilds, 2);
+  ASSERT_EQ(state[0].size(), state[1].size());
+  EXPECT_EQ(std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)), 0);
+}
+
 // Prefetching reads nothing the law uses: on (from any size) and off, the
 // same bits, through breaks and rebuilds (so through first walks and walks
 // selected again), on two threads where the shares' seams are prefetched
