@@ -20,6 +20,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 namespace dsem {
 
@@ -193,7 +196,7 @@ struct ContactLoads {
   Vec3 force2 = Vec3::Zero(), torque1 = Vec3::Zero(), torque2 = Vec3::Zero();
   double deepest = 0;     // overlap / (r1 + r2) of a pair whose cores are too close, else 0
   int touching = 0;       // feature pairs in contact, mirror images counted
-  int paired = 0;         // planar pairs loaded two per register (loadPlanarPairs2)
+  int paired = 0;         // planar pairs loaded two or four per register (loadPlanarPairs2, 4)
   int pairedSliding = 0;  // of those, how many slid (Coulomb)
 };
 
@@ -549,9 +552,120 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
   return out;
 }
 
+#if defined(__x86_64__) && defined(__GNUC__)
+// loadPlanarPairs2 four pairs at a time, one per lane of an AVX register, for
+// the AVX2 code (ContactLaw::wideInstructions): lane by lane the same
+// operations in the same order (the comparisons, max and blends with the
+// semantics of their SSE2 forms, NaN included), and the sums taken pair
+// after pair, so the bits of loadPlanarPairs2. Loads the first multiple of
+// four of the `count` touching pairs, adding to the two-lane sums `force2`
+// and `turns` of loadTouching; returns how many it loaded.
+// (x, y) of four points -> their x's and y's, lane k from point k.
+[[gnu::target("avx2"), gnu::always_inline]] inline void lanes4(const double* a, const double* b, const double* c,
+                                                               const double* d, __m256d& x, __m256d& y) {
+  const __m256d ac = _mm256_set_m128d(_mm_loadu_pd(c), _mm_loadu_pd(a));  // (ax, ay, cx, cy)
+  const __m256d bd = _mm256_set_m128d(_mm_loadu_pd(d), _mm_loadu_pd(b));  // (bx, by, dx, dy)
+  x = _mm256_unpacklo_pd(ac, bd);
+  y = _mm256_unpackhi_pd(ac, bd);
+}
+
+[[gnu::target("avx2")]] int loadPlanarPairs4(const PairSetting& s, const Touching2* touch, int count, Vec2* springs,
+                                             ContactLoads& out, __m128d& force2, __m128d& turns) {
+  const __m256d r1 = _mm256_set1_pd(s.r1), reach = _mm256_set1_pd(s.r1 + s.r2),
+                halfSmaller = _mm256_set1_pd(0.5 * std::min(s.r1, s.r2)), half = _mm256_set1_pd(0.5),
+                kn = _mm256_set1_pd(s.pp.kn), kt = _mm256_set1_pd(s.pp.kt),
+                ktSquared = _mm256_set1_pd(s.pp.kt * s.pp.kt), friction = _mm256_set1_pd(s.pp.friction),
+                damping = _mm256_set1_pd(s.damping), dt = _mm256_set1_pd(s.dt), zero = _mm256_setzero_pd(),
+                sign = _mm256_set1_pd(-0.0), stick = _mm256_set1_pd(kStickFactor),
+                smallestCap = _mm256_set1_pd(kSmallestSquaredCap);
+  const __m256d p1x = _mm256_set1_pd(s.b1.position.x()), p1y = _mm256_set1_pd(s.b1.position.y()),
+                p2x = _mm256_set1_pd(s.b2.position.x()), p2y = _mm256_set1_pd(s.b2.position.y()),
+                v1x = _mm256_set1_pd(s.b1.velocity.x()), v1y = _mm256_set1_pd(s.b1.velocity.y()),
+                v2x = _mm256_set1_pd(s.b2.velocity.x()), v2y = _mm256_set1_pd(s.b2.velocity.y()),
+                w1 = _mm256_set1_pd(s.b1.angularVelocity.z()), w2 = _mm256_set1_pd(s.b2.angularVelocity.z());
+  int j = 0;
+  for (; j + 3 < count; j += 4) {
+    const Touching2 &t0 = touch[j], &t1 = touch[j + 1], &t2 = touch[j + 2], &t3 = touch[j + 3];
+    Vec2 &spring0 = springs[t0.slot], &spring1 = springs[t1.slot], &spring2 = springs[t2.slot],
+         &spring3 = springs[t3.slot];
+    const __m256d distance = _mm256_sqrt_pd(
+        _mm256_set_pd(t3.cp.squaredDistance, t2.cp.squaredDistance, t1.cp.squaredDistance, t0.cp.squaredDistance));
+    const __m256d delta = _mm256_sub_pd(reach, distance);
+    if (const int deep = _mm256_movemask_pd(_mm256_cmp_pd(distance, halfSmaller, _CMP_LT_OS))) {
+      alignas(32) double d[4];
+      _mm256_store_pd(d, delta);
+      for (int lane = 0; lane < 4; ++lane)
+        if (deep & (1 << lane)) out.deepest = std::max(out.deepest, d[lane] / (s.r1 + s.r2));
+    }
+    __m256d fx, fy, sx, sy, shx, shy;
+    lanes4(t0.cp.onFirst.data(), t1.cp.onFirst.data(), t2.cp.onFirst.data(), t3.cp.onFirst.data(), fx, fy);
+    lanes4(t0.cp.onSecond.data(), t1.cp.onSecond.data(), t2.cp.onSecond.data(), t3.cp.onSecond.data(), sx, sy);
+    lanes4(spring0.data(), spring1.data(), spring2.data(), spring3.data(), shx, shy);
+    const __m256d nx = _mm256_div_pd(_mm256_sub_pd(sx, fx), distance),
+                  ny = _mm256_div_pd(_mm256_sub_pd(sy, fy), distance);
+    const __m256d along = _mm256_sub_pd(r1, _mm256_mul_pd(half, delta));
+    const __m256d px = _mm256_add_pd(fx, _mm256_mul_pd(along, nx)), py = _mm256_add_pd(fy, _mm256_mul_pd(along, ny));
+    const __m256d a1x = _mm256_sub_pd(px, p1x), a1y = _mm256_sub_pd(py, p1y);
+    const __m256d a2x = _mm256_sub_pd(px, p2x), a2y = _mm256_sub_pd(py, p2y);
+    const __m256d vx = _mm256_sub_pd(_mm256_add_pd(v2x, _mm256_mul_pd(w2, _mm256_xor_pd(a2y, sign))),
+                                     _mm256_add_pd(v1x, _mm256_mul_pd(w1, _mm256_xor_pd(a1y, sign))));
+    const __m256d vy =
+        _mm256_sub_pd(_mm256_add_pd(v2y, _mm256_mul_pd(w2, a2x)), _mm256_add_pd(v1y, _mm256_mul_pd(w1, a1x)));
+    const __m256d vn = _mm256_add_pd(_mm256_mul_pd(vx, nx), _mm256_mul_pd(vy, ny));
+    const __m256d sd = _mm256_add_pd(_mm256_mul_pd(shx, nx), _mm256_mul_pd(shy, ny));
+    shx = _mm256_sub_pd(shx, _mm256_mul_pd(sd, nx));
+    shy = _mm256_sub_pd(shy, _mm256_mul_pd(sd, ny));
+    shx = _mm256_add_pd(shx, _mm256_mul_pd(_mm256_sub_pd(vx, _mm256_mul_pd(vn, nx)), dt));
+    shy = _mm256_add_pd(shy, _mm256_mul_pd(_mm256_sub_pd(vy, _mm256_mul_pd(vn, ny)), dt));
+    const __m256d elastic = _mm256_mul_pd(kn, delta);
+    const __m256d cap = _mm256_mul_pd(friction, elastic);
+    const __m256d squaredLength = _mm256_add_pd(_mm256_mul_pd(shx, shx), _mm256_mul_pd(shy, shy));
+    const __m256d capSquared = _mm256_mul_pd(cap, cap);
+    const __m256d sticks = _mm256_and_pd(
+        _mm256_cmp_pd(capSquared, smallestCap, _CMP_GT_OS),
+        _mm256_cmp_pd(_mm256_mul_pd(ktSquared, squaredLength), _mm256_mul_pd(capSquared, stick), _CMP_LT_OS));
+    if (_mm256_movemask_pd(sticks) != 15) {
+      const __m256d shearForce = _mm256_mul_pd(kt, _mm256_sqrt_pd(squaredLength));
+      const __m256d slides = _mm256_cmp_pd(shearForce, cap, _CMP_GT_OS);
+      if (const int sliding = _mm256_movemask_pd(slides)) {
+        out.pairedSliding += __builtin_popcount(static_cast<unsigned>(sliding));
+        const __m256d ratio = _mm256_div_pd(cap, shearForce);
+        shx = _mm256_or_pd(_mm256_and_pd(slides, _mm256_mul_pd(shx, ratio)), _mm256_andnot_pd(slides, shx));
+        shy = _mm256_or_pd(_mm256_and_pd(slides, _mm256_mul_pd(shy, ratio)), _mm256_andnot_pd(slides, shy));
+      }
+    }
+    const __m256d springsLow = _mm256_unpacklo_pd(shx, shy), springsHigh = _mm256_unpackhi_pd(shx, shy);
+    _mm_storeu_pd(spring0.data(), _mm256_castpd256_pd128(springsLow));
+    _mm_storeu_pd(spring1.data(), _mm256_castpd256_pd128(springsHigh));
+    _mm_storeu_pd(spring2.data(), _mm256_extractf128_pd(springsLow, 1));
+    _mm_storeu_pd(spring3.data(), _mm256_extractf128_pd(springsHigh, 1));
+    const __m256d fn = _mm256_max_pd(_mm256_sub_pd(elastic, _mm256_mul_pd(damping, vn)), zero);
+    const __m256d weight = _mm256_set_pd(t3.weight, t2.weight, t1.weight, t0.weight);
+    const __m256d forceX = _mm256_mul_pd(weight, _mm256_sub_pd(_mm256_mul_pd(fn, nx), _mm256_mul_pd(kt, shx)));
+    const __m256d forceY = _mm256_mul_pd(weight, _mm256_sub_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(kt, shy)));
+    const __m256d turn1 = _mm256_sub_pd(_mm256_mul_pd(a1x, forceY), _mm256_mul_pd(a1y, forceX));
+    const __m256d turn2 = _mm256_sub_pd(_mm256_mul_pd(a2x, forceY), _mm256_mul_pd(a2y, forceX));
+    // Pair after pair, as in loadPlanarPairs2: lanes 0, 1, 2, 3.
+    const __m256d minusTurn1 = _mm256_xor_pd(turn1, sign);
+    const __m256d forceLow = _mm256_unpacklo_pd(forceX, forceY), forceHigh = _mm256_unpackhi_pd(forceX, forceY);
+    const __m256d turnLow = _mm256_unpacklo_pd(minusTurn1, turn2), turnHigh = _mm256_unpackhi_pd(minusTurn1, turn2);
+    force2 = _mm_add_pd(force2, _mm256_castpd256_pd128(forceLow));
+    turns = _mm_add_pd(turns, _mm256_castpd256_pd128(turnLow));
+    force2 = _mm_add_pd(force2, _mm256_castpd256_pd128(forceHigh));
+    turns = _mm_add_pd(turns, _mm256_castpd256_pd128(turnHigh));
+    force2 = _mm_add_pd(force2, _mm256_extractf128_pd(forceLow, 1));
+    turns = _mm_add_pd(turns, _mm256_extractf128_pd(turnLow, 1));
+    force2 = _mm_add_pd(force2, _mm256_extractf128_pd(forceHigh, 1));
+    turns = _mm_add_pd(turns, _mm256_extractf128_pd(turnHigh, 1));
+  }
+  return j;
+}
+#endif
+
 // Pass 2 of a planar contact: loads the touching pairs pass 1 found, the
 // planar ones (touch2, their springs held in `springs`) before the 3D ones
 // (touch3, springs in the listed records `listed`), each list in visit order.
+template <bool fourPerRegister>
 [[gnu::always_inline]] inline ContactLoads loadTouching(const WorldGeometry& g, FeaturePair* listed,
                                                         const PlanarSlot* slots, Vec2* springs, int touching,
                                                         const Touching2* touch2, int count2, const Touching3* touch3,
@@ -568,6 +682,9 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
     const PlanarLoadBatch batch(s);
     // The sums in registers: out's are zero still.
     __m128d force2 = _mm_setzero_pd(), turns = _mm_setzero_pd();
+#if defined(__x86_64__) && defined(__GNUC__)
+    if constexpr (fourPerRegister) j = loadPlanarPairs4(s, touch2, count2, springs, out, force2, turns);
+#endif
     for (; j + 1 < count2; j += 2)
       loadPlanarPairs2(s, batch, touch2[j].cp, touch2[j + 1].cp, springs[touch2[j].slot], springs[touch2[j + 1].slot],
                        touch2[j].weight, touch2[j + 1].weight, out, force2, turns);
@@ -598,6 +715,7 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
 // A planar contact: pass 1 over the `count` slots it walks (visit order), then
 // pass 2 (loadTouching). `listed` is the whole list's pairs (ContactList::pairs),
 // read for the pairs on the 3D kernels only.
+template <bool fourPerRegister>
 [[gnu::always_inline]] inline ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct,
                                                               FeaturePair* listed, PlanarSlot* slots, Vec2* springs,
                                                               int count, double slack, const PairSetting& base,
@@ -647,14 +765,15 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
   }
   // The twins' copies of their first twin's spring are left behind
   // (ContactList::syncSprings).
-  return loadTouching(g, listed, slots, springs, touching, touch2, count2, touch3, count3, base, damping,
-                      segmentMeanForcePoint, twoPairsPerRegister);
+  return loadTouching<fourPerRegister>(g, listed, slots, springs, touching, touch2, count2, touch3, count3, base,
+                                       damping, segmentMeanForcePoint, twoPairsPerRegister);
 }
 
 // planarContactLoads compiled twice: for x86-64's baseline (SSE2) and for
 // processors with AVX2, whose three-operand encoding of the same SSE
-// operations spares the register copies and reloads of the two-operand one
-// (ContactLaw::wideInstructions). Neither may fuse a multiply and an add
+// operations spares the register copies and reloads of the two-operand one,
+// and which loads four pairs per register (loadPlanarPairs4;
+// ContactLaw::wideInstructions). Neither may fuse a multiply and an add
 // (AVX2 does not bring FMA), so both give the same bits.
 using PlanarContactLoadsFn = ContactLoads (*)(const WorldGeometry&, const Contact&, FeaturePair*, PlanarSlot*, Vec2*,
                                               int, double, const PairSetting&, ContactDamping&, QuietPairs&, bool,
@@ -663,8 +782,8 @@ ContactLoads planarContactLoadsBaseline(const WorldGeometry& g, const Contact& c
                                         PlanarSlot* slots, Vec2* springs, int count, double slack,
                                         const PairSetting& base, ContactDamping& damping, QuietPairs& quiet,
                                         bool segmentMeanForcePoint, bool twoPairsPerRegister) {
-  return planarContactLoads(g, ct, listed, slots, springs, count, slack, base, damping, quiet, segmentMeanForcePoint,
-                            twoPairsPerRegister);
+  return planarContactLoads<false>(g, ct, listed, slots, springs, count, slack, base, damping, quiet,
+                                   segmentMeanForcePoint, twoPairsPerRegister);
 }
 #if defined(__x86_64__) && defined(__GNUC__)
 #define DSEM_HAVE_AVX2_LAW 1
@@ -673,8 +792,8 @@ ContactLoads planarContactLoadsBaseline(const WorldGeometry& g, const Contact& c
                                                             int count, double slack, const PairSetting& base,
                                                             ContactDamping& damping, QuietPairs& quiet,
                                                             bool segmentMeanForcePoint, bool twoPairsPerRegister) {
-  return planarContactLoads(g, ct, listed, slots, springs, count, slack, base, damping, quiet, segmentMeanForcePoint,
-                            twoPairsPerRegister);
+  return planarContactLoads<true>(g, ct, listed, slots, springs, count, slack, base, damping, quiet,
+                                  segmentMeanForcePoint, twoPairsPerRegister);
 }
 #endif
 

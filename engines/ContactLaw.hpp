@@ -159,10 +159,12 @@ class ContactLaw : public Engine {
   bool twoPairsPerRegister = true;
   // Planar mode: on a processor with AVX2, run the per-contact code (the
   // pairs' kernels and loads) compiled for it: the same SSE2 operations in
-  // the three-operand encoding, fewer instructions (about 4 % of the law on
-  // a loaded disc). No fused multiply-add, so the same bits as x86-64's
-  // baseline code, which runs elsewhere. Off only to compare against (a
-  // test, a benchmark); not saved.
+  // the three-operand encoding, and the touching pairs loaded four per AVX
+  // register before two per SSE2 register (with twoPairsPerRegister),
+  // lane by lane the same operations. No fused multiply-add, so the same
+  // bits as x86-64's baseline code, which runs elsewhere (tested): about
+  // 8 % of the law on a loaded disc (docs/performance.md). Off only to
+  // compare against (a test, a benchmark); not saved.
   bool wideInstructions = true;
   static bool processorHasWideInstructions();
   // Whether the last run used the AVX2 code (wideInstructions).
@@ -195,8 +197,8 @@ class ContactLaw : public Engine {
   // Listed feature pairs left out at the last run because they were measured
   // apart and their bodies have not moved enough since (see above).
   long quietPairs() const { return quietPairs_; }
-  // Touching pairs loaded two per register at the last run, and how many of
-  // them slid (twoPairsPerRegister).
+  // Touching pairs loaded two or four per register at the last run, and how
+  // many of them slid (twoPairsPerRegister, wideInstructions).
   long pairedLoads() const { return pairedLoads_; }
   long pairedSliding() const { return pairedSliding_; }
   // Whether the last run prefetched (prefetchFromPairs).
