@@ -557,9 +557,9 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
 // the AVX2 code (ContactLaw::wideInstructions): lane by lane the same
 // operations in the same order (the comparisons, max and blends with the
 // semantics of their SSE2 forms, NaN included), and the sums taken pair
-// after pair, so the bits of loadPlanarPairs2. Loads the first multiple of
-// four of the `count` touching pairs, adding to the two-lane sums `force2`
-// and `turns` of loadTouching; returns how many it loaded.
+// after pair, so the bits of loadPlanarPairs2 (and of loadPlanarPair). Loads
+// all `count` touching pairs, adding to the two-lane sums `force2` and
+// `turns` of loadTouching; returns `count`.
 // (x, y) of four points -> their x's and y's, lane k from point k.
 [[gnu::target("avx2"), gnu::always_inline]] inline void lanes4(const double* a, const double* b, const double* c,
                                                                const double* d, __m256d& x, __m256d& y) {
@@ -583,15 +583,28 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
                 v1x = _mm256_set1_pd(s.b1.velocity.x()), v1y = _mm256_set1_pd(s.b1.velocity.y()),
                 v2x = _mm256_set1_pd(s.b2.velocity.x()), v2y = _mm256_set1_pd(s.b2.velocity.y()),
                 w1 = _mm256_set1_pd(s.b1.angularVelocity.z()), w2 = _mm256_set1_pd(s.b2.angularVelocity.z());
+  // The last group's lanes past `count` repeat its last pair: lanes are
+  // independent, so they change no bit of the others; their springs go to
+  // `spare`, their force and torque terms are -0, which adds nothing to any
+  // sum (x + -0 is x, -0 and +0 included), and they count for nothing.
+  const __m256d zeroLanes = _mm256_set1_pd(-0.0);
+  Vec2 spare[3];
   int j = 0;
-  for (; j + 3 < count; j += 4) {
-    const Touching2 &t0 = touch[j], &t1 = touch[j + 1], &t2 = touch[j + 2], &t3 = touch[j + 3];
-    Vec2 &spring0 = springs[t0.slot], &spring1 = springs[t1.slot], &spring2 = springs[t2.slot],
-         &spring3 = springs[t3.slot];
+  for (; j < count; j += 4) {
+    const int lanesUsed = std::min(4, count - j);
+    const Touching2 &t0 = touch[j], &t1 = touch[j + std::min(1, lanesUsed - 1)],
+                    &t2 = touch[j + std::min(2, lanesUsed - 1)], &t3 = touch[j + std::min(3, lanesUsed - 1)];
+    Vec2& spring0 = springs[t0.slot];
+    Vec2& spring1 = lanesUsed > 1 ? springs[t1.slot] : (spare[0] = springs[t1.slot]);
+    Vec2& spring2 = lanesUsed > 2 ? springs[t2.slot] : (spare[1] = springs[t2.slot]);
+    Vec2& spring3 = lanesUsed > 3 ? springs[t3.slot] : (spare[2] = springs[t3.slot]);
+    const int used = (1 << lanesUsed) - 1;  // the lanes of real pairs, as a movemask
+    const __m256d usedLanes =
+        _mm256_castsi256_pd(_mm256_cmpgt_epi64(_mm256_set1_epi64x(lanesUsed), _mm256_set_epi64x(3, 2, 1, 0)));
     const __m256d distance = _mm256_sqrt_pd(
         _mm256_set_pd(t3.cp.squaredDistance, t2.cp.squaredDistance, t1.cp.squaredDistance, t0.cp.squaredDistance));
     const __m256d delta = _mm256_sub_pd(reach, distance);
-    if (const int deep = _mm256_movemask_pd(_mm256_cmp_pd(distance, halfSmaller, _CMP_LT_OS))) {
+    if (const int deep = _mm256_movemask_pd(_mm256_cmp_pd(distance, halfSmaller, _CMP_LT_OS)) & used) {
       alignas(32) double d[4];
       _mm256_store_pd(d, delta);
       for (int lane = 0; lane < 4; ++lane)
@@ -628,7 +641,7 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
       const __m256d shearForce = _mm256_mul_pd(kt, _mm256_sqrt_pd(squaredLength));
       const __m256d slides = _mm256_cmp_pd(shearForce, cap, _CMP_GT_OS);
       if (const int sliding = _mm256_movemask_pd(slides)) {
-        out.pairedSliding += __builtin_popcount(static_cast<unsigned>(sliding));
+        out.pairedSliding += __builtin_popcount(static_cast<unsigned>(sliding & used));
         const __m256d ratio = _mm256_div_pd(cap, shearForce);
         shx = _mm256_or_pd(_mm256_and_pd(slides, _mm256_mul_pd(shx, ratio)), _mm256_andnot_pd(slides, shx));
         shy = _mm256_or_pd(_mm256_and_pd(slides, _mm256_mul_pd(shy, ratio)), _mm256_andnot_pd(slides, shy));
@@ -645,10 +658,15 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
     const __m256d forceY = _mm256_mul_pd(weight, _mm256_sub_pd(_mm256_mul_pd(fn, ny), _mm256_mul_pd(kt, shy)));
     const __m256d turn1 = _mm256_sub_pd(_mm256_mul_pd(a1x, forceY), _mm256_mul_pd(a1y, forceX));
     const __m256d turn2 = _mm256_sub_pd(_mm256_mul_pd(a2x, forceY), _mm256_mul_pd(a2y, forceX));
-    // Pair after pair, as in loadPlanarPairs2: lanes 0, 1, 2, 3.
-    const __m256d minusTurn1 = _mm256_xor_pd(turn1, sign);
-    const __m256d forceLow = _mm256_unpacklo_pd(forceX, forceY), forceHigh = _mm256_unpackhi_pd(forceX, forceY);
-    const __m256d turnLow = _mm256_unpacklo_pd(minusTurn1, turn2), turnHigh = _mm256_unpackhi_pd(minusTurn1, turn2);
+    // Pair after pair, as in loadPlanarPairs2: lanes 0, 1, 2, 3 (-0 past the used ones).
+    const __m256d minusTurn1 = _mm256_blendv_pd(zeroLanes, _mm256_xor_pd(turn1, sign), usedLanes);
+    const __m256d forceXUsed = _mm256_blendv_pd(zeroLanes, forceX, usedLanes);
+    const __m256d forceYUsed = _mm256_blendv_pd(zeroLanes, forceY, usedLanes);
+    const __m256d turn2Used = _mm256_blendv_pd(zeroLanes, turn2, usedLanes);
+    const __m256d forceLow = _mm256_unpacklo_pd(forceXUsed, forceYUsed),
+                  forceHigh = _mm256_unpackhi_pd(forceXUsed, forceYUsed);
+    const __m256d turnLow = _mm256_unpacklo_pd(minusTurn1, turn2Used),
+                  turnHigh = _mm256_unpackhi_pd(minusTurn1, turn2Used);
     force2 = _mm_add_pd(force2, _mm256_castpd256_pd128(forceLow));
     turns = _mm_add_pd(turns, _mm256_castpd256_pd128(turnLow));
     force2 = _mm_add_pd(force2, _mm256_castpd256_pd128(forceHigh));
@@ -658,7 +676,7 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
     force2 = _mm_add_pd(force2, _mm256_extractf128_pd(forceHigh, 1));
     turns = _mm_add_pd(turns, _mm256_extractf128_pd(turnHigh, 1));
   }
-  return j;
+  return count;
 }
 #endif
 
@@ -678,16 +696,18 @@ template <bool fourPerRegister>
   const PairSetting s = withDamping(base, damping, touching);
   int j = 0;
 #if defined(__SSE2__)
-  if (twoPairsPerRegister && !segmentMeanForcePoint && count2 >= 2) {
-    const PlanarLoadBatch batch(s);
+  if (twoPairsPerRegister && !segmentMeanForcePoint && count2 >= (fourPerRegister ? 1 : 2)) {
     // The sums in registers: out's are zero still.
     __m128d force2 = _mm_setzero_pd(), turns = _mm_setzero_pd();
 #if defined(__x86_64__) && defined(__GNUC__)
     if constexpr (fourPerRegister) j = loadPlanarPairs4(s, touch2, count2, springs, out, force2, turns);
 #endif
-    for (; j + 1 < count2; j += 2)
-      loadPlanarPairs2(s, batch, touch2[j].cp, touch2[j + 1].cp, springs[touch2[j].slot], springs[touch2[j + 1].slot],
-                       touch2[j].weight, touch2[j + 1].weight, out, force2, turns);
+    if (j + 1 < count2) {
+      const PlanarLoadBatch batch(s);
+      for (; j + 1 < count2; j += 2)
+        loadPlanarPairs2(s, batch, touch2[j].cp, touch2[j + 1].cp, springs[touch2[j].slot], springs[touch2[j + 1].slot],
+                         touch2[j].weight, touch2[j + 1].weight, out, force2, turns);
+    }
     out.paired = j;
     _mm_storeu_pd(out.force2.data(), force2);  // x, y; z stays zero
     out.torque1.z() = _mm_cvtsd_f64(turns);
