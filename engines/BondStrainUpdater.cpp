@@ -9,6 +9,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 namespace dsem {
 
 BondState bondState(const Bond& bd, const Body& b1, const Body& b2, const Eigen::Matrix3d& R1,
@@ -27,6 +31,119 @@ BondState bondState(const Bond& bd, const Body& b1, const Body& b2, const Eigen:
   st.point = 0.5 * (p1 + p2);
   return st;
 }
+
+namespace {
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define DSEM_HAVE_AVX2_BONDS 1
+// bondState and the torques of BondStrainUpdater::run for four bonds, one per
+// lane. Eigen (3.4, SSE2) turns a vector by a 3 x 3 matrix as
+// (R00 v0 + R01 v1) + R02 v2 for x and y, a column pair per register, and as
+// (R22 v2 + R21 v1) + R20 v0 for z; dots and squared norms run x, y, z; a
+// normalised vector is v / sqrt(|v|^2) where |v|^2 > 0. The lanes do the same.
+struct Lanes3 {
+  __m256d x, y, z;
+};
+struct BondLanes {  // the four bonds' inputs
+  const Bond* bond[4];
+  const Body* body1[4];
+  const Body* body2[4];
+  const Eigen::Matrix3d* R1[4];
+  const Eigen::Matrix3d* R2[4];
+};
+struct BondResults {  // per lane
+  double strainNormal[4], strainTangential[4];
+  double force[3][4], torque1[3][4], torque2[3][4];
+};
+
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d fourOf(const double* a, const double* b, const double* c,
+                                                                  const double* d) {
+  return _mm256_set_pd(*d, *c, *b, *a);
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline Lanes3 vectorOf(const Vec3* const v[4]) {
+  return {fourOf(&v[0]->x(), &v[1]->x(), &v[2]->x(), &v[3]->x()),
+          fourOf(&v[0]->y(), &v[1]->y(), &v[2]->y(), &v[3]->y()),
+          fourOf(&v[0]->z(), &v[1]->z(), &v[2]->z(), &v[3]->z())};
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d entryOf(const Eigen::Matrix3d* const R[4], int i) {
+  return fourOf(R[0]->data() + i, R[1]->data() + i, R[2]->data() + i, R[3]->data() + i);
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline Lanes3 turned(const Eigen::Matrix3d* const R[4], const Lanes3& v) {
+  const __m256d r00 = entryOf(R, 0), r10 = entryOf(R, 1), r20 = entryOf(R, 2), r01 = entryOf(R, 3), r11 = entryOf(R, 4),
+                r21 = entryOf(R, 5), r02 = entryOf(R, 6), r12 = entryOf(R, 7), r22 = entryOf(R, 8);
+  return {_mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(r00, v.x), _mm256_mul_pd(r01, v.y)), _mm256_mul_pd(r02, v.z)),
+          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(r10, v.x), _mm256_mul_pd(r11, v.y)), _mm256_mul_pd(r12, v.z)),
+          _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(r22, v.z), _mm256_mul_pd(r21, v.y)), _mm256_mul_pd(r20, v.x))};
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline Lanes3 plus(const Lanes3& a, const Lanes3& b) {
+  return {_mm256_add_pd(a.x, b.x), _mm256_add_pd(a.y, b.y), _mm256_add_pd(a.z, b.z)};
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline Lanes3 minus(const Lanes3& a, const Lanes3& b) {
+  return {_mm256_sub_pd(a.x, b.x), _mm256_sub_pd(a.y, b.y), _mm256_sub_pd(a.z, b.z)};
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d dot(const Lanes3& a, const Lanes3& b) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(a.x, b.x), _mm256_mul_pd(a.y, b.y)), _mm256_mul_pd(a.z, b.z));
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline Lanes3 scaled(__m256d s, const Lanes3& v) {
+  return {_mm256_mul_pd(s, v.x), _mm256_mul_pd(s, v.y), _mm256_mul_pd(s, v.z)};
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline Lanes3 cross(const Lanes3& a, const Lanes3& b) {
+  return {_mm256_sub_pd(_mm256_mul_pd(a.y, b.z), _mm256_mul_pd(a.z, b.y)),
+          _mm256_sub_pd(_mm256_mul_pd(a.z, b.x), _mm256_mul_pd(a.x, b.z)),
+          _mm256_sub_pd(_mm256_mul_pd(a.x, b.y), _mm256_mul_pd(a.y, b.x))};
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline void store(const Lanes3& v, double (&out)[3][4]) {
+  _mm256_storeu_pd(out[0], v.x);
+  _mm256_storeu_pd(out[1], v.y);
+  _mm256_storeu_pd(out[2], v.z);
+}
+
+[[gnu::target("avx2")]] void bondStates4(const BondLanes& in, double bn, double bt, BondResults& out) {
+  const Vec3 *normal1[4], *normal2[4], *anchor1[4], *anchor2[4], *position1[4], *position2[4];
+  for (int l = 0; l < 4; ++l) {
+    normal1[l] = &in.bond[l]->normal1;
+    normal2[l] = &in.bond[l]->normal2;
+    anchor1[l] = &in.bond[l]->anchor1;
+    anchor2[l] = &in.bond[l]->anchor2;
+    position1[l] = &in.body1[l]->position;
+    position2[l] = &in.body2[l]->position;
+  }
+  const __m256d L0 = fourOf(&in.bond[0]->length, &in.bond[1]->length, &in.bond[2]->length, &in.bond[3]->length);
+  const __m256d A = fourOf(&in.bond[0]->area, &in.bond[1]->area, &in.bond[2]->area, &in.bond[3]->area);
+  const __m256d zero = _mm256_setzero_pd();
+  // n = (R1 n1 - R2 n2).normalized()
+  const Lanes3 u = minus(turned(in.R1, vectorOf(normal1)), turned(in.R2, vectorOf(normal2)));
+  const __m256d uu = dot(u, u);
+  const __m256d unitScale = _mm256_sqrt_pd(uu);
+  const __m256d positive = _mm256_cmp_pd(uu, zero, _CMP_GT_OS);
+  const Lanes3 n = {_mm256_blendv_pd(u.x, _mm256_div_pd(u.x, unitScale), positive),
+                    _mm256_blendv_pd(u.y, _mm256_div_pd(u.y, unitScale), positive),
+                    _mm256_blendv_pd(u.z, _mm256_div_pd(u.z, unitScale), positive)};
+  const Lanes3 x1 = vectorOf(position1), x2 = vectorOf(position2);
+  const Lanes3 p1 = plus(x1, turned(in.R1, vectorOf(anchor1)));
+  const Lanes3 p2 = plus(x2, turned(in.R2, vectorOf(anchor2)));
+  const Lanes3 D = minus(p2, p1);
+  const __m256d dn = dot(D, n);
+  const Lanes3 td = minus(D, scaled(dn, n));
+  const __m256d strainNormal = _mm256_div_pd(_mm256_sub_pd(dn, L0), L0);
+  const __m256d strainTangential = _mm256_div_pd(_mm256_sqrt_pd(dot(td, td)), L0);
+  // (bn A max(eps_n, 0)) n + (bt A / L0) td; std::max(e, 0.0) is maxpd(0, e)
+  const __m256d normalPart = _mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(bn), A), _mm256_max_pd(zero, strainNormal));
+  const __m256d shearPart = _mm256_div_pd(_mm256_mul_pd(_mm256_set1_pd(bt), A), L0);
+  const Lanes3 f = plus(scaled(normalPart, n), scaled(shearPart, td));
+  const Lanes3 point = scaled(_mm256_set1_pd(0.5), plus(p1, p2));
+  const Lanes3 t1 = cross(minus(point, x1), f);
+  const Lanes3 t2 = cross(minus(point, x2), f);
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  _mm256_storeu_pd(out.strainNormal, strainNormal);
+  _mm256_storeu_pd(out.strainTangential, strainTangential);
+  store(f, out.force);
+  store(t1, out.torque1);
+  store({_mm256_xor_pd(t2.x, sign), _mm256_xor_pd(t2.y, sign), _mm256_xor_pd(t2.z, sign)}, out.torque2);
+}
+#endif
+
+}  // namespace
 
 void BondStrainUpdater::checkOwnParameters(const Scene*) const {
   const ParameterRules rules(*this);
@@ -116,11 +233,55 @@ void BondStrainUpdater::run(Scene& scene) {
   if (!reduction_.plannedFor(nb, team, 0))
     reduction_.plan(
         nb, team, bodies, 0, [&](long k) { return bonds[k].body1; }, [&](long k) { return bonds[k].body2; });
+  bool wide = false;
+#if defined(DSEM_HAVE_AVX2_BONDS)
+  wide = wideInstructions && processorHasAvx2();
+#endif
+  wideInstructionsUsed_ = wide;
 #pragma omp parallel num_threads(team) if (team > 1)
   {
 #pragma omp for schedule(static)
     for (long i = 0; i < bodies; ++i) rotation_[i] = scene.bodies[i].orientation.toRotationMatrix();
-    reduction_.measureAndAdd([&](long k, int) { measure(k); }, add);
+    if (!wide) {
+      reduction_.measureAndAdd([&](long k, int) { measure(k); }, add);
+    } else {
+#if defined(DSEM_HAVE_AVX2_BONDS)
+      // Intact bonds gathered four at a time; the last group of a share is
+      // filled up with its last bond again, whose spare results are dropped.
+      long group[4];
+      int held = 0;
+      auto flush = [&]() {
+        if (held == 0) return;
+        BondLanes in;
+        for (int l = 0; l < 4; ++l) {
+          const Bond& bd = bonds[group[std::min(l, held - 1)]];
+          in.bond[l] = &bd;
+          in.body1[l] = &scene.bodies[bd.body1];
+          in.body2[l] = &scene.bodies[bd.body2];
+          in.R1[l] = &rotation_[bd.body1];
+          in.R2[l] = &rotation_[bd.body2];
+        }
+        BondResults r;
+        bondStates4(in, bn, bt, r);
+        for (int l = 0; l < held; ++l) {
+          const long k = group[l];
+          bonds[k].strainNormal = r.strainNormal[l];
+          bonds[k].strainTangential = r.strainTangential[l];
+          force1_[k] = Vec3(r.force[0][l], r.force[1][l], r.force[2][l]);
+          torque1_[k] = Vec3(r.torque1[0][l], r.torque1[1][l], r.torque1[2][l]);
+          torque2_[k] = Vec3(r.torque2[0][l], r.torque2[1][l], r.torque2[2][l]);
+        }
+        held = 0;
+      };
+      reduction_.measureAndAdd(
+          [&](long k, int) {
+            if (bonds[k].broken) return;
+            group[held++] = k;
+            if (held == 4) flush();
+          },
+          [&](int) { flush(); }, add);
+#endif
+    }
   }
 }
 

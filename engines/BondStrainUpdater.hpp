@@ -60,11 +60,20 @@ class BondStrainUpdater : public Engine {
 
   double normalModulus = 50e9;      // Bn, Pa (paper Table 4)
   double tangentialModulus = 10e9;  // Bt, Pa
+  // On a processor with AVX2, compute four bonds at a time, one per lane of
+  // an AVX register: lane by lane bondState's operations in the order Eigen
+  // gives them, no fused multiply-add, so the same bits (tested); the
+  // divisions and square roots of four bonds overlap. Off only to compare
+  // against (a test, a benchmark); not saved.
+  bool wideInstructions = true;
+  // Whether the last run used the AVX2 code.
+  bool wideInstructionsUsed() const { return wideInstructionsUsed_; }
 
  private:
   std::vector<Vec3> force1_, torque1_, torque2_;  // per bond; force on body1
   std::vector<Eigen::Matrix3d> rotation_;         // per body, this step
   OrderedReduction reduction_;                    // the parallel, fixed-order sum into the bodies
+  bool wideInstructionsUsed_ = false;
 };
 
 }  // namespace dsem

@@ -819,14 +819,7 @@ ContactLoads planarContactLoadsBaseline(const WorldGeometry& g, const Contact& c
 
 }  // namespace
 
-bool ContactLaw::processorHasWideInstructions() {
-#if defined(DSEM_HAVE_AVX2_LAW)
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-#else
-  return false;
-#endif
-}
+bool ContactLaw::processorHasWideInstructions() { return processorHasAvx2(); }
 
 void ContactLaw::buildOrder(Scene& scene) {
   ContactList& list = scene.contacts;

@@ -84,10 +84,19 @@ class OrderedReduction {
   // order, as measure(k, 0).
   template <class Measure, class Add>
   void measureAndAdd(Measure measure, Add add) const {
+    measureAndAdd(
+        measure, [](int) {}, add);
+  }
+  // The same with finish(t) called after thread t's last measure and before
+  // any of its adds: for a measure that holds back results to compute several
+  // at once.
+  template <class Measure, class Finish, class Add>
+  void measureAndAdd(Measure measure, Finish finish, Add add) const {
     const int t = omp_get_thread_num();
     const bool split = omp_get_num_threads() == threads_;
     const auto [begin, end] = split ? threadShare(n_, t, threads_) : std::pair<long, long>{0, t == 0 ? n_ : 0};
     for (long k = begin; k < end; ++k) measure(k, split ? t : 0);
+    if (begin < end) finish(split ? t : 0);
     if (split) addOwn(t, add);
 #pragma omp barrier
     if (t != 0) return;

@@ -23,6 +23,18 @@ inline std::pair<long, long> threadShare(long n, int t, int threads) {
   return {begin, begin + q + (t < r ? 1 : 0)};
 }
 
+// Whether the engines' AVX2 code may run on this processor (x86-64 with
+// AVX2). That code gives the bits of the baseline code it stands in for
+// (ContactLaw::wideInstructions, BondStrainUpdater::wideInstructions).
+inline bool processorHasAvx2() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
+}
+
 // How many threads a loop of n items runs on: all, or one below the fork threshold.
 inline int teamFor(long n, long threshold) { return n >= threshold ? omp_get_max_threads() : 1; }
 

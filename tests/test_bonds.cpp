@@ -63,6 +63,71 @@ void evaluate(Scene& scene, BondStrainUpdater& bsu) {
                                        << "), |diff| = " << (got - want).norm() << " > " << tol;
 }
 
+// The AVX2 code (BondStrainUpdater::wideInstructions: four bonds a register)
+// against the baseline code and against bondState, which the quasi-static
+// solver judges with: the same bits for strains, forces and torques, with
+// every body turned about a skew axis and skew bond normals and anchors (so
+// that every term of every sum matters), 13 intact bonds (a last group of
+// one) and a broken one among them.
+TEST(BondStrainUpdater, AvxCodeGivesTheBitsOfBondState) {
+  Scene scene;
+  const int shape = scene.addShape(boxShape(Vec3(kH, kH, kH), kR));
+  const int mat = scene.addMaterial(Material{});
+  constexpr int kPairs = 14;
+  for (int i = 0; i < kPairs; ++i) {
+    const Vec3 at(0, 10 * kH * i, 0);
+    scene.addBody(shape, mat, at);
+    scene.addBody(shape, mat, at + Vec3(2 * (kH + kR), 0, 0));
+    bondSharedFaces(scene, 2 * i, 2 * i + 1, 1e-9);
+  }
+  ASSERT_EQ(scene.bonds.bonds.size(), static_cast<std::size_t>(kPairs));
+  scene.bonds.bonds[5].broken = true;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  // Skew normals and anchors too (a box's are along its axes, with zeros
+  // that would hide the order of a sum).
+  for (Bond& bd : scene.bonds.bonds) {
+    bd.normal1 = (bd.normal1 + 0.3 * Vec3(u(rng), u(rng), u(rng))).normalized();
+    bd.normal2 = (bd.normal2 + 0.3 * Vec3(u(rng), u(rng), u(rng))).normalized();
+    bd.anchor1 += 0.5 * kH * Vec3(u(rng), u(rng), u(rng));
+    bd.anchor2 += 0.5 * kH * Vec3(u(rng), u(rng), u(rng));
+  }
+  for (Body& b : scene.bodies) {
+    b.position += 2e-5 * Vec3(u(rng), u(rng), u(rng));
+    b.orientation = Quat(Eigen::AngleAxisd(0.02 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized())) * b.orientation;
+  }
+  std::vector<double> numbers[2];
+  bool used[2] = {false, false};
+  for (int wide : {0, 1}) {
+    BondStrainUpdater bsu;
+    bsu.wideInstructions = wide == 1;
+    evaluate(scene, bsu);
+    used[wide] = bsu.wideInstructionsUsed();
+    for (const Bond& bd : scene.bonds.bonds) {
+      if (bd.broken) continue;  // not updated
+      numbers[wide].push_back(bd.strainNormal);
+      numbers[wide].push_back(bd.strainTangential);
+      const Body &b1 = scene.bodies[bd.body1], &b2 = scene.bodies[bd.body2];
+      const BondState st = bondState(bd, b1, b2, b1.orientation.toRotationMatrix(), b2.orientation.toRotationMatrix(),
+                                     bsu.normalModulus, bsu.tangentialModulus);
+      EXPECT_EQ(std::memcmp(&st.strainNormal, &bd.strainNormal, sizeof(double)), 0);
+      EXPECT_EQ(std::memcmp(&st.strainTangential, &bd.strainTangential, sizeof(double)), 0);
+    }
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+      numbers[wide].insert(numbers[wide].end(), scene.force[i].data(), scene.force[i].data() + 3);
+      numbers[wide].insert(numbers[wide].end(), scene.torque[i].data(), scene.torque[i].data() + 3);
+    }
+    for (Bond& bd : scene.bonds.bonds) bd.strainNormal = bd.strainTangential = -1;  // no left-overs
+  }
+  std::printf("[ figures ] %d bonds, AVX2 code %s\n", kPairs,
+              used[1] ? "used" : "not available on this processor (both runs baseline)");
+  EXPECT_FALSE(used[0]);
+  EXPECT_EQ(used[1], processorHasAvx2());
+  ASSERT_EQ(numbers[0].size(), numbers[1].size());
+  EXPECT_EQ(std::memcmp(numbers[0].data(), numbers[1].data(), numbers[0].size() * sizeof(double)), 0);
+  EXPECT_GT(std::abs(numbers[1][0]), 1e-6);  // the bonds are strained: the numbers say something
+}
+
 // ---------------------------------------------------------------- BondFactory
 
 TEST(BondFactory, FindsTheFacingPairOfTwoSpheroBoxes) {
