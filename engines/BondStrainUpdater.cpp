@@ -233,6 +233,11 @@ void BondStrainUpdater::run(Scene& scene) {
   if (!reduction_.plannedFor(nb, team, 0))
     reduction_.plan(
         nb, team, bodies, 0, [&](long k) { return bonds[k].body1; }, [&](long k) { return bonds[k].body2; });
+  // Past the caches the second body of a bond is anywhere in memory (the
+  // first is the last bonds' or the next body): its position and rotation
+  // are prefetched a few bonds ahead (prefetchFromBonds).
+  const bool prefetch = nb >= prefetchFromBonds;
+  constexpr long kPrefetchAhead = 16;
   bool wide = false;
 #if defined(DSEM_HAVE_AVX2_BONDS)
   wide = wideInstructions && processorHasAvx2();
@@ -275,6 +280,12 @@ void BondStrainUpdater::run(Scene& scene) {
       };
       reduction_.measureAndAdd(
           [&](long k, int) {
+            if (prefetch && k + kPrefetchAhead < nb) {
+              const Bond& ahead = bonds[k + kPrefetchAhead];
+              __builtin_prefetch(&scene.bodies[ahead.body2]);
+              __builtin_prefetch(&rotation_[ahead.body2]);
+              __builtin_prefetch(reinterpret_cast<const char*>(&rotation_[ahead.body2]) + 64);
+            }
             if (bonds[k].broken) return;
             group[held++] = k;
             if (held == 4) flush();

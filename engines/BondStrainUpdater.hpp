@@ -66,6 +66,10 @@ class BondStrainUpdater : public Engine {
   // divisions and square roots of four bonds overlap. Off only to compare
   // against (a test, a benchmark); not saved.
   bool wideInstructions = true;
+  // From this many bonds on (a disc of about 30,000 cells), each bond's
+  // second body is prefetched a few bonds ahead in the AVX2 code. No effect
+  // on any result; not saved.
+  long prefetchFromBonds = 50000;
   // Whether the last run used the AVX2 code.
   bool wideInstructionsUsed() const { return wideInstructionsUsed_; }
 
