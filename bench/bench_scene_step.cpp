@@ -9,7 +9,8 @@
 //
 // --planar-kernels overrides the scene's ContactLaw::planar (A/B of the kernels),
 // --two-per-register ContactLaw::twoPairsPerRegister (A/B of the paired loads),
-// --wide-instructions ContactLaw::wideInstructions (A/B of the AVX2 code).
+// --wide-instructions ContactLaw::wideInstructions (A/B of the contact law's
+// AVX2 code; the bond updater keeps its own).
 #include "bench/TimedStep.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
@@ -207,8 +208,8 @@ int main(int argc, char** argv) {
       std::printf("  planar kernels: %ld of %zu listed pairs measured in the plane, %s code\n", law->planarPairs(),
                   scene->contacts.pairs.size(), law->wideInstructionsUsed() ? "AVX2" : "baseline (SSE2)");
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); law && law->pairedLoads() > 0)
-      std::printf("  loads two per register at the last step: %ld, of which %ld slid (Coulomb)\n", law->pairedLoads(),
-                  law->pairedSliding());
+      std::printf("  loads two or four per register at the last step: %ld, of which %ld slid (Coulomb)\n",
+                  law->pairedLoads(), law->pairedSliding());
   }
   return 0;
 }

@@ -34,12 +34,15 @@ BondState bondState(const Bond& bd, const Body& b1, const Body& b2, const Eigen:
 
 namespace {
 
-#if defined(__x86_64__) && defined(__GNUC__)
+// Only where Eigen orders its sums as the lanes below do: 3.4 with SSE2.
+#if defined(__x86_64__) && defined(__GNUC__) && EIGEN_VERSION_AT_LEAST(3, 4, 0) && !EIGEN_VERSION_AT_LEAST(3, 5, 0) && \
+    defined(EIGEN_VECTORIZE_SSE2)
 #define DSEM_HAVE_AVX2_BONDS 1
 // bondState and the torques of BondStrainUpdater::run for four bonds, one per
 // lane. Eigen (3.4, SSE2) turns a vector by a 3 x 3 matrix as
 // (R00 v0 + R01 v1) + R02 v2 for x and y, a column pair per register, and as
-// (R22 v2 + R21 v1) + R20 v0 for z; dots and squared norms run x, y, z; a
+// R20 v0 + (R21 v1 + R22 v2) for z (computed here as (R22 v2 + R21 v1) +
+// R20 v0, the same by commutativity); dots and squared norms run x, y, z; a
 // normalised vector is v / sqrt(|v|^2) where |v|^2 > 0. The lanes do the same.
 struct Lanes3 {
   __m256d x, y, z;
@@ -236,10 +239,10 @@ void BondStrainUpdater::run(Scene& scene) {
   // Past the caches the second body of a bond is anywhere in memory (the
   // first is the last bonds' or the next body): its position and rotation
   // are prefetched a few bonds ahead (prefetchFromBonds).
-  const bool prefetch = nb >= prefetchFromBonds;
-  constexpr long kPrefetchAhead = 16;
   bool wide = false;
 #if defined(DSEM_HAVE_AVX2_BONDS)
+  const bool prefetch = nb >= prefetchFromBonds;
+  constexpr long kPrefetchAhead = 16;
   wide = wideInstructions && processorHasAvx2();
 #endif
   wideInstructionsUsed_ = wide;

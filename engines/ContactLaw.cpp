@@ -211,17 +211,21 @@ struct PairSetting {
 // Whether a spring of squared length `squaredLength` certainly stays within
 // the Coulomb cap, kt |xi| <= cap, decided without the square root: when
 // kt^2 |xi|^2 is below cap^2 by a relative 1e-12, so is kt sqrt(|xi|^2) as
-// rounded, whose error is a few parts in 1e16. Only "certainly" counts:
-// near the cap, at a cap too small to square (below 1e-140 N), a kt too
-// large to square, or with a NaN, it says no and the caller takes the
+// rounded, whose error is a few parts in 1e16. Only "certainly" counts: near
+// the cap, at a cap outside (1e-140, 1e150) N (too small or too large to
+// square exactly enough, negative, NaN), at a kt whose square is not a normal
+// number (stickSquare gives NaN then), it says no and the caller takes the
 // square root and compares as before. Either way the same bits. On the
-// loaded disc 95 % of the paired loads stick; the square root it spares
-// them measured within noise (docs/performance.md, seventh session).
+// loaded disc 95 % of the paired loads stick; the square root it spares them
+// measured within noise (docs/performance.md, seventh session).
 constexpr double kStickFactor = 1.0 - 1e-12;
-constexpr double kSmallestSquaredCap = 1e-280;
+constexpr double kSmallestCap = 1e-140, kLargestCap = 1e150;
+inline double stickSquare(double kt) {
+  const double k2 = kt * kt;
+  return kt == 0 || (k2 >= 1e-280 && k2 < 1e300) ? k2 : std::numeric_limits<double>::quiet_NaN();
+}
 inline bool certainlySticks(double ktSquared, double squaredLength, double cap) {
-  const double capSquared = cap * cap;
-  return capSquared > kSmallestSquaredCap && ktSquared * squaredLength < capSquared * kStickFactor;
+  return cap > kSmallestCap && cap < kLargestCap && ktSquared * squaredLength < cap * cap * kStickFactor;
 }
 
 // One touching feature pair from its 3D closest points.
@@ -281,7 +285,7 @@ inline bool certainlySticks(double ktSquared, double squaredLength, double cap) 
   shear += (vRel - vn * n) * s.dt;
   const double elastic = s.pp.kn * delta;
   const double cap = s.pp.friction * elastic;
-  if (!certainlySticks(s.pp.kt * s.pp.kt, shear.squaredNorm(), cap)) {
+  if (!certainlySticks(stickSquare(s.pp.kt), shear.squaredNorm(), cap)) {
     const double shearForce = s.pp.kt * shear.norm();
     if (shearForce > cap) shear *= cap / shearForce;
   }
@@ -303,7 +307,8 @@ inline bool certainlySticks(double ktSquared, double squaredLength, double cap) 
 // Eigen's differently). Fewer instructions: loadPlanarPair works on (x, y)
 // pairs and spends its scalar steps one at a time (-9 % for the whole law).
 struct PlanarLoadBatch {
-  __m128d r1, reach, halfSmaller, half, kn, kt, ktSquared, friction, damping, dt, zero, sign, stick, smallestCap;
+  __m128d r1, reach, halfSmaller, half, kn, kt, ktSquared, friction, damping, dt, zero, sign, stick, smallestCap,
+      largestCap;
   __m128d p1x, p1y, p2x, p2y, v1x, v1y, v2x, v2y, w1, w2;
   explicit PlanarLoadBatch(const PairSetting& s)
       : r1(_mm_set1_pd(s.r1)),
@@ -312,14 +317,15 @@ struct PlanarLoadBatch {
         half(_mm_set1_pd(0.5)),
         kn(_mm_set1_pd(s.pp.kn)),
         kt(_mm_set1_pd(s.pp.kt)),
-        ktSquared(_mm_set1_pd(s.pp.kt * s.pp.kt)),
+        ktSquared(_mm_set1_pd(stickSquare(s.pp.kt))),
         friction(_mm_set1_pd(s.pp.friction)),
         damping(_mm_set1_pd(s.damping)),
         dt(_mm_set1_pd(s.dt)),
         zero(_mm_setzero_pd()),
         sign(_mm_set1_pd(-0.0)),
         stick(_mm_set1_pd(kStickFactor)),
-        smallestCap(_mm_set1_pd(kSmallestSquaredCap)),
+        smallestCap(_mm_set1_pd(kSmallestCap)),
+        largestCap(_mm_set1_pd(kLargestCap)),
         p1x(_mm_set1_pd(s.b1.position.x())),
         p1y(_mm_set1_pd(s.b1.position.y())),
         p2x(_mm_set1_pd(s.b2.position.x())),
@@ -374,7 +380,7 @@ struct PlanarLoadBatch {
   // certainlySticks, lane by lane: the square root only where a lane may slide.
   const __m128d capSquared = _mm_mul_pd(cap, cap);
   const __m128d sticks =
-      _mm_and_pd(_mm_cmpgt_pd(capSquared, c.smallestCap),
+      _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(cap, c.smallestCap), _mm_cmplt_pd(cap, c.largestCap)),
                  _mm_cmplt_pd(_mm_mul_pd(c.ktSquared, squaredLength), _mm_mul_pd(capSquared, c.stick)));
   if (_mm_movemask_pd(sticks) != 3) {
     const __m128d shearForce = _mm_mul_pd(c.kt, _mm_sqrt_pd(squaredLength));
@@ -397,7 +403,9 @@ struct PlanarLoadBatch {
   const __m128d turn2 = _mm_sub_pd(_mm_mul_pd(a2x, forceY), _mm_mul_pd(a2y, forceX));
   // Pair after pair, as the sums always ran: (force2 x, y) += (fx, fy) and
   // (torque1 z, torque2 z) += (-turn1, turn2), which is torque1 -= turn1
-  // to the bit (a - b is a + (-b) in IEEE arithmetic).
+  // to the bit (a - b is a + (-b) in IEEE arithmetic), but for the sign of
+  // a NaN, which the integrator refuses anyway (a non-finite state stops
+  // the run and is never written).
   const __m128d minusTurn1 = _mm_xor_pd(turn1, c.sign);
   force2 = _mm_add_pd(force2, _mm_unpacklo_pd(forceX, forceY));
   turns = _mm_add_pd(turns, _mm_unpacklo_pd(minusTurn1, turn2));
@@ -574,10 +582,10 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
   const __m256d r1 = _mm256_set1_pd(s.r1), reach = _mm256_set1_pd(s.r1 + s.r2),
                 halfSmaller = _mm256_set1_pd(0.5 * std::min(s.r1, s.r2)), half = _mm256_set1_pd(0.5),
                 kn = _mm256_set1_pd(s.pp.kn), kt = _mm256_set1_pd(s.pp.kt),
-                ktSquared = _mm256_set1_pd(s.pp.kt * s.pp.kt), friction = _mm256_set1_pd(s.pp.friction),
+                ktSquared = _mm256_set1_pd(stickSquare(s.pp.kt)), friction = _mm256_set1_pd(s.pp.friction),
                 damping = _mm256_set1_pd(s.damping), dt = _mm256_set1_pd(s.dt), zero = _mm256_setzero_pd(),
                 sign = _mm256_set1_pd(-0.0), stick = _mm256_set1_pd(kStickFactor),
-                smallestCap = _mm256_set1_pd(kSmallestSquaredCap);
+                smallestCap = _mm256_set1_pd(kSmallestCap), largestCap = _mm256_set1_pd(kLargestCap);
   const __m256d p1x = _mm256_set1_pd(s.b1.position.x()), p1y = _mm256_set1_pd(s.b1.position.y()),
                 p2x = _mm256_set1_pd(s.b2.position.x()), p2y = _mm256_set1_pd(s.b2.position.y()),
                 v1x = _mm256_set1_pd(s.b1.velocity.x()), v1y = _mm256_set1_pd(s.b1.velocity.y()),
@@ -635,7 +643,7 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
     const __m256d squaredLength = _mm256_add_pd(_mm256_mul_pd(shx, shx), _mm256_mul_pd(shy, shy));
     const __m256d capSquared = _mm256_mul_pd(cap, cap);
     const __m256d sticks = _mm256_and_pd(
-        _mm256_cmp_pd(capSquared, smallestCap, _CMP_GT_OS),
+        _mm256_and_pd(_mm256_cmp_pd(cap, smallestCap, _CMP_GT_OS), _mm256_cmp_pd(cap, largestCap, _CMP_LT_OS)),
         _mm256_cmp_pd(_mm256_mul_pd(ktSquared, squaredLength), _mm256_mul_pd(capSquared, stick), _CMP_LT_OS));
     if (_mm256_movemask_pd(sticks) != 15) {
       const __m256d shearForce = _mm256_mul_pd(kt, _mm256_sqrt_pd(squaredLength));
@@ -1077,7 +1085,7 @@ void ContactLaw::run(Scene& scene) {
 #if defined(DSEM_HAVE_AVX2_LAW)
   if (wideInstructions && processorHasWideInstructions()) planarLoads = planarContactLoadsAvx2;
 #endif
-  wideInstructionsUsed_ = planarLoads != planarContactLoadsBaseline;
+  wideInstructionsUsed_ = planar && planarLoads != planarContactLoadsBaseline;
   auto measure = [&](long c, ThreadTally& mine) {
     // Inline here: in a lambda of its own, g++ 12 dropped every prefetch
     // (objdump -d finds none in the object file at -O1 and above).

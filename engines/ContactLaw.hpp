@@ -106,11 +106,13 @@ static_assert(sizeof(PlanarSlot) == 32, "two slots a cache line");
 
 // A contact's damping coefficient G = 2 zeta sqrt(Kn m_eff / N), kept from
 // step to step: N, its feature pairs in contact, changes seldom, and the
-// three divisions and the square root cost a contact about as much as
+// four divisions and the square root cost a contact about as much as
 // loading two of its pairs. The same operations in the same order as from
 // scratch: the same bits. m_eff is taken from the bodies' masses and fixed
 // degrees of freedom when the contact list is built (ContactLaw::prepare
-// and every Collider rebuild), which nothing changes during a run.
+// and every Collider rebuild), as the sweep radii and material pair are:
+// whoever changes a mass or a fixed DOF during a run prepares the scene
+// again (nothing in dsem does).
 struct ContactDamping {
   double twiceRatio = 0;       // 2 zeta
   double knEffectiveMass = 0;  // Kn m_eff
@@ -159,12 +161,12 @@ class ContactLaw : public Engine {
   bool twoPairsPerRegister = true;
   // Planar mode: on a processor with AVX2, run the per-contact code (the
   // pairs' kernels and loads) compiled for it: the same SSE2 operations in
-  // the three-operand encoding, and the touching pairs loaded four per AVX
-  // register before two per SSE2 register (with twoPairsPerRegister),
-  // lane by lane the same operations. No fused multiply-add, so the same
-  // bits as x86-64's baseline code, which runs elsewhere (tested): about
-  // 8 % of the law on a loaded disc (docs/performance.md). Off only to
-  // compare against (a test, a benchmark); not saved.
+  // the three-operand encoding, and every touching pair loaded four per
+  // AVX register (with twoPairsPerRegister), lane by lane the operations of
+  // the baseline code. No fused multiply-add, so the same bits as x86-64's
+  // baseline code, which runs elsewhere (tested), but for the sign of a NaN:
+  // about 10 % of the law on a loaded disc (docs/performance.md). Off only
+  // to compare against (a test, a benchmark); not saved.
   bool wideInstructions = true;
   static bool processorHasWideInstructions();
   // Whether the last run used the AVX2 code (wideInstructions).

@@ -586,6 +586,9 @@ TEST(PlanarContactLaw, TwoPairsPerRegisterGiveTheBitsOfOneAtATime) {
     Scene scene;
     ContactLaw& law = buildFastSmallDisc(scene);
     law.twoPairsPerRegister = paired == 1;
+    // The baseline code's two per SSE2 register; the AVX2 code's four per
+    // register are compared with it in AvxCodeGivesTheBitsOfTheBaselineCode.
+    law.wideInstructions = false;
     ASSERT_TRUE(law.planar && !law.segmentMeanForcePoint);  // the paths the option pairs
     long pairedLoads = 0, pairedSliding = 0;
     for (int step = 0; step < 1500; ++step) {
