@@ -208,26 +208,6 @@ struct PairSetting {
   double damping, dt;
 };
 
-// Whether a spring of squared length `squaredLength` certainly stays within
-// the Coulomb cap, kt |xi| <= cap, decided without the square root: when
-// kt^2 |xi|^2 is below cap^2 by a relative 1e-12, so is kt sqrt(|xi|^2) as
-// rounded, whose error is a few parts in 1e16. Only "certainly" counts: near
-// the cap, at a cap outside (1e-140, 1e150) N (too small or too large to
-// square exactly enough, negative, NaN), at a kt whose square is not a normal
-// number (stickSquare gives NaN then), it says no and the caller takes the
-// square root and compares as before. Either way the same bits. On the
-// loaded disc 95 % of the paired loads stick; the square root it spares them
-// measured within noise (docs/performance.md, seventh session).
-constexpr double kStickFactor = 1.0 - 1e-12;
-constexpr double kSmallestCap = 1e-140, kLargestCap = 1e150;
-inline double stickSquare(double kt) {
-  const double k2 = kt * kt;
-  return kt == 0 || (k2 >= 1e-280 && k2 < 1e300) ? k2 : std::numeric_limits<double>::quiet_NaN();
-}
-inline bool certainlySticks(double ktSquared, double squaredLength, double cap) {
-  return cap > kSmallestCap && cap < kLargestCap && ktSquared * squaredLength < cap * cap * kStickFactor;
-}
-
 // One touching feature pair from its 3D closest points.
 [[gnu::always_inline]] inline void loadPair(const PairSetting& s, const ClosestPoints& cp, FeaturePair& fp,
                                             ContactLoads& out) {
@@ -285,10 +265,8 @@ inline bool certainlySticks(double ktSquared, double squaredLength, double cap) 
   shear += (vRel - vn * n) * s.dt;
   const double elastic = s.pp.kn * delta;
   const double cap = s.pp.friction * elastic;
-  if (!certainlySticks(stickSquare(s.pp.kt), shear.squaredNorm(), cap)) {
-    const double shearForce = s.pp.kt * shear.norm();
-    if (shearForce > cap) shear *= cap / shearForce;
-  }
+  const double shearForce = s.pp.kt * shear.norm();
+  if (shearForce > cap) shear *= cap / shearForce;
   spring = shear;  // z is zero (ContactList::syncSprings writes it)
   const double fn = std::max(0.0, elastic - s.damping * vn);
   const Vec2 f = static_cast<double>(weight) * (fn * n - s.pp.kt * shear);  // on body2, with its mirror and twins
@@ -307,8 +285,7 @@ inline bool certainlySticks(double ktSquared, double squaredLength, double cap) 
 // Eigen's differently). Fewer instructions: loadPlanarPair works on (x, y)
 // pairs and spends its scalar steps one at a time (-9 % for the whole law).
 struct PlanarLoadBatch {
-  __m128d r1, reach, halfSmaller, half, kn, kt, ktSquared, friction, damping, dt, zero, sign, stick, smallestCap,
-      largestCap;
+  __m128d r1, reach, halfSmaller, half, kn, kt, friction, damping, dt, zero, sign;
   __m128d p1x, p1y, p2x, p2y, v1x, v1y, v2x, v2y, w1, w2;
   explicit PlanarLoadBatch(const PairSetting& s)
       : r1(_mm_set1_pd(s.r1)),
@@ -317,15 +294,11 @@ struct PlanarLoadBatch {
         half(_mm_set1_pd(0.5)),
         kn(_mm_set1_pd(s.pp.kn)),
         kt(_mm_set1_pd(s.pp.kt)),
-        ktSquared(_mm_set1_pd(stickSquare(s.pp.kt))),
         friction(_mm_set1_pd(s.pp.friction)),
         damping(_mm_set1_pd(s.damping)),
         dt(_mm_set1_pd(s.dt)),
         zero(_mm_setzero_pd()),
         sign(_mm_set1_pd(-0.0)),
-        stick(_mm_set1_pd(kStickFactor)),
-        smallestCap(_mm_set1_pd(kSmallestCap)),
-        largestCap(_mm_set1_pd(kLargestCap)),
         p1x(_mm_set1_pd(s.b1.position.x())),
         p1y(_mm_set1_pd(s.b1.position.y())),
         p2x(_mm_set1_pd(s.b2.position.x())),
@@ -376,21 +349,13 @@ struct PlanarLoadBatch {
   shy = _mm_add_pd(shy, _mm_mul_pd(_mm_sub_pd(vy, _mm_mul_pd(vn, ny)), c.dt));
   const __m128d elastic = _mm_mul_pd(c.kn, delta);
   const __m128d cap = _mm_mul_pd(c.friction, elastic);
-  const __m128d squaredLength = _mm_add_pd(_mm_mul_pd(shx, shx), _mm_mul_pd(shy, shy));
-  // certainlySticks, lane by lane: the square root only where a lane may slide.
-  const __m128d capSquared = _mm_mul_pd(cap, cap);
-  const __m128d sticks =
-      _mm_and_pd(_mm_and_pd(_mm_cmpgt_pd(cap, c.smallestCap), _mm_cmplt_pd(cap, c.largestCap)),
-                 _mm_cmplt_pd(_mm_mul_pd(c.ktSquared, squaredLength), _mm_mul_pd(capSquared, c.stick)));
-  if (_mm_movemask_pd(sticks) != 3) {
-    const __m128d shearForce = _mm_mul_pd(c.kt, _mm_sqrt_pd(squaredLength));
-    const __m128d slides = _mm_cmpgt_pd(shearForce, cap);
-    if (const int sliding = _mm_movemask_pd(slides)) {  // Coulomb: scaled back to the cap where it slides
-      out.pairedSliding += (sliding & 1) + (sliding >> 1);
-      const __m128d ratio = _mm_div_pd(cap, shearForce);
-      shx = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shx, ratio)), _mm_andnot_pd(slides, shx));
-      shy = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shy, ratio)), _mm_andnot_pd(slides, shy));
-    }
+  const __m128d shearForce = _mm_mul_pd(c.kt, _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(shx, shx), _mm_mul_pd(shy, shy))));
+  const __m128d slides = _mm_cmpgt_pd(shearForce, cap);
+  if (const int sliding = _mm_movemask_pd(slides)) {  // Coulomb: scaled back to the cap where it slides
+    out.pairedSliding += (sliding & 1) + (sliding >> 1);
+    const __m128d ratio = _mm_div_pd(cap, shearForce);
+    shx = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shx, ratio)), _mm_andnot_pd(slides, shx));
+    shy = _mm_or_pd(_mm_and_pd(slides, _mm_mul_pd(shy, ratio)), _mm_andnot_pd(slides, shy));
   }
   _mm_storeu_pd(spring0.data(), _mm_unpacklo_pd(shx, shy));
   _mm_storeu_pd(spring1.data(), _mm_unpackhi_pd(shx, shy));
@@ -561,13 +526,6 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
-// loadPlanarPairs2 four pairs at a time, one per lane of an AVX register, for
-// the AVX2 code (ContactLaw::wideInstructions): lane by lane the same
-// operations in the same order (the comparisons, max and blends with the
-// semantics of their SSE2 forms, NaN included), and the sums taken pair
-// after pair, so the bits of loadPlanarPairs2 (and of loadPlanarPair). Loads
-// all `count` touching pairs, adding to the two-lane sums `force2` and
-// `turns` of loadTouching; returns `count`.
 // (x, y) of four points -> their x's and y's, lane k from point k.
 [[gnu::target("avx2"), gnu::always_inline]] inline void lanes4(const double* a, const double* b, const double* c,
                                                                const double* d, __m256d& x, __m256d& y) {
@@ -577,15 +535,20 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
   y = _mm256_unpackhi_pd(ac, bd);
 }
 
+// loadPlanarPairs2 four pairs at a time, one per lane of an AVX register, for
+// the AVX2 code (ContactLaw::wideInstructions): lane by lane the same
+// operations in the same order (the comparisons, max and blends with the
+// semantics of their SSE2 forms, NaN included), and the sums taken pair
+// after pair, so the bits of loadPlanarPairs2 (and of loadPlanarPair). Loads
+// all `count` touching pairs, adding to the two-lane sums `force2` and
+// `turns` of loadTouching; returns `count`.
 [[gnu::target("avx2")]] int loadPlanarPairs4(const PairSetting& s, const Touching2* touch, int count, Vec2* springs,
                                              ContactLoads& out, __m128d& force2, __m128d& turns) {
   const __m256d r1 = _mm256_set1_pd(s.r1), reach = _mm256_set1_pd(s.r1 + s.r2),
                 halfSmaller = _mm256_set1_pd(0.5 * std::min(s.r1, s.r2)), half = _mm256_set1_pd(0.5),
-                kn = _mm256_set1_pd(s.pp.kn), kt = _mm256_set1_pd(s.pp.kt),
-                ktSquared = _mm256_set1_pd(stickSquare(s.pp.kt)), friction = _mm256_set1_pd(s.pp.friction),
+                kn = _mm256_set1_pd(s.pp.kn), kt = _mm256_set1_pd(s.pp.kt), friction = _mm256_set1_pd(s.pp.friction),
                 damping = _mm256_set1_pd(s.damping), dt = _mm256_set1_pd(s.dt), zero = _mm256_setzero_pd(),
-                sign = _mm256_set1_pd(-0.0), stick = _mm256_set1_pd(kStickFactor),
-                smallestCap = _mm256_set1_pd(kSmallestCap), largestCap = _mm256_set1_pd(kLargestCap);
+                sign = _mm256_set1_pd(-0.0);
   const __m256d p1x = _mm256_set1_pd(s.b1.position.x()), p1y = _mm256_set1_pd(s.b1.position.y()),
                 p2x = _mm256_set1_pd(s.b2.position.x()), p2y = _mm256_set1_pd(s.b2.position.y()),
                 v1x = _mm256_set1_pd(s.b1.velocity.x()), v1y = _mm256_set1_pd(s.b1.velocity.y()),
@@ -640,20 +603,14 @@ ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair
     shy = _mm256_add_pd(shy, _mm256_mul_pd(_mm256_sub_pd(vy, _mm256_mul_pd(vn, ny)), dt));
     const __m256d elastic = _mm256_mul_pd(kn, delta);
     const __m256d cap = _mm256_mul_pd(friction, elastic);
-    const __m256d squaredLength = _mm256_add_pd(_mm256_mul_pd(shx, shx), _mm256_mul_pd(shy, shy));
-    const __m256d capSquared = _mm256_mul_pd(cap, cap);
-    const __m256d sticks = _mm256_and_pd(
-        _mm256_and_pd(_mm256_cmp_pd(cap, smallestCap, _CMP_GT_OS), _mm256_cmp_pd(cap, largestCap, _CMP_LT_OS)),
-        _mm256_cmp_pd(_mm256_mul_pd(ktSquared, squaredLength), _mm256_mul_pd(capSquared, stick), _CMP_LT_OS));
-    if (_mm256_movemask_pd(sticks) != 15) {
-      const __m256d shearForce = _mm256_mul_pd(kt, _mm256_sqrt_pd(squaredLength));
-      const __m256d slides = _mm256_cmp_pd(shearForce, cap, _CMP_GT_OS);
-      if (const int sliding = _mm256_movemask_pd(slides)) {
-        out.pairedSliding += __builtin_popcount(static_cast<unsigned>(sliding & used));
-        const __m256d ratio = _mm256_div_pd(cap, shearForce);
-        shx = _mm256_or_pd(_mm256_and_pd(slides, _mm256_mul_pd(shx, ratio)), _mm256_andnot_pd(slides, shx));
-        shy = _mm256_or_pd(_mm256_and_pd(slides, _mm256_mul_pd(shy, ratio)), _mm256_andnot_pd(slides, shy));
-      }
+    const __m256d shearForce =
+        _mm256_mul_pd(kt, _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(shx, shx), _mm256_mul_pd(shy, shy))));
+    const __m256d slides = _mm256_cmp_pd(shearForce, cap, _CMP_GT_OS);
+    if (const int sliding = _mm256_movemask_pd(slides)) {  // Coulomb: scaled back to the cap where it slides
+      out.pairedSliding += __builtin_popcount(static_cast<unsigned>(sliding & used));
+      const __m256d ratio = _mm256_div_pd(cap, shearForce);
+      shx = _mm256_or_pd(_mm256_and_pd(slides, _mm256_mul_pd(shx, ratio)), _mm256_andnot_pd(slides, shx));
+      shy = _mm256_or_pd(_mm256_and_pd(slides, _mm256_mul_pd(shy, ratio)), _mm256_andnot_pd(slides, shy));
     }
     const __m256d springsLow = _mm256_unpacklo_pd(shx, shy), springsHigh = _mm256_unpackhi_pd(shx, shy);
     _mm_storeu_pd(spring0.data(), _mm256_castpd256_pd128(springsLow));
@@ -708,9 +665,9 @@ template <bool fourPerRegister>
     // The sums in registers: out's are zero still.
     __m128d force2 = _mm_setzero_pd(), turns = _mm_setzero_pd();
 #if defined(__x86_64__) && defined(__GNUC__)
-    if constexpr (fourPerRegister) j = loadPlanarPairs4(s, touch2, count2, springs, out, force2, turns);
+    if constexpr (fourPerRegister) j = loadPlanarPairs4(s, touch2, count2, springs, out, force2, turns);  // all
 #endif
-    if (j + 1 < count2) {
+    if constexpr (!fourPerRegister) {
       const PlanarLoadBatch batch(s);
       for (; j + 1 < count2; j += 2)
         loadPlanarPairs2(s, batch, touch2[j].cp, touch2[j + 1].cp, springs[touch2[j].slot], springs[touch2[j + 1].slot],
@@ -826,8 +783,6 @@ ContactLoads planarContactLoadsBaseline(const WorldGeometry& g, const Contact& c
 #endif
 
 }  // namespace
-
-bool ContactLaw::processorHasWideInstructions() { return processorHasAvx2(); }
 
 void ContactLaw::buildOrder(Scene& scene) {
   ContactList& list = scene.contacts;
@@ -1083,7 +1038,7 @@ void ContactLaw::run(Scene& scene) {
   constexpr long kPrefetchAhead = 8;
   PlanarContactLoadsFn planarLoads = planarContactLoadsBaseline;
 #if defined(DSEM_HAVE_AVX2_LAW)
-  if (wideInstructions && processorHasWideInstructions()) planarLoads = planarContactLoadsAvx2;
+  if (wideInstructions && processorHasAvx2()) planarLoads = planarContactLoadsAvx2;
 #endif
   wideInstructionsUsed_ = planar && planarLoads != planarContactLoadsBaseline;
   auto measure = [&](long c, ThreadTally& mine) {

@@ -168,7 +168,6 @@ class ContactLaw : public Engine {
   // about 10 % of the law on a loaded disc (docs/performance.md). Off only
   // to compare against (a test, a benchmark); not saved.
   bool wideInstructions = true;
-  static bool processorHasWideInstructions();
   // Whether the last run used the AVX2 code (wideInstructions).
   bool wideInstructionsUsed() const { return wideInstructionsUsed_; }
   // From this many listed feature pairs on, each contact's data (the second

@@ -15,6 +15,7 @@
 #include "engines/PlatenLoader.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/FeatureDistance.hpp"
+#include "scene/Parallel.hpp"
 #include "scene/PlanarFeatures.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
@@ -640,7 +641,7 @@ TEST(PlanarContactLaw, AvxCodeGivesTheBitsOfTheBaselineCode) {
               used[1] ? "used" : "not available on this processor (both runs baseline)", state[1].size(), breaks,
               rebuilds);
   EXPECT_FALSE(used[0]);
-  EXPECT_EQ(used[1], ContactLaw::processorHasWideInstructions());
+  EXPECT_EQ(used[1], processorHasAvx2());
   EXPECT_GT(breaks, 0);
   EXPECT_GE(rebuilds, 2);
   ASSERT_EQ(state[0].size(), state[1].size());
