@@ -735,7 +735,9 @@ template <bool fourPerRegister>
     // only if it touches: no copy, and no branch on the way for the many
     // that touch.
     Touching2& entry = touch2[count2];
-    entry.cp = planarClosestPoints(g, slot.kind, slot.v);
+    entry.cp = slot.kind == PlanarKind::PointCap || slot.kind == PlanarKind::CapPoint
+                   ? capSlotClosestPoints(g, slot.kind, slot.v)
+                   : planarClosestPoints(g, slot.kind, slot.v);
     entry.slot = i;
     entry.weight = slot.weight;
     const double d2 = entry.cp.squaredDistance;
@@ -849,6 +851,7 @@ void ContactLaw::buildOrder(Scene& scene) {
       PlanarSlot& slot = slots_[ct.firstPair + i];
       slot = PlanarSlot{pl.kind, pl.weight, static_cast<std::uint16_t>(i),       list.pairs[pair].gap,
                         0.0f,    pair,      {pl.v[0], pl.v[1], pl.v[2], pl.v[3]}};
+      if (pl.kind == PlanarKind::PointCap || pl.kind == PlanarKind::CapPoint) writeCapSlot(g, pl, slot.v);
       if (pl.kind == PlanarKind::General) contactHasGeneral_[c] = 1;
       list.heldPair[ct.firstPair + i] = pl.kind == PlanarKind::General ? -1 : pair;
       list.heldSpring[ct.firstPair + i] = list.pairs[pair].shear.head<2>();

@@ -150,4 +150,48 @@ PlanarReduction reduceContact(const PlanarFeatures& features, const WorldGeometr
   return planarClosestPoints(g, pl.kind, pl.v);
 }
 
+// A cap pair (PointCap, CapPoint) in a form with no indirection, for the
+// contact law's slots (ContactLaw.hpp, PlanarSlot): `v` gets the point's
+// vertex, then a triangular face's three corners in face order, the first
+// bitwise negated (~) when the face looks down (normal z <= 0); a face of
+// any other corner count keeps its index, followed by -1. The cap kernel
+// finds a face's corners through its corner list, three reads one after
+// the other, and its orientation from the normal at every step; the
+// orientation is taken once here: in planar motion a level face turns about
+// z only, and its normal's z keeps its sign.
+inline void writeCapSlot(const WorldGeometry& g, const PlanarPair& pl, int* v) {
+  const bool capFirst = pl.kind == PlanarKind::CapPoint;
+  const int face = capFirst ? pl.v[0] : pl.v[1], point = capFirst ? pl.v[1] : pl.v[0];
+  const int begin = g.faceCornerBegin[face], corners = g.faceCornerBegin[face + 1] - begin;
+  if (corners == 3) {
+    const int* corner = g.faceCorner.data() + begin;
+    const bool up = g.normal[face].z() > 0;
+    v[0] = point, v[1] = up ? corner[0] : ~corner[0], v[2] = corner[1], v[3] = corner[2];
+  } else {
+    v[0] = point, v[1] = face, v[2] = -1, v[3] = 0;
+  }
+}
+
+// planarClosestPoints of a cap pair from writeCapSlot's `v`: the same
+// corners in the same order with the same orientation, so the same bits
+// (tested).
+[[gnu::always_inline]] inline ClosestPoints2 capSlotClosestPoints(const WorldGeometry& g, PlanarKind kind,
+                                                                  const int* v) {
+  auto xy = [&](int i) -> Vec2 { return g.vertex[i].head<2>(); };
+  ClosestPoints2 cp;
+  if (v[2] >= 0) {
+    const int corner[3] = {v[1] >= 0 ? v[1] : ~v[1], v[2], v[3]};
+    cp = pointOnLevelFace2(
+        xy(v[0]), [&](int c) -> Vec2 { return xy(corner[c]); }, 3, v[1] >= 0 ? 1.0 : -1.0);
+  } else {
+    const int face = v[1];
+    const int* corner = g.faceCorner.data() + g.faceCornerBegin[face];
+    cp = pointOnLevelFace2(
+        xy(v[0]), [&](int c) -> Vec2 { return xy(corner[c]); }, g.faceCornerBegin[face + 1] - g.faceCornerBegin[face],
+        g.normal[face].z() > 0 ? 1.0 : -1.0);
+  }
+  if (kind == PlanarKind::CapPoint) std::swap(cp.onFirst, cp.onSecond);
+  return cp;
+}
+
 }  // namespace dsem

@@ -273,6 +273,99 @@ TEST(PlanarDistance, OnePassCapSearchEqualsTheTwoPassSearch) {
   EXPECT_GT(inside, 4000);  // the inside case is covered (probe 3 and some of the rest)
 }
 
+// The contact law's slots hold a triangular cap's corners and orientation
+// (writeCapSlot), written when the list is built; the cap kernel from them
+// must give planarClosestPoints's bits then and after the bodies have moved
+// and turned in the plane, for both kinds, caps looking up and down, and
+// faces of other corner counts (the platens' caps).
+TEST(PlanarFeatures, CapSlotsGiveTheBitsOfTheCapKernel) {
+  Scene scene;
+  CcnbdSceneOptions o = smallDisc();
+  const CcnbdScene t = buildCcnbdScene(scene, o);
+  scene.findEngine<Collider>()->planarMirror = false;  // both caps listed: the lower ones look down
+  scene.prepare();
+  const double r = o.specimen.sweepRadius;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto shake = [&](double by) {
+    for (int b : t.specimen.particleBodies) {
+      Body& body = scene.bodies[b];
+      body.position += Vec3(by * r * u(rng), by * r * u(rng), 0);
+      const double turn = by * r / scene.shapes[body.shape].coreRadius * u(rng);
+      body.orientation = (Quat(Eigen::AngleAxisd(turn, Vec3::UnitZ())) * body.orientation).normalized();
+    }
+  };
+  shake(0.4);
+  scene.findEngine<Collider>()->rebuild(scene);
+  PlanarFeatures planar;
+  planar.classify(scene);
+  const WorldGeometry& g = scene.geometry;
+  struct Cap {
+    PlanarPair pair;
+    int v[4];
+  };
+  std::vector<Cap> caps;
+  long triangles = 0, others = 0, down = 0, kinds[2] = {0, 0};
+  for (const FeaturePair& fp : scene.contacts.pairs) {
+    const PlanarPair pl = planar.reduce(g, fp);
+    if (pl.kind != PlanarKind::PointCap && pl.kind != PlanarKind::CapPoint) continue;
+    Cap c{pl, {}};
+    writeCapSlot(g, pl, c.v);
+    const int face = pl.kind == PlanarKind::CapPoint ? pl.v[0] : pl.v[1];
+    const int corners = g.faceCornerBegin[face + 1] - g.faceCornerBegin[face];
+    (corners == 3 ? triangles : others) += 1;
+    down += g.normal[face].z() < 0;
+    ++kinds[pl.kind == PlanarKind::CapPoint];
+    caps.push_back(c);
+  }
+  long differing = 0, compared = 0, touching = 0, inside = 0;
+  auto same = [&](const WorldGeometry& at, const Cap& c) {
+    const ClosestPoints2 expected = planarClosestPoints(at, c.pair), got = capSlotClosestPoints(at, c.pair.kind, c.v);
+    const double e[5] = {expected.onFirst.x(), expected.onFirst.y(), expected.onSecond.x(), expected.onSecond.y(),
+                         expected.squaredDistance};
+    const double a[5] = {got.onFirst.x(), got.onFirst.y(), got.onSecond.x(), got.onSecond.y(), got.squaredDistance};
+    differing += std::memcmp(e, a, sizeof e) != 0;
+    ++compared;
+    return expected.squaredDistance;
+  };
+  WorldGeometry probe;  // the point moved to the middle of the cap: inside, where the orientation decides
+  auto compare = [&]() {
+    probe = g;
+    for (const Cap& c : caps) {
+      const double d2 = same(g, c);
+      touching += d2 > 0 && d2 < 4 * r * r;
+      const int face = c.pair.kind == PlanarKind::CapPoint ? c.pair.v[0] : c.pair.v[1];
+      const int point = c.pair.kind == PlanarKind::CapPoint ? c.pair.v[1] : c.pair.v[0];
+      Vec3 middle = Vec3::Zero();
+      for (int k = g.faceCornerBegin[face]; k < g.faceCornerBegin[face + 1]; ++k) middle += g.vertex[g.faceCorner[k]];
+      middle /= g.faceCornerBegin[face + 1] - g.faceCornerBegin[face];
+      const Vec3 kept = probe.vertex[point];
+      probe.vertex[point] = Vec3(middle.x(), middle.y(), kept.z());
+      inside += same(probe, c) == 0;
+      probe.vertex[point] = kept;
+    }
+  };
+  compare();
+  for (int round = 0; round < 3; ++round) {  // the slots as written, the bodies moved on
+    shake(0.2);
+    scene.geometry.updatePositions(scene);
+    compare();
+  }
+  std::printf(
+      "[ figures ] %ld cap pairs (%ld point-cap, %ld cap-point; %ld triangles, %ld other faces, %ld caps "
+      "looking down), %ld comparisons, %ld touching, %ld inside, %ld differing\n",
+      static_cast<long>(caps.size()), kinds[0], kinds[1], triangles, others, down, compared, touching, inside,
+      differing);
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(kinds[0], 0);
+  EXPECT_GT(kinds[1], 0);
+  EXPECT_GT(triangles, 0);
+  EXPECT_GT(others, 0);
+  EXPECT_GT(down, 0);
+  EXPECT_GT(touching, compared / 20);
+  EXPECT_EQ(inside, compared / 2);  // every probe at a cap's middle is inside it
+}
+
 TEST(PlanarFeatures, OtherShapesAndOtherLevelsKeepThe3DKernel) {
   // A prism of core thickness 2 h - 2 r, one thinner by r beside it (its levels
   // half a sweep radius inside the first one's), and a box
