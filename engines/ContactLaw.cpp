@@ -1078,13 +1078,8 @@ void ContactLaw::run(Scene& scene) {
           lines(walk_.data() + ahead.firstPair, sizeof(int) * ahead.pairCount);  // order_ at a first walk
         }
       }
-      if (planar) {  // its faces, for the cap kernels: their normals and corner lists
-        const int faceBegin = g.faceBegin[far], faceEnd = g.faceBegin[far + 1];
-        lines(g.normal.data() + faceBegin, sizeof(Vec3) * (faceEnd - faceBegin));
-        lines(g.faceCornerBegin.data() + faceBegin, sizeof(int) * (faceEnd - faceBegin + 1));
-        const int cornerBegin = g.faceCornerBegin[faceBegin], cornerEnd = g.faceCornerBegin[faceEnd];
-        lines(g.faceCorner.data() + cornerBegin, sizeof(int) * (cornerEnd - cornerBegin));
-      }
+      // Planar: a triangular cap's corners are in its slots (writeCapSlot), so
+      // the faces' normals and corner lists are not read (nor prefetched).
     }
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];

@@ -171,7 +171,7 @@ class ContactLaw : public Engine {
   // Whether the last run used the AVX2 code (wideInstructions).
   bool wideInstructionsUsed() const { return wideInstructionsUsed_; }
   // From this many listed feature pairs on, each contact's data (the second
-  // body, its vertices, faces and motion bounds, the contact's pair records,
+  // body, its vertices and motion bounds, the contact's pair records,
   // thresholds and walk; in planar mode its walked slots and held springs
   // instead of the records) is prefetched a few contacts ahead. Past
   // the caches (a disc of 10,000 cells and more) the records are read at
