@@ -712,10 +712,22 @@ template <bool fourPerRegister>
   Touching3* touch3 = buffers.touch3.data();
   int touching = 0, count2 = 0, count3 = 0;
   const double reach = base.r1 + base.r2, reach2 = reach * reach;
+  // The quiet test's inputs in locals: the stores into touch2 below could
+  // alias `quiet` for all the compiler knows, and it would read them again
+  // for every pair.
+  const bool quietActive = quiet.active;
+  const double travel = quiet.travel, worthWaiting2 = quiet.worthWaiting2;
+  int skipped = 0;
   for (int i = 0; i < count; ++i) {
     PlanarSlot& slot = slots[i];
-    const bool general = slot.kind == PlanarKind::General;
-    if (!(static_cast<double>(slot.gap) <= slack) || quiet.skipAt(slot.quietUntil)) {
+    const PlanarKind kind = slot.kind;
+    const int weight = slot.weight;
+    const bool general = kind == PlanarKind::General;
+    // QuietPairs::skipAt, counted here.
+    const bool inSlack = static_cast<double>(slot.gap) <= slack;
+    const bool quietNow = inSlack && quietActive && travel < static_cast<double>(slot.quietUntil);
+    skipped += quietNow;
+    if (!inSlack || quietNow) {
       if (general)
         releaseSpring(listed[slot.pair]);
       else
@@ -723,9 +735,9 @@ template <bool fourPerRegister>
       continue;
     }
     if (general) {
-      if (touches(g, listed[slot.pair], quiet.active ? &slot.quietUntil : nullptr, reach, touch3[count3].cp, quiet)) {
+      if (touches(g, listed[slot.pair], quietActive ? &slot.quietUntil : nullptr, reach, touch3[count3].cp, quiet)) {
         touch3[count3++].pair = slot.pair;
-        touching += slot.weight;
+        touching += weight;
       } else {
         releaseSpring(listed[slot.pair]);
       }
@@ -735,21 +747,20 @@ template <bool fourPerRegister>
     // only if it touches: no copy, and no branch on the way for the many
     // that touch.
     Touching2& entry = touch2[count2];
-    entry.cp = slot.kind == PlanarKind::PointCap || slot.kind == PlanarKind::CapPoint
-                   ? capSlotClosestPoints(g, slot.kind, slot.v)
-                   : planarClosestPoints(g, slot.kind, slot.v);
+    entry.cp = kind == PlanarKind::PointCap || kind == PlanarKind::CapPoint ? capSlotClosestPoints(g, kind, slot.v)
+                                                                            : planarClosestPoints(g, kind, slot.v);
     entry.slot = i;
-    entry.weight = slot.weight;
+    entry.weight = weight;
     const double d2 = entry.cp.squaredDistance;
     const bool touched = d2 < reach2 && d2 > 0;
     count2 += touched;
-    touching += touched ? entry.weight : 0;
+    touching += touched ? weight : 0;
     if (!touched) {
-      if (d2 > quiet.worthWaiting2)
-        quiet.apartAt(slot.quietUntil, quietDistance(g, slot.kind, slot.v, entry.cp), reach);
+      if (d2 > worthWaiting2) quiet.apartAt(slot.quietUntil, quietDistance(g, kind, slot.v, entry.cp), reach);
       releaseSpring(springs[i]);
     }
   }
+  quiet.skipped += skipped;
   // The twins' copies of their first twin's spring are left behind
   // (ContactList::syncSprings).
   return loadTouching<fourPerRegister>(g, listed, slots, springs, touching, touch2, count2, touch3, count3, base,
