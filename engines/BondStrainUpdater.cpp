@@ -51,8 +51,6 @@ struct BondLanes {  // the four bonds' inputs
   const Bond* bond[4];
   const Body* body1[4];
   const Body* body2[4];
-  const Eigen::Matrix3d* R1[4];
-  const Eigen::Matrix3d* R2[4];
 };
 struct BondResults {  // per lane
   double strainNormal[4], strainTangential[4];
@@ -68,12 +66,43 @@ struct BondResults {  // per lane
           fourOf(&v[0]->y(), &v[1]->y(), &v[2]->y(), &v[3]->y()),
           fourOf(&v[0]->z(), &v[1]->z(), &v[2]->z(), &v[3]->z())};
 }
-[[gnu::target("avx2"), gnu::always_inline]] inline __m256d entryOf(const Eigen::Matrix3d* const R[4], int i) {
-  return fourOf(R[0]->data() + i, R[1]->data() + i, R[2]->data() + i, R[3]->data() + i);
+// Four rotation matrices, entry by entry.
+struct Rotation4 {
+  __m256d r00, r10, r20, r01, r11, r21, r02, r12, r22;
+};
+// Quaternion::toRotationMatrix of the four bodies' orientations, lane by
+// lane in Eigen's (3.4) operations: read from the bodies' lines, which the
+// bond reads for their positions anyway, where a matrix per body computed
+// beforehand took a pass over the bodies, a barrier, and 144 bytes more
+// read per bond.
+[[gnu::target("avx2"), gnu::always_inline]] inline __m256d coefficientOf(const Body* const body[4], int i) {
+  return fourOf(body[0]->orientation.coeffs().data() + i, body[1]->orientation.coeffs().data() + i,
+                body[2]->orientation.coeffs().data() + i, body[3]->orientation.coeffs().data() + i);
 }
-[[gnu::target("avx2"), gnu::always_inline]] inline Lanes3 turned(const Eigen::Matrix3d* const R[4], const Lanes3& v) {
-  const __m256d r00 = entryOf(R, 0), r10 = entryOf(R, 1), r20 = entryOf(R, 2), r01 = entryOf(R, 3), r11 = entryOf(R, 4),
-                r21 = entryOf(R, 5), r02 = entryOf(R, 6), r12 = entryOf(R, 7), r22 = entryOf(R, 8);
+[[gnu::target("avx2"), gnu::always_inline]] inline Rotation4 rotationOf(const Body* const body[4]) {
+  // Eigen's storage: x, y, z, w.
+  const __m256d x = coefficientOf(body, 0), y = coefficientOf(body, 1), z = coefficientOf(body, 2),
+                w = coefficientOf(body, 3);
+  const __m256d two = _mm256_set1_pd(2.0), one = _mm256_set1_pd(1.0);
+  const __m256d tx = _mm256_mul_pd(two, x), ty = _mm256_mul_pd(two, y), tz = _mm256_mul_pd(two, z);
+  const __m256d twx = _mm256_mul_pd(tx, w), twy = _mm256_mul_pd(ty, w), twz = _mm256_mul_pd(tz, w);
+  const __m256d txx = _mm256_mul_pd(tx, x), txy = _mm256_mul_pd(ty, x), txz = _mm256_mul_pd(tz, x);
+  const __m256d tyy = _mm256_mul_pd(ty, y), tyz = _mm256_mul_pd(tz, y), tzz = _mm256_mul_pd(tz, z);
+  Rotation4 R;
+  R.r00 = _mm256_sub_pd(one, _mm256_add_pd(tyy, tzz));
+  R.r01 = _mm256_sub_pd(txy, twz);
+  R.r02 = _mm256_add_pd(txz, twy);
+  R.r10 = _mm256_add_pd(txy, twz);
+  R.r11 = _mm256_sub_pd(one, _mm256_add_pd(txx, tzz));
+  R.r12 = _mm256_sub_pd(tyz, twx);
+  R.r20 = _mm256_sub_pd(txz, twy);
+  R.r21 = _mm256_add_pd(tyz, twx);
+  R.r22 = _mm256_sub_pd(one, _mm256_add_pd(txx, tyy));
+  return R;
+}
+[[gnu::target("avx2"), gnu::always_inline]] inline Lanes3 turned(const Rotation4& R, const Lanes3& v) {
+  const __m256d r00 = R.r00, r10 = R.r10, r20 = R.r20, r01 = R.r01, r11 = R.r11, r21 = R.r21, r02 = R.r02, r12 = R.r12,
+                r22 = R.r22;
   return {_mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(r00, v.x), _mm256_mul_pd(r01, v.y)), _mm256_mul_pd(r02, v.z)),
           _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(r10, v.x), _mm256_mul_pd(r11, v.y)), _mm256_mul_pd(r12, v.z)),
           _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(r22, v.z), _mm256_mul_pd(r21, v.y)), _mm256_mul_pd(r20, v.x))};
@@ -115,7 +144,8 @@ struct BondResults {  // per lane
   const __m256d A = fourOf(&in.bond[0]->area, &in.bond[1]->area, &in.bond[2]->area, &in.bond[3]->area);
   const __m256d zero = _mm256_setzero_pd();
   // n = (R1 n1 - R2 n2).normalized()
-  const Lanes3 u = minus(turned(in.R1, vectorOf(normal1)), turned(in.R2, vectorOf(normal2)));
+  const Rotation4 R1 = rotationOf(in.body1), R2 = rotationOf(in.body2);
+  const Lanes3 u = minus(turned(R1, vectorOf(normal1)), turned(R2, vectorOf(normal2)));
   const __m256d uu = dot(u, u);
   const __m256d unitScale = _mm256_sqrt_pd(uu);
   const __m256d positive = _mm256_cmp_pd(uu, zero, _CMP_GT_OS);
@@ -123,8 +153,8 @@ struct BondResults {  // per lane
                     _mm256_blendv_pd(u.y, _mm256_div_pd(u.y, unitScale), positive),
                     _mm256_blendv_pd(u.z, _mm256_div_pd(u.z, unitScale), positive)};
   const Lanes3 x1 = vectorOf(position1), x2 = vectorOf(position2);
-  const Lanes3 p1 = plus(x1, turned(in.R1, vectorOf(anchor1)));
-  const Lanes3 p2 = plus(x2, turned(in.R2, vectorOf(anchor2)));
+  const Lanes3 p1 = plus(x1, turned(R1, vectorOf(anchor1)));
+  const Lanes3 p2 = plus(x2, turned(R2, vectorOf(anchor2)));
   const Lanes3 D = minus(p2, p1);
   const __m256d dn = dot(D, n);
   const Lanes3 td = minus(D, scaled(dn, n));
@@ -197,8 +227,10 @@ void BondStrainUpdater::run(Scene& scene) {
   torque1_.resize(nb);
   torque2_.resize(nb);
   const double bn = normalModulus, bt = tangentialModulus;
-  // Each body's rotation matrix once per step: a body carries several bonds,
-  // and a matrix turns a vector in half the work of a quaternion.
+  // The baseline code: each body's rotation matrix once per step (a body
+  // carries several bonds, and a matrix turns a vector in half the work of a
+  // quaternion). The AVX2 code makes the matrices of four bodies at a time
+  // from their orientations (rotationOf).
   const long bodies = static_cast<long>(scene.bodies.size());
   rotation_.resize(bodies);
   auto measure = [&](long k) {
@@ -237,8 +269,8 @@ void BondStrainUpdater::run(Scene& scene) {
     reduction_.plan(
         nb, team, bodies, 0, [&](long k) { return bonds[k].body1; }, [&](long k) { return bonds[k].body2; });
   // Past the caches the second body of a bond is anywhere in memory (the
-  // first is the last bonds' or the next body): its position and rotation
-  // are prefetched a few bonds ahead (prefetchFromBonds).
+  // first is the last bonds' or the next body): its position and
+  // orientation are prefetched a few bonds ahead (prefetchFromBonds).
   bool wide = false;
 #if defined(DSEM_HAVE_AVX2_BONDS)
   const bool prefetch = nb >= prefetchFromBonds;
@@ -248,9 +280,9 @@ void BondStrainUpdater::run(Scene& scene) {
   wideInstructionsUsed_ = wide;
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-#pragma omp for schedule(static)
-    for (long i = 0; i < bodies; ++i) rotation_[i] = scene.bodies[i].orientation.toRotationMatrix();
     if (!wide) {
+#pragma omp for schedule(static)
+      for (long i = 0; i < bodies; ++i) rotation_[i] = scene.bodies[i].orientation.toRotationMatrix();
       reduction_.measureAndAdd([&](long k, int) { measure(k); }, add);
     } else {
 #if defined(DSEM_HAVE_AVX2_BONDS)
@@ -266,8 +298,6 @@ void BondStrainUpdater::run(Scene& scene) {
           in.bond[l] = &bd;
           in.body1[l] = &scene.bodies[bd.body1];
           in.body2[l] = &scene.bodies[bd.body2];
-          in.R1[l] = &rotation_[bd.body1];
-          in.R2[l] = &rotation_[bd.body2];
         }
         BondResults r;
         bondStates4(in, bn, bt, r);
@@ -286,8 +316,7 @@ void BondStrainUpdater::run(Scene& scene) {
             if (prefetch && k + kPrefetchAhead < nb) {
               const Bond& ahead = bonds[k + kPrefetchAhead];
               __builtin_prefetch(&scene.bodies[ahead.body2]);
-              __builtin_prefetch(&rotation_[ahead.body2]);
-              __builtin_prefetch(reinterpret_cast<const char*>(&rotation_[ahead.body2]) + 64);
+              __builtin_prefetch(reinterpret_cast<const char*>(&scene.bodies[ahead.body2]) + 64);
             }
             if (bonds[k].broken) return;
             group[held++] = k;
