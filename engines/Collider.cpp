@@ -102,7 +102,7 @@ void Collider::checkOwnParameters(const Scene* scene) const {
 
 void Collider::prepare(Scene& scene) {
   checkParameters(&scene);
-  shapeAxisRadii_ = coreAxisRadii(scene.shapes);  // before anything measures motion, a restored scene included
+  shapeRadii_ = turnRadii(scene.shapes);  // before anything measures motion, a restored scene included
   if (skin_ <= 0 || autoSkin_) {
     autoSkin_ = true;
     double minSweep = std::numeric_limits<double>::infinity(), minSize = minSweep;
@@ -179,12 +179,13 @@ double Collider::measureMotion(const Scene& scene, std::vector<double>& turn) co
   const long n = static_cast<long>(scene.bodies.size());
   turn.resize(n);
   // prepare() fills them; a shape added since without prepare() is read here first.
-  if (shapeAxisRadii_.size() != scene.shapes.size()) shapeAxisRadii_ = coreAxisRadii(scene.shapes);
+  if (shapeRadii_.size() != scene.shapes.size()) shapeRadii_ = turnRadii(scene.shapes);
   double worst = 0;
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n >= parallelThresholds.bodies)
   for (long i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
-    turn[i] = turnChord(b.orientation, refOrientation_[i], shapeAxisRadii_[b.shape], scene.shapes[b.shape].coreRadius);
+    const TurnRadii& radii = shapeRadii_[b.shape];
+    turn[i] = turnChord(b.orientation, refOrientation_[i], radii.axis, radii.core);
     const double d = (b.position - refPosition_[i]).norm() + turn[i];
     worst = std::max(worst, d);
   }

@@ -22,6 +22,7 @@
 #include "scene/Body.hpp"
 #include "scene/Contact.hpp"
 #include "scene/Engine.hpp"
+#include "scene/Shape.hpp"
 
 #include <cstdint>
 #include <utility>
@@ -71,9 +72,9 @@ class Collider : public Engine {
   // its core points by its width, not its length).
   double measureMotion(const Scene& scene, std::vector<double>& turn) const;
   std::vector<double> turn_;  // per body, this step
-  // Per shape: coreAxisRadii, for the turn bounds. Filled by prepare() (and by
+  // Per shape: turnRadii, for the turn bounds. Filled by prepare() (and by
   // measureMotion when shapes were added since, which is const).
-  mutable std::vector<Vec3> shapeAxisRadii_;
+  mutable std::vector<TurnRadii> shapeRadii_;
   // The bodies of the listed contacts, sorted: those whose geometry the steps read.
   void collectBodiesInContact(const Scene& scene);
 

@@ -80,7 +80,7 @@ void ContactLaw::prepare(Scene& scene) {
   // may read them (planar switched off: every pair is its own).
   scene.contacts.syncSprings();
   materialCount_ = static_cast<int>(scene.materials.size());
-  shapeAxisRadii_ = coreAxisRadii(scene.shapes);
+  shapeRadii_ = turnRadii(scene.shapes);
   table_.resize(static_cast<std::size_t>(materialCount_) * materialCount_);
   for (int i = 0; i < materialCount_; ++i)
     for (int j = 0; j < materialCount_; ++j)
@@ -999,7 +999,7 @@ void ContactLaw::updateTravel(const Scene& scene) {
     return;
   }
   // prepare() fills them; a shape added since without prepare() is read here first.
-  if (shapeAxisRadii_.size() != scene.shapes.size()) shapeAxisRadii_ = coreAxisRadii(scene.shapes);
+  if (shapeRadii_.size() != scene.shapes.size()) shapeRadii_ = turnRadii(scene.shapes);
   // The Collider's bound on a core point's motion, from pose to pose: |dx| plus
   // the turn chord (axis by axis, turnChord), padded by a few roundings of the
   // point's coordinates, which the sum over many steps would otherwise gather.
@@ -1008,12 +1008,12 @@ void ContactLaw::updateTravel(const Scene& scene) {
   for (long i = 0; i < n; ++i) {
     const Vec3& x = g.posedPosition[i];
     const Quat& q = g.posedOrientation[i];
-    const int shape = scene.bodies[i].shape;
-    const double rho = scene.shapes[shape].coreRadius;
+    const TurnRadii& radii = shapeRadii_[scene.bodies[i].shape];
+    const double rho = radii.core;
     BodyStep& step = bodyStep_[i];
     step.scale = x.norm() + rho;
     step.move = x - lastPosition_[i];
-    step.turn = turnChord(q, lastOrientation_[i], shapeAxisRadii_[shape], rho) + kRounding * step.scale;
+    step.turn = turnChord(q, lastOrientation_[i], radii.axis, rho) + kRounding * step.scale;
     lastPosition_[i] = x;
     lastOrientation_[i] = q;
   }

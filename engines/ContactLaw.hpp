@@ -230,7 +230,7 @@ class ContactLaw : public Engine {
     double scale = 0;          // |x| + core radius, the scale kernels round at
   };
   std::vector<BodyStep> bodyStep_;
-  std::vector<Vec3> shapeAxisRadii_;  // per shape: coreAxisRadii, for BodyStep::turn (filled by prepare())
+  std::vector<TurnRadii> shapeRadii_;  // per shape, for BodyStep::turn (filled by prepare())
   // Per contact, from its bodies' shapes and materials when the list was
   // built: read in contact order, where the shapes would be read anywhere.
   struct ContactConstants {

@@ -102,6 +102,10 @@ void NewtonIntegrator::prepare(Scene& scene) {
     if (!(b.mass > 0) || !(b.inertia.minCoeff() > 0))
       throw std::invalid_argument("every body needs mass and inertia > 0");
   const std::size_t n = scene.bodies.size();
+  // Per body, read in body order by the step-size guard: a Shape's radii sit
+  // on a cache line of their own.
+  boundingRadius_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) boundingRadius_[i] = scene.shapes[scene.bodies[i].shape].boundingRadius();
   if (restored && inverseMass_.size() == n && planarInertia_.size() == n && scene.clock.dt > 0) {
     // From a checkpoint: the step, the limit and the planar inertias it was run
     // with. Recomputing I_zz from the present orientations would round
@@ -125,6 +129,7 @@ void NewtonIntegrator::prepare(Scene& scene) {
   }
   for (std::size_t i = 0; i < scene.bodies.size(); ++i)
     inverseMass_[i] = scene.bodies[i].isFixed(kDofAll) ? 0.0 : inverseMassAtSurface(scene, scene.bodies[i], planar);
+
   if (scene.clock.dt <= 0 || autoDt_) {
     autoDt_ = true;
     if (!std::isfinite(critical_.dt))
@@ -210,7 +215,7 @@ void NewtonIntegrator::run(Scene& scene) {
 
     const double step = (x - b.position).norm();
     const bool finite = x.allFinite() && v.allFinite() && w.allFinite() && q.coeffs().allFinite();
-    if (!finite || step > maxStepFraction * scene.shapes[b.shape].boundingRadius()) {
+    if (!finite || step > maxStepFraction * boundingRadius_[i]) {
       unstable = std::max(unstable, i);
       continue;  // leave this body as it was: never write a non-finite state
     }

@@ -68,8 +68,9 @@ class NewtonIntegrator : public Integrator {
 
  private:
   CriticalTimeStep critical_;
-  std::vector<double> inverseMass_;    // w per body, 0 for fully fixed bodies
-  std::vector<double> planarInertia_;  // world I_zz per body
+  std::vector<double> inverseMass_;     // w per body, 0 for fully fixed bodies
+  std::vector<double> boundingRadius_;  // per body, from its shape (prepare; not saved)
+  std::vector<double> planarInertia_;   // world I_zz per body
   bool autoDt_ = false;
 };
 

@@ -275,10 +275,10 @@ Vec3 coreAxisRadii(const Shape& s) {
   return r;
 }
 
-std::vector<Vec3> coreAxisRadii(const std::vector<Shape>& shapes) {
-  std::vector<Vec3> radii;
+std::vector<TurnRadii> turnRadii(const std::vector<Shape>& shapes) {
+  std::vector<TurnRadii> radii;
   radii.reserve(shapes.size());
-  for (const Shape& s : shapes) radii.push_back(coreAxisRadii(s));
+  for (const Shape& s : shapes) radii.push_back({coreAxisRadii(s), s.coreRadius});
   return radii;
 }
 

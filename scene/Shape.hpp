@@ -74,7 +74,14 @@ PrincipalFrame finalizeShape(Shape& s);
 // vertex from that axis through the origin: the radii turnChord's axis-wise
 // bound (scene/Body.hpp) needs. Each is at most coreRadius.
 Vec3 coreAxisRadii(const Shape& s);
-// coreAxisRadii of every shape, in order: the per-shape table the engines keep.
-std::vector<Vec3> coreAxisRadii(const std::vector<Shape>& shapes);
+// What turnChord's bound reads of a shape: its coreAxisRadii and core radius.
+struct TurnRadii {
+  Vec3 axis = Vec3::Zero();
+  double core = 0;
+};
+// TurnRadii of every shape, in order: the per-shape table the engines keep,
+// 32 bytes a shape read in body order, where a Shape's core radius sits on a
+// cache line of its own (sizeof(Shape) is 120 bytes).
+std::vector<TurnRadii> turnRadii(const std::vector<Shape>& shapes);
 
 }  // namespace dsem
