@@ -10,6 +10,23 @@
 #include <sstream>
 
 namespace dsem {
+// Quat(Eigen::AngleAxisd(angle, axis)) (Eigen 3.4: w = cos(angle / 2),
+// vec = sin(angle / 2) axis), with the sine and cosine of a half angle below
+// 2^-27 taken as the half angle and 1 without calling the library: they are
+// the correctly rounded values (x - sin x is below half an ulp of x there,
+// and 1 - cos x below half an ulp of 1), which glibc returns (tested). A
+// body's half turn in one step is about 1e-8 rad on a loaded disc, and the
+// call cost a few per cent of the step.
+Quat angleAxisQuaternion(double angle, const Vec3& axis) {
+  const double half = 0.5 * angle;
+  const bool tiny = std::abs(half) < 0x1p-27;
+  const double s = tiny ? half : std::sin(half), c = tiny ? 1.0 : std::cos(half);
+  Quat q;
+  q.w() = c;
+  q.vec() = s * axis;
+  return q;
+}
+
 namespace {
 
 // Exact free rotation about body axis `axis` for time h: the body turns by
@@ -42,7 +59,7 @@ inline void rotateAboutAxis(int axis, double h, const Vec3& inertia, Vec3& pi, Q
 inline Quat rotationQuaternion(const Vec3& rotation) {
   const double angle = rotation.norm();
   if (angle <= 0) return Quat::Identity();
-  return Quat(Eigen::AngleAxisd(angle, rotation / angle));
+  return angleAxisQuaternion(angle, rotation / angle);
 }
 
 }  // namespace

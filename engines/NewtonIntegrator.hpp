@@ -37,6 +37,11 @@ CriticalTimeStep criticalTimeStep(const Scene& scene);
 // radius and the world I_zz, since only the rotation about z moves.
 double inverseMassAtSurface(const Scene& scene, const Body& body, bool planar);
 
+// The rotation by `angle` about the unit `axis`: the bits of
+// Quat(Eigen::AngleAxisd(angle, axis)), with no library call for the sine and
+// cosine of a half angle below 2^-27 (NewtonIntegrator.cpp says why).
+Quat angleAxisQuaternion(double angle, const Vec3& axis);
+
 class NewtonIntegrator : public Integrator {
  public:
   // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).

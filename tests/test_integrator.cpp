@@ -15,7 +15,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -661,3 +663,27 @@ TEST(IntegratorStabilityNetwork, AutomaticDtKeepsCagedDensePackingEnergyBounded)
 
 }  // namespace
 }  // namespace dsem
+
+// The integrator's rotation quaternion takes the sine and cosine of a half
+// angle below 2^-27 as the half angle and 1, without the library call: it
+// must give Eigen's Quat(AngleAxisd) to the bit, below that bound (where the
+// shortcut is taken) and above it, for any axis and sign.
+TEST(NewtonIntegrator, AngleAxisQuaternionHasTheBitsOfEigens) {
+  using dsem::Quat, dsem::Vec3;
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> u(-1, 1);
+  long compared = 0, differing = 0, shortcut = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double angle = std::ldexp(std::abs(u(rng)), -40 + static_cast<int>(i % 40));  // 2^-41 .. 2^-1
+    const Vec3 axis = i % 3 == 0 ? Vec3(0, 0, u(rng) < 0 ? -1.0 : 1.0) : Vec3(u(rng), u(rng), u(rng)).normalized();
+    const Quat expected(Eigen::AngleAxisd(angle, axis)), got = dsem::angleAxisQuaternion(angle, axis);
+    differing += std::memcmp(expected.coeffs().data(), got.coeffs().data(), 4 * sizeof(double)) != 0;
+    shortcut += 0.5 * angle < 0x1p-27;
+    ++compared;
+  }
+  std::printf("[ figures ] %ld rotations compared, %ld through the shortcut, %ld differing\n", compared, shortcut,
+              differing);
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(shortcut, compared / 4);
+  EXPECT_LT(shortcut, compared * 3 / 4);
+}
