@@ -175,9 +175,9 @@ void Collider::classifyMirrorSides(const Scene& scene) {
   }
 }
 
-double Collider::measureMotion(const Scene& scene, std::vector<double>& turn) const {
+double Collider::measureMotion(const Scene& scene, std::vector<BodyMotion>& motion) const {
   const long n = static_cast<long>(scene.bodies.size());
-  turn.resize(n);
+  motion.resize(n);
   // prepare() fills them; a shape added since without prepare() is read here first.
   if (shapeRadii_.size() != scene.shapes.size()) shapeRadii_ = turnRadii(scene.shapes);
   double worst = 0;
@@ -185,24 +185,27 @@ double Collider::measureMotion(const Scene& scene, std::vector<double>& turn) co
   for (long i = 0; i < n; ++i) {
     const Body& b = scene.bodies[i];
     const TurnRadii& radii = shapeRadii_[b.shape];
-    turn[i] = turnChord(b.orientation, refOrientation_[i], radii.axis, radii.core);
-    const double d = (b.position - refPosition_[i]).norm() + turn[i];
+    BodyMotion& m = motion[i];
+    m.turn = turnChord(b.orientation, refOrientation_[i], radii.axis, radii.core);
+    m.moved = b.position - refPosition_[i];
+    const double d = m.moved.norm() + m.turn;
     worst = std::max(worst, d);
   }
   return worst;
 }
 
 double Collider::maxDisplacementSinceRebuild(const Scene& scene) const {
-  std::vector<double> turn;
-  return measureMotion(scene, turn);
+  std::vector<BodyMotion> motion;
+  return measureMotion(scene, motion);
 }
 
 void Collider::run(Scene& scene) {
-  // One pass over the bodies gives the rebuild test and, per body, the turn the
-  // slack bounds need (computed once per body, not once per contact).
-  if (2.0 * measureMotion(scene, turn_) > skin_) {
+  // One pass over the bodies gives the rebuild test and, per body, the
+  // displacement and turn the slack bounds need (computed once per body, not
+  // once per contact).
+  if (2.0 * measureMotion(scene, motion_) > skin_) {
     rebuild(scene);
-    measureMotion(scene, turn_);  // against the new reference
+    measureMotion(scene, motion_);  // against the new reference
   } else {
     // Only bodies with listed feature pairs are read before the next rebuild.
     scene.geometry.updatePositions(scene, bodiesInContact_);
@@ -220,15 +223,15 @@ void Collider::updateSlack(Scene& scene) const {
   list.slack.resize(nc);
   // A feature pair's distance shrinks by at most the relative displacement of
   // its two points: |dx1 - dx2| plus the two bodies' turn chords (turnChord).
-  // The small margin covers the rounding of the distance kernels.
+  // The small margin covers the rounding of the distance kernels. The second
+  // body is anywhere in memory: one 32-byte record of it, where its position,
+  // reference position and turn were three lines past the caches.
   const double margin = 1e-9 * skin_;
 #pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
   for (long c = 0; c < nc; ++c) {
-    const int i = list.contacts[c].body1, j = list.contacts[c].body2;
-    const Body& bi = scene.bodies[i];
-    const Body& bj = scene.bodies[j];
-    const Vec3 relative = (bi.position - refPosition_[i]) - (bj.position - refPosition_[j]);
-    list.slack[c] = relative.norm() + turn_[i] + turn_[j] + margin;
+    const BodyMotion &mi = motion_[list.contacts[c].body1], &mj = motion_[list.contacts[c].body2];
+    const Vec3 relative = mi.moved - mj.moved;
+    list.slack[c] = relative.norm() + mi.turn + mj.turn + margin;
   }
 }
 

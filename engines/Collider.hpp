@@ -67,11 +67,15 @@ class Collider : public Engine {
  private:
   void broadPhase(const Scene& scene);
   void updateSlack(Scene& scene) const;
-  // Largest core-point displacement since the rebuild; fills each body's turn
-  // chord (turnChord, axis by axis: a prism turning about its long axis moves
-  // its core points by its width, not its length).
-  double measureMotion(const Scene& scene, std::vector<double>& turn) const;
-  std::vector<double> turn_;  // per body, this step
+  // Largest core-point displacement since the rebuild; fills each body's
+  // displacement and turn chord (turnChord, axis by axis: a prism turning
+  // about its long axis moves its core points by its width, not its length).
+  struct BodyMotion {
+    Vec3 moved;   // position - reference position
+    double turn;  // turn chord since the rebuild
+  };
+  double measureMotion(const Scene& scene, std::vector<BodyMotion>& motion) const;
+  std::vector<BodyMotion> motion_;  // per body, this step
   // Per shape: turnRadii, for the turn bounds. Filled by prepare() (and by
   // measureMotion when shapes were added since, which is const).
   mutable std::vector<TurnRadii> shapeRadii_;
