@@ -75,7 +75,7 @@ class BondStrainUpdater : public Engine {
 
  private:
   std::vector<Vec3> force1_, torque1_, torque2_;  // per bond; force on body1
-  std::vector<Eigen::Matrix3d> rotation_;         // per body, this step
+  std::vector<Eigen::Matrix3d> rotation_;         // per body, this step (the baseline code only)
   OrderedReduction reduction_;                    // the parallel, fixed-order sum into the bodies
   bool wideInstructionsUsed_ = false;
 };

@@ -1090,7 +1090,8 @@ void ContactLaw::run(Scene& scene) {
         }
       }
       // Planar: a triangular cap's corners are in its slots (writeCapSlot), so
-      // the faces' normals and corner lists are not read (nor prefetched).
+      // its face's normal and corner list are not read, nor prefetched (the
+      // few caps of other shapes, the platens', still read them).
     }
     const Contact& ct = list.contacts[c];
     const Body& b1 = scene.bodies[ct.body1];

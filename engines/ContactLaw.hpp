@@ -100,7 +100,7 @@ struct PlanarSlot {
   float gap = 0;            // FeaturePair::gap
   float quietUntil = 0;     // the travel below which it cannot touch (0: measure it)
   int pair = -1;            // the listed pair (an index into ContactList::pairs)
-  int v[4] = {0, 0, 0, 0};  // PlanarPair::v; a cap pair's as ContactLaw.cpp's capSlot writes them
+  int v[4] = {0, 0, 0, 0};  // PlanarPair::v; a cap pair's as writeCapSlot writes them (PlanarFeatures.hpp)
 };
 static_assert(sizeof(PlanarSlot) == 32, "two slots a cache line");
 

@@ -107,7 +107,8 @@ PlanarReduction reduceContact(const PlanarFeatures& features, const WorldGeometr
                               const Contact& c, PlanarPair* out, bool mergeTwins);
 
 // Closest points (in the plane) of a reduced pair of kind `kind` on vertices
-// (or faces) `v` (PlanarPair::v); not for General pairs.
+// (or faces) `v` (PlanarPair::v); not for General pairs, nor for the contact
+// law's cap slots, whose `v` is writeCapSlot's (capSlotClosestPoints, below).
 [[gnu::always_inline]] inline ClosestPoints2 planarClosestPoints(const WorldGeometry& g, PlanarKind kind,
                                                                  const int* v) {
   auto xy = [&](int i) -> Vec2 { return g.vertex[i].head<2>(); };
