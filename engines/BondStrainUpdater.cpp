@@ -232,7 +232,6 @@ void BondStrainUpdater::run(Scene& scene) {
   // quaternion). The AVX2 code makes the matrices of four bodies at a time
   // from their orientations (rotationOf).
   const long bodies = static_cast<long>(scene.bodies.size());
-  rotation_.resize(bodies);
   auto measure = [&](long k) {
     Bond& bd = bonds[k];
     if (bd.broken) return;
@@ -278,6 +277,12 @@ void BondStrainUpdater::run(Scene& scene) {
   wide = wideInstructions && processorHasAvx2();
 #endif
   wideInstructionsUsed_ = wide;
+  // Only the baseline code reads the matrices: the AVX2 code holds none (72
+  // bytes a body, 21 MB at 300,000 cells).
+  if (!wide)
+    rotation_.resize(bodies);
+  else if (!rotation_.empty())
+    std::vector<Eigen::Matrix3d>().swap(rotation_);
 #pragma omp parallel num_threads(team) if (team > 1)
   {
     if (!wide) {
