@@ -700,16 +700,13 @@ template <bool fourPerRegister>
 // A planar contact: pass 1 over the `count` slots it walks (visit order), then
 // pass 2 (loadTouching). `listed` is the whole list's pairs (ContactList::pairs),
 // read for the pairs on the 3D kernels only.
+// `touch2` and `touch3` hold at least `count` entries each.
 template <bool fourPerRegister>
-[[gnu::always_inline]] inline ContactLoads planarContactLoads(const WorldGeometry& g, const Contact& ct,
-                                                              FeaturePair* listed, PlanarSlot* slots, Vec2* springs,
-                                                              int count, double slack, const PairSetting& base,
-                                                              ContactDamping& damping, QuietPairs& quiet,
+[[gnu::always_inline]] inline ContactLoads planarContactLoads(const WorldGeometry& g, FeaturePair* listed,
+                                                              PlanarSlot* slots, Vec2* springs, int count, double slack,
+                                                              const PairSetting& base, ContactDamping& damping,
+                                                              QuietPairs& quiet, Touching2* touch2, Touching3* touch3,
                                                               bool segmentMeanForcePoint, bool twoPairsPerRegister) {
-  TouchBuffers& buffers = touchBuffers();
-  buffers.fit(ct.pairCount);
-  Touching2* touch2 = buffers.touch2.data();
-  Touching3* touch3 = buffers.touch3.data();
   int touching = 0, count2 = 0, count3 = 0;
   const double reach = base.r1 + base.r2, reach2 = reach * reach;
   // The quiet test's inputs in locals: the stores into touch2 below could
@@ -767,32 +764,8 @@ template <bool fourPerRegister>
                                        damping, segmentMeanForcePoint, twoPairsPerRegister);
 }
 
-// planarContactLoads compiled twice: for x86-64's baseline (SSE2) and for
-// processors with AVX2, whose three-operand encoding of the same SSE
-// operations spares the register copies and reloads of the two-operand one,
-// and which loads four pairs per register (loadPlanarPairs4;
-// ContactLaw::wideInstructions). Neither may fuse a multiply and an add
-// (AVX2 does not bring FMA), so both give the same bits.
-using PlanarContactLoadsFn = ContactLoads (*)(const WorldGeometry&, const Contact&, FeaturePair*, PlanarSlot*, Vec2*,
-                                              int, double, const PairSetting&, ContactDamping&, QuietPairs&, bool,
-                                              bool);
-ContactLoads planarContactLoadsBaseline(const WorldGeometry& g, const Contact& ct, FeaturePair* listed,
-                                        PlanarSlot* slots, Vec2* springs, int count, double slack,
-                                        const PairSetting& base, ContactDamping& damping, QuietPairs& quiet,
-                                        bool segmentMeanForcePoint, bool twoPairsPerRegister) {
-  return planarContactLoads<false>(g, ct, listed, slots, springs, count, slack, base, damping, quiet,
-                                   segmentMeanForcePoint, twoPairsPerRegister);
-}
 #if defined(__x86_64__) && defined(__GNUC__)
 #define DSEM_HAVE_AVX2_LAW 1
-[[gnu::target("avx2")]] ContactLoads planarContactLoadsAvx2(const WorldGeometry& g, const Contact& ct,
-                                                            FeaturePair* listed, PlanarSlot* slots, Vec2* springs,
-                                                            int count, double slack, const PairSetting& base,
-                                                            ContactDamping& damping, QuietPairs& quiet,
-                                                            bool segmentMeanForcePoint, bool twoPairsPerRegister) {
-  return planarContactLoads<true>(g, ct, listed, slots, springs, count, slack, base, damping, quiet,
-                                  segmentMeanForcePoint, twoPairsPerRegister);
-}
 #endif
 
 }  // namespace
@@ -987,7 +960,6 @@ void ContactLaw::updateTravel(const Scene& scene) {
     travel_.assign(list.contacts.size(), 0.0);
     quietUntil_.assign(planar ? 0 : list.pairs.size(), 0.0f);  // planar: in the slots
     for (PlanarSlot& slot : slots_) slot.quietUntil = 0.0f;
-    quietCount_.assign(list.contacts.size(), 0);
     lastPosition_ = g.posedPosition;
     lastOrientation_ = g.posedOrientation;
     lastPosition_.resize(n, Vec3::Zero());
@@ -1019,53 +991,40 @@ void ContactLaw::updateTravel(const Scene& scene) {
   }
 }
 
-void ContactLaw::run(Scene& scene) {
+struct ContactLaw::RunInputs {
+  Scene& scene;
+  bool haveSlack;  // the Collider gave slack bounds (else every pair is measured)
+  bool prefetch;   // prefetchFromPairs
+};
+
+// The per-contact code of run() over one thread's share [begin, end): one
+// function, so that the AVX2 code (measureContactsAvx2) holds all of it,
+// its constants in registers from contact to contact, where a call per
+// contact passed a dozen arguments and set everything up again.
+template <bool fourPerRegister>
+[[gnu::always_inline]] inline void ContactLaw::measureContacts(const RunInputs& in, long begin, long end,
+                                                               ThreadTally& mine) {
+  Scene& scene = in.scene;
   const WorldGeometry& g = scene.geometry;
   ContactList& list = scene.contacts;
-  const long nc = static_cast<long>(list.contacts.size());
-  force2_.resize(nc);
-  torque1_.resize(nc);
-  torque2_.resize(nc);
-  active_.resize(nc);
-  tooDeep_.resize(nc);
-  contactStiffness_.resize(nc);
   const double dt = scene.clock.dt;
-  if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
-    throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
-  if (!planar) list.syncSprings();  // switched off without prepare(): twins are pairs of their own again
-  if (orderRevision_ != list.revision || orderPlanar_ != planar || evaluable_.size() != list.contacts.size() ||
-      (!planar && order_.size() != list.pairs.size()) ||
-      (planar && (list.heldRevision != list.revision || slots_.size() != list.pairs.size() ||
-                  list.heldPair.size() != list.pairs.size() || list.heldSpring.size() != list.pairs.size())))
-    buildOrder(scene);
-  else if (walkSpringEdits_ != list.springEdits)
-    walkEverything(scene);  // someone else wrote springs: any pair may have one
-
-  const bool haveSlack = list.slack.size() == list.contacts.size();  // else evaluate every pair
-  if (haveSlack)
-    updateTravel(scene);
-  else
-    travelRevision_ = kNoRevision;
-  // Contact c + kPrefetchAhead's lines, while contact c is measured (prefetchFromPairs).
-  const bool prefetch = static_cast<long>(list.pairs.size()) >= prefetchFromPairs;
-  prefetched_ = prefetch;
+  const bool haveSlack = in.haveSlack;
   constexpr long kPrefetchAhead = 8;
-  PlanarContactLoadsFn planarLoads = planarContactLoadsBaseline;
-#if defined(DSEM_HAVE_AVX2_LAW)
-  if (wideInstructions && processorHasAvx2()) planarLoads = planarContactLoadsAvx2;
-#endif
-  wideInstructionsUsed_ = planar && planarLoads != planarContactLoadsBaseline;
-  auto measure = [&](long c, ThreadTally& mine) {
+  TouchBuffers& buffers = touchBuffers();
+  Touching2* touch2 = buffers.touch2.data();
+  Touching3* touch3 = buffers.touch3.data();
+  std::size_t held = buffers.touch2.size();
+  for (long c = begin; c < end; ++c) {
     // Inline here: in a lambda of its own, g++ 12 dropped every prefetch
     // (objdump -d finds none in the object file at -O1 and above).
     // Within this thread's share only: the lines of another thread's
     // contacts are of no use here, and their walks are being rewritten.
-    if (prefetch && c + kPrefetchAhead < mine.shareEnd) {
+    if (in.prefetch && c + kPrefetchAhead < end) {
       // A line every 64 bytes from `begin` (a range's last line may be left
       // out): fewer prefetches than the exact lines of each range, which
       // measured slower at 100,000 cells and at 3,000.
-      auto lines = [](const void* begin, std::size_t bytes) {
-        const char* p = static_cast<const char*>(begin);
+      auto lines = [](const void* from, std::size_t bytes) {
+        const char* p = static_cast<const char*>(from);
         for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(p + offset);
       };
       const Contact& ahead = list.contacts[c + kPrefetchAhead];
@@ -1098,7 +1057,6 @@ void ContactLaw::run(Scene& scene) {
     const Body& b2 = scene.bodies[ct.body2];
     ContactConstants& constants = contactConstants_[c];
     const PairSetting base{b1, b2, constants.r1, constants.r2, table_[constants.parameters], 0.0, dt};
-    FeaturePair* pairs = list.pairs.data() + ct.firstPair;
     const double slack = haveSlack ? list.slack[c] : INFINITY;
     QuietPairs quiet;
     if (haveSlack) {
@@ -1122,14 +1080,22 @@ void ContactLaw::run(Scene& scene) {
         walkBound_[c] = slack;
     }
     const int walked = firstWalk ? evaluable_[c] : walkEvaluable_[c];
-    // Planar: the slots are in visit order already, the walked ones first (arrangeSlots).
-    const ContactLoads loads =
-        planar
-            ? planarLoads(g, ct, list.pairs.data(), slots_.data() + ct.firstPair, list.heldSpring.data() + ct.firstPair,
-                          walked, slack, base, constants.damping, quiet, segmentMeanForcePoint, twoPairsPerRegister)
-            : contactLoads(g, ct, pairs, slack, base, constants.damping, quiet,
+    ContactLoads loads;
+    if (planar) {
+      if (held < static_cast<std::size_t>(walked)) {
+        buffers.fit(walked);
+        touch2 = buffers.touch2.data();
+        touch3 = buffers.touch3.data();
+        held = buffers.touch2.size();
+      }
+      // The slots are in visit order already, the walked ones first (arrangeSlots).
+      loads = planarContactLoads<fourPerRegister>(
+          g, list.pairs.data(), slots_.data() + ct.firstPair, list.heldSpring.data() + ct.firstPair, walked, slack,
+          base, constants.damping, quiet, touch2, touch3, segmentMeanForcePoint, twoPairsPerRegister);
+    } else if constexpr (!fourPerRegister) {
+      loads = contactLoads(g, ct, list.pairs.data() + ct.firstPair, slack, base, constants.damping, quiet,
                            VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked});
-    if (haveSlack) quietCount_[c] = quiet.skipped;
+    }
     if (firstWalk && slack < INFINITY) selectWalk(scene, c, slack);
     force2_[c] = loads.force2;
     torque1_[c] = loads.torque1;
@@ -1140,7 +1106,60 @@ void ContactLaw::run(Scene& scene) {
     contactStiffness_[c] = loads.touching * stiffest_[constants.parameters];
     mine.paired += loads.paired;
     mine.pairedSliding += loads.pairedSliding;
-  };
+    if (loads.deepest > 0 && mine.deepContact < 0) mine.deepContact = c;
+    mine.active += loads.touching;
+    mine.quiet += quiet.skipped;
+  }
+}
+
+void ContactLaw::measureContactsBaseline(const RunInputs& in, long begin, long end, ThreadTally& mine) {
+  measureContacts<false>(in, begin, end, mine);
+}
+
+#if defined(DSEM_HAVE_AVX2_LAW)
+// The same SSE2 operations in AVX2's three-operand encoding, which spares the
+// register copies and reloads of the two-operand one, and every touching
+// pair loaded four per AVX register (loadPlanarPairs4;
+// ContactLaw::wideInstructions). Neither code may fuse a multiply and an add
+// (AVX2 does not bring FMA), so both give the same bits. Planar mode only.
+[[gnu::target("avx2")]] void ContactLaw::measureContactsAvx2(const RunInputs& in, long begin, long end,
+                                                             ThreadTally& mine) {
+  measureContacts<true>(in, begin, end, mine);
+}
+#endif
+
+void ContactLaw::run(Scene& scene) {
+  ContactList& list = scene.contacts;
+  const long nc = static_cast<long>(list.contacts.size());
+  force2_.resize(nc);
+  torque1_.resize(nc);
+  torque2_.resize(nc);
+  active_.resize(nc);
+  tooDeep_.resize(nc);
+  contactStiffness_.resize(nc);
+  if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
+    throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
+  if (!planar) list.syncSprings();  // switched off without prepare(): twins are pairs of their own again
+  if (orderRevision_ != list.revision || orderPlanar_ != planar || evaluable_.size() != list.contacts.size() ||
+      (!planar && order_.size() != list.pairs.size()) ||
+      (planar && (list.heldRevision != list.revision || slots_.size() != list.pairs.size() ||
+                  list.heldPair.size() != list.pairs.size() || list.heldSpring.size() != list.pairs.size())))
+    buildOrder(scene);
+  else if (walkSpringEdits_ != list.springEdits)
+    walkEverything(scene);  // someone else wrote springs: any pair may have one
+
+  const bool haveSlack = list.slack.size() == list.contacts.size();  // else evaluate every pair
+  if (haveSlack)
+    updateTravel(scene);
+  else
+    travelRevision_ = kNoRevision;
+  const RunInputs in{scene, haveSlack, static_cast<long>(list.pairs.size()) >= prefetchFromPairs};
+  prefetched_ = in.prefetch;
+  bool wide = false;
+#if defined(DSEM_HAVE_AVX2_LAW)
+  wide = planar && wideInstructions && processorHasAvx2();
+#endif
+  wideInstructionsUsed_ = wide;
   // Each contact's terms to its two bodies, in the serial order (OrderedReduction).
   auto add = [&](long c, int side) {
     const Contact& ct = list.contacts[c];
@@ -1162,16 +1181,14 @@ void ContactLaw::run(Scene& scene) {
         [&](long c) { return list.contacts[c].body2; });
   std::vector<ThreadTally>& tally = tally_;
   tally.assign(team, ThreadTally{});
-  for (int t = 0; t < team; ++t) tally[t].shareEnd = threadShare(nc, t, team).second;
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    reduction_.measureAndAdd(
-        [&](long c, int t) {
-          ThreadTally& mine = tally[t];
-          measure(c, mine);
-          if (tooDeep_[c] > 0 && mine.deepContact < 0) mine.deepContact = c;
-          mine.active += active_[c];
-          if (haveSlack) mine.quiet += quietCount_[c];
+    reduction_.measureRangeAndAdd(
+        [&](long begin, long end, int t) {
+#if defined(DSEM_HAVE_AVX2_LAW)
+          if (wide) return measureContactsAvx2(in, begin, end, tally[t]);
+#endif
+          measureContactsBaseline(in, begin, end, tally[t]);
         },
         add);
   }

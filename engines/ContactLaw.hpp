@@ -241,7 +241,6 @@ class ContactLaw : public Engine {
   std::vector<ContactConstants> contactConstants_;
   std::vector<double> travel_;     // per contact
   std::vector<float> quietUntil_;  // per listed pair (not planar)
-  std::vector<int> quietCount_;    // per contact, at the last run
   PlanarFeatures planarFeatures_;
   static constexpr std::uint64_t kNoRevision = ~std::uint64_t{0};
   long planarPairCount_ = 0;
@@ -269,9 +268,16 @@ class ContactLaw : public Engine {
   OrderedReduction reduction_;
   struct alignas(64) ThreadTally {  // a line each: no false sharing
     long active = 0, quiet = 0, deepContact = -1, paired = 0, pairedSliding = 0;
-    long shareEnd = 0;  // the end of its share of the contacts (it prefetches within it)
   };
   std::vector<ThreadTally> tally_;  // per thread
+  // What run() hands the per-contact code (ContactLaw.cpp), and that code
+  // over one thread's share of the contacts: compiled for x86-64's baseline,
+  // and in planar mode for processors with AVX2 (wideInstructions).
+  struct RunInputs;
+  template <bool fourPerRegister>
+  void measureContacts(const RunInputs& in, long begin, long end, ThreadTally& mine);
+  void measureContactsBaseline(const RunInputs& in, long begin, long end, ThreadTally& mine);
+  void measureContactsAvx2(const RunInputs& in, long begin, long end, ThreadTally& mine);
   void buildOrder(Scene& scene);
   void selectWalk(Scene& scene, long contact, double bound);
   // The walk of the first run after a build: every pair (and walkBound_ reset).

@@ -92,11 +92,23 @@ class OrderedReduction {
   // at once.
   template <class Measure, class Finish, class Add>
   void measureAndAdd(Measure measure, Finish finish, Add add) const {
+    measureRangeAndAdd(
+        [&](long begin, long end, int t) {
+          for (long k = begin; k < end; ++k) measure(k, t);
+          finish(t);
+        },
+        add);
+  }
+  // The same with the share measured in one call, measureRange(begin, end, t)
+  // for a non-empty [begin, end): for a measure whose per-share setup is
+  // worth doing once, or that must be one function to be compiled for
+  // another instruction set.
+  template <class MeasureRange, class Add>
+  void measureRangeAndAdd(MeasureRange measureRange, Add add) const {
     const int t = omp_get_thread_num();
     const bool split = omp_get_num_threads() == threads_;
     const auto [begin, end] = split ? threadShare(n_, t, threads_) : std::pair<long, long>{0, t == 0 ? n_ : 0};
-    for (long k = begin; k < end; ++k) measure(k, split ? t : 0);
-    if (begin < end) finish(split ? t : 0);
+    if (begin < end) measureRange(begin, end, split ? t : 0);
     if (split) addOwn(t, add);
 #pragma omp barrier
     if (t != 0) return;
