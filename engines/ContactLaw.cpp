@@ -1097,16 +1097,11 @@ template <bool fourPerRegister>
                            VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked});
     }
     if (firstWalk && slack < INFINITY) selectWalk(scene, c, slack);
-    force2_[c] = loads.force2;
-    torque1_[c] = loads.torque1;
-    torque2_[c] = loads.torque2;
-    tooDeep_[c] = loads.deepest;
-    active_[c] = loads.touching;
-    // Here, not in the reduction: this thread has the two bodies' lines already.
-    contactStiffness_[c] = loads.touching * stiffest_[constants.parameters];
+    // The stiffness here, not in the reduction: this thread has the constants' line already.
+    terms_[c] = {loads.force2, loads.torque1, loads.torque2, loads.touching * stiffest_[constants.parameters]};
     mine.paired += loads.paired;
     mine.pairedSliding += loads.pairedSliding;
-    if (loads.deepest > 0 && mine.deepContact < 0) mine.deepContact = c;
+    if (loads.deepest > 0 && mine.deepContact < 0) mine.deepContact = c, mine.deepest = loads.deepest;
     mine.active += loads.touching;
     mine.quiet += quiet.skipped;
   }
@@ -1131,12 +1126,7 @@ void ContactLaw::measureContactsBaseline(const RunInputs& in, long begin, long e
 void ContactLaw::run(Scene& scene) {
   ContactList& list = scene.contacts;
   const long nc = static_cast<long>(list.contacts.size());
-  force2_.resize(nc);
-  torque1_.resize(nc);
-  torque2_.resize(nc);
-  active_.resize(nc);
-  tooDeep_.resize(nc);
-  contactStiffness_.resize(nc);
+  terms_.resize(nc);
   if (planar && planarFeatures_.classifiedBodies() != scene.bodies.size())
     throw std::logic_error("ContactLaw.planar was switched on after prepare(): prepare the scene again");
   if (!planar) list.syncSprings();  // switched off without prepare(): twins are pairs of their own again
@@ -1163,15 +1153,15 @@ void ContactLaw::run(Scene& scene) {
   // Each contact's terms to its two bodies, in the serial order (OrderedReduction).
   auto add = [&](long c, int side) {
     const Contact& ct = list.contacts[c];
-    const double k = contactStiffness_[c];
+    const ContactTerms& terms = terms_[c];
     if (side == 0) {
-      scene.stiffness[ct.body1] += k;
-      scene.force[ct.body1] -= force2_[c];
-      scene.torque[ct.body1] += torque1_[c];
+      scene.stiffness[ct.body1] += terms.stiffness;
+      scene.force[ct.body1] -= terms.force2;
+      scene.torque[ct.body1] += terms.torque1;
     } else {
-      scene.stiffness[ct.body2] += k;
-      scene.force[ct.body2] += force2_[c];
-      scene.torque[ct.body2] += torque2_[c];
+      scene.stiffness[ct.body2] += terms.stiffness;
+      scene.force[ct.body2] += terms.force2;
+      scene.torque[ct.body2] += terms.torque2;
     }
   };
   const int team = teamFor(nc, parallelThresholds.contacts);
@@ -1194,12 +1184,13 @@ void ContactLaw::run(Scene& scene) {
   }
   long active = 0, quietPairs = 0, paired = 0, pairedSliding = 0;
   long deepContact = -1;
+  double deepest = 0;
   for (const ThreadTally& tt : tally) {  // shares in order: the first deep contact is the first found
     active += tt.active;
     quietPairs += tt.quiet;
     paired += tt.paired;
     pairedSliding += tt.pairedSliding;
-    if (deepContact < 0) deepContact = tt.deepContact;
+    if (deepContact < 0) deepContact = tt.deepContact, deepest = tt.deepest;
   }
   // The first twins' springs moved on; their twins' copies did not.
   if (planar && twinPairCount_ > 0) list.twinSpringsStale = true;
@@ -1212,7 +1203,7 @@ void ContactLaw::run(Scene& scene) {
     const Contact& ct = list.contacts[deepContact];
     std::ostringstream msg;
     msg << "bodies " << ct.body1 << " and " << ct.body2 << " interpenetrate at step " << scene.clock.step
-        << ": overlap " << tooDeep_[deepContact] << " of r1 + r2, their cores are closer than half a sweep radius"
+        << ": overlap " << deepest << " of r1 + r2, their cores are closer than half a sweep radius"
         << " and the contact would soon pull them together; the load is too high for Kn, or the impact too fast"
         << " for the time step";
     throw StabilityError(msg.str());

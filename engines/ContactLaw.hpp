@@ -209,10 +209,14 @@ class ContactLaw : public Engine {
   std::vector<PairParameters> table_;  // materials x materials
   std::vector<double> stiffest_;       // max(kn, kt) per material pair
   int materialCount_ = 0;
-  std::vector<Vec3> force2_, torque1_, torque2_;  // per contact
-  std::vector<int> active_;                       // per contact
-  std::vector<double> tooDeep_;                   // per contact: overlap ratio when too deep, else 0
-  std::vector<double> contactStiffness_;          // per contact: its pairs' share of the time-step bound
+  // Per contact, what it adds to its two bodies, on two cache lines of one
+  // stream (written by the measure, read by the reduction).
+  struct ContactTerms {
+    Vec3 force2 = Vec3::Zero();  // on body2; body1 gets -force2
+    Vec3 torque1 = Vec3::Zero(), torque2 = Vec3::Zero();
+    double stiffness = 0;  // its pairs' share of the time-step bound
+  };
+  std::vector<ContactTerms> terms_;
   long activePairs_ = 0;
   long quietPairs_ = 0;
   long pairedLoads_ = 0, pairedSliding_ = 0;
@@ -268,6 +272,7 @@ class ContactLaw : public Engine {
   OrderedReduction reduction_;
   struct alignas(64) ThreadTally {  // a line each: no false sharing
     long active = 0, quiet = 0, deepContact = -1, paired = 0, pairedSliding = 0;
+    double deepest = 0;  // the overlap ratio of deepContact
   };
   std::vector<ThreadTally> tally_;  // per thread
   // What run() hands the per-contact code (ContactLaw.cpp), and that code
