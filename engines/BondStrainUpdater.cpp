@@ -195,9 +195,7 @@ void BondStrainUpdater::prepare(Scene& scene) {
     if (!(b.area > 0) || !(b.length > 0))
       throw std::invalid_argument("BondStrainUpdater: bond " + std::to_string(k) + " needs area > 0 and length > 0");
   }
-  force1_.resize(bonds.size());
-  torque1_.resize(bonds.size());
-  torque2_.resize(bonds.size());
+  terms_.resize(bonds.size());
   reduction_ = OrderedReduction{};  // the bonds may be others than at the last prepare
 }
 
@@ -223,18 +221,19 @@ void BondStrainUpdater::run(Scene& scene) {
   std::vector<Bond>& bonds = scene.bonds.bonds;
   const long nb = static_cast<long>(bonds.size());
   // No-ops unless bonds were added since prepare(): the buffers only grow.
-  force1_.resize(nb);
-  torque1_.resize(nb);
-  torque2_.resize(nb);
+  terms_.resize(nb);
   const double bn = normalModulus, bt = tangentialModulus;
   // The baseline code: each body's rotation matrix once per step (a body
   // carries several bonds, and a matrix turns a vector in half the work of a
   // quaternion). The AVX2 code makes the matrices of four bodies at a time
   // from their orientations (rotationOf).
   const long bodies = static_cast<long>(scene.bodies.size());
+  const double modulus = std::max(bn, bt);
+  // A broken bond's terms: none.
+  auto skip = [&](long k) { terms_[k].body1 = -1; };
   auto measure = [&](long k) {
     Bond& bd = bonds[k];
-    if (bd.broken) return;
+    if (bd.broken) return skip(k);
     const Body& b1 = scene.bodies[bd.body1];
     const Body& b2 = scene.bodies[bd.body2];
     const BondState st = bondState(bd, b1, b2, rotation_[bd.body1], rotation_[bd.body2], bn, bt);
@@ -242,24 +241,21 @@ void BondStrainUpdater::run(Scene& scene) {
     bd.strainTangential = st.strainTangential;
     const Vec3& f1 = st.force1;
     const Vec3& x = st.point;
-    force1_[k] = f1;
-    torque1_[k] = (x - b1.position).cross(f1);
-    torque2_[k] = -(x - b2.position).cross(f1);
+    terms_[k] = {f1, (x - b1.position).cross(f1), -(x - b2.position).cross(f1), modulus * bd.area / bd.length,
+                 bd.body1, bd.body2};
   };
   // Each bond's terms to its two bodies, in the serial order (OrderedReduction).
-  const double modulus = std::max(bn, bt);
   auto add = [&](long k, int side) {
-    const Bond& bd = bonds[k];
-    if (bd.broken) return;
-    const double stiff = modulus * bd.area / bd.length;
+    const BondTerms& terms = terms_[k];
+    if (terms.body1 < 0) return;
     if (side == 0) {
-      scene.stiffness[bd.body1] += stiff;
-      scene.force[bd.body1] += force1_[k];
-      scene.torque[bd.body1] += torque1_[k];
+      scene.stiffness[terms.body1] += terms.stiffness;
+      scene.force[terms.body1] += terms.force1;
+      scene.torque[terms.body1] += terms.torque1;
     } else {
-      scene.stiffness[bd.body2] += stiff;
-      scene.force[bd.body2] -= force1_[k];
-      scene.torque[bd.body2] += torque2_[k];
+      scene.stiffness[terms.body2] += terms.stiffness;
+      scene.force[terms.body2] -= terms.force1;
+      scene.torque[terms.body2] += terms.torque2;
     }
   };
   // Bonds are interactions like contacts: the same fork threshold applies.
@@ -308,11 +304,13 @@ void BondStrainUpdater::run(Scene& scene) {
         bondStates4(in, bn, bt, r);
         for (int l = 0; l < held; ++l) {
           const long k = group[l];
-          bonds[k].strainNormal = r.strainNormal[l];
-          bonds[k].strainTangential = r.strainTangential[l];
-          force1_[k] = Vec3(r.force[0][l], r.force[1][l], r.force[2][l]);
-          torque1_[k] = Vec3(r.torque1[0][l], r.torque1[1][l], r.torque1[2][l]);
-          torque2_[k] = Vec3(r.torque2[0][l], r.torque2[1][l], r.torque2[2][l]);
+          Bond& bd = bonds[k];
+          bd.strainNormal = r.strainNormal[l];
+          bd.strainTangential = r.strainTangential[l];
+          terms_[k] = {Vec3(r.force[0][l], r.force[1][l], r.force[2][l]),
+                       Vec3(r.torque1[0][l], r.torque1[1][l], r.torque1[2][l]),
+                       Vec3(r.torque2[0][l], r.torque2[1][l], r.torque2[2][l]), modulus * bd.area / bd.length, bd.body1,
+                       bd.body2};
         }
         held = 0;
       };
@@ -323,7 +321,7 @@ void BondStrainUpdater::run(Scene& scene) {
               __builtin_prefetch(&scene.bodies[ahead.body2]);
               __builtin_prefetch(reinterpret_cast<const char*>(&scene.bodies[ahead.body2]) + 64);
             }
-            if (bonds[k].broken) return;
+            if (bonds[k].broken) return skip(k);
             group[held++] = k;
             if (held == 4) flush();
           },

@@ -74,7 +74,15 @@ class BondStrainUpdater : public Engine {
   bool wideInstructionsUsed() const { return wideInstructionsUsed_; }
 
  private:
-  std::vector<Vec3> force1_, torque1_, torque2_;  // per bond; force on body1
+  // Per bond, what it adds to its two bodies, in one stream the reduction
+  // reads without the bond records (152 bytes each, over two or three lines).
+  struct BondTerms {
+    Vec3 force1 = Vec3::Zero();  // on body1; body2 gets -force1
+    Vec3 torque1 = Vec3::Zero(), torque2 = Vec3::Zero();
+    double stiffness = 0;        // max(Bn, Bt) A / L0
+    int body1 = -1, body2 = -1;  // body1 -1: broken, nothing to add
+  };
+  std::vector<BondTerms> terms_;
   std::vector<Eigen::Matrix3d> rotation_;         // per body, this step (the baseline code only)
   OrderedReduction reduction_;                    // the parallel, fixed-order sum into the bodies
   bool wideInstructionsUsed_ = false;
