@@ -241,8 +241,9 @@ void BondStrainUpdater::run(Scene& scene) {
     bd.strainTangential = st.strainTangential;
     const Vec3& f1 = st.force1;
     const Vec3& x = st.point;
-    terms_[k] = {f1, (x - b1.position).cross(f1), -(x - b2.position).cross(f1), modulus * bd.area / bd.length,
-                 bd.body1, bd.body2};
+    terms_[k] = {
+        f1,      (x - b1.position).cross(f1), -(x - b2.position).cross(f1), modulus * bd.area / bd.length, bd.body1,
+        bd.body2};
   };
   // Each bond's terms to its two bodies, in the serial order (OrderedReduction).
   auto add = [&](long k, int side) {
@@ -309,7 +310,9 @@ void BondStrainUpdater::run(Scene& scene) {
           bd.strainTangential = r.strainTangential[l];
           terms_[k] = {Vec3(r.force[0][l], r.force[1][l], r.force[2][l]),
                        Vec3(r.torque1[0][l], r.torque1[1][l], r.torque1[2][l]),
-                       Vec3(r.torque2[0][l], r.torque2[1][l], r.torque2[2][l]), modulus * bd.area / bd.length, bd.body1,
+                       Vec3(r.torque2[0][l], r.torque2[1][l], r.torque2[2][l]),
+                       modulus * bd.area / bd.length,
+                       bd.body1,
                        bd.body2};
         }
         held = 0;

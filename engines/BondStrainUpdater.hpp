@@ -83,8 +83,8 @@ class BondStrainUpdater : public Engine {
     int body1 = -1, body2 = -1;  // body1 -1: broken, nothing to add
   };
   std::vector<BondTerms> terms_;
-  std::vector<Eigen::Matrix3d> rotation_;         // per body, this step (the baseline code only)
-  OrderedReduction reduction_;                    // the parallel, fixed-order sum into the bodies
+  std::vector<Eigen::Matrix3d> rotation_;  // per body, this step (the baseline code only)
+  OrderedReduction reduction_;             // the parallel, fixed-order sum into the bodies
   bool wideInstructionsUsed_ = false;
 };
 

@@ -64,6 +64,33 @@ inline Quat rotationQuaternion(const Vec3& rotation) {
 
 }  // namespace
 
+// rotationQuaternion(Vec3(0, 0, a)) reads the norm sqrt(0 + 0 + a^2), which is
+// |a| exactly (in binary floating point the correctly rounded square root of
+// a correctly rounded square gives |a| back, unless the square underflows or
+// overflows), and the axis (0 / |a|, 0 / |a|, a / |a|) = (+0, +0, +-1). The
+// same inputs to angleAxisQuaternion, without the square root and the two
+// divisions, which held the divider for a fifth of the integrator's time.
+// Outside the range where that holds (and for 0, NaN, infinity), the general
+// code.
+Quat planarRotationQuaternion(double angle) {
+  const double magnitude = std::abs(angle);
+  if (!(magnitude >= 0x1p-500 && magnitude <= 0x1p500)) return rotationQuaternion(Vec3(0, 0, angle));
+  return angleAxisQuaternion(magnitude, Vec3(0, 0, angle > 0 ? 1.0 : -1.0));
+}
+
+// The root taken only near the limit: below (1 - 1e-9) limit^2 the root is
+// below the limit however the square, the product and the root round, above
+// (1 + 1e-9) limit^2 above it. A square that is subnormal or infinite loses
+// that margin: the root then.
+bool movedTooFar(double squaredStep, double limit) {
+  const double limit2 = limit * limit;
+  if (limit2 >= 0x1p-1000 && std::isfinite(limit2)) {
+    if (squaredStep < (1 - 1e-9) * limit2) return false;
+    if (squaredStep > (1 + 1e-9) * limit2) return true;
+  }
+  return std::sqrt(squaredStep) > limit;
+}
+
 double inverseMassAtSurface(const Scene& scene, const Body& b, bool planar) {
   const Shape& s = scene.shapes[b.shape];
   if (!planar) {
@@ -206,7 +233,7 @@ void NewtonIntegrator::run(Scene& scene) {
       } else {
         w.z() += dt * t.z() / planarInertia_[i];
       }
-      q = rotationQuaternion(Vec3(0, 0, w.z() * dt)) * q;
+      q = planarRotationQuaternion(w.z() * dt) * q;
     } else if (rotFixed == 0) {
       const Eigen::Matrix3d R = q.toRotationMatrix();
       const Vec3 L = R * b.inertia.cwiseProduct(R.transpose() * w) + dt * t;  // kick
@@ -230,9 +257,8 @@ void NewtonIntegrator::run(Scene& scene) {
     }
     q.normalize();
 
-    const double step = (x - b.position).norm();
     const bool finite = x.allFinite() && v.allFinite() && w.allFinite() && q.coeffs().allFinite();
-    if (!finite || step > maxStepFraction * boundingRadius_[i]) {
+    if (!finite || movedTooFar((x - b.position).squaredNorm(), maxStepFraction * boundingRadius_[i])) {
       unstable = std::max(unstable, i);
       continue;  // leave this body as it was: never write a non-finite state
     }

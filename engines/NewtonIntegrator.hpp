@@ -42,6 +42,17 @@ double inverseMassAtSurface(const Scene& scene, const Body& body, bool planar);
 // cosine of a half angle below 2^-27 (NewtonIntegrator.cpp says why).
 Quat angleAxisQuaternion(double angle, const Vec3& axis);
 
+// The rotation by `angle` about z, a planar body's turn in one step: the bits
+// of the general rotation of the rotation vector (0, 0, angle) (its norm as
+// the angle, the vector over it as the axis), without the norm's square root
+// and the axis's divisions where they are exact (NewtonIntegrator.cpp).
+Quat planarRotationQuaternion(double angle);
+
+// sqrt(squaredStep) > limit, the integrator's test of a step too long for
+// stability (Eigen's norm() is the root of squaredNorm()), with the same
+// answer for every input, the root mostly spared.
+bool movedTooFar(double squaredStep, double limit);
+
 class NewtonIntegrator : public Integrator {
  public:
   // Its scene-file fields in file order, the period aside (docs/adding-an-engine.md).

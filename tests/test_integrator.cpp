@@ -687,3 +687,85 @@ TEST(NewtonIntegrator, AngleAxisQuaternionHasTheBitsOfEigens) {
   EXPECT_GT(shortcut, compared / 4);
   EXPECT_LT(shortcut, compared * 3 / 4);
 }
+
+// The planar turn's shortcut (no norm, no axis division) against the general
+// rotation of the vector (0, 0, a), as the integrator computed it before:
+// the same bits over the whole range of magnitudes, both signs, the edges of
+// the shortcut's range and the special values.
+TEST(NewtonIntegrator, PlanarRotationQuaternionHasTheBitsOfTheGeneralOne) {
+  using dsem::Quat, dsem::Vec3;
+  auto general = [](double a) {
+    const Vec3 rotation(0, 0, a);
+    const double angle = rotation.norm();
+    if (angle <= 0) return Quat(Quat::Identity());
+    return dsem::angleAxisQuaternion(angle, rotation / angle);
+  };
+  auto sameBits = [](const Quat& x, const Quat& y) {
+    for (int k = 0; k < 4; ++k) {
+      const double a = x.coeffs()[k], b = y.coeffs()[k];
+      if (std::isnan(a) && std::isnan(b)) continue;
+      if (std::memcmp(&a, &b, sizeof a) != 0) return false;
+    }
+    return true;
+  };
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(1, 2);
+  std::vector<double> angles = {0.0,
+                                -0.0,
+                                INFINITY,
+                                -INFINITY,
+                                NAN,
+                                0x1p-500,
+                                -0x1p-500,
+                                0x1p500,
+                                -0x1p500,
+                                std::nextafter(0x1p-500, 0.0),
+                                std::nextafter(0x1p500, INFINITY),
+                                1e-300,
+                                1e300};
+  for (int i = 0; i < 300000; ++i) {
+    const double a = std::ldexp(u(rng), -600 + static_cast<int>(i % 1200));  // 2^-600 .. 2^600
+    angles.push_back(i % 2 ? a : -a);
+  }
+  long differing = 0, nonFinite = 0;
+  for (double a : angles) {
+    const Quat expected = general(a), got = dsem::planarRotationQuaternion(a);
+    differing += !sameBits(expected, got);
+    nonFinite += !got.coeffs().allFinite();
+  }
+  std::printf("[ figures ] %zu angles compared, %ld differing, %ld giving a non-finite rotation\n", angles.size(),
+              differing, nonFinite);
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(nonFinite, 0);  // the infinities and NaN came through, as the general code gives them
+}
+
+// The integrator's step-length test against the square root it spares, at
+// and around the limit (within a few ulps of limit^2 either way), far from
+// it, and at the edges: zero, subnormal and huge limits, infinities and NaN.
+TEST(NewtonIntegrator, MovedTooFarAnswersAsTheSquareRoot) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> u(0.5, 2);
+  long compared = 0, differing = 0, nearLimit = 0;
+  auto check = [&](double squaredStep, double limit) {
+    const bool expected = std::sqrt(squaredStep) > limit;
+    differing += dsem::movedTooFar(squaredStep, limit) != expected;
+    ++compared;
+  };
+  for (int i = 0; i < 200000; ++i) {
+    const double limit = std::ldexp(u(rng), -560 + static_cast<int>(i % 1100));
+    const double limit2 = limit * limit;
+    double s = limit2;
+    const int ulps = static_cast<int>(i % 9) - 4;
+    for (int k = 0; k < std::abs(ulps); ++k) s = std::nextafter(s, ulps > 0 ? INFINITY : 0.0);
+    check(s, limit);
+    nearLimit += std::sqrt(s) > limit;
+    check(limit2 * u(rng), limit);
+    check(limit2 * (1 + 1e-9 * (u(rng) - 1.25)), limit);
+  }
+  for (double limit : {0.0, 1e-320, 1e-160, 1e150, 1e300, double(INFINITY)})
+    for (double s : {0.0, 1e-320, 1e-300, 1e-12, 1.0, 1e300, double(INFINITY), double(NAN)}) check(s, limit);
+  std::printf("[ figures ] %ld tests compared, %ld within a few ulps of the limit were past it, %ld differing\n",
+              compared, nearLimit, differing);
+  EXPECT_EQ(differing, 0);
+  EXPECT_GT(nearLimit, 0);
+}
