@@ -112,6 +112,9 @@ void ContactLaw::prepare(Scene& scene) {
     scene.geometry.updatePositions(scene);
     planarFeatures_.classify(scene);
   }
+  // Planar: the Collider need not turn every body's normals at every step
+  // (WorldGeometry::normalsEachStep); run() turns those the 3D kernels read.
+  scene.geometry.normalsEachStep = !planar;
 }
 
 int faceToFaceTouchingPairs(const Shape& s) {
@@ -844,6 +847,14 @@ void ContactLaw::buildOrder(Scene& scene) {
   if (tooMany)
     throw std::invalid_argument("ContactLaw.planar: a body pair lists more than 65,536 feature pairs to measure");
   if (planar) {
+    generalBodies_.clear();
+    for (long c = 0; c < nc; ++c)
+      if (contactHasGeneral_[c]) {
+        generalBodies_.push_back(list.contacts[c].body1);
+        generalBodies_.push_back(list.contacts[c].body2);
+      }
+    std::sort(generalBodies_.begin(), generalBodies_.end());
+    generalBodies_.erase(std::unique(generalBodies_.begin(), generalBodies_.end()), generalBodies_.end());
     planarPairCount_ = reducedCount;
     twinPairCount_ = twinCount;
     list.heldRevision = list.revision;
@@ -1138,6 +1149,16 @@ void ContactLaw::run(Scene& scene) {
   else if (walkSpringEdits_ != list.springEdits)
     walkEverything(scene);  // someone else wrote springs: any pair may have one
 
+  WorldGeometry& g = scene.geometry;
+  if (!planar && !g.normalsEachStep) {
+    // Switched off since prepare(): every normal is read from now on.
+    g.normalsEachStep = true;
+    for (std::size_t b = 0; b < g.bodyCount(); ++b) g.refreshNormals(static_cast<int>(b));
+  } else if (planar && !g.normalsEachStep) {
+    // The pairs on the 3D kernels read whole normals: their bodies', turned by
+    // the poses their vertices were computed from.
+    for (int b : generalBodies_) g.refreshNormals(b);
+  }
   const bool haveSlack = list.slack.size() == list.contacts.size();  // else evaluate every pair
   if (haveSlack)
     updateTravel(scene);

@@ -293,6 +293,7 @@ class ContactLaw : public Engine {
   // kernels (then its listed records are read, and prefetched, as well).
   std::vector<PlanarSlot> slots_;
   std::vector<char> contactHasGeneral_;
+  std::vector<int> generalBodies_;     // the bodies of those contacts, sorted (their normals are turned each run)
   std::uint64_t slotSpringEdits_ = 0;  // ContactList::springEdits the held springs were taken up at
   // A contact's slots in visit order again, the walked ones (gap <= bound)
   // first; with `gather`, their springs taken up from the listed pairs.

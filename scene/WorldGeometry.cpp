@@ -45,12 +45,18 @@ void WorldGeometry::buildTopology(const Scene& scene) {
   posedOrientation.assign(n, Quat::Identity());
 }
 
-void WorldGeometry::updateBody(const Scene& scene, int i) {
+void WorldGeometry::updateBody(const Scene& scene, int i, bool normals) {
   const Body& b = scene.bodies[i];
   const Eigen::Matrix3d R = b.orientation.toRotationMatrix();
   posedPosition[i] = b.position;
   posedOrientation[i] = b.orientation;
   for (int k = vertexBegin[i]; k < vertexBegin[i + 1]; ++k) vertex[k] = b.position + R * bodyFrameVertex[k];
+  if (normals)
+    for (int k = faceBegin[i]; k < faceBegin[i + 1]; ++k) normal[k] = R * bodyFrameNormal[k];
+}
+
+void WorldGeometry::refreshNormals(int i) {
+  const Eigen::Matrix3d R = posedOrientation[i].toRotationMatrix();
   for (int k = faceBegin[i]; k < faceBegin[i + 1]; ++k) normal[k] = R * bodyFrameNormal[k];
 }
 
@@ -62,8 +68,9 @@ void WorldGeometry::updatePositions(const Scene& scene) {
 
 void WorldGeometry::updatePositions(const Scene& scene, const std::vector<int>& bodies) {
   const long n = static_cast<long>(bodies.size());
+  const bool normals = normalsEachStep;
 #pragma omp parallel for schedule(static) if (n >= parallelThresholds.bodies)
-  for (long k = 0; k < n; ++k) updateBody(scene, bodies[k]);
+  for (long k = 0; k < n; ++k) updateBody(scene, bodies[k], normals);
 }
 
 }  // namespace dsem

@@ -34,11 +34,23 @@ struct WorldGeometry {
   std::vector<Vec3> posedPosition;
   std::vector<Quat> posedOrientation;
 
+  // Whether the refresh of chosen bodies (updatePositions(scene, bodies), the
+  // Collider's between rebuilds) turns their face normals too. A planar
+  // ContactLaw turns it off: in planar motion what its kernels read of a
+  // normal between rebuilds is the sign of a level face's z, which planar
+  // motion keeps, and it refreshes the normals of the few bodies whose pairs
+  // keep the 3D kernels itself (refreshNormals). The refresh of every body
+  // turns every normal.
+  bool normalsEachStep = true;
+
   std::size_t bodyCount() const { return vertexBegin.empty() ? 0 : vertexBegin.size() - 1; }
   void buildTopology(const Scene& scene);
   void updatePositions(const Scene& scene);                                  // every body, parallel over bodies
   void updatePositions(const Scene& scene, const std::vector<int>& bodies);  // only these
-  void updateBody(const Scene& scene, int body);
+  void updateBody(const Scene& scene, int body, bool normals = true);
+  // A body's normals turned by the orientation its vertices were computed
+  // from (posedOrientation): the same bits as updateBody's.
+  void refreshNormals(int body);
 };
 
 }  // namespace dsem

@@ -11,6 +11,7 @@
 #include "engines/CmodRecorder.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
+#include "engines/ForceResetter.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "io/SceneArchive.hpp"
@@ -865,3 +866,97 @@ TEST(PlanarContactLaw, PlanarModeWithoutPlanarMotionIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// A planar run turns the normals of only the bodies whose pairs keep the 3D
+// kernels (WorldGeometry::normalsEachStep): its bits against a run that turns
+// every body's normals at every step, as before, and whether most normals
+// were indeed left as of the last rebuild.
+struct NormalsRun {
+  std::vector<double> state;
+  long staleNormals = 0;  // normals that differ from their body's pose at the end
+  long rebuilds = 0, breaks = 0;
+  double largestForceOnBox = 0;
+};
+
+long staleNormalsOf(const Scene& scene) {
+  const WorldGeometry& g = scene.geometry;
+  long stale = 0;
+  for (std::size_t b = 0; b < g.bodyCount(); ++b) {
+    const Eigen::Matrix3d R = g.posedOrientation[b].toRotationMatrix();
+    for (int f = g.faceBegin[b]; f < g.faceBegin[b + 1]; ++f) stale += (R * g.bodyFrameNormal[f] != g.normal[f]);
+  }
+  return stale;
+}
+
+}  // namespace
+
+TEST(PlanarContactLaw, NormalsTurnedOnlyWhereReadChangeNoBit) {
+  // The fast disc: breaks and rebuilds, every pair in the plane.
+  NormalsRun disc[2];
+  for (int everyStep : {0, 1}) {
+    Scene scene;
+    buildFastSmallDisc(scene);
+    scene.step();  // prepared: the planar law has turned the per-step normals off
+    EXPECT_FALSE(scene.geometry.normalsEachStep);
+    scene.geometry.normalsEachStep = everyStep == 1;
+    for (int step = 1; step < 1500; ++step) scene.step();
+    disc[everyStep].state = everyStateNumber(scene);
+    disc[everyStep].staleNormals = staleNormalsOf(scene);
+    disc[everyStep].rebuilds = scene.findEngine<Collider>()->rebuildCount();
+    disc[everyStep].breaks = static_cast<long>(scene.bonds.breaks.size());
+  }
+  // Two prisms and a box tilted about x, pushed together and turning: the
+  // box's pairs keep the 3D kernels, which read its normals and the prisms'.
+  NormalsRun mixed[2];
+  for (int everyStep : {0, 1}) {
+    Scene scene;
+    const double r = 1e-4, h = 0.01;
+    Material m;
+    m.normalStiffness = m.tangentialStiffness = 1e6;
+    const int mat = scene.addMaterial(m);
+    PrincipalFrame f1, f2;
+    const int thick = scene.addShape(
+        triangularPrismShape(Vec3(0, 0, -h), Vec3(0.01, 0, -h), Vec3(0, 0.01, -h), 2 * h - 2 * r, r, &f1));
+    const int thin =
+        scene.addShape(triangularPrismShape(Vec3(0.0102, 0, -h + 0.5 * r), Vec3(0.0002, 0.0102, -h + 0.5 * r),
+                                            Vec3(0.0102, 0.0102, -h + 0.5 * r), 2 * h - 3 * r, r, &f2));
+    const int box = scene.addShape(boxShape(Vec3(0.003, 0.003, 0.003), r));
+    scene.addBody(thick, mat, f1.centroid, Quat(f1.rotation));
+    scene.addBody(thin, mat, f2.centroid, Quat(f2.rotation));
+    const int b =
+        scene.addBody(box, mat, Vec3(-0.003 - 1.5 * r, 0.005, 0), Quat(Eigen::AngleAxisd(0.2, Vec3::UnitX())));
+    scene.bodies[b].velocity = Vec3(0.05, 0.01, 0);
+    scene.bodies[b].angularVelocity = Vec3(0, 0, 3);
+    scene.bodies[1].velocity = Vec3(-0.02, 0, 0);
+    scene.addEngine<ForceResetter>();
+    scene.addEngine<Collider>(2 * r);
+    scene.addEngine<ContactLaw>().planar = true;
+    scene.addEngine<NewtonIntegrator>().planar = true;
+    scene.clock.dt = 1e-6;
+    scene.step();
+    scene.geometry.normalsEachStep = everyStep == 1;
+    for (int step = 1; step < 3000; ++step) {
+      scene.step();
+      mixed[everyStep].largestForceOnBox = std::max(mixed[everyStep].largestForceOnBox, scene.force[b].norm());
+    }
+    mixed[everyStep].state = everyStateNumber(scene);
+    mixed[everyStep].staleNormals = staleNormalsOf(scene);
+    mixed[everyStep].rebuilds = scene.findEngine<Collider>()->rebuildCount();
+  }
+  std::printf(
+      "[ figures ] fast disc: %zu numbers, %ld breaks, %ld rebuilds, %ld normals left as of the last rebuild; "
+      "prisms and a tilted box: %ld rebuilds, largest force on the box %.3g N, %ld normals left\n",
+      disc[0].state.size(), disc[0].breaks, disc[0].rebuilds, disc[0].staleNormals, mixed[0].rebuilds,
+      mixed[0].largestForceOnBox, mixed[0].staleNormals);
+  for (const NormalsRun* run : {disc, mixed}) {
+    ASSERT_EQ(run[0].state.size(), run[1].state.size());
+    EXPECT_EQ(std::memcmp(run[0].state.data(), run[1].state.data(), run[0].state.size() * sizeof(double)), 0);
+    EXPECT_EQ(run[1].staleNormals, 0);  // every normal turned at every step
+  }
+  EXPECT_GT(disc[0].staleNormals, 0);
+  EXPECT_GT(disc[0].breaks, 0);
+  EXPECT_GE(disc[0].rebuilds, 2);
+  EXPECT_GT(mixed[0].largestForceOnBox, 0);  // the 3D kernels loaded the box
+}
