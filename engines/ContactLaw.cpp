@@ -1002,6 +1002,17 @@ void ContactLaw::updateTravel(const Scene& scene) {
   }
 }
 
+// A line every 64 bytes from `from` (a range's last line may be left out):
+// fewer prefetches than the exact lines of each range, which measured slower
+// at 100,000 cells and at 3,000. A function, not a lambda: g++ 12 drops the
+// prefetches of a lambda's loop (objdump -d finds none).
+namespace {
+[[gnu::always_inline]] inline void prefetchLines(const void* from, std::size_t bytes) {
+  const char* p = static_cast<const char*>(from);
+  for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(p + offset);
+}
+}  // namespace
+
 struct ContactLaw::RunInputs {
   Scene& scene;
   bool haveSlack;  // the Collider gave slack bounds (else every pair is measured)
@@ -1026,18 +1037,10 @@ template <bool fourPerRegister>
   Touching3* touch3 = buffers.touch3.data();
   std::size_t held = buffers.touch2.size();
   for (long c = begin; c < end; ++c) {
-    // Inline here: in a lambda of its own, g++ 12 dropped every prefetch
-    // (objdump -d finds none in the object file at -O1 and above).
     // Within this thread's share only: the lines of another thread's
     // contacts are of no use here, and their walks are being rewritten.
     if (in.prefetch && c + kPrefetchAhead < end) {
-      // A line every 64 bytes from `begin` (a range's last line may be left
-      // out): fewer prefetches than the exact lines of each range, which
-      // measured slower at 100,000 cells and at 3,000.
-      auto lines = [](const void* from, std::size_t bytes) {
-        const char* p = static_cast<const char*>(from);
-        for (std::size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(p + offset);
-      };
+      const auto lines = prefetchLines;
       const Contact& ahead = list.contacts[c + kPrefetchAhead];
       const int far = ahead.body2;     // body1 is the last contacts' (the list is sorted by it)
       lines(&scene.bodies[far], 160);  // position to material: what the law reads of it
