@@ -114,7 +114,12 @@ void ContactLaw::prepare(Scene& scene) {
   }
   // Planar: the Collider need not turn every body's normals at every step
   // (WorldGeometry::normalsEachStep); run() turns those the 3D kernels read.
-  scene.geometry.normalsEachStep = !planar;
+  // Not planar (any more): every normal from now on, from the poses the
+  // vertices were computed from.
+  WorldGeometry& g = scene.geometry;
+  if (!planar && !g.normalsEachStep)
+    for (std::size_t b = 0; b < g.bodyCount(); ++b) g.refreshNormals(static_cast<int>(b));
+  g.normalsEachStep = !planar;
 }
 
 int faceToFaceTouchingPairs(const Shape& s) {
@@ -767,6 +772,7 @@ template <bool fourPerRegister>
                                        damping, segmentMeanForcePoint, twoPairsPerRegister);
 }
 
+// The per-contact code's AVX2 copy (ContactLaw::measureContactsAvx2).
 #if defined(__x86_64__) && defined(__GNUC__)
 #define DSEM_HAVE_AVX2_LAW 1
 #endif
@@ -1040,26 +1046,27 @@ template <bool fourPerRegister>
     // Within this thread's share only: the lines of another thread's
     // contacts are of no use here, and their walks are being rewritten.
     if (in.prefetch && c + kPrefetchAhead < end) {
-      const auto lines = prefetchLines;
       const Contact& ahead = list.contacts[c + kPrefetchAhead];
-      const int far = ahead.body2;     // body1 is the last contacts' (the list is sorted by it)
-      lines(&scene.bodies[far], 160);  // position to material: what the law reads of it
+      const int far = ahead.body2;             // body1 is the last contacts' (the list is sorted by it)
+      prefetchLines(&scene.bodies[far], 160);  // position to material: what the law reads of it
       const std::size_t vertexBytes = sizeof(Vec3) * (g.vertexBegin[far + 1] - g.vertexBegin[far]);
-      lines(g.vertex.data() + g.vertexBegin[far], std::min<std::size_t>(vertexBytes, 288));  // up to 12 vertices
+      prefetchLines(g.vertex.data() + g.vertexBegin[far],
+                    std::min<std::size_t>(vertexBytes, 288));  // up to 12 vertices
       if (planar) {  // the slots it will walk, their springs, and listed records only for 3D kernels
         const long a = c + kPrefetchAhead;
         const int walked = walkBound_[a] == INFINITY ? evaluable_[a] : walkEvaluable_[a];
-        lines(slots_.data() + ahead.firstPair, sizeof(PlanarSlot) * walked);
-        lines(list.heldSpring.data() + ahead.firstPair, sizeof(Vec2) * walked);
-        if (contactHasGeneral_[a]) lines(list.pairs.data() + ahead.firstPair, sizeof(FeaturePair) * ahead.pairCount);
+        prefetchLines(slots_.data() + ahead.firstPair, sizeof(PlanarSlot) * walked);
+        prefetchLines(list.heldSpring.data() + ahead.firstPair, sizeof(Vec2) * walked);
+        if (contactHasGeneral_[a])
+          prefetchLines(list.pairs.data() + ahead.firstPair, sizeof(FeaturePair) * ahead.pairCount);
       } else {
-        lines(list.pairs.data() + ahead.firstPair, sizeof(FeaturePair) * ahead.pairCount);
+        prefetchLines(list.pairs.data() + ahead.firstPair, sizeof(FeaturePair) * ahead.pairCount);
       }
       if (haveSlack) {
         __builtin_prefetch(&bodyStep_[far]);
         if (!planar) {
-          lines(quietUntil_.data() + ahead.firstPair, sizeof(float) * ahead.pairCount);
-          lines(walk_.data() + ahead.firstPair, sizeof(int) * ahead.pairCount);  // order_ at a first walk
+          prefetchLines(quietUntil_.data() + ahead.firstPair, sizeof(float) * ahead.pairCount);
+          prefetchLines(walk_.data() + ahead.firstPair, sizeof(int) * ahead.pairCount);  // order_ at a first walk
         }
       }
       // Planar: a triangular cap's corners are in its slots (writeCapSlot), so
@@ -1106,7 +1113,7 @@ template <bool fourPerRegister>
       loads = planarContactLoads<fourPerRegister>(
           g, list.pairs.data(), slots_.data() + ct.firstPair, list.heldSpring.data() + ct.firstPair, walked, slack,
           base, constants.damping, quiet, touch2, touch3, segmentMeanForcePoint, twoPairsPerRegister);
-    } else if constexpr (!fourPerRegister) {
+    } else if constexpr (!fourPerRegister) {  // the AVX2 copy runs in planar mode only (run() chooses it so)
       loads = contactLoads(g, ct, list.pairs.data() + ct.firstPair, slack, base, constants.damping, quiet,
                            VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked});
     }

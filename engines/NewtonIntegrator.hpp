@@ -50,7 +50,8 @@ Quat planarRotationQuaternion(double angle);
 
 // sqrt(squaredStep) > limit, the integrator's test of a step too long for
 // stability (Eigen's norm() is the root of squaredNorm()), with the same
-// answer for every input, the root mostly spared.
+// answer for every input with limit >= 0 (the integrator's is positive), the
+// root mostly spared.
 bool movedTooFar(double squaredStep, double limit);
 
 class NewtonIntegrator : public Integrator {

@@ -1,6 +1,9 @@
 #pragma once
 // Closest points of one feature pair, read from the world geometry cache.
-// onFirst lies on body1's feature, onSecond on body2's.
+// onFirst lies on body1's feature, onSecond on body2's. Vertex-face pairs read
+// the face's world normal: under a planar ContactLaw, between rebuilds, only
+// the bodies of pairs that keep the 3D kernels have theirs turned each step
+// (WorldGeometry::normalsEachStep; refreshNormals or updatePositions first).
 #include "scene/Contact.hpp"
 #include "scene/Distance.hpp"
 #include "scene/WorldGeometry.hpp"

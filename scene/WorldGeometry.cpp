@@ -39,6 +39,7 @@ void WorldGeometry::buildTopology(const Scene& scene) {
     faceBegin.push_back(faceBegin.back() + static_cast<int>(s.faces.size()));
     edgeBegin.push_back(edgeBegin.back() + static_cast<int>(s.edges.size()));
   }
+  normalsEachStep = true;  // until a planar ContactLaw is prepared on it
   vertex.assign(vertexBegin.back(), Vec3::Zero());
   normal.assign(faceBegin.back(), Vec3::Zero());
   posedPosition.assign(n, Vec3::Zero());

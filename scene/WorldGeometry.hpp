@@ -4,7 +4,9 @@
 // transform the same vertex twice. Topology is flattened with global indices.
 // The Collider keeps it current for every body that has listed feature pairs;
 // other bodies' entries are as of the last rebuild (call updatePositions to
-// refresh them all).
+// refresh them all). Under a planar ContactLaw most normals are as of the last
+// rebuild too (normalsEachStep below): whoever reads whole normals between
+// rebuilds (the 3D kernels of FeatureDistance.hpp) refreshes them first.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>

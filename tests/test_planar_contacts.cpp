@@ -878,6 +878,7 @@ struct NormalsRun {
   long staleNormals = 0;  // normals that differ from their body's pose at the end
   long rebuilds = 0, breaks = 0;
   double largestForceOnBox = 0;
+  long generalPairs = 0;  // the box's listed pairs on the 3D kernels, after the first step
 };
 
 long staleNormalsOf(const Scene& scene) {
@@ -897,13 +898,21 @@ TEST(PlanarContactLaw, NormalsTurnedOnlyWhereReadChangeNoBit) {
   NormalsRun disc[2];
   for (int everyStep : {0, 1}) {
     Scene scene;
-    buildFastSmallDisc(scene);
-    scene.step();  // prepared: the planar law has turned the per-step normals off
+    ContactLaw& law = buildFastSmallDisc(scene);
+    dsem::testing::ScopedThreads two(2);
+    dsem::testing::ScopedForceParallel split;  // a small disc: else its loops run on one thread
+    scene.step();                              // prepared: the planar law has turned the per-step normals off
     EXPECT_FALSE(scene.geometry.normalsEachStep);
     scene.geometry.normalsEachStep = everyStep == 1;
     for (int step = 1; step < 1500; ++step) scene.step();
-    disc[everyStep].state = everyStateNumber(scene);
     disc[everyStep].staleNormals = staleNormalsOf(scene);
+    // The 3D kernels from here on, switched without prepare(): the law turns
+    // every normal first (in the run that left most of them behind).
+    law.planar = false;
+    for (int step = 0; step < 100; ++step) scene.step();
+    EXPECT_TRUE(scene.geometry.normalsEachStep);
+    EXPECT_EQ(staleNormalsOf(scene), 0);
+    disc[everyStep].state = everyStateNumber(scene);
     disc[everyStep].rebuilds = scene.findEngine<Collider>()->rebuildCount();
     disc[everyStep].breaks = static_cast<long>(scene.bonds.breaks.size());
   }
@@ -936,6 +945,13 @@ TEST(PlanarContactLaw, NormalsTurnedOnlyWhereReadChangeNoBit) {
     scene.addEngine<NewtonIntegrator>().planar = true;
     scene.clock.dt = 1e-6;
     scene.step();
+    // The box's pairs are the 3D kernels' (OtherShapesAndOtherLevelsKeepThe3DKernel).
+    PlanarFeatures planar;
+    planar.classify(scene);
+    for (const Contact& c : scene.contacts.contacts)
+      for (int k = c.firstPair; k < c.firstPair + c.pairCount && (c.body1 == b || c.body2 == b); ++k)
+        mixed[everyStep].generalPairs +=
+            planar.reduce(scene.geometry, scene.contacts.pairs[k]).kind == PlanarKind::General;
     scene.geometry.normalsEachStep = everyStep == 1;
     for (int step = 1; step < 3000; ++step) {
       scene.step();
@@ -947,16 +963,19 @@ TEST(PlanarContactLaw, NormalsTurnedOnlyWhereReadChangeNoBit) {
   }
   std::printf(
       "[ figures ] fast disc: %zu numbers, %ld breaks, %ld rebuilds, %ld normals left as of the last rebuild; "
-      "prisms and a tilted box: %ld rebuilds, largest force on the box %.3g N, %ld normals left\n",
+      "prisms and a tilted box: %ld rebuilds, %ld of the box's pairs on the 3D kernels, largest force on the box "
+      "%.3g N, %ld normals left\n",
       disc[0].state.size(), disc[0].breaks, disc[0].rebuilds, disc[0].staleNormals, mixed[0].rebuilds,
-      mixed[0].largestForceOnBox, mixed[0].staleNormals);
+      mixed[0].generalPairs, mixed[0].largestForceOnBox, mixed[0].staleNormals);
   for (const NormalsRun* run : {disc, mixed}) {
     ASSERT_EQ(run[0].state.size(), run[1].state.size());
     EXPECT_EQ(std::memcmp(run[0].state.data(), run[1].state.data(), run[0].state.size() * sizeof(double)), 0);
-    EXPECT_EQ(run[1].staleNormals, 0);  // every normal turned at every step
   }
-  EXPECT_GT(disc[0].staleNormals, 0);
+  EXPECT_GT(disc[0].staleNormals, 0);  // most normals left behind, in the planar part
+  EXPECT_EQ(disc[1].staleNormals, 0);  // every normal turned at every step
+  EXPECT_EQ(mixed[1].staleNormals, 0);
   EXPECT_GT(disc[0].breaks, 0);
   EXPECT_GE(disc[0].rebuilds, 2);
+  EXPECT_GT(mixed[0].generalPairs, 0);
   EXPECT_GT(mixed[0].largestForceOnBox, 0);  // the 3D kernels loaded the box
 }
