@@ -367,14 +367,12 @@ TEST(PlanarFeatures, CapSlotsGiveTheBitsOfTheCapKernel) {
   EXPECT_EQ(inside, compared / 2);  // every probe at a cap's middle is inside it
 }
 
-TEST(PlanarFeatures, OtherShapesAndOtherLevelsKeepThe3DKernel) {
-  // A prism of core thickness 2 h - 2 r, one thinner by r beside it (its levels
-  // half a sweep radius inside the first one's), and a box
-  // tilted about x beside the other side: the tilted box is not extruded along
-  // z; the thick prism's vertices lie outside the thin one's levels.
-  Scene scene;
+// A prism of core thickness 2 h - 2 r, one thinner by r beside it (its levels
+// half a sweep radius inside the first one's), and a box tilted about x
+// beside the other side (bodies 0, 1, 2), of material m; returns the sweep
+// radius r.
+double addPrismsAndTiltedBox(Scene& scene, const Material& m) {
   const double r = 1e-4, h = 0.01;
-  Material m;
   const int mat = scene.addMaterial(m);
   PrincipalFrame f1, f2;
   const int thick =
@@ -386,6 +384,16 @@ TEST(PlanarFeatures, OtherShapesAndOtherLevelsKeepThe3DKernel) {
   scene.addBody(thick, mat, f1.centroid, Quat(f1.rotation));
   scene.addBody(thin, mat, f2.centroid, Quat(f2.rotation));
   scene.addBody(box, mat, Vec3(-0.003 - 1.5 * r, 0.005, 0), Quat(Eigen::AngleAxisd(0.2, Vec3::UnitX())));
+  return r;
+}
+
+TEST(PlanarFeatures, OtherShapesAndOtherLevelsKeepThe3DKernel) {
+  // A prism of core thickness 2 h - 2 r, one thinner by r beside it (its levels
+  // half a sweep radius inside the first one's), and a box
+  // tilted about x beside the other side: the tilted box is not extruded along
+  // z; the thick prism's vertices lie outside the thin one's levels.
+  Scene scene;
+  const double r = addPrismsAndTiltedBox(scene, Material{});
   scene.addEngine<Collider>(2 * r);
   scene.addEngine<ContactLaw>();
   scene.addEngine<NewtonIntegrator>().planar = true;
@@ -921,21 +929,10 @@ TEST(PlanarContactLaw, NormalsTurnedOnlyWhereReadChangeNoBit) {
   NormalsRun mixed[2];
   for (int everyStep : {0, 1}) {
     Scene scene;
-    const double r = 1e-4, h = 0.01;
     Material m;
     m.normalStiffness = m.tangentialStiffness = 1e6;
-    const int mat = scene.addMaterial(m);
-    PrincipalFrame f1, f2;
-    const int thick = scene.addShape(
-        triangularPrismShape(Vec3(0, 0, -h), Vec3(0.01, 0, -h), Vec3(0, 0.01, -h), 2 * h - 2 * r, r, &f1));
-    const int thin =
-        scene.addShape(triangularPrismShape(Vec3(0.0102, 0, -h + 0.5 * r), Vec3(0.0002, 0.0102, -h + 0.5 * r),
-                                            Vec3(0.0102, 0.0102, -h + 0.5 * r), 2 * h - 3 * r, r, &f2));
-    const int box = scene.addShape(boxShape(Vec3(0.003, 0.003, 0.003), r));
-    scene.addBody(thick, mat, f1.centroid, Quat(f1.rotation));
-    scene.addBody(thin, mat, f2.centroid, Quat(f2.rotation));
-    const int b =
-        scene.addBody(box, mat, Vec3(-0.003 - 1.5 * r, 0.005, 0), Quat(Eigen::AngleAxisd(0.2, Vec3::UnitX())));
+    const double r = addPrismsAndTiltedBox(scene, m);
+    const int b = 2;  // the box
     scene.bodies[b].velocity = Vec3(0.05, 0.01, 0);
     scene.bodies[b].angularVelocity = Vec3(0, 0, 3);
     scene.bodies[1].velocity = Vec3(-0.02, 0, 0);
