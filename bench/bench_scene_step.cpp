@@ -203,8 +203,7 @@ int main(int argc, char** argv) {
           law->activePairs(), law->quietPairs());
     // The 3D kernels read every normal: a planar law leaves most of them as of
     // the last rebuild (WorldGeometry::normalsEachStep).
-    if (r == 0)
-      for (std::size_t b = 0; b < scene->geometry.bodyCount(); ++b) scene->geometry.refreshNormals(static_cast<int>(b));
+    if (r == 0) scene->geometry.refreshNormals();
     if (r == 0) printFunnel(*scene);
     if (const auto* law = scene->findEngine<dsem::ContactLaw>(); r == 0 && law && law->planar)
       printPlanarFunnel(*scene, law->mergeTwins);

@@ -116,10 +116,7 @@ void ContactLaw::prepare(Scene& scene) {
   // (WorldGeometry::normalsEachStep); run() turns those the 3D kernels read.
   // Not planar (any more): every normal from now on, from the poses the
   // vertices were computed from.
-  WorldGeometry& g = scene.geometry;
-  if (!planar && !g.normalsEachStep)
-    for (std::size_t b = 0; b < g.bodyCount(); ++b) g.refreshNormals(static_cast<int>(b));
-  g.normalsEachStep = !planar;
+  scene.geometry.setNormalsEachStep(!planar);
 }
 
 int faceToFaceTouchingPairs(const Shape& s) {
@@ -507,11 +504,9 @@ struct VisitOrder {
   int evaluable;     // the non-twin pairs, order[0, evaluable)
 };
 
-ContactLoads contactLoads(const WorldGeometry& g, const Contact& ct, FeaturePair* pairs, double slack,
-                          const PairSetting& base, ContactDamping& damping, QuietPairs& quiet, VisitOrder visit) {
-  TouchBuffers& buffers = touchBuffers();
-  buffers.fit(ct.pairCount);
-  Touching3* touch = buffers.touch3.data();
+// `touch` holds at least visit.evaluable entries.
+ContactLoads contactLoads(const WorldGeometry& g, FeaturePair* pairs, double slack, const PairSetting& base,
+                          ContactDamping& damping, QuietPairs& quiet, VisitOrder visit, Touching3* touch) {
   int touching = 0, count = 0;
   const double reach = base.r1 + base.r2;
   for (int i = 0; i < visit.evaluable; ++i) {
@@ -1101,21 +1096,21 @@ template <bool fourPerRegister>
         walkBound_[c] = slack;
     }
     const int walked = firstWalk ? evaluable_[c] : walkEvaluable_[c];
+    if (held < static_cast<std::size_t>(walked)) {
+      buffers.fit(walked);
+      touch2 = buffers.touch2.data();
+      touch3 = buffers.touch3.data();
+      held = buffers.touch2.size();
+    }
     ContactLoads loads;
     if (planar) {
-      if (held < static_cast<std::size_t>(walked)) {
-        buffers.fit(walked);
-        touch2 = buffers.touch2.data();
-        touch3 = buffers.touch3.data();
-        held = buffers.touch2.size();
-      }
       // The slots are in visit order already, the walked ones first (arrangeSlots).
       loads = planarContactLoads<fourPerRegister>(
           g, list.pairs.data(), slots_.data() + ct.firstPair, list.heldSpring.data() + ct.firstPair, walked, slack,
           base, constants.damping, quiet, touch2, touch3, segmentMeanForcePoint, twoPairsPerRegister);
     } else if constexpr (!fourPerRegister) {  // the AVX2 copy runs in planar mode only (run() chooses it so)
-      loads = contactLoads(g, ct, list.pairs.data() + ct.firstPair, slack, base, constants.damping, quiet,
-                           VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked});
+      loads = contactLoads(g, list.pairs.data() + ct.firstPair, slack, base, constants.damping, quiet,
+                           VisitOrder{(firstWalk ? order_.data() : walk_.data()) + ct.firstPair, walked}, touch3);
     }
     if (firstWalk && slack < INFINITY) selectWalk(scene, c, slack);
     // The stiffness here, not in the reduction: this thread has the constants' line already.
@@ -1160,11 +1155,9 @@ void ContactLaw::run(Scene& scene) {
     walkEverything(scene);  // someone else wrote springs: any pair may have one
 
   WorldGeometry& g = scene.geometry;
-  if (!planar && !g.normalsEachStep) {
-    // Switched off since prepare(): every normal is read from now on.
-    g.normalsEachStep = true;
-    for (std::size_t b = 0; b < g.bodyCount(); ++b) g.refreshNormals(static_cast<int>(b));
-  } else if (planar && !g.normalsEachStep) {
+  if (!planar) {
+    g.setNormalsEachStep(true);  // switched off since prepare(): every normal is read from now on
+  } else if (!g.normalsEachStep) {
     // The pairs on the 3D kernels read whole normals: their bodies', turned by
     // the poses their vertices were computed from.
     for (int b : generalBodies_) g.refreshNormals(b);

@@ -61,6 +61,15 @@ void WorldGeometry::refreshNormals(int i) {
   for (int k = faceBegin[i]; k < faceBegin[i + 1]; ++k) normal[k] = R * bodyFrameNormal[k];
 }
 
+void WorldGeometry::refreshNormals() {
+  for (std::size_t i = 0; i < bodyCount(); ++i) refreshNormals(static_cast<int>(i));
+}
+
+void WorldGeometry::setNormalsEachStep(bool on) {
+  if (on && !normalsEachStep) refreshNormals();
+  normalsEachStep = on;
+}
+
 void WorldGeometry::updatePositions(const Scene& scene) {
   const long n = static_cast<long>(bodyCount());
 #pragma omp parallel for schedule(static) if (n >= parallelThresholds.bodies)

@@ -51,8 +51,13 @@ struct WorldGeometry {
   void updatePositions(const Scene& scene, const std::vector<int>& bodies);  // only these
   void updateBody(const Scene& scene, int body, bool normals = true);
   // A body's normals turned by the orientation its vertices were computed
-  // from (posedOrientation): the same bits as updateBody's.
+  // from (posedOrientation): the same bits as updateBody's. Without a body,
+  // every body's.
   void refreshNormals(int body);
+  void refreshNormals();
+  // Sets normalsEachStep; switching it on first turns the normals it left
+  // behind (refreshNormals()).
+  void setNormalsEachStep(bool on);
 };
 
 }  // namespace dsem

@@ -911,7 +911,7 @@ TEST(PlanarContactLaw, NormalsTurnedOnlyWhereReadChangeNoBit) {
     dsem::testing::ScopedForceParallel split;  // a small disc: else its loops run on one thread
     scene.step();                              // prepared: the planar law has turned the per-step normals off
     EXPECT_FALSE(scene.geometry.normalsEachStep);
-    scene.geometry.normalsEachStep = everyStep == 1;
+    scene.geometry.setNormalsEachStep(everyStep == 1);
     for (int step = 1; step < 1500; ++step) scene.step();
     disc[everyStep].staleNormals = staleNormalsOf(scene);
     // The 3D kernels from here on, switched without prepare(): the law turns
@@ -949,7 +949,7 @@ TEST(PlanarContactLaw, NormalsTurnedOnlyWhereReadChangeNoBit) {
       for (int k = c.firstPair; k < c.firstPair + c.pairCount && (c.body1 == b || c.body2 == b); ++k)
         mixed[everyStep].generalPairs +=
             planar.reduce(scene.geometry, scene.contacts.pairs[k]).kind == PlanarKind::General;
-    scene.geometry.normalsEachStep = everyStep == 1;
+    scene.geometry.setNormalsEachStep(everyStep == 1);
     for (int step = 1; step < 3000; ++step) {
       scene.step();
       mixed[everyStep].largestForceOnBox = std::max(mixed[everyStep].largestForceOnBox, scene.force[b].norm());
