@@ -5,6 +5,7 @@
 #include "apps/Commands.hpp"
 #include "apps/Flags.hpp"
 #include "apps/MaterialFiles.hpp"
+#include "apps/MaterialFlags.hpp"
 #include "apps/SceneRun.hpp"
 #include "apps/Units.hpp"
 #include "engines/HistoryRecorder.hpp"
@@ -91,7 +92,6 @@ struct PairedFlags {
 PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
   CcnbdSceneOptions& t = s.test;
   DiscGeometry& g = t.specimen.geometry;
-  Material& m = t.specimen.material;
   auto def = [](double v) { return " (default " + formatNumber(v) + ")"; };
   // A quantity stored in `target`. Its rules are checked once every flag is
   // read, by validateCcnbdSceneOptions (specimens/CcnbdScene.hpp): the
@@ -141,15 +141,12 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
   quantity("notch-width", Quantity::Length, "notch width w", g.notchWidth);
   quantity("notch-half-length", Quantity::Length, "notch half-length a", g.notchHalfLength);
   quantity("sweep-radius", Quantity::Length, "particle sweep radius r (bond length 2r)", t.specimen.sweepRadius);
-  quantity("kn", Quantity::Stiffness, "contact normal stiffness per feature pair", m.normalStiffness);
-  quantity("kt", Quantity::Stiffness, "contact tangential stiffness per feature pair", m.tangentialStiffness);
-  quantity("restitution", Quantity::Dimensionless, "contact restitution e", m.restitution);
-  quantity("mu", Quantity::Dimensionless, "contact friction coefficient", m.friction);
-  quantity("bn", Quantity::Pressure, "bond normal modulus Bn", t.bondNormalModulus);
-  quantity("bt", Quantity::Pressure, "bond tangential modulus Bt", t.bondTangentialModulus);
-  quantity("eps-th", Quantity::Dimensionless, "bond failure strain threshold", t.strainThreshold);
-  quantity("density", Quantity::Density, "particle density", m.density);
+  declareMaterialFlags(app, t);  // --kn to --density (apps/MaterialFlags.hpp)
   quantity("strain-rate", Quantity::Rate, "platen closing speed / D", t.strainRate);
+  quantityFlag(app, "--ramp-time", Quantity::Time,
+               "time over which the platens' speed rises smoothly from 0 (default automatic: none under\n"
+               "the paper's law, two wave transits 2 D / sqrt(Bn / density) under the rock law)",
+               [&t](double v) { t.rampTime = v; });
   quantity("damping", Quantity::Dimensionless,
            "Cundall numerical damping in the integrator (0: none, the paper's model)", t.numericalDamping);
   quantity("dt", Quantity::Time, "time step, 0 = automatic (--dt-safety x stability limit)", t.timeStep);
@@ -305,6 +302,16 @@ void printSetup(const Scene& scene, const CcnbdScene& test, const RunSettings& s
   std::printf("%s: material %s%s%s%s\n", who, s.material.c_str(),
               s.overridden.empty() ? "" : " (overridden: ", scene.info.at("material_overrides").c_str(),
               s.overridden.empty() ? "" : ")");
+  if (t.bondLaw == BondLaw::Rock) {
+    const RockStrength& k = t.rock;
+    std::printf(
+        "%s: Kn %g N/m, Kt %g N/m, e %g, mu %g, r %g m; rock bond law: Bn %g Pa, Bt %g Pa, sigma_t %g Pa, c %g Pa, "
+        "phi %g deg, G_I %g J/m^2, G_II %g J/m^2\n",
+        who, m.normalStiffness, m.tangentialStiffness, m.restitution, m.friction, t.specimen.sweepRadius,
+        t.bondNormalModulus, t.bondTangentialModulus, k.tensileStrength, k.cohesion, k.frictionAngleDeg,
+        k.fractureEnergyOpening, k.fractureEnergySliding);
+    return;
+  }
   std::printf("%s: Kn %g N/m, Kt %g N/m, e %g, mu %g, Bn %g Pa, Bt %g Pa, eps_th %g (%s, compression %s), r %g m\n",
               who, m.normalStiffness, m.tangentialStiffness, m.restitution, m.friction, t.bondNormalModulus,
               t.bondTangentialModulus, t.strainThreshold, criterionName(t.criterion),

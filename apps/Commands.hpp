@@ -10,6 +10,7 @@ using Args = std::vector<std::string>;
 int demoCommand(const Args& args);
 int ccnbdCommand(const Args& args);
 int brazilianCommand(const Args& args);
+int ucsCommand(const Args& args);
 int calibrateCommand(const Args& args);
 int sweepCommand(const Args& args);
 int studyCommand(const Args& args);

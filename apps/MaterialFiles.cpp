@@ -30,8 +30,22 @@ std::string trim(const std::string& s) {
 }  // namespace
 
 const std::vector<std::string>& materialKeys() {
-  static const std::vector<std::string> keys = {"kn",     "kt",        "restitution",        "mu",     "bn", "bt",
-                                                "eps-th", "criterion", "compression-breaks", "density"};
+  static const std::vector<std::string> keys = {"kn",
+                                                "kt",
+                                                "restitution",
+                                                "mu",
+                                                "bn",
+                                                "bt",
+                                                "eps-th",
+                                                "criterion",
+                                                "compression-breaks",
+                                                "density",
+                                                "bond-law",
+                                                "tensile-strength",
+                                                "cohesion",
+                                                "friction-angle",
+                                                "fracture-energy-i",
+                                                "fracture-energy-ii"};
   return keys;
 }
 
@@ -126,6 +140,19 @@ void applyMaterial(const MaterialSet& m, CcnbdSceneOptions& o) {
       }
     } else if (key == "compression-breaks") {
       o.compressionCountsTowardFailure = v == "yes";
+    } else if (key == "bond-law") {
+      if (v != "paper" && v != "rock") throw UsageError(flag + " must be paper or rock, not '" + v + "'");
+      o.bondLaw = v == "rock" ? BondLaw::Rock : BondLaw::Paper;
+    } else if (key == "tensile-strength") {
+      o.rock.tensileStrength = parseQuantity(flag, v, Quantity::Pressure);
+    } else if (key == "cohesion") {
+      o.rock.cohesion = parseQuantity(flag, v, Quantity::Pressure);
+    } else if (key == "friction-angle") {
+      o.rock.frictionAngleDeg = parseQuantity(flag, v, Quantity::Angle);
+    } else if (key == "fracture-energy-i") {
+      o.rock.fractureEnergyOpening = parseQuantity(flag, v, Quantity::EnergyPerArea);
+    } else if (key == "fracture-energy-ii") {
+      o.rock.fractureEnergySliding = parseQuantity(flag, v, Quantity::EnergyPerArea);
     }
   }
 }

@@ -1,11 +1,14 @@
 #include "apps/SceneRun.hpp"
 
+#include "apps/UcsAnalysis.hpp"
 #include "engines/CmodRecorder.hpp"
 #include "engines/FailureChecker.hpp"
+#include "engines/RockBondLaw.hpp"
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
+#include "engines/StrainGaugeRecorder.hpp"
 #include "io/CheckpointWriter.hpp"
 #include "io/Plots.hpp"
 #include "io/RunOutput.hpp"
@@ -82,7 +85,8 @@ std::string moveEarlierResults(const std::string& dir) {
   namespace fs = std::filesystem;
   static const char* kResults[] = {"history.csv", "history.csv.tmp", "cracks.csv", "summary.json",
                                    "final.bin",   "checkpoint.bin",  "scene.pvd",  "scene.visit",
-                                   "vtk",         "load_cmod.png",   "cracks.png", "plot_run.py"};
+                                   "vtk",         "load_cmod.png",   "cracks.png", "plot_run.py",
+                                   "stress_strain.png", "plot_ucs.py"};
   std::vector<fs::path> found;
   for (const char* name : kResults)
     if (fs::exists(fs::path(dir) / name)) found.push_back(fs::path(dir) / name);
@@ -154,14 +158,18 @@ struct RunEngines {
   PlatenLoader* loader = nullptr;
   HistoryRecorder* recorder = nullptr;
   const CmodRecorder* gauge = nullptr;
+  const StrainGaugeRecorder* strains = nullptr;  // a UCS test's axial and lateral gauges
   const FailureChecker* failure = nullptr;
+  const RockBondLaw* rockLaw = nullptr;
   const NewtonIntegrator* integrator = nullptr;
   QuasiStaticSolver* solver = nullptr;
   explicit RunEngines(Scene& scene)
       : loader(scene.findEngine<PlatenLoader>()),
         recorder(scene.findEngine<HistoryRecorder>()),
         gauge(scene.findEngine<CmodRecorder>()),
+        strains(scene.findEngine<StrainGaugeRecorder>()),
         failure(scene.findEngine<FailureChecker>()),
+        rockLaw(scene.findEngine<RockBondLaw>()),
         integrator(scene.findEngine<NewtonIntegrator>()),
         solver(scene.findEngine<QuasiStaticSolver>()) {}
 };
@@ -314,6 +322,7 @@ void printProgress(const Scene& scene, const RunEngines& e, long startStep, long
   if (e.gauge) std::printf("  CMOD %+.4g um", e.gauge->cmod() * 1e6);
   std::printf("  broken %ld I / %ld II", m1, m2);
   if (e.failure) std::printf(" (nearest intact bond at %.2f of its criterion)", e.failure->worstRatio(scene));
+  if (e.rockLaw) std::printf(" (worst intact bond at %.2f of its envelope)", e.rockLaw->worstRatio(scene));
   std::printf("  %.0f steps/s  %.0f s elapsed", rate, wall);
   if (stepCap < std::numeric_limits<long>::max())
     std::printf(", at most %.0f s left", static_cast<double>(stepCap - scene.clock.step) / rate);
@@ -322,18 +331,33 @@ void printProgress(const Scene& scene, const RunEngines& e, long startStep, long
 }
 
 // history.csv, streamed as the recorder adds rows (a resumed run first
-// rewrites the rows it carries from the checkpoint).
+// rewrites the rows it carries from the checkpoint). With strain gauges (a
+// UCS test) each row ends with the strains kept with it; without, the file
+// is the standard one.
 class HistoryStream {
  public:
-  HistoryStream(const HistoryRecorder* recorder, const std::string& dir) : recorder_(recorder) {
+  HistoryStream(const HistoryRecorder* recorder, const StrainGaugeRecorder* strains, const std::string& dir)
+      : recorder_(recorder), strains_(strains) {
     if (recorder_) {
-      writer_ = std::make_unique<HistoryWriter>(dir);
+      std::vector<std::string> extra;
+      if (strains_) extra = {"axial_strain", "lateral_strain"};
+      writer_ = std::make_unique<HistoryWriter>(dir, 100, extra);
       flush();
     }
   }
   void flush() {
     if (!writer_) return;
-    for (; written_ < recorder_->rows().size(); ++written_) writer_->append(recorder_->rows()[written_]);
+    for (; written_ < recorder_->rows().size(); ++written_) {
+      const HistoryRow& row = recorder_->rows()[written_];
+      if (!strains_) {
+        writer_->append(row);
+        continue;
+      }
+      // NaN when the gauges missed the row: the writer refuses it by name.
+      double axial = NAN, lateral = NAN;
+      strains_->strainsAt(row.step, axial, lateral);
+      writer_->append(row, {axial, lateral});
+    }
   }
   void close() {
     if (writer_) writer_->close();
@@ -341,6 +365,7 @@ class HistoryStream {
 
  private:
   const HistoryRecorder* recorder_;
+  const StrainGaugeRecorder* strains_;
   std::unique_ptr<HistoryWriter> writer_;
   std::size_t written_ = 0;
 };
@@ -436,12 +461,15 @@ RunOutcome outcomeOf(const Scene& scene, const SceneRunOptions& o, const RunEngi
 // What the summary and the report derive from the history and the breaks.
 struct RunMeasures {
   long mode1 = 0, mode2 = 0;
+  long tension = 0, shear = 0, mixed = 0;  // the rock law's breaks by mechanism
   double cmodPerLoad = NAN, linearityResidual = NAN;
   bool ccnbd = false, lateral = false;
   DiscGeometry geometry;
   double firstBreakLoad = NAN, firstBreakTip = NAN;
   long firstBreakStep = -1;
   double tensileStrength = NAN, youngsModulus = NAN, nearLoadedDiameter = NAN;
+  bool ucs = false;  // a uniaxial compression test (apps/UcsAnalysis)
+  UcsMeasures ucsMeasures;
 };
 
 // Proportionality before damage: CMOD = k load through the origin, fitted by
@@ -469,6 +497,11 @@ void fitElasticGauge(const HistoryRecorder& recorder, RunMeasures& m) {
 RunMeasures measureRun(const Scene& scene, const RunEngines& e) {
   RunMeasures m;
   countBreaks(scene, m.mode1, m.mode2);
+  for (const auto& b : scene.bonds.breaks) {
+    m.tension += b.mechanism == BreakMechanism::Tension;
+    m.shear += b.mechanism == BreakMechanism::Shear;
+    m.mixed += b.mechanism == BreakMechanism::Mixed;
+  }
   if (e.recorder && e.gauge) fitElasticGauge(*e.recorder, m);
   m.ccnbd = std::isfinite(infoNumber(scene, "diameter_m"));
   if (m.ccnbd) {
@@ -505,6 +538,8 @@ RunMeasures measureRun(const Scene& scene, const RunEngines& e) {
       m.firstBreakTip = distanceToNotchTip(m.geometry, scene.bonds.breaks.front().position);
     m.firstBreakStep = scene.bonds.breaks.front().step;
   }
+  m.ucs = isUcsScene(scene) && e.recorder && e.strains && e.loader;
+  if (m.ucs) m.ucsMeasures = measureUcs(scene, *e.recorder, *e.strains, e.loader->peakLoad());
   return m;
 }
 
@@ -560,6 +595,11 @@ void writeSummary(const Scene& scene, const SceneRunOptions& o, const RunEngines
       {"huge_pages", hugePageState()},
       {"target_load_N", loader ? loader->targetLoad : 0.0},
       {"scene", o.source}};
+  // A UCS test has no CMOD gauge: its gauges' numbers are its own.
+  if (m.ucs && !e.gauge) {
+    std::erase_if(summary, [&](const auto& f) { return f.first.rfind(gaugeKey + "_", 0) == 0; });
+    for (auto& f : ucsSummaryFields(m.ucsMeasures)) summary.push_back(std::move(f));
+  }
   const auto methodInfo = scene.info.find("method");
   summary.emplace_back(
       "method", methodInfo != scene.info.end() ? methodInfo->second : std::string(e.solver ? "static" : "dynamic"));
@@ -570,6 +610,13 @@ void writeSummary(const Scene& scene, const SceneRunOptions& o, const RunEngines
     summary.emplace_back("static_increment_cuts", solver->cuts());
     summary.emplace_back("static_continuations", solver->continuations());
     summary.emplace_back("static_residual_N", solver->residual());
+  }
+  if (const RockBondLaw* law = e.rockLaw) {
+    summary.emplace_back("broken_tension", m.tension);
+    summary.emplace_back("broken_shear", m.shear);
+    summary.emplace_back("broken_mixed", m.mixed);
+    summary.emplace_back("bond_energy_dissipated_J", law->dissipatedEnergy(scene));
+    summary.emplace_back("bond_energy_elastic_J", law->elasticEnergy(scene));
   }
   if (watch.step >= 0) summary.emplace_back("handover_step", watch.step);
   // Measured by the run that made the handover; a run resumed after it has
@@ -603,7 +650,10 @@ void printReport(const Scene& scene, const RunEngines& e, const RunFacts& run, c
   std::printf("run: %s after %ld steps (%.4g s simulated", outcome.reason.c_str(), scene.clock.step, scene.clock.time);
   if (loader) std::printf(", closure %.4g um", loader->platenDisplacement() * 1e6);
   std::printf(")\n");
-  if (loader)
+  if (loader && m.ucs && !e.gauge)  // no CMOD to give
+    std::printf("  peak load %.1f N at closure %.4g um\n", loader->peakLoad(),
+                recorder ? recorder->closureAtPeak() * 1e6 : 0.0);
+  else if (loader)
     std::printf("  peak load %.1f N at closure %.4g um, CMOD at peak %+.4g um\n", loader->peakLoad(),
                 recorder ? recorder->closureAtPeak() * 1e6 : 0.0, recorder ? recorder->cmodAtPeak() * 1e6 : 0.0);
   if (recorder && e.gauge) {
@@ -619,6 +669,7 @@ void printReport(const Scene& scene, const RunEngines& e, const RunFacts& run, c
     }
     std::printf("\n");
   }
+  if (m.ucs) printUcsReport(m.ucsMeasures);
   if (std::isfinite(m.cmodPerLoad))
     std::printf("  before the first break %s = %.4g um/kN x load, largest misfit %.2g of it\n",
                 m.lateral ? "lateral extension" : "CMOD", m.cmodPerLoad * 1e9, m.linearityResidual);
@@ -629,6 +680,7 @@ void printReport(const Scene& scene, const RunEngines& e, const RunFacts& run, c
         m.tensileStrength * 1e-6, m.youngsModulus * 1e-9, kAssumedPoissonRatio,
         std::isfinite(m.nearLoadedDiameter) ? 100 * m.nearLoadedDiameter : 0.0);
   std::printf("  broken bonds %ld mode I, %ld mode II", m.mode1, m.mode2);
+  if (e.rockLaw) std::printf(" (by mechanism: %ld tension, %ld shear, %ld mixed)", m.tension, m.shear, m.mixed);
   if (std::isfinite(m.firstBreakTip)) std::printf("; first break %.3g mm from a notch tip", m.firstBreakTip * 1e3);
   std::printf("\n  wall %.1f s for %ld steps, %.3e particle-steps/s\n", run.wall, run.stepsRun(scene),
               run.particleStepsPerSecond(scene));
@@ -657,6 +709,19 @@ void drawPictures(const SceneRunOptions& o, const RunEngines& e, const RunFacts&
     std::fprintf(stderr, "dsem: warning: no pictures: %s\n", plotError.c_str());
 }
 
+void drawUcsPictures(const SceneRunOptions& o, const RunEngines& e, const RunFacts& run, const RunMeasures& m) {
+  std::ostringstream title;
+  title << "UCS, " << m.ucsMeasures.width * 1e3 << " x " << m.ucsMeasures.height * 1e3 << " mm, " << run.particles
+        << " particles";
+  if (e.rockLaw) title << ", rock bond law";
+  if (e.loader) title << ", strain rate " << e.loader->strainRate << "/s";
+  const std::string plotError = drawUcsPlots(o.out, m.ucsMeasures, title.str());
+  if (plotError.empty())
+    std::printf("  pictures: %s/stress_strain.png, %s/cracks.png\n", o.out.c_str(), o.out.c_str());
+  else
+    std::fprintf(stderr, "dsem: warning: no pictures: %s\n", plotError.c_str());
+}
+
 }  // namespace
 
 void addRunOutputEngines(Scene& scene, const SceneRunOptions& options) { setUpOutputEngines(scene, options); }
@@ -676,7 +741,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   const long stepCap = setStepCap(o, e, out, scene, maxStrain, startedStatic);
   announceRun(scene, o, run.particles, run.startStep);
 
-  HistoryStream rows(e.recorder, o.out);
+  HistoryStream rows(e.recorder, e.strains, o.out);
   HandoverWatch watch;
   if (scene.info.count("handover_step")) watch.step = std::atol(scene.info["handover_step"].c_str());
   run.wall = stepUntilStopped(scene, o, e, out, rows, watch, maxStrain, stepCap, startedStatic);
@@ -690,7 +755,8 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
     rows.flush();
     rows.close();
   }
-  writeCracksCsv((std::filesystem::path(o.out) / "cracks.csv").string(), scene.bonds.breaks);
+  writeCracksCsv((std::filesystem::path(o.out) / "cracks.csv").string(), scene.bonds.breaks,
+                 !scene.bonds.rock.empty());
   if (out.vtk) out.vtk->writeFrame(scene);  // the last frame is the state the run ended in
 
   const RunOutcome outcome = outcomeOf(scene, o, e, stepCap, maxStrain);
@@ -698,6 +764,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   writeSummary(scene, o, e, run, outcome, m, watch);
   printReport(scene, e, run, outcome, m);
   if (m.ccnbd && e.recorder && o.pictures) drawPictures(o, e, run, m);
+  if (m.ucs && o.pictures) drawUcsPictures(o, e, run, m);
   return outcome.exitStatus();
 }
 

@@ -23,6 +23,7 @@ const Suffixes& suffixesOf(Quantity q) {
   static const Suffixes rate{{"/s", 1}, {"1/s", 1}};
   static const Suffixes time{{"s", 1}, {"ms", 1e-3}, {"us", 1e-6}, {"ns", 1e-9}};
   static const Suffixes angle{{"deg", 1}};
+  static const Suffixes energyPerArea{{"J/m2", 1}, {"J/m^2", 1}, {"N/m", 1}};
   static const Suffixes none{};
   switch (q) {
     case Quantity::Length:
@@ -41,6 +42,8 @@ const Suffixes& suffixesOf(Quantity q) {
       return time;
     case Quantity::Angle:
       return angle;
+    case Quantity::EnergyPerArea:
+      return energyPerArea;
     case Quantity::Dimensionless:
       break;
   }
@@ -67,6 +70,8 @@ const char* siUnit(Quantity q) {
       return "s";
     case Quantity::Angle:
       return "deg";
+    case Quantity::EnergyPerArea:
+      return "J/m^2";
     case Quantity::Dimensionless:
       return "-";
   }

@@ -16,6 +16,7 @@ const char* kUsage =
     "commands:\n"
     "  ccnbd      build a CCNBD specimen and load it between platens to failure\n"
     "  brazilian  the same for a plain (un-notched) disc: tensile strength and Young's modulus\n"
+    "  ucs        uniaxial compression of a bonded prism to failure: UCS, Young's modulus, Poisson's ratio\n"
     "  study      speed-accuracy: the methods and their knobs, each run against a careful reference\n"
     "  calibrate  map the CMOD at 2 kN over Kn x Bt at two notch angles and fit the laboratory's\n"
     "  sweep      run the CCNBD test over notch angles (and mesh seeds), with tables and pictures\n"
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "ccnbd") return dsem::cli::ccnbdCommand(args);
     if (command == "brazilian") return dsem::cli::brazilianCommand(args);
+    if (command == "ucs") return dsem::cli::ucsCommand(args);
     if (command == "calibrate") return dsem::cli::calibrateCommand(args);
     if (command == "study") return dsem::cli::studyCommand(args);
     if (command == "sweep") return dsem::cli::sweepCommand(args);

@@ -203,7 +203,8 @@ void Collider::run(Scene& scene) {
   // One pass over the bodies gives the rebuild test and, per body, the
   // displacement and turn the slack bounds need (computed once per body, not
   // once per contact).
-  if (2.0 * measureMotion(scene, motion_) > skin_) {
+  const bool newBreaks = skipBondedPairs && static_cast<long>(scene.bonds.breaks.size()) != breaksSeen_;
+  if (2.0 * measureMotion(scene, motion_) > skin_ || newBreaks) {
     rebuild(scene);
     measureMotion(scene, motion_);  // against the new reference
   } else {
@@ -347,10 +348,24 @@ void Collider::broadPhase(const Scene& scene) {
   }
   std::sort(candidates_.begin(), candidates_.end());
   candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
+  if (skipBondedPairs) {
+    collectBondedPairs(scene);
+    std::erase_if(candidates_, [&](const std::pair<int, int>& c) {
+      return std::binary_search(bondedPairs_.begin(), bondedPairs_.end(), c);
+    });
+  }
+}
+
+void Collider::collectBondedPairs(const Scene& scene) {
+  bondedPairs_.clear();
+  for (const Bond& b : scene.bonds.bonds)
+    if (!b.broken) bondedPairs_.emplace_back(std::min(b.body1, b.body2), std::max(b.body1, b.body2));
+  std::sort(bondedPairs_.begin(), bondedPairs_.end());
 }
 
 void Collider::rebuild(Scene& scene) {
   ++rebuilds_;
+  breaksSeen_ = static_cast<long>(scene.bonds.breaks.size());
   scene.geometry.updatePositions(scene);
   broadPhase(scene);
   const WorldGeometry& g = scene.geometry;

@@ -38,6 +38,7 @@ class Collider : public Engine {
     f("skin", skin_)("automatic_skin", autoSkin_)("planar_mirror", planarMirror)("skip_distant_pairs",
                                                                                  skipDistantPairs);
     f("rebuilds", rebuilds_)("reference_positions", refPosition_)("reference_orientations", refOrientation_);
+    f.since(2, "skip_bonded_pairs", skipBondedPairs).since(2, "breaks_seen", breaksSeen_);
   }
 
   // skin 0: half the smallest sweep radius (or 5 % of the smallest body when
@@ -55,6 +56,11 @@ class Collider : public Engine {
   // rebuild is larger. Exact: a skipped pair would have come out apart, with its
   // spring zero. Off: every listed pair is evaluated every step.
   bool skipDistantPairs = true;
+  // Body pairs joined by an intact bond are not listed: under the rock bond
+  // law (engines/RockBondLaw.hpp) the bond carries compression as well, and
+  // its faces become a contact when it breaks. A step that finds new breaks
+  // rebuilds the list, so a broken face is listed before it is next loaded.
+  bool skipBondedPairs = false;
 
   double skin() const { return skin_; }
   long rebuildCount() const { return rebuilds_; }
@@ -85,6 +91,9 @@ class Collider : public Engine {
   double skin_;
   bool autoSkin_ = false;
   long rebuilds_ = 0;
+  long breaksSeen_ = 0;                            // scene.bonds.breaks.size() at the last rebuild
+  std::vector<std::pair<int, int>> bondedPairs_;  // intact bonds' body pairs, sorted (skipBondedPairs)
+  void collectBondedPairs(const Scene& scene);
   std::vector<Vec3> refPosition_;
   std::vector<Quat> refOrientation_;
   std::vector<std::pair<int, int>> candidates_;

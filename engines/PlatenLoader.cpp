@@ -1,6 +1,7 @@
 #include "engines/PlatenLoader.hpp"
 
 #include "engines/BondStrainUpdater.hpp"
+#include "engines/RockBondLaw.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/Integrator.hpp"
 #include "scene/ParameterRules.hpp"
@@ -8,6 +9,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -30,6 +32,7 @@ void PlatenLoader::checkOwnParameters(const Scene* scene) const {
   rules.inInterval("failure_drop_fraction", failureDropFraction, 0, true, 1, true, nullptr, "failureDropFraction");
   rules.nonNegative("minimum_peak", minimumPeak, "N", "minimumPeak");
   rules.nonNegative("target_load", targetLoad, "N, 0: none", "targetLoad");
+  rules.nonNegative("ramp_time", rampTime, "s, 0: none", "rampTime");
   if (!scene) return;
   rules.bodyIndex("top_platen", topPlaten, *scene, "topPlaten");
   rules.bodyIndex("bottom_platen", bottomPlaten, *scene, "bottomPlaten");
@@ -65,7 +68,8 @@ void PlatenLoader::prepare(Scene& scene) {
   if (self >= 0) {
     for (int k = 0; k < static_cast<int>(scene.engines.size()); ++k) {
       const Engine* e = scene.engines[k].get();
-      const bool force = dynamic_cast<const ContactLaw*>(e) || dynamic_cast<const BondStrainUpdater*>(e);
+      const bool force = dynamic_cast<const ContactLaw*>(e) || dynamic_cast<const BondStrainUpdater*>(e) ||
+                         dynamic_cast<const RockBondLaw*>(e);
       if (force && k > self)
         throw std::invalid_argument("PlatenLoader reads this step's forces: put " + e->name() + " before it");
       if (dynamic_cast<const Integrator*>(e) && k < self)
@@ -84,7 +88,11 @@ void PlatenLoader::prepare(Scene& scene) {
     halt(scene);
     return;
   }
-  const double half = 0.5 * closingSpeed();
+  setSpeed(scene, 1.0);
+}
+
+void PlatenLoader::setSpeed(Scene& scene, double fraction) const {
+  const double half = 0.5 * fraction * closingSpeed();
   Body& top = scene.bodies[topPlaten];
   Body& bottom = scene.bodies[bottomPlaten];
   top.prescribedVelocity = Vec3(0, -half, 0);
@@ -128,7 +136,12 @@ void PlatenLoader::run(Scene& scene) {
     reason_ = std::move(reason);
     finishStep_ = scene.clock.step;
     halt(scene);
+    return;
   }
+  // The speed of this step's motion, read at its middle.
+  const double t = scene.clock.time + 0.5 * scene.clock.dt;
+  if (rampTime > 0 && t < rampTime) setSpeed(scene, 0.5 * (1 - std::cos(std::numbers::pi * t / rampTime)));
+  else if (rampTime > 0) setSpeed(scene, 1.0);
 }
 
 }  // namespace dsem

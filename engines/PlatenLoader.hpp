@@ -48,6 +48,7 @@ class PlatenLoader : public Engine {
     f("target_load", targetLoad)("reference_set", referenceSet_)("top_y0", topY0_)("bottom_y0", bottomY0_);
     f("load_top", loadTop_)("load_bottom", loadBottom_)("load", load_)("closure", displacement_)("peak", peak_);
     f("finished", finished_)("stop_reason", reason_)("finish_step", finishStep_);
+    f.since(2, "ramp_time", rampTime);
   }
 
   std::string name() const override { return "PlatenLoader"; }
@@ -61,6 +62,11 @@ class PlatenLoader : public Engine {
   double failureDropFraction = 0.5;       // in (0, 1)
   double minimumPeak = 10;                // N, >= 0
   double targetLoad = 0;                  // N, 0 = none
+  // s: the closing speed rises from 0 to its full value over this time as
+  // (1 - cos(pi t / rampTime)) / 2, so that the platens do not strike the
+  // specimen (a contact's dashpot answers a sudden speed at once); 0: full
+  // speed from the first step.
+  double rampTime = 0;
 
   double closingSpeed() const { return strainRate * specimenHeight; }  // m/s
   double loadTop() const { return loadTop_; }                          // N
@@ -82,6 +88,7 @@ class PlatenLoader : public Engine {
 
  private:
   void halt(Scene& scene) const;
+  void setSpeed(Scene& scene, double fraction) const;
 
   bool referenceSet_ = false;
   double topY0_ = 0, bottomY0_ = 0;  // reference platen positions, m

@@ -24,7 +24,9 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/ProgressReporter.hpp"
+#include "engines/RockBondLaw.hpp"
 #include "engines/QuasiStaticSolver.hpp"
+#include "engines/StrainGaugeRecorder.hpp"
 #include "io/CheckpointWriter.hpp"
 #include "io/VtkRecorder.hpp"
 
@@ -39,18 +41,20 @@
 // agree.
 #define DSEM_ENGINE_TYPES(X) \
   X(ForceResetter, 1)        \
-  X(Collider, 1)             \
+  X(Collider, 2)             \
   X(ContactLaw, 3)           \
   X(BondStrainUpdater, 1)    \
   X(FailureChecker, 1)       \
-  X(PlatenLoader, 1)         \
+  X(RockBondLaw, 1)          \
+  X(PlatenLoader, 2)         \
   X(CmodRecorder, 1)         \
   X(NewtonIntegrator, 1)     \
   X(ProgressReporter, 1)     \
   X(HistoryRecorder, 1)      \
   X(CheckpointWriter, 1)     \
   X(VtkRecorder, 1)          \
-  X(QuasiStaticSolver, 1)
+  X(QuasiStaticSolver, 1)    \
+  X(StrainGaugeRecorder, 1)
 
 namespace dsem {
 

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 namespace dsem {
 namespace {
@@ -55,12 +56,17 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   commit(tmp, path);
 }
 
-HistoryWriter::HistoryWriter(const std::string& dir, int flushEvery)
-    : path_((std::filesystem::path(dir) / "history.csv").string()), tmpPath_(path_ + ".tmp"), flushEvery_(flushEvery) {
+HistoryWriter::HistoryWriter(const std::string& dir, int flushEvery, std::vector<std::string> extraColumns)
+    : path_((std::filesystem::path(dir) / "history.csv").string()),
+      tmpPath_(path_ + ".tmp"),
+      flushEvery_(flushEvery),
+      extraColumns_(std::move(extraColumns)) {
   if (flushEvery < 1) throw std::runtime_error("HistoryWriter: flushEvery must be >= 1");
+  std::string header = kHistoryHeader;
+  for (const std::string& c : extraColumns_) header += "," + c;
   file_ = std::fopen(tmpPath_.c_str(), "w");
   if (!file_) throw ioError("cannot open", tmpPath_, errno);
-  if (std::fprintf(file_, "%s\n", kHistoryHeader) < 0) {
+  if (std::fprintf(file_, "%s\n", header.c_str()) < 0) {
     const int err = errno;
     std::fclose(file_);
     file_ = nullptr;
@@ -74,9 +80,13 @@ HistoryWriter::~HistoryWriter() {
   if (file_) std::fclose(file_);
 }
 
-void HistoryWriter::append(const HistoryRow& r) {
+void HistoryWriter::append(const HistoryRow& r, const std::vector<double>& extra) {
   if (closed_) throw std::runtime_error("HistoryWriter: append after close of '" + path_ + "'");
   const std::string where = "history row at step " + std::to_string(r.step);
+  if (extra.size() != extraColumns_.size())
+    throw std::runtime_error(where + ": " + std::to_string(extra.size()) + " extra values for " +
+                             std::to_string(extraColumns_.size()) + " extra columns");
+  for (std::size_t k = 0; k < extra.size(); ++k) requireFinite(extra[k], extraColumns_[k].c_str(), where);
   // Check every column before writing any, so a refused row leaves no partial line.
   requireFinite(r.time_s, "time_s", where);
   requireFinite(r.platen_disp_m, "platen_disp_m", where);
@@ -86,10 +96,11 @@ void HistoryWriter::append(const HistoryRow& r) {
   requireFinite(r.cmod_m, "cmod_m", where);
   requireFinite(r.kinetic_J, "kinetic_J", where);
   requireFinite(r.unbalanced_force_N, "unbalanced_force_N", where);
-  if (std::fprintf(file_, "%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%ld,%.17g,%.17g\n", r.step, r.time_s,
-                   r.platen_disp_m, r.load_N, r.load_top_N, r.load_bottom_N, r.cmod_m, r.broken_mode1, r.broken_mode2,
-                   r.kinetic_J, r.unbalanced_force_N) < 0)
-    throw ioError("cannot write", tmpPath_, errno);
+  bool wrote = std::fprintf(file_, "%ld,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%ld,%.17g,%.17g", r.step, r.time_s,
+                           r.platen_disp_m, r.load_N, r.load_top_N, r.load_bottom_N, r.cmod_m, r.broken_mode1,
+                           r.broken_mode2, r.kinetic_J, r.unbalanced_force_N) >= 0;
+  for (double v : extra) wrote = wrote && std::fprintf(file_, ",%.17g", v) >= 0;
+  if (!wrote || std::fputc('\n', file_) == EOF) throw ioError("cannot write", tmpPath_, errno);
   if (++rows_ % flushEvery_ == 0) flush();
 }
 
@@ -108,8 +119,8 @@ void HistoryWriter::close() {
   commit(tmpPath_, path_);
 }
 
-void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& breaks) {
-  std::string out = std::string(kCracksHeader) + "\n";
+void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& breaks, bool mechanisms) {
+  std::string out = std::string(kCracksHeader) + (mechanisms ? ",mechanism\n" : "\n");
   for (const BondBreak& b : breaks) {
     const std::string where = "crack at step " + std::to_string(b.step);
     requireFinite(b.time, "time_s", where);
@@ -120,7 +131,8 @@ void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& break
     requireFinite(b.strainTangential, "eps_t", where);
     out += std::to_string(b.step) + "," + num(b.time) + "," + num(b.position.x()) + "," + num(b.position.y()) + "," +
            num(b.position.z()) + "," + num(b.strainNormal) + "," + num(b.strainTangential) + "," +
-           (b.mode == BreakMode::ModeI ? "I" : "II") + "\n";
+           (b.mode == BreakMode::ModeI ? "I" : "II") +
+           (mechanisms ? std::string(",") + mechanismName(b.mechanism) : std::string()) + "\n";
   }
   writeFileAtomically(path, out);
 }

@@ -41,15 +41,18 @@ class HistoryWriter {
   // DIR must already exist: creating it is the caller's decision. Rows are
   // flushed to the .tmp every `flushEvery` rows (>= 1) so a crashed run still
   // leaves most of its history behind.
-  explicit HistoryWriter(const std::string& dir, int flushEvery = 100);
+  // `extraColumns` go after the standard ones, for a test that measures more
+  // (the UCS test's strain gauges); without them the file is as it always was.
+  explicit HistoryWriter(const std::string& dir, int flushEvery = 100, std::vector<std::string> extraColumns = {});
   // Without close() the .tmp is flushed and kept, and history.csv is left
   // untouched: a writer destroyed by an exception means the run failed.
   ~HistoryWriter();
   HistoryWriter(const HistoryWriter&) = delete;
   HistoryWriter& operator=(const HistoryWriter&) = delete;
 
-  // Throws (writing nothing) if any value is not finite, or after close().
-  void append(const HistoryRow& row);
+  // Throws (writing nothing) if any value is not finite, if `extra` does not
+  // hold one value per extra column, or after close().
+  void append(const HistoryRow& row, const std::vector<double>& extra = {});
   // Flushes, closes and renames history.csv.tmp over history.csv. Idempotent.
   void close();
 
@@ -62,12 +65,15 @@ class HistoryWriter {
   std::string path_, tmpPath_;
   std::FILE* file_ = nullptr;
   int flushEvery_;
+  std::vector<std::string> extraColumns_;
   long rows_ = 0;
   bool closed_ = false;
 };
 
 // Writes all breaks to `path` (atomically); mode is written as I or II.
-void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& breaks);
+// With `mechanisms` (the rock law's runs) a last column gives each break's
+// mechanism (tension, shear, mixed) beside the paper's mode.
+void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& breaks, bool mechanisms = false);
 
 // std::string is listed before bool so that a string literal picks std::string
 // (C++20 variant conversion rules); an int literal picks long. nullptr writes

@@ -228,6 +228,26 @@ void checkBreaks(const Scene& s) {
   }
 }
 
+// The rock law's per-bond state: none, or one per bond.
+void checkRockStates(const Scene& s) {
+  const auto& rock = s.bonds.rock;
+  if (rock.empty()) return;
+  if (rock.size() != s.bonds.bonds.size())
+    wrong("bonds", "hold " + std::to_string(rock.size()) + " rock-law states for " +
+                       std::to_string(s.bonds.bonds.size()) + " bonds");
+  for (std::size_t k = 0; k < rock.size(); ++k) {
+    const std::string where = "rock-law state of bond " + std::to_string(k);
+    positive(where, "band", rock[k].band);
+    for (double d : rock[k].damage)
+      if (!(d >= 0 && d <= 1)) wrong(where, "damage must be in [0, 1]");
+    for (const Vec3& v : {rock[k].spread1[0], rock[k].spread1[1], rock[k].spread2[0], rock[k].spread2[1]})
+      if (!v.allFinite()) wrong(where, "its spreads must be finite");
+    if (!(rock[k].dissipatedOpening >= 0) || !(rock[k].dissipatedSliding >= 0))
+      wrong(where, "dissipated energies must be finite and >= 0");
+    if (static_cast<int>(rock[k].onset) > 3) wrong(where, "onset must be 0-3");
+  }
+}
+
 // Feature pair p of contact ct: its features belong to the contact's bodies.
 void checkFeaturePair(const FeaturePair& fp, long p, const Contact& ct, const FeatureNumbering& numbering) {
   const std::string pw = "feature pair " + std::to_string(p);
@@ -292,6 +312,7 @@ void checkSceneStructure(const Scene& s) {
   for (std::size_t i = 0; i < s.bodies.size(); ++i) checkBody(s, s.bodies[i], "body " + std::to_string(i));
   for (std::size_t k = 0; k < s.bonds.bonds.size(); ++k) checkBond(s, s.bonds.bonds[k], "bond " + std::to_string(k));
   checkBreaks(s);
+  checkRockStates(s);
   checkContacts(s);
   for (const auto& e : s.engines) EngineSerializer::check(s, *e);
 }
@@ -378,20 +399,34 @@ std::string explain(const boost::archive::archive_exception& e, SceneFormat form
   }
 }
 
-// The element names of an XML text in document order, with the line each
-// starts on.
-std::vector<std::pair<std::string, int>> elementNames(const std::string& text) {
-  std::vector<std::pair<std::string, int>> names;
-  int line = 1;
+// The start tags of an XML text in document order, with the line each starts
+// on and its nesting depth (so that an absent field's whole subtree can be
+// passed over).
+struct ElementName {
+  std::string name;
+  int line;
+  int depth;
+};
+
+std::vector<ElementName> elementNames(const std::string& text) {
+  std::vector<ElementName> names;
+  int line = 1, depth = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
     if (text[i] == '\n') ++line;
     if (text[i] != '<' || i + 1 >= text.size()) continue;
     const char c = text[i + 1];
-    if (c == '/' || c == '?' || c == '!') continue;
+    if (c == '/') {
+      --depth;
+      continue;
+    }
+    if (c == '?' || c == '!') continue;
     std::size_t j = i + 1;
     while (j < text.size() && text[j] != '>' && text[j] != '/' && !std::isspace(static_cast<unsigned char>(text[j])))
       ++j;
-    names.emplace_back(text.substr(i + 1, j - i - 1), line);
+    names.push_back({text.substr(i + 1, j - i - 1), line, depth});
+    const std::size_t close = text.find('>', j);
+    const bool selfClosing = close != std::string::npos && close > i && text[close - 1] == '/';
+    if (!selfClosing) ++depth;
   }
   return names;
 }
@@ -417,16 +452,19 @@ std::unique_ptr<Scene> readXml(const std::string& text) {
   std::size_t k = 0, e = 0;
   for (; k < read.size() || e < expected.size(); ++k, ++e) {
     // (The file may end where the absent fields would have been.)
-    while (e < expected.size() && (k >= read.size() || read[k].first != expected[e].first) &&
-           nextAbsent < absent.size() && expected[e].first == absent[nextAbsent])
-      ++e, ++nextAbsent;
+    while (e < expected.size() && (k >= read.size() || read[k].name != expected[e].name) &&
+           nextAbsent < absent.size() && expected[e].name == absent[nextAbsent]) {
+      const int depth = expected[e].depth;
+      for (++e; e < expected.size() && expected[e].depth > depth;) ++e;
+      ++nextAbsent;
+    }
     if (k >= read.size() && e >= expected.size()) break;
-    if (k < read.size() && e < expected.size() && read[k].first == expected[e].first) continue;
+    if (k < read.size() && e < expected.size() && read[k].name == expected[e].name) continue;
     if (k >= read.size())
-      throw std::invalid_argument("malformed scene XML: it ends before <" + expected[e].first + ">");
-    throw std::invalid_argument("malformed scene XML: unknown field <" + read[k].first.substr(0, 60) + "> on line " +
-                                std::to_string(read[k].second) +
-                                (e < expected.size() ? ", where <" + expected[e].first + "> belongs" : std::string()));
+      throw std::invalid_argument("malformed scene XML: it ends before <" + expected[e].name + ">");
+    throw std::invalid_argument("malformed scene XML: unknown field <" + read[k].name.substr(0, 60) + "> on line " +
+                                std::to_string(read[k].line) +
+                                (e < expected.size() ? ", where <" + expected[e].name + "> belongs" : std::string()));
   }
   return scene;
 }

@@ -46,8 +46,9 @@ BOOST_CLASS_VERSION(dsem::Face, 1)
 BOOST_CLASS_VERSION(dsem::Material, 1)
 BOOST_CLASS_VERSION(dsem::Body, 1)
 BOOST_CLASS_VERSION(dsem::Bond, 1)
-BOOST_CLASS_VERSION(dsem::BondBreak, 1)
-BOOST_CLASS_VERSION(dsem::BondList, 1)
+BOOST_CLASS_VERSION(dsem::BondBreak, 2)
+BOOST_CLASS_VERSION(dsem::BondList, 2)
+BOOST_CLASS_VERSION(dsem::RockBondState, 1)
 BOOST_CLASS_VERSION(dsem::Contact, 1)
 BOOST_CLASS_VERSION(dsem::FeaturePair, 1)
 BOOST_CLASS_VERSION(dsem::ContactList, 1)
@@ -64,6 +65,7 @@ BOOST_CLASS_TRACKING(dsem::Shape, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::Body, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::Bond, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::BondBreak, boost::serialization::track_never)
+BOOST_CLASS_TRACKING(dsem::RockBondState, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::Contact, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::FeaturePair, boost::serialization::track_never)
 BOOST_CLASS_TRACKING(dsem::HistoryRow, boost::serialization::track_never)
@@ -274,16 +276,37 @@ void serialize(Ar& ar, dsem::Bond& b, unsigned version) {
 
 template <class Ar>
 void serialize(Ar& ar, dsem::BondBreak& b, unsigned version) {
-  dsem::archive::knownVersion<dsem::BondBreak>(ar, version, "BondBreak");
+  auto v = dsem::archive::fieldVersion<dsem::BondBreak>(ar, version, "BondBreak");
   ar& make_nvp("step", b.step) & make_nvp("time", b.time) & make_nvp("bond", b.bond) & make_nvp("position", b.position);
   ar& make_nvp("eps_n", b.strainNormal) & make_nvp("eps_t", b.strainTangential);
   dsem::archive::smallInteger(ar, "mode", b.mode);
+  int mechanism = static_cast<int>(b.mechanism);  // version 1: the paper's law only, none
+  dsem::archive::since(ar, v, 2, "mechanism", mechanism);
+  if constexpr (Ar::is_loading::value) {
+    if (mechanism < 0 || mechanism > 3) throw std::invalid_argument("mechanism = " + std::to_string(mechanism) + " is out of range");
+    b.mechanism = static_cast<dsem::BreakMechanism>(mechanism);
+  }
+  v.finish();
+}
+
+template <class Ar>
+void serialize(Ar& ar, dsem::RockBondState& s, unsigned version) {
+  dsem::archive::knownVersion<dsem::RockBondState>(ar, version, "RockBondState");
+  ar& make_nvp("band", s.band);
+  ar& make_nvp("spread1_a", s.spread1[0]) & make_nvp("spread1_b", s.spread1[1]);
+  ar& make_nvp("spread2_a", s.spread2[0]) & make_nvp("spread2_b", s.spread2[1]);
+  ar& make_nvp("damage_0", s.damage[0]) & make_nvp("damage_1", s.damage[1]);
+  ar& make_nvp("damage_2", s.damage[2]) & make_nvp("damage_3", s.damage[3]);
+  ar& make_nvp("dissipated_opening", s.dissipatedOpening) & make_nvp("dissipated_sliding", s.dissipatedSliding);
+  dsem::archive::smallInteger(ar, "onset", s.onset);
 }
 
 template <class Ar>
 void serialize(Ar& ar, dsem::BondList& l, unsigned version) {
-  dsem::archive::knownVersion<dsem::BondList>(ar, version, "BondList");
+  auto v = dsem::archive::fieldVersion<dsem::BondList>(ar, version, "BondList");
   ar& make_nvp("bonds", l.bonds) & make_nvp("breaks", l.breaks);
+  dsem::archive::since(ar, v, 2, "rock", l.rock);  // version 1: the paper's law only, none
+  v.finish();
 }
 
 template <class Ar>

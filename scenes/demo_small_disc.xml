@@ -13763,7 +13763,7 @@
 			</prescribed_angular_velocity>
 		</item>
 	</bodies>
-	<bonds class_id="16" tracking_level="0" version="1">
+	<bonds class_id="16" tracking_level="0" version="2">
 		<bonds class_id="17" tracking_level="0" version="0">
 			<count>74</count>
 			<item class_id="18" tracking_level="0" version="1">
@@ -16064,22 +16064,25 @@
 		<breaks class_id="19" tracking_level="0" version="0">
 			<count>0</count>
 		</breaks>
+		<rock class_id="20" tracking_level="0" version="0">
+			<count>0</count>
+		</rock>
 	</bonds>
-	<contacts class_id="20" tracking_level="0" version="1">
-		<contacts class_id="21" tracking_level="0" version="0">
+	<contacts class_id="21" tracking_level="0" version="1">
+		<contacts class_id="22" tracking_level="0" version="0">
 			<count>0</count>
 		</contacts>
-		<pairs class_id="22" tracking_level="0" version="0">
+		<pairs class_id="23" tracking_level="0" version="0">
 			<count>0</count>
 		</pairs>
 	</contacts>
 	<engine_count>9</engine_count>
 	<engine_type>ForceResetter</engine_type>
-	<ForceResetter class_id="23" tracking_level="0" version="1">
+	<ForceResetter class_id="24" tracking_level="0" version="1">
 		<period>1</period>
 	</ForceResetter>
 	<engine_type>Collider</engine_type>
-	<Collider class_id="24" tracking_level="0" version="1">
+	<Collider class_id="25" tracking_level="0" version="2">
 		<period>1</period>
 		<skin>0.00000000000000000e+00</skin>
 		<automatic_skin>0</automatic_skin>
@@ -16089,32 +16092,34 @@
 		<reference_positions>
 			<count>0</count>
 		</reference_positions>
-		<reference_orientations class_id="25" tracking_level="0" version="0">
+		<reference_orientations class_id="26" tracking_level="0" version="0">
 			<count>0</count>
 		</reference_orientations>
+		<skip_bonded_pairs>0</skip_bonded_pairs>
+		<breaks_seen>0</breaks_seen>
 	</Collider>
 	<engine_type>ContactLaw</engine_type>
-	<ContactLaw class_id="26" tracking_level="0" version="3">
+	<ContactLaw class_id="27" tracking_level="0" version="3">
 		<period>1</period>
 		<minimum_pairs_per_body>4</minimum_pairs_per_body>
 		<planar>1</planar>
 		<segment_mean_force_point>0</segment_mean_force_point>
 	</ContactLaw>
 	<engine_type>BondStrainUpdater</engine_type>
-	<BondStrainUpdater class_id="27" tracking_level="0" version="1">
+	<BondStrainUpdater class_id="28" tracking_level="0" version="1">
 		<period>1</period>
 		<bn>5.00000000000000000e+10</bn>
 		<bt>1.00000000000000000e+10</bt>
 	</BondStrainUpdater>
 	<engine_type>FailureChecker</engine_type>
-	<FailureChecker class_id="28" tracking_level="0" version="1">
+	<FailureChecker class_id="29" tracking_level="0" version="1">
 		<period>1</period>
 		<criterion>linear</criterion>
 		<eps_th>1.00000000000000002e-03</eps_th>
 		<compression_counts>0</compression_counts>
 	</FailureChecker>
 	<engine_type>PlatenLoader</engine_type>
-	<PlatenLoader class_id="29" tracking_level="0" version="1">
+	<PlatenLoader class_id="30" tracking_level="0" version="2">
 		<period>1</period>
 		<top_platen>60</top_platen>
 		<bottom_platen>61</bottom_platen>
@@ -16134,9 +16139,10 @@
 		<finished>0</finished>
 		<stop_reason></stop_reason>
 		<finish_step>-1</finish_step>
+		<ramp_time>0.00000000000000000e+00</ramp_time>
 	</PlatenLoader>
 	<engine_type>CmodRecorder</engine_type>
-	<CmodRecorder class_id="30" tracking_level="0" version="1">
+	<CmodRecorder class_id="31" tracking_level="0" version="1">
 		<period>1</period>
 		<body_a>15</body_a>
 		<body_b>38</body_b>
@@ -16159,14 +16165,14 @@
 		<cmod>0.00000000000000000e+00</cmod>
 	</CmodRecorder>
 	<engine_type>HistoryRecorder</engine_type>
-	<HistoryRecorder class_id="31" tracking_level="0" version="1">
+	<HistoryRecorder class_id="32" tracking_level="0" version="1">
 		<period>1</period>
 		<row_every>0</row_every>
-		<rows class_id="32" tracking_level="0" version="0">
+		<rows class_id="33" tracking_level="0" version="0">
 			<count>0</count>
 		</rows>
 		<has_latest>0</has_latest>
-		<latest class_id="33" tracking_level="0" version="2">
+		<latest class_id="34" tracking_level="0" version="2">
 			<step>0</step>
 			<time_s>0.00000000000000000e+00</time_s>
 			<platen_disp_m>0.00000000000000000e+00</platen_disp_m>
@@ -16197,7 +16203,7 @@
 		<breaks_counted>0</breaks_counted>
 	</HistoryRecorder>
 	<engine_type>NewtonIntegrator</engine_type>
-	<NewtonIntegrator class_id="34" tracking_level="0" version="1">
+	<NewtonIntegrator class_id="35" tracking_level="0" version="1">
 		<period>1</period>
 		<gravity>
 			<x>0.00000000000000000e+00</x>
@@ -16209,13 +16215,13 @@
 		<safety_factor>6.99999999999999956e-01</safety_factor>
 		<max_step_fraction>2.50000000000000000e-01</max_step_fraction>
 		<automatic_dt>0</automatic_dt>
-		<critical class_id="35" tracking_level="0" version="1">
+		<critical class_id="36" tracking_level="0" version="1">
 			<dt_kind>0</dt_kind>
 			<dt>0.00000000000000000e+00</dt>
 			<stiffness>0.00000000000000000e+00</stiffness>
 			<body>-1</body>
 		</critical>
-		<inverse_mass class_id="36" tracking_level="0" version="0">
+		<inverse_mass class_id="37" tracking_level="0" version="0">
 			<count>0</count>
 		</inverse_mass>
 		<planar_inertia>

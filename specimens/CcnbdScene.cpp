@@ -9,6 +9,7 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
+#include "engines/RockBondLaw.hpp"
 #include "scene/Format.hpp"
 #include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
@@ -30,6 +31,15 @@ void setBondParameters(BondStrainUpdater& bonds, const CcnbdSceneOptions& o) {
   bonds.normalModulus = o.bondNormalModulus;
   bonds.tangentialModulus = o.bondTangentialModulus;
 }
+void setRockParameters(RockBondLaw& law, const CcnbdSceneOptions& o) {
+  law.normalModulus = o.bondNormalModulus;
+  law.tangentialModulus = o.bondTangentialModulus;
+  law.tensileStrength = o.rock.tensileStrength;
+  law.cohesion = o.rock.cohesion;
+  law.frictionAngleDeg = o.rock.frictionAngleDeg;
+  law.fractureEnergyOpening = o.rock.fractureEnergyOpening;
+  law.fractureEnergySliding = o.rock.fractureEnergySliding;
+}
 void setFailureParameters(FailureChecker& failure, const CcnbdSceneOptions& o) {
   failure.criterion = o.criterion;
   failure.strainThreshold = o.strainThreshold;
@@ -40,6 +50,7 @@ void setLoaderParameters(PlatenLoader& loader, const CcnbdSceneOptions& o) {
   loader.specimenHeight = o.specimen.geometry.diameter;
   loader.targetLoad = o.targetLoad;
   loader.failureDropFraction = o.failureDropFraction;
+  loader.rampTime = platenRampTime(o);
 }
 void setIntegratorParameters(NewtonIntegrator& integrator, const CcnbdSceneOptions& o) {
   integrator.planar = o.planar;
@@ -54,6 +65,16 @@ void setSolverParameters(QuasiStaticSolver& solver, const CcnbdSceneOptions& o) 
   solver.dynamicDamping = o.numericalDamping;
 }
 
+}  // namespace
+
+double platenRampTime(const CcnbdSceneOptions& o) {
+  if (o.rampTime >= 0) return o.rampTime;
+  if (o.bondLaw == BondLaw::Paper) return 0;
+  return 2 * o.specimen.geometry.diameter / std::sqrt(o.bondNormalModulus / o.specimen.material.density);
+}
+
+namespace {
+
 // Which option set each engine or material field, in the options' own words:
 // `option` is the name dsem ccnbd's flag and the material files give it.
 struct OptionName {
@@ -66,9 +87,17 @@ constexpr OptionName kOptionNames[] = {
     {"BondStrainUpdater", "bn", "bn", "bond normal modulus Bn"},
     {"BondStrainUpdater", "bt", "bt", "bond tangential modulus Bt"},
     {"FailureChecker", "eps_th", "eps-th", "eps_th"},
+    {"RockBondLaw", "bn", "bn", "bond normal modulus Bn"},
+    {"RockBondLaw", "bt", "bt", "bond tangential modulus Bt"},
+    {"RockBondLaw", "tensile_strength", "tensile-strength", "bond tensile strength"},
+    {"RockBondLaw", "cohesion", "cohesion", "bond cohesion"},
+    {"RockBondLaw", "friction_angle_deg", "friction-angle", "bond friction angle"},
+    {"RockBondLaw", "fracture_energy_opening", "fracture-energy-i", "fracture energy G_I"},
+    {"RockBondLaw", "fracture_energy_sliding", "fracture-energy-ii", "fracture energy G_II"},
     {"PlatenLoader", "strain_rate", "strain-rate", "strain rate"},
     {"PlatenLoader", "target_load", "until-load", "target load"},
     {"PlatenLoader", "failure_drop_fraction", "failure-drop-fraction", "failure drop fraction"},
+    {"PlatenLoader", "ramp_time", "ramp-time", "platen speed ramp time"},
     {"NewtonIntegrator", "safety_factor", "dt-safety", "time step safety factor"},
     {"NewtonIntegrator", "damping", "damping", "numerical damping"},
     {"QuasiStaticSolver", "dynamic_safety_factor", "dt-safety", "time step safety factor"},
@@ -113,6 +142,43 @@ void checkTestOptions(const CcnbdSceneOptions& o) {
                    "platen closure / D per load increment");
   if (o.method != SolutionMethod::Dynamic && !o.planar)
     rules.fail("method", "static and hybrid need planar motion (the solver is planar)");
+  // The solver's planar law is the paper's: it neither carries compression
+  // across a bond nor follows softening.
+  if (o.method != SolutionMethod::Dynamic && o.bondLaw == BondLaw::Rock)
+    rules.fail("method", "static and hybrid solve the paper's bond law only: the rock law (bond-law = rock) runs "
+                         "with --method dynamic");
+}
+
+// The bond law's engines, after the contact law.
+void addBondEngines(Scene& scene, const CcnbdSceneOptions& o, CcnbdScene& t) {
+  if (o.bondLaw == BondLaw::Rock) {
+    t.rockLaw = &scene.addEngine<RockBondLaw>();
+    setRockParameters(*t.rockLaw, o);
+    return;
+  }
+  t.bonds = &scene.addEngine<BondStrainUpdater>();
+  setBondParameters(*t.bonds, o);
+  t.failure = &scene.addEngine<FailureChecker>();
+  setFailureParameters(*t.failure, o);
+}
+
+// The bond law's inputs in scene.info; the paper's keys as before the rock law.
+void recordBondLaw(Scene& scene, const CcnbdSceneOptions& o) {
+  auto put = [&](const char* key, double v) { scene.info[key] = formatExact(v); };
+  put("bn_Pa", o.bondNormalModulus);
+  put("bt_Pa", o.bondTangentialModulus);
+  if (o.bondLaw == BondLaw::Rock) {
+    scene.info["bond_law"] = "rock";
+    put("tensile_strength_Pa", o.rock.tensileStrength);
+    put("cohesion_Pa", o.rock.cohesion);
+    put("friction_angle_deg", o.rock.frictionAngleDeg);
+    put("fracture_energy_I_J_per_m2", o.rock.fractureEnergyOpening);
+    put("fracture_energy_II_J_per_m2", o.rock.fractureEnergySliding);
+    return;
+  }
+  put("eps_th", o.strainThreshold);
+  scene.info["criterion"] = criterionName(o.criterion);
+  scene.info["compression_breaks"] = o.compressionCountsTowardFailure ? "yes" : "no";
 }
 
 }  // namespace
@@ -129,6 +195,8 @@ void validateCcnbdSceneOptions(const CcnbdSceneOptions& o) {
   setBondParameters(bonds, o);
   FailureChecker failure;
   setFailureParameters(failure, o);
+  RockBondLaw rockLaw;
+  setRockParameters(rockLaw, o);
   PlatenLoader loader;
   setLoaderParameters(loader, o);
   NewtonIntegrator integrator;
@@ -136,7 +204,9 @@ void validateCcnbdSceneOptions(const CcnbdSceneOptions& o) {
   QuasiStaticSolver solver;
   setSolverParameters(solver, o);
   solver.handoverRatio = o.handoverRatio;
-  for (const Engine* e : std::initializer_list<const Engine*>{&bonds, &failure, &loader, &integrator, &solver})
+  const Engine* law[2] = {&bonds, &failure};
+  if (o.bondLaw == BondLaw::Rock) law[0] = law[1] = &rockLaw;
+  for (const Engine* e : std::initializer_list<const Engine*>{law[0], law[1], &loader, &integrator, &solver})
     asOption([&] { e->checkParameters(nullptr); });
 }
 
@@ -171,14 +241,13 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
 
   scene.addEngine<ForceResetter>();
   // Planar runs of the extruded specimen keep its mirror symmetry about z = 0.
-  scene.addEngine<Collider>().planarMirror = o.planar;
+  auto& collider = scene.addEngine<Collider>();
+  collider.planarMirror = o.planar;
+  collider.skipBondedPairs = o.bondLaw == BondLaw::Rock;
   auto& law = scene.addEngine<ContactLaw>();
   law.planar = o.planar && o.planarContactKernels;
   law.segmentMeanForcePoint = o.edgeMeanForcePoint;
-  auto& bonds = scene.addEngine<BondStrainUpdater>();
-  setBondParameters(bonds, o);
-  auto& failure = scene.addEngine<FailureChecker>();
-  setFailureParameters(failure, o);
+  addBondEngines(scene, o, t);
   auto& loader = scene.addEngine<PlatenLoader>();
   loader.topPlaten = t.topPlaten;
   loader.bottomPlaten = t.bottomPlaten;
@@ -226,12 +295,9 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   put("restitution", o.specimen.material.restitution);
   put("mu", o.specimen.material.friction);
   put("density_kg_per_m3", o.specimen.material.density);
-  put("bn_Pa", o.bondNormalModulus);
-  put("bt_Pa", o.bondTangentialModulus);
-  put("eps_th", o.strainThreshold);
-  scene.info["criterion"] = criterionName(o.criterion);
-  scene.info["compression_breaks"] = o.compressionCountsTowardFailure ? "yes" : "no";
+  recordBondLaw(scene, o);
   put("strain_rate_per_s", o.strainRate);
+  if (platenRampTime(o) > 0) put("ramp_time_s", platenRampTime(o));
   put("numerical_damping", o.numericalDamping);
   // Dynamic scenes carry no method key, as before the static method existed.
   if (o.method != SolutionMethod::Dynamic)
@@ -246,8 +312,6 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
     scene.info["cell_order"] = cellOrderName(o.specimen.mesh.cellOrder);
 
   t.loader = &loader;
-  t.failure = &failure;
-  t.bonds = &bonds;
   return t;
 }
 

@@ -28,6 +28,7 @@ class PlatenLoader;
 class CmodRecorder;
 class NewtonIntegrator;
 class BondStrainUpdater;
+class RockBondLaw;
 class HistoryRecorder;
 class QuasiStaticSolver;
 
@@ -36,6 +37,23 @@ class QuasiStaticSolver;
 // first break and dynamics from there (hybrid).
 enum class SolutionMethod { Dynamic, Static, Hybrid };
 
+// Which bond law the specimen's bonds follow: the paper's (Eq. 1-2: tension
+// only, a strain threshold; BondStrainUpdater and FailureChecker) or the rock
+// law (elastic in compression too, a tension cut-off and Mohr-Coulomb,
+// softening with a fracture energy; RockBondLaw).
+enum class BondLaw { Paper, Rock };
+inline const char* bondLawName(BondLaw l) { return l == BondLaw::Paper ? "paper" : "rock"; }
+
+// The rock law's strengths and fracture energies (RockBondLaw); its moduli are
+// the options' Bn and Bt, per unit of the crack band.
+struct RockStrength {
+  double tensileStrength = 10e6;       // sigma_t, Pa
+  double cohesion = 30e6;              // c, Pa
+  double frictionAngleDeg = 40;        // phi, deg
+  double fractureEnergyOpening = 50;   // G_I, J/m^2
+  double fractureEnergySliding = 500;  // G_II, J/m^2
+};
+
 struct CcnbdSceneOptions {
   SpecimenOptions specimen;             // geometry, mesh, sweep radius, contact material
   double bondNormalModulus = 50e9;      // Bn, Pa (paper Table 4)
@@ -43,8 +61,14 @@ struct CcnbdSceneOptions {
   FailureCriterion criterion = FailureCriterion::Linear;
   double strainThreshold = 0.015;              // eps_th
   bool compressionCountsTowardFailure = true;  // paper Eq. 2 as written; see FailureChecker
+  BondLaw bondLaw = BondLaw::Paper;
+  RockStrength rock;  // the rock law's (bondLaw Rock)
   double strainRate = 1.0;                     // 1/s: platen closing speed / D
   double targetLoad = 0;                       // N; 0 = run to failure
+  // s: the platens' speed ramps up over this time (PlatenLoader::rampTime);
+  // negative: automatic, none under the paper's law (as calibrated) and two
+  // wave transits of the diameter, 2 D / sqrt(Bn / density), under the rock law.
+  double rampTime = -1;
   double failureDropFraction = 0.5;            // failure: load below this fraction of the peak
   double platenSweepRadiusFactor = 5;          // platen sweep radius / particle sweep radius
   double timeStep = 0;                         // s; 0 = automatic (timeStepSafety x the stability limit)
@@ -82,7 +106,8 @@ struct CcnbdScene {
   PlatenLoader* loader = nullptr;
   CmodRecorder* cmod = nullptr;
   FailureChecker* failure = nullptr;
-  BondStrainUpdater* bonds = nullptr;
+  BondStrainUpdater* bonds = nullptr;  // the paper's law (with `failure`)
+  RockBondLaw* rockLaw = nullptr;      // the rock law
   HistoryRecorder* history = nullptr;
   NewtonIntegrator* integrator = nullptr;  // dynamic method
   QuasiStaticSolver* solver = nullptr;     // static and hybrid methods
@@ -93,6 +118,9 @@ struct CcnbdScene {
 // the input, for anything out of range: the specimen's checks plus the moduli,
 // threshold, rate and platen factor here). The scene is not prepared.
 CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& options);
+
+// The ramp time the options give (rampTime, or the automatic one), s.
+double platenRampTime(const CcnbdSceneOptions& options);
 
 // Checks every option without building anything, by the rules of the disc
 // (specimens/DiscMesh.hpp), the material and the clock (scene/ParameterRules.hpp),

@@ -1,15 +1,10 @@
 #include "specimens/CcnbdSpecimen.hpp"
 
-#include "scene/BondFactory.hpp"
-#include "scene/Format.hpp"
-#include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
-#include "scene/ShapeBuilder.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 namespace dsem {
@@ -17,42 +12,11 @@ namespace {
 
 using Vec2 = Eigen::Vector2d;
 
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-double inradius(const TriangleMesh& m, const std::array<int, 3>& t) {
-  const Vec2 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
-  const double area = 0.5 * cross2(b - a, c - a);
-  return 2 * area / ((b - a).norm() + (c - b).norm() + (a - c).norm());
-}
-
 double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 d = b - a;
   const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
   return (a + t * d - p).norm();
 }
-
-// Undoes everything buildCcnbdSpecimen added, so a failed build leaves the scene
-// as it was.
-struct SceneRollback {
-  Scene& scene;
-  std::size_t shapes, materials, bodies, bonds;
-  explicit SceneRollback(Scene& s)
-      : scene(s),
-        shapes(s.shapes.size()),
-        materials(s.materials.size()),
-        bodies(s.bodies.size()),
-        bonds(s.bonds.bonds.size()) {}
-  void undo() {
-    scene.shapes.resize(shapes);
-    scene.materials.resize(materials);
-    scene.bodies.resize(bodies);
-    scene.force.resize(bodies);
-    scene.torque.resize(bodies);
-    scene.stiffness.resize(bodies);
-    scene.bonds.bonds.resize(bonds);
-    scene.invalidate();
-  }
-};
 
 // CMOD gauge: the triangle edge on the notch face `side` (+1: +normal, -1:
 // -normal) nearest the notch centre.
@@ -113,61 +77,18 @@ void findLateralGauge(Specimen& sp) {
 
 }  // namespace
 
-void checkSweepRadius(double r) { ParameterRules("CCNBD specimen").positive("sweep-radius", r, "m; sweep radius r"); }
-
 Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& o) {
-  const DiscGeometry& g = o.geometry;
-  const double r = o.sweepRadius;
-  checkSweepRadius(r);
+  checkSweepRadius(o.sweepRadius);  // before the mesh: a bad r is refused without meshing
   Specimen sp;
-  sp.mesh = meshDisc(g, o.mesh);  // validates geometry and mesh options
-  const TriangleMesh& m = sp.mesh;
-
-  sp.minInradius = std::numeric_limits<double>::infinity();
-  for (const auto& t : m.triangles) sp.minInradius = std::min(sp.minInradius, inradius(m, t));
-  // The eroded triangle is the inradius-rho triangle shrunk about its incentre by
-  // (1 - r / rho): r <= rho / 2 keeps at least half of every bonded face's length,
-  // r <= B / 4 at least half its height.
-  if (!(r <= 0.5 * sp.minInradius))
-    throw std::invalid_argument("CCNBD specimen: sweep radius r = " + formatNumber(r) +
-                                " m is too large for this mesh: it must be at most half the smallest cell "
-                                "inradius (" +
-                                formatNumber(sp.minInradius) + " m); lower r or targetCells");
-  if (!(r <= 0.25 * g.thickness))
-    throw std::invalid_argument("CCNBD specimen: sweep radius r = " + formatNumber(r) +
-                                " m must be at most a quarter of the thickness B = " + formatNumber(g.thickness) +
-                                " m");
-
+  sp.mesh = meshDisc(o.geometry, o.mesh);  // validates geometry and mesh options
   SceneRollback rollback(scene);
-  try {
-    sp.material = scene.addMaterial(o.material);
-    const double zLo = -0.5 * g.thickness, zHi = 0.5 * g.thickness;
-    sp.particleBodies.reserve(m.triangles.size());
-    sp.volume = 0;
-    for (const auto& t : m.triangles) {
-      std::vector<Vec3> cell;
-      for (double z : {zLo, zHi})
-        for (int v : t) cell.emplace_back(m.points[v].x(), m.points[v].y(), z);
-      PrincipalFrame frame;
-      Shape shape = erodedCellShape(cell, r, &frame);
-      sp.volume += shape.volume;
-      const int s = scene.addShape(std::move(shape));
-      // The shape is stored in its principal frame; this placement puts it back
-      // exactly where the cell was.
-      sp.particleBodies.push_back(scene.addBody(s, sp.material, frame.centroid, Quat(frame.rotation)));
-    }
-    sp.firstBond = static_cast<int>(scene.bonds.bonds.size());
-    for (const auto& pair : m.neighbourPairs)
-      bondSharedFaces(scene, sp.particleBodies[pair[0]], sp.particleBodies[pair[1]]);
-    sp.bondCount = static_cast<int>(scene.bonds.bonds.size()) - sp.firstBond;
-    if (o.mesh.notch)
-      findNotchGauge(g, sp);
-    else
-      findLateralGauge(sp);
-  } catch (...) {
-    rollback.undo();
-    throw;
-  }
+  BondedExtrusion& common = sp;
+  common = buildBondedExtrusion(scene, sp.mesh, o.geometry.thickness, o.sweepRadius, o.material);
+  if (o.mesh.notch)
+    findNotchGauge(o.geometry, sp);
+  else
+    findLateralGauge(sp);
+  rollback.commit();
   return sp;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // The CCNBD specimen (docs/design.md section 6): the disc mesh extruded by B, each
 // prism eroded by the sweep radius r (one body, one shape per triangle), and a
-// bond across every shared face. Adds bodies, shapes, one material and bonds to
-// the scene; no engines, no platens: the caller adds those.
+// bond across every shared face (specimens/BondedExtrusion). Adds bodies, shapes,
+// one material and bonds to the scene; no engines, no platens: the caller adds those.
 #include "scene/Body.hpp"
+#include "specimens/BondedExtrusion.hpp"
 #include "specimens/DiscMesh.hpp"
 
 #include <array>
@@ -28,14 +29,9 @@ struct SpecimenOptions {
   Material material;
 };
 
-struct Specimen {
-  TriangleMesh mesh;                // the 2D mesh the particles come from, disc frame
-  std::vector<int> particleBodies;  // body of triangle i (one shape each, same index order)
-  int material = -1;
-  int firstBond = 0;       // the specimen's bonds are scene.bonds.bonds[firstBond, firstBond + bondCount)
-  int bondCount = 0;       // one per interior mesh edge
-  double minInradius = 0;  // smallest triangle inradius of the mesh, m
-  double volume = 0;       // sum of the particles' volumes, m^3
+// particleBodies, material, bonds, minInradius and volume: BondedExtrusion.
+struct Specimen : BondedExtrusion {
+  TriangleMesh mesh;  // the 2D mesh the particles come from, disc frame
   // CMOD gauge (notched specimens): on each notch face (index 0: the +normal side,
   // 1: the -normal side, normal from notchFrame()), the body whose notch-side edge
   // is nearest the notch centre, and the point of that face at the centre
@@ -55,9 +51,5 @@ struct Specimen {
 // Throws std::invalid_argument (message naming the input) for bad geometry, mesh
 // options, sweep radius or material; the scene is unchanged when it throws.
 Specimen buildCcnbdSpecimen(Scene& scene, const SpecimenOptions& options);
-
-// The sweep radius r > 0 (ParameterError, field "sweep-radius"); the build
-// also checks it against the mesh and the thickness.
-void checkSweepRadius(double r);
 
 }  // namespace dsem

@@ -2,10 +2,12 @@
 // 2D mesh of a notched Brazilian disc (docs/design.md section 6): a constrained
 // Delaunay triangulation of the disc minus a straight through notch, refined to
 // about a target number of cells. The CCNBD specimen builder extrudes each
-// triangle into a prism. CGAL stays inside DiscMesh.cpp: this header is light.
+// triangle into a prism. The mesher itself is specimens/PlanarMesher (shared
+// with specimens/RectangleMesh); CGAL stays inside its .cpp: this header is light.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace dsem {
@@ -66,6 +68,7 @@ struct TriangleMesh {
   // The domain that was meshed: the rim is the regular polygon of this many
   // segments inscribed in the circle of diameter D (one vertex at polar angle
   // 90 deg + beta), so the meshed area is (n/2) R^2 sin(2 pi / n) - 2 a w.
+  // 0 for a mesh that is not a disc's.
   int rimSegments = 0;
   double spacing = 0;  // m: the point spacing the target count led to (about one cell edge)
 };
@@ -78,11 +81,17 @@ struct NotchFrame {
 };
 NotchFrame notchFrame(const DiscGeometry& g);
 
+// The area the disc's cell size is reckoned from, h = sqrt(2 A / N): pi R^2,
+// less the slot 2 a w when notched. The rim polygon meshed falls short of it
+// by its chord loss, about (2 pi / n)^2 / 6 of the circle (n rim segments).
+double discArea(const DiscGeometry& g, bool notch);
+
 // The rules of the disc's inputs, each written once: ParameterError (a
 // std::invalid_argument) names the input as dsem ccnbd's flag does
 // ("notch-width", "particles", "beta") and says the rule.
-// maxCells: the largest target accepted (DiscMeshOptions::maxTargetCells).
-void checkTargetCells(long cells, long maxCells = kMaxTargetCells);
+// maxCells: the largest target accepted (DiscMeshOptions::maxTargetCells);
+// owner: who refuses it in the message ("disc mesh", "rectangle mesh").
+void checkTargetCells(long cells, long maxCells = kMaxTargetCells, const std::string& owner = "disc mesh");
 // The notch angle from the loading axis, deg: in [-90, 180].
 void checkNotchAngle(double degrees);
 // All of them, and that the notch fits inside the disc.

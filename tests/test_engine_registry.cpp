@@ -39,6 +39,10 @@ void example(PlatenLoader& e, Scene&) {
 }
 void example(CmodRecorder& e, Scene& s) { e.setPoints(s, 0, Vec3(0, 1e-3, 0), 1, Vec3(0, 2e-3, 0), Vec3(0, 1, 0)); }
 void example(QuasiStaticSolver& e, Scene&) { e.incrementTime = 1e-3, e.planar = true; }
+void example(StrainGaugeRecorder& e, Scene& s) {
+  e.setAxialPoints(s, 0, Vec3(0, 0, 0), 1, Vec3(0, 3e-3, 0));
+  e.setLateralPoints(s, 0, Vec3(-1e-3, 0, 0), 1, Vec3(1e-3, 3e-3, 0));
+}
 
 const SceneFormat kFormats[] = {SceneFormat::Xml, SceneFormat::XmlGz, SceneFormat::Binary};
 

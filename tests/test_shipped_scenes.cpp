@@ -77,4 +77,24 @@ TEST(ShippedScenes, TheDemoDiscIsWhatItsRecipeBuilds) {
       << "scenes/demo_small_disc.xml is not what this build makes: run scenes/make_scenes.sh";
 }
 
+// A scene file written before the rock law (tests/data/demo_small_disc_v1.xml:
+// scenes/demo_small_disc.xml as it was, with BondList, Collider and
+// PlatenLoader at their earlier class versions) loads, and runs to the same
+// history, bit for bit, as the same recipe written by this build.
+TEST(ShippedScenes, ASceneFileFromBeforeTheRockLawRunsAsBefore) {
+  dsem::testing::TempDir dir;
+  const std::string old = std::string(DSEM_SOURCE_DIR) + "/tests/data/demo_small_disc_v1.xml";
+  const auto scene = loadScene(old);
+  EXPECT_TRUE(scene->bonds.rock.empty());
+  EXPECT_EQ(scene->findEngine<PlatenLoader>()->rampTime, 0.0);
+  for (const char* which : {"old", "new"}) {
+    const std::string file = std::string(which) == "old" ? old : shipped("demo_small_disc.xml");
+    const auto r = dsem::testing::runDsem("run " + file + " --until-step 3000 --threads 1 --quiet --no-vtk --no-pictures --out " +
+                                          dir.file(which));
+    ASSERT_EQ(r.status, 0) << r.output;
+  }
+  EXPECT_TRUE(dsem::testing::slurp(dir.file("old/history.csv")) == dsem::testing::slurp(dir.file("new/history.csv")));
+  EXPECT_FALSE(dsem::testing::slurp(dir.file("old/history.csv")).empty());
+}
+
 }  // namespace
