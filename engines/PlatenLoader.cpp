@@ -88,7 +88,12 @@ void PlatenLoader::prepare(Scene& scene) {
     halt(scene);
     return;
   }
-  setSpeed(scene, 1.0);
+  setSpeed(scene, speedFraction(scene.clock.time + 0.5 * scene.clock.dt));
+}
+
+double PlatenLoader::speedFraction(double t) const {
+  if (rampTime > 0 && t < rampTime) return 0.5 * (1 - std::cos(std::numbers::pi * t / rampTime));
+  return 1.0;
 }
 
 void PlatenLoader::setSpeed(Scene& scene, double fraction) const {
@@ -124,7 +129,8 @@ void PlatenLoader::run(Scene& scene) {
   std::string reason;
   if (targetLoad > 0 && load_ >= targetLoad) {
     reason = "target load reached";
-  } else if (peak_ > minimumPeak && load_ < failureDropFraction * peak_) {
+  } else if (peak_ > minimumPeak && load_ < failureDropFraction * peak_ && scene.clock.time >= rampTime) {
+    // (During the speed ramp the load is the first contact's noise, not a failure.)
     std::ostringstream msg;
     // Whole newtons for kN-size peaks (the CCNBD case), a few digits for small ones.
     msg << "failure: load fell below " << failureDropFraction * 100 << "% of peak " << std::fixed
@@ -139,9 +145,7 @@ void PlatenLoader::run(Scene& scene) {
     return;
   }
   // The speed of this step's motion, read at its middle.
-  const double t = scene.clock.time + 0.5 * scene.clock.dt;
-  if (rampTime > 0 && t < rampTime) setSpeed(scene, 0.5 * (1 - std::cos(std::numbers::pi * t / rampTime)));
-  else if (rampTime > 0) setSpeed(scene, 1.0);
+  if (rampTime > 0) setSpeed(scene, speedFraction(scene.clock.time + 0.5 * scene.clock.dt));
 }
 
 }  // namespace dsem

@@ -27,7 +27,8 @@
 //  - targetLoad > 0 and load >= targetLoad: "target load reached"; or
 //  - the peak so far is above minimumPeak and the load has fallen below
 //    failureDropFraction x peak: "failure: load fell below 50% of peak 5123 N".
-//    minimumPeak keeps the noise of first contact from reading as a failure.
+//    minimumPeak, and no failure before rampTime is over, keep the noise of
+//    first contact from reading as a failure.
 // On finishing, the platens are halted (prescribed velocity zero) from that step
 // on, so a driver that runs a few steps more does not keep crushing the specimen;
 // the loads are still measured. The driver checks finished() to end its loop.
@@ -89,6 +90,7 @@ class PlatenLoader : public Engine {
  private:
   void halt(Scene& scene) const;
   void setSpeed(Scene& scene, double fraction) const;
+  double speedFraction(double t) const;  // of the full closing speed, at time t
 
   bool referenceSet_ = false;
   double topY0_ = 0, bottomY0_ = 0;  // reference platen positions, m

@@ -11,7 +11,9 @@
 //  - a regular (equilateral) lattice's stress under a uniform strain, with the
 //    two sublattices' relative shift, is that of the closed-form E and nu;
 //  - 1 and 2 threads give the same bits.
+#include "TestThreads.hpp"
 #include "engines/ForceResetter.hpp"
+#include "engines/NewtonIntegrator.hpp"
 #include "engines/RockBondLaw.hpp"
 #include "scene/BondFactory.hpp"
 #include "scene/Scene.hpp"
@@ -149,6 +151,69 @@ TEST(RockBondLaw, PastTheBandLimitUnderConfinementABondBreaksAtItsPeak) {
   ASSERT_TRUE(scene.bonds.bonds[0].broken);
   EXPECT_NEAR(peak, envelope * kArea, 1e-3 * envelope * kArea);
   EXPECT_NEAR(work, peakEnergy * kArea, 2e-3 * peakEnergy * kArea);
+}
+
+// A free cell flung off its fixed neighbour, undamped: the kinetic energy it
+// starts with is at every step its kinetic energy plus the bond's elastic
+// energy plus what the softening has dissipated (leapfrog's error aside).
+TEST(RockBondLaw, EnergyBalancesOverADynamicSofteningRun) {
+  Scene scene;
+  bondedPair(scene);
+  scene.bodies[0].fixedDofs = kDofAll;
+  scene.bodies[1].velocity = Vec3(1, 0.4, 0.1).normalized();
+  scene.addEngine<ForceResetter>();
+  RockBondLaw& law = scene.addEngine<RockBondLaw>() = rockLaw();
+  auto& newton = scene.addEngine<NewtonIntegrator>();
+  newton.damping = 0;
+  // Leapfrog's energy error is of order (omega dt)^2: a small step keeps it
+  // well below the tolerance.
+  newton.safetyFactor = 0.02;
+  // Flung with 5 G_II A: enough to soften through in any mix of modes.
+  const double start = 5 * law.fractureEnergySliding * kArea;
+  scene.bodies[1].velocity *= std::sqrt(2 * start / scene.bodies[1].mass);
+  scene.prepare();
+  ASSERT_NEAR(scene.kineticEnergy(), start, 1e-12 * start);
+  double worst = 0, softened = 0;
+  for (int k = 0; k < 20000 && !scene.bonds.bonds[0].broken; ++k) {
+    scene.run(20);
+    const double balance = scene.kineticEnergy() + law.elasticEnergy(scene) + law.dissipatedEnergy(scene);
+    worst = std::max(worst, std::abs(balance / start - 1));
+    softened = std::max(softened, scene.bonds.rock[0].meanDamage());
+  }
+  std::printf("[ figures  ] flung cell: worst energy misfit %.2e of %.3g J, dissipated %.3g J, broken %d\n", worst,
+              start, law.dissipatedEnergy(scene), static_cast<int>(scene.bonds.bonds[0].broken));
+  ASSERT_TRUE(scene.bonds.bonds[0].broken);
+  EXPECT_GT(law.dissipatedEnergy(scene), 0.9 * law.fractureEnergyOpening * kArea);
+  EXPECT_LT(worst, 5e-3);
+}
+
+// The kernel's bits do not depend on the thread count (OrderedReduction): a
+// chain of bonded cells stretched and sheared past its peak, run on 1 and 2.
+TEST(RockBondLaw, OneAndTwoThreadsGiveTheSameBits) {
+  auto run = [](int threads) {
+    dsem::testing::ScopedThreads scoped(threads);
+    Scene scene;
+    const int shape = scene.addShape(boxShape(Vec3(kH, kH, kH), kR));
+    const int mat = scene.addMaterial(Material{});
+    constexpr int kCells = 40;
+    for (int i = 0; i < kCells; ++i) scene.addBody(shape, mat, Vec3(i * kBand, 0, 0));
+    for (int i = 0; i + 1 < kCells; ++i) bondSharedFaces(scene, i, i + 1, 1e-9);
+    RockBondLaw law = rockLaw();
+    law.prepare(scene);
+    std::vector<double> out;
+    for (int step = 0; step < 200; ++step) {
+      for (int i = 0; i < kCells; ++i)
+        scene.bodies[i].position = Vec3(i * kBand * (1 + 2e-5 * step), 1e-6 * step * std::sin(i), 0);
+      ForceResetter().run(scene);
+      law.run(scene);
+      for (int i = 0; i < kCells; ++i) out.insert(out.end(), {scene.force[i].x(), scene.force[i].y(), scene.torque[i].z()});
+    }
+    out.push_back(static_cast<double>(scene.bonds.breaks.size()));
+    return out;
+  };
+  const std::vector<double> one = run(1), two = run(2);
+  EXPECT_GT(one.back(), 0);  // the run reached breaks
+  EXPECT_TRUE(one == two);
 }
 
 TEST(RockBondLaw, RefusesABandPastTheCrackBandLimit) {

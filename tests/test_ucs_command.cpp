@@ -68,7 +68,7 @@ class UcsRun : public ::testing::Test {
 TempDir* UcsRun::dir_ = nullptr;
 dsem::testing::CommandResult* UcsRun::result_ = nullptr;
 
-TEST_F(UcsRun, FailsAndReportsFiniteStrengthModulusAndPoissonRatio) {
+TEST_F(UcsRun, FailsAndReportsStrengthModulusPoissonRatioAndTheStrainColumns) {
   ASSERT_EQ(result_->status, 0) << result_->output;
   const auto s = summary();
   EXPECT_EQ(s["finished"], true);
@@ -84,10 +84,7 @@ TEST_F(UcsRun, FailsAndReportsFiniteStrengthModulusAndPoissonRatio) {
   EXPECT_EQ(byMechanism, s["broken_mode1"].get<long>() + s["broken_mode2"].get<long>());
   EXPECT_GT(byMechanism, 0);
   EXPECT_EQ(s["breaks_near_platens"].get<long>() + s["breaks_in_middle"].get<long>(), byMechanism);
-}
-
-TEST_F(UcsRun, HistoryCarriesTheStrainsAfterTheStandardColumns) {
-  ASSERT_EQ(result_->status, 0) << result_->output;
+  // The strains come after the standard columns, which stay as dsem ccnbd writes them.
   std::ifstream in(dir_->file("run/history.csv"));
   std::string header;
   std::getline(in, header);
