@@ -29,6 +29,12 @@
 namespace dsem::cli {
 
 namespace {
+// Under the rock law the platen contacts, not the stiff bonded disc, take most
+// of the closure: the plain disc needs about 0.5 % of D to split.
+constexpr double kRockLawMaxStrain = 0.02;
+}  // namespace
+
+namespace {
 
 using Clock = std::chrono::steady_clock;
 
@@ -190,7 +196,8 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
                                    [&t](double v) { t.targetLoad = v; });
   maxStrainFlag(
       app,
-      "stop unfinished at this platen closure / D (default " + formatNumber(SceneRunOptions::kDefaultMaxStrain) + ")",
+      "stop unfinished at this platen closure / D (default " + formatNumber(SceneRunOptions::kDefaultMaxStrain) +
+          ", " + formatNumber(kRockLawMaxStrain) + " under the rock law)",
       [&s](double v) { s.maxStrain = v; });
   stepCountFlag(app, "--history-every", "steps between history rows (default: 5,000 rows at the --max-strain cap)",
                 [&s](long n) { s.historyEvery = n; });
@@ -260,6 +267,7 @@ void completeSettings(RunSettings& s, bool brazilian) {
   if (!s.outGiven)
     s.out = brazilian ? std::string("brazilian") : "ccnbd_beta" + formatNumber(t.specimen.geometry.notchAngleDeg);
   if (s.threads > 0) omp_set_num_threads(s.threads);
+  if (t.bondLaw == BondLaw::Rock && !std::isfinite(s.maxStrain)) s.maxStrain = kRockLawMaxStrain;
   try {
     validateCcnbdSceneOptions(t);
   } catch (const std::invalid_argument& e) {
