@@ -73,6 +73,11 @@ JsonValue infoValue(const std::string& text) {
 
 // The distance from a break to the nearer notch tip (the ends of the notch's
 // long axis), m: where the first crack appears.
+// Where a point lies along the notch, s / a: 0 at the centre, 1 at a tip.
+double alongNotch(const DiscGeometry& g, const Vec3& p) {
+  return std::abs(Eigen::Vector2d(p.x(), p.y()).dot(notchFrame(g).axis)) / g.notchHalfLength;
+}
+
 double distanceToNotchTip(const DiscGeometry& g, const Vec3& p) {
   const Eigen::Vector2d axis = notchFrame(g).axis;
   const Eigen::Vector2d q(p.x(), p.y());
@@ -468,6 +473,8 @@ struct RunMeasures {
   double firstBreakLoad = NAN, firstBreakTip = NAN;
   long firstBreakStep = -1;
   double tensileStrength = NAN, youngsModulus = NAN, nearLoadedDiameter = NAN;
+  double firstBreakAlongNotch = NAN;   // |s / a| of the first break (CCNBD)
+  double firstBreakFromPlaten = NAN;   // m, D/2 - |y| of the first break (plain disc)
   bool ucs = false;  // a uniaxial compression test (apps/UcsAnalysis)
   UcsMeasures ucsMeasures;
 };
@@ -534,8 +541,12 @@ RunMeasures measureRun(const Scene& scene, const RunEngines& e) {
     }
   }
   if (!scene.bonds.breaks.empty()) {
-    if (m.ccnbd && e.gauge && !m.lateral)
-      m.firstBreakTip = distanceToNotchTip(m.geometry, scene.bonds.breaks.front().position);
+    const Vec3& first = scene.bonds.breaks.front().position;
+    if (m.ccnbd && e.gauge && !m.lateral) {
+      m.firstBreakTip = distanceToNotchTip(m.geometry, first);
+      m.firstBreakAlongNotch = alongNotch(m.geometry, first);
+    }
+    if (m.lateral) m.firstBreakFromPlaten = 0.5 * infoNumber(scene, "diameter_m") - std::abs(first.y());
     m.firstBreakStep = scene.bonds.breaks.front().step;
   }
   m.ucs = isUcsScene(scene) && e.recorder && e.strains && e.loader;
@@ -634,7 +645,10 @@ void writeSummary(const Scene& scene, const SceneRunOptions& o, const RunEngines
     summary.emplace_back("youngs_modulus_Pa", orNull(m.youngsModulus));
     summary.emplace_back("youngs_modulus_poisson_ratio_assumed", kAssumedPoissonRatio);
     summary.emplace_back("breaks_near_loaded_diameter_fraction", orNull(m.nearLoadedDiameter));
+    if (e.rockLaw) summary.emplace_back("first_break_distance_to_platen_m", orNull(m.firstBreakFromPlaten));
   }
+  if (e.rockLaw && std::isfinite(m.firstBreakAlongNotch))
+    summary.emplace_back("first_break_s_over_a", m.firstBreakAlongNotch);
   for (const auto& [key, value] : scene.info) {
     bool taken = false;
     for (const auto& f : summary) taken = taken || f.first == key;
@@ -682,6 +696,9 @@ void printReport(const Scene& scene, const RunEngines& e, const RunFacts& run, c
   std::printf("  broken bonds %ld mode I, %ld mode II", m.mode1, m.mode2);
   if (e.rockLaw) std::printf(" (by mechanism: %ld tension, %ld shear, %ld mixed)", m.tension, m.shear, m.mixed);
   if (std::isfinite(m.firstBreakTip)) std::printf("; first break %.3g mm from a notch tip", m.firstBreakTip * 1e3);
+  if (e.rockLaw && std::isfinite(m.firstBreakAlongNotch)) std::printf(" (|s/a| %.3g)", m.firstBreakAlongNotch);
+  if (e.rockLaw && std::isfinite(m.firstBreakFromPlaten))
+    std::printf("; first break %.3g mm from a platen", m.firstBreakFromPlaten * 1e3);
   std::printf("\n  wall %.1f s for %ld steps, %.3e particle-steps/s\n", run.wall, run.stepsRun(scene),
               run.particleStepsPerSecond(scene));
 }

@@ -127,9 +127,9 @@ void recordInputs(Scene& scene, const UcsSceneOptions& u, const UcsScene& t) {
   put("bt_Pa", o.bondTangentialModulus);
   scene.info["bond_law"] = bondLawName(o.bondLaw);
   if (o.bondLaw == BondLaw::Rock) {
-    put("tensile_strength_Pa", o.rock.tensileStrength);
-    put("cohesion_Pa", o.rock.cohesion);
-    put("friction_angle_deg", o.rock.frictionAngleDeg);
+    put("bond_tensile_strength_Pa", o.rock.tensileStrength);
+    put("bond_cohesion_Pa", o.rock.cohesion);
+    put("bond_friction_angle_deg", o.rock.frictionAngleDeg);
     put("fracture_energy_I_J_per_m2", o.rock.fractureEnergyOpening);
     put("fracture_energy_II_J_per_m2", o.rock.fractureEnergySliding);
   } else {

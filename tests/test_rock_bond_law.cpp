@@ -16,12 +16,14 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/RockBondLaw.hpp"
 #include "scene/BondFactory.hpp"
+#include "specimens/BondedExtrusion.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 
 namespace dsem {
@@ -227,6 +229,107 @@ TEST(RockBondLaw, RefusesABandPastTheCrackBandLimit) {
     FAIL() << "a band past the crack-band limit was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("crack-band limit"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace dsem
+
+// ---------------------------------------------------------------- the regular lattice
+namespace dsem {
+namespace {
+
+// Equilateral triangles of side `side` on a rows x columns patch, counter-clockwise.
+TriangleMesh regularTriangles(double side, int columns, int rows) {
+  TriangleMesh m;
+  const double rise = side * std::sqrt(3.0) / 2;
+  for (int j = 0; j <= rows; ++j)
+    for (int i = 0; i <= columns; ++i) m.points.emplace_back(side * (i + 0.5 * (j % 2)), rise * j);
+  auto at = [&](int i, int j) { return j * (columns + 1) + i; };
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) {
+      const int a = at(i, j), b = at(i + 1, j), c = at(i, j + 1), d = at(i + 1, j + 1);
+      if (j % 2 == 0) {
+        m.triangles.push_back({a, b, c});
+        m.triangles.push_back({b, d, c});
+      } else {
+        m.triangles.push_back({a, d, c});
+        m.triangles.push_back({a, b, d});
+      }
+    }
+  std::map<std::pair<int, int>, int> edgeOwner;
+  for (int t = 0; t < static_cast<int>(m.triangles.size()); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int p = m.triangles[t][k], q = m.triangles[t][(k + 1) % 3];
+      const auto key = std::minmax(p, q);
+      if (const auto it = edgeOwner.find(key); it != edgeOwner.end())
+        m.neighbourPairs.push_back({it->second, t});
+      else
+        edgeOwner[key] = t;
+    }
+  return m;
+}
+
+// A uniform strain on the regular lattice, each cell's centroid moved
+// affinely and shifted by the closed-form sublattice shift
+//   s = h (1 - a) / (3 (1 + a)) sum_k (n_k . eps n_k) n_k   (n_k its outward edge normals)
+// that balances every cell: the interior cells carry no net force and the
+// bonds' stress, sum f (x) h n over one up and one down cell per their area,
+// is that of E = 4 a Bn phi / (1 + 3 a), nu = (1 - a) / (1 + 3 a), with phi the
+// bonded share of each edge's length (the erosion by r).
+TEST(RockBondLaw, RegularLatticeHasTheClosedFormModuli) {
+  constexpr double kSide = 2e-3, kThick = 1e-3, kSweep = 5e-5;
+  const TriangleMesh mesh = regularTriangles(kSide, 8, 8);
+  Scene scene;
+  Material mat;
+  const BondedExtrusion ex = buildBondedExtrusion(scene, mesh, kThick, kSweep, mat);
+  RockBondLaw law = rockLaw();
+  // The strains stay far below the strengths: elastic only.
+  law.prepare(scene);
+  const double a = law.tangentialModulus / law.normalModulus, h = kSide / std::sqrt(3.0);
+  const double phi = scene.bonds.bonds[0].area / (kSide * kThick);
+  const double E = 4 * a * law.normalModulus * phi / (1 + 3 * a), nu = (1 - a) / (1 + 3 * a);
+  for (const Eigen::Matrix2d& eps : {Eigen::Matrix2d{{1e-6, 0}, {0, 0}}, Eigen::Matrix2d{{0, 0.7e-6}, {0.7e-6, 0}},
+                                     Eigen::Matrix2d{{0.3e-6, 0.2e-6}, {0.2e-6, -0.5e-6}}}) {
+    std::vector<Vec3> start;
+    for (const Body& b : scene.bodies) start.push_back(b.position);
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector2d d = mesh.points[mesh.triangles[t][(k + 1) % 3]] - mesh.points[mesh.triangles[t][k]];
+        const Eigen::Vector2d n = Eigen::Vector2d(d.y(), -d.x()).normalized();
+        sum += n.dot(eps * n) * n;
+      }
+      const Eigen::Vector2d shift = h * (1 - a) / (3 * (1 + a)) * sum;
+      Body& b = scene.bodies[ex.particleBodies[t]];
+      const Eigen::Vector2d x = start[ex.particleBodies[t]].head<2>();
+      b.position.head<2>() = x + eps * x + shift;
+    }
+    ForceResetter().run(scene);
+    law.run(scene);
+    // An interior cell: its three bonds, and its net force.
+    const int cell = 2 * (4 * 8 + 4);
+    Eigen::Matrix2d stress = Eigen::Matrix2d::Zero();
+    double scale = 0;
+    for (const Bond& bd : scene.bonds.bonds) {
+      if (bd.body1 != ex.particleBodies[cell] && bd.body2 != ex.particleBodies[cell]) continue;
+      const Body &b1 = scene.bodies[bd.body1], &b2 = scene.bodies[bd.body2];
+      const RockBondResponse r = rockBondResponse(bd, scene.bonds.rock[&bd - scene.bonds.bonds.data()], b1, b2,
+                                                  law.constants());
+      const Eigen::Vector2d arm = (start[bd.body2] - start[bd.body1]).head<2>();
+      stress += r.force1.head<2>() * arm.transpose();
+      scale = std::max(scale, r.force1.norm());
+    }
+    // One up and one down cell per three bonds: the area of two triangles, by B.
+    stress /= (std::sqrt(3.0) / 2 * kSide * kSide) * kThick;
+    const double lambda = E * nu / (1 - nu * nu), mu = E / (2 * (1 + nu));
+    const Eigen::Matrix2d want = lambda * eps.trace() * Eigen::Matrix2d::Identity() + 2 * mu * eps;
+    std::printf("[ figures  ] regular lattice: stress (%.5g %.5g %.5g) Pa, closed form (%.5g %.5g %.5g), net force %.2e of %.2e N\n",
+                stress(0, 0), stress(1, 1), stress(0, 1), want(0, 0), want(1, 1), want(0, 1),
+                scene.force[ex.particleBodies[cell]].norm(), scale);
+    EXPECT_LT((stress - want).norm(), 1e-6 * want.norm());
+    EXPECT_LT(scene.force[ex.particleBodies[cell]].norm(), 1e-6 * scale);
+    for (std::size_t i = 0; i < start.size(); ++i) scene.bodies[i].position = start[i];
   }
 }
 
