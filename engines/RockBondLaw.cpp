@@ -265,7 +265,11 @@ void RockBondLaw::run(Scene& scene) {
     const RockBondResponse r = rockBondResponse(bd, s, b1, b2, k);
     bd.strainNormal = r.strainNormal;
     bd.strainTangential = r.strainTangential;
-    bool through = true;
+    // Softened through, a face breaks once it no longer presses on itself: a
+    // closed crack handed to the contact law would meet the contact springs
+    // at its present overlap, which are stiffer than the bond, and gain
+    // energy it never stored.
+    bool through = r.strainNormal >= 0;
     for (int j = 0; j < RockBondState::kPoints; ++j) {
       s.damage[j] = r.damage[j];
       through = through && r.damage[j] >= 1;

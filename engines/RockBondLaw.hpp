@@ -36,8 +36,12 @@
 // can reach), the point breaks at its peak and dissipates w, more than G_c.
 // Tractions: sigma = (1 - d) sigma0 in tension, sigma0 in compression (a
 // crack closes on itself), tau = (1 - d) tau0. A bond whose four points are
-// all softened through is broken: its face is then a contact of the contact
-// law, with the contact's friction mu.
+// all softened through is broken once its centre is not in compression: its
+// face is then a contact of the contact law, with the contact's friction mu.
+// Until then the closed crack carries its compression, without shear (no
+// friction: a limitation). Handed to the contact law while closed, the
+// overlap would meet contact springs stiffer than the bond (a face-to-face
+// contact has tens of feature pairs) and gain energy it never stored.
 //
 // Each break records its mechanism: Tension if the cut-off was reached first
 // and at least 3/4 of the energy went into opening, Shear if the envelope was

@@ -98,6 +98,24 @@ double workToRupture(Scene& scene, RockBondLaw& law, const Vec3& start, const Ve
   return work;
 }
 
+// As workToRupture, until every point of the face has softened through
+// (under compression the bond then still stands, closed).
+double workToSoftenThrough(Scene& scene, RockBondLaw& law, const Vec3& start, const Vec3& direction, double step,
+                           double& peak) {
+  double work = 0, s = 0;
+  Vec3 before = -forceAt(scene, law, start);
+  peak = before.dot(direction);
+  auto through = [&] { return scene.bonds.bonds[0].broken || scene.bonds.rock[0].meanDamage() >= 1; };
+  for (int k = 0; k < 2000000 && !through(); ++k) {
+    s += step;
+    const Vec3 now = -forceAt(scene, law, start + s * direction);
+    work -= 0.5 * (before + now).dot(direction) * step;
+    peak = std::max(peak, -now.dot(direction));
+    before = now;
+  }
+  return work;
+}
+
 TEST(RockBondLaw, PulledToRuptureTakesTheModeIFractureEnergy) {
   Scene scene;
   bondedPair(scene);
@@ -126,11 +144,18 @@ TEST(RockBondLaw, ShearUnderCompressionPeaksAtMohrCoulomb) {
     law.prepare(scene);
     const double un = -sigmaC * kBand / law.normalModulus;
     double peak = 0;
-    const double work = workToRupture(scene, law, Vec3(un, 0, 0), Vec3::UnitY(), 1e-10, peak);
-    ASSERT_TRUE(scene.bonds.bonds[0].broken) << sigmaC;
+    const double work = workToSoftenThrough(scene, law, Vec3(un, 0, 0), Vec3::UnitY(), 1e-10, peak);
     const double envelope = law.cohesion + std::tan(law.frictionAngleDeg * std::numbers::pi / 180) * sigmaC;
     EXPECT_NEAR(peak, envelope * kArea, 1e-3 * envelope * kArea) << sigmaC;
     EXPECT_NEAR(work, law.fractureEnergySliding * kArea, 2e-3 * law.fractureEnergySliding * kArea) << sigmaC;
+    // A closed crack stays a bond while it presses on itself, and breaks,
+    // in shear, once it opens.
+    if (sigmaC > 0) {
+      EXPECT_FALSE(scene.bonds.bonds[0].broken) << sigmaC;
+      EXPECT_LT(forceAt(scene, law, Vec3(un, 3e-5, 0)).x(), 0.99 * -sigmaC * kArea) << "it carries its compression";
+      forceAt(scene, law, Vec3(1e-9, 3e-5, 0));
+    }
+    ASSERT_TRUE(scene.bonds.bonds[0].broken) << sigmaC;
     ASSERT_EQ(scene.bonds.breaks.size(), 1u);
     EXPECT_EQ(scene.bonds.breaks[0].mechanism, BreakMechanism::Shear) << sigmaC;
   }
@@ -139,7 +164,7 @@ TEST(RockBondLaw, ShearUnderCompressionPeaksAtMohrCoulomb) {
 // Confined so hard that the peak's elastic energy tau_p^2 h / (2 Bt) exceeds
 // G_II, the band cannot soften (it would snap back): the bond breaks at its
 // peak and the work taken is that elastic energy, not G_II A.
-TEST(RockBondLaw, PastTheBandLimitUnderConfinementABondBreaksAtItsPeak) {
+TEST(RockBondLaw, PastTheBandLimitUnderConfinementAFaceSoftensThroughAtItsPeak) {
   Scene scene;
   bondedPair(scene);
   RockBondLaw law = rockLaw();
@@ -149,8 +174,7 @@ TEST(RockBondLaw, PastTheBandLimitUnderConfinementABondBreaksAtItsPeak) {
   const double peakEnergy = 0.5 * envelope * envelope / law.tangentialModulus * kBand;
   ASSERT_GT(peakEnergy, law.fractureEnergySliding);
   double peak = 0;
-  const double work = workToRupture(scene, law, Vec3(un, 0, 0), Vec3::UnitY(), 1e-10, peak);
-  ASSERT_TRUE(scene.bonds.bonds[0].broken);
+  const double work = workToSoftenThrough(scene, law, Vec3(un, 0, 0), Vec3::UnitY(), 1e-10, peak);
   EXPECT_NEAR(peak, envelope * kArea, 1e-3 * envelope * kArea);
   EXPECT_NEAR(work, peakEnergy * kArea, 2e-3 * peakEnergy * kArea);
 }
