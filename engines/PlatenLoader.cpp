@@ -33,6 +33,7 @@ void PlatenLoader::checkOwnParameters(const Scene* scene) const {
   rules.nonNegative("minimum_peak", minimumPeak, "N", "minimumPeak");
   rules.nonNegative("target_load", targetLoad, "N, 0: none", "targetLoad");
   rules.nonNegative("ramp_time", rampTime, "s, 0: none", "rampTime");
+  rules.nonNegative("load_filter_time", loadFilterTime, "s, 0: none", "loadFilterTime");
   if (!scene) return;
   rules.bodyIndex("top_platen", topPlaten, *scene, "topPlaten");
   rules.bodyIndex("bottom_platen", bottomPlaten, *scene, "bottomPlaten");
@@ -46,7 +47,8 @@ void PlatenLoader::checkOwnParameters(const Scene* scene) const {
                                  {"load_bottom", loadBottom_},
                                  {"load", load_},
                                  {"closure", displacement_},
-                                 {"peak", peak_}})
+                                 {"peak", peak_},
+                                 {"filtered_load", filteredLoad_}})
     rules.finite(field, v, "a recorded load or position");
 }
 
@@ -125,11 +127,15 @@ void PlatenLoader::run(Scene& scene) {
       (topY0_ - scene.bodies[topPlaten].position.y()) + (scene.bodies[bottomPlaten].position.y() - bottomY0_);
   if (finished_) return;  // the reason and the peak stay as they were at the stop
 
-  if (load_ > peak_) peak_ = load_;
+  // The load the stop rules and the peak read: as measured, or smoothed over
+  // loadFilterTime (a first-order filter, as a load cell's bandwidth does).
+  if (loadFilterTime > 0) filteredLoad_ += (load_ - filteredLoad_) * std::min(1.0, scene.clock.dt / loadFilterTime);
+  const double watched = loadFilterTime > 0 ? filteredLoad_ : load_;
+  if (watched > peak_) peak_ = watched;
   std::string reason;
   if (targetLoad > 0 && load_ >= targetLoad) {
     reason = "target load reached";
-  } else if (peak_ > minimumPeak && load_ < failureDropFraction * peak_ && scene.clock.time >= rampTime) {
+  } else if (peak_ > minimumPeak && watched < failureDropFraction * peak_ && scene.clock.time >= rampTime) {
     // (During the speed ramp the load is the first contact's noise, not a failure.)
     std::ostringstream msg;
     // Whole newtons for kN-size peaks (the CCNBD case), a few digits for small ones.

@@ -49,7 +49,7 @@ class PlatenLoader : public Engine {
     f("target_load", targetLoad)("reference_set", referenceSet_)("top_y0", topY0_)("bottom_y0", bottomY0_);
     f("load_top", loadTop_)("load_bottom", loadBottom_)("load", load_)("closure", displacement_)("peak", peak_);
     f("finished", finished_)("stop_reason", reason_)("finish_step", finishStep_);
-    f.since(2, "ramp_time", rampTime);
+    f.since(2, "ramp_time", rampTime).since(2, "load_filter_time", loadFilterTime).since(2, "filtered_load", filteredLoad_);
   }
 
   std::string name() const override { return "PlatenLoader"; }
@@ -68,6 +68,10 @@ class PlatenLoader : public Engine {
   // specimen (a contact's dashpot answers a sudden speed at once); 0: full
   // speed from the first step.
   double rampTime = 0;
+  // s: the peak and the failure rule read the load smoothed by a first-order
+  // filter of this time constant, so that one step's jolt of a fragment on a
+  // platen is not a peak; 0: the load as measured (the paper's law).
+  double loadFilterTime = 0;
 
   double closingSpeed() const { return strainRate * specimenHeight; }  // m/s
   double loadTop() const { return loadTop_; }                          // N
@@ -95,6 +99,7 @@ class PlatenLoader : public Engine {
   bool referenceSet_ = false;
   double topY0_ = 0, bottomY0_ = 0;  // reference platen positions, m
   double loadTop_ = 0, loadBottom_ = 0, load_ = 0, displacement_ = 0, peak_ = 0;
+  double filteredLoad_ = 0;  // N, with loadFilterTime
   bool finished_ = false;
   std::string reason_;
   long finishStep_ = -1;

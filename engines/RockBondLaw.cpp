@@ -73,6 +73,7 @@ RockBondResponse rockBondResponse(const Bond& bd, const RockBondState& st, const
     const Vec3 D = (b2.position + r2) - (b1.position + r1);
     const RockPointResponse p = rockPointResponse(D, n, bd.length, h, st.damage[j], k);
     out.damage[j] = p.damage;
+    out.pressed = out.pressed || p.strainNormal < 0;
     out.worstRatio = std::max(out.worstRatio, p.onsetRatio);
     if (p.damage > st.damage[j]) {
       const double released = weight * p.released * (p.damage - st.damage[j]);
@@ -269,7 +270,7 @@ void RockBondLaw::run(Scene& scene) {
     // closed crack handed to the contact law would meet the contact springs
     // at its present overlap, which are stiffer than the bond, and gain
     // energy it never stored.
-    bool through = r.strainNormal >= 0;
+    bool through = !r.pressed;
     for (int j = 0; j < RockBondState::kPoints; ++j) {
       s.damage[j] = r.damage[j];
       through = through && r.damage[j] >= 1;

@@ -36,7 +36,7 @@
 // can reach), the point breaks at its peak and dissipates w, more than G_c.
 // Tractions: sigma = (1 - d) sigma0 in tension, sigma0 in compression (a
 // crack closes on itself), tau = (1 - d) tau0. A bond whose four points are
-// all softened through is broken once its centre is not in compression: its
+// all softened through is broken once none of them is in compression: its
 // face is then a contact of the contact law, with the contact's friction mu.
 // Until then the closed crack carries its compression, without shear (no
 // friction: a limitation). Handed to the contact law while closed, the
@@ -90,6 +90,7 @@ double rockDamage(double r, double rFinal);
 struct RockBondResponse {
   double strainNormal = 0, strainTangential = 0;  // at the face centre
   double worstRatio = 0;                          // the largest r of its points
+  bool pressed = false;                           // a point of the face is in compression
   double elasticEnergy = 0;                       // J
   double damage[RockBondState::kPoints] = {0, 0, 0, 0};
   double dissipatedOpening = 0, dissipatedSliding = 0;  // this state's increments, J

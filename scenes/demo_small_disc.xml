@@ -16140,6 +16140,8 @@
 		<stop_reason></stop_reason>
 		<finish_step>-1</finish_step>
 		<ramp_time>0.00000000000000000e+00</ramp_time>
+		<load_filter_time>0.00000000000000000e+00</load_filter_time>
+		<filtered_load>0.00000000000000000e+00</filtered_load>
 	</PlatenLoader>
 	<engine_type>CmodRecorder</engine_type>
 	<CmodRecorder class_id="31" tracking_level="0" version="1">

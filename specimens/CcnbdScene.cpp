@@ -51,6 +51,9 @@ void setLoaderParameters(PlatenLoader& loader, const CcnbdSceneOptions& o) {
   loader.targetLoad = o.targetLoad;
   loader.failureDropFraction = o.failureDropFraction;
   loader.rampTime = platenRampTime(o);
+  // Under the rock law fragments strike the platens: the peak is read over
+  // one wave transit, D / sqrt(Bn / rho), half the ramp.
+  if (o.bondLaw == BondLaw::Rock) loader.loadFilterTime = 0.5 * loader.rampTime;
 }
 void setIntegratorParameters(NewtonIntegrator& integrator, const CcnbdSceneOptions& o) {
   integrator.planar = o.planar;

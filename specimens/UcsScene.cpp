@@ -92,6 +92,7 @@ void addLoader(Scene& scene, const UcsSceneOptions& o, UcsScene& t) {
   loader.targetLoad = o.test.targetLoad;
   loader.failureDropFraction = o.test.failureDropFraction;
   loader.rampTime = ucsRampTime(o);
+  if (o.test.bondLaw == BondLaw::Rock) loader.loadFilterTime = 0.5 * loader.rampTime;  // as the disc's
   // The first contact of the flat faces rings (the contacts' dashpots meet the
   // moving platens all at once): a peak before the prism is strained by
   // kSeatingStrain is that, not the test's, and a drop after it no failure.

@@ -117,7 +117,7 @@ TEST(Materials, BadMaterialFilesGiveOneClearError) {
   }
   const CommandResult missing = runDsem("ccnbd --material no-such-rock -o " + dir.file("x.xml"));
   EXPECT_EQ(missing.status, 2);
-  EXPECT_NE(missing.output.find("not a built-in material (brisbane-tuff, paper-table4)"), std::string::npos)
+  EXPECT_NE(missing.output.find("not a built-in material (brisbane-tuff, brisbane-tuff-rock, paper-table4)"), std::string::npos)
       << missing.output;
 }
 
