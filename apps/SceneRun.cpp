@@ -73,15 +73,15 @@ JsonValue infoValue(const std::string& text) {
 
 // The distance from a break to the nearer notch tip (the ends of the notch's
 // long axis), m: where the first crack appears.
-// Where a point lies along the notch, s / a: 0 at the centre, 1 at a tip.
-double alongNotch(const DiscGeometry& g, const Vec3& p) {
-  return std::abs(Eigen::Vector2d(p.x(), p.y()).dot(notchFrame(g).axis)) / g.notchHalfLength;
-}
-
 double distanceToNotchTip(const DiscGeometry& g, const Vec3& p) {
   const Eigen::Vector2d axis = notchFrame(g).axis;
   const Eigen::Vector2d q(p.x(), p.y());
   return std::min((q - g.notchHalfLength * axis).norm(), (q + g.notchHalfLength * axis).norm());
+}
+
+// Where a point lies along the notch, s / a: 0 at the centre, 1 at a tip.
+double alongNotch(const DiscGeometry& g, const Vec3& p) {
+  return std::abs(Eigen::Vector2d(p.x(), p.y()).dot(notchFrame(g).axis)) / g.notchHalfLength;
 }
 
 // Moves what an earlier run left in `dir` into dir/earlier-N (the first free

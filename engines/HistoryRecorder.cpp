@@ -71,7 +71,8 @@ void HistoryRecorder::run(Scene& scene) {
   for (std::size_t k = 0; k < markLoads.size(); ++k)
     if (std::isnan(cmodAtMark_[k]) && load >= markLoads[k] && previousLoad_ < markLoads[k])
       cmodAtMark_[k] = previousCmod_ + (markLoads[k] - previousLoad_) / (load - previousLoad_) * (cmod - previousCmod_);
-  if (load >= loader_->peakLoad() && load > 0) {
+  // The peak's step: where the load the peak is read from (filtered or not) was at it.
+  if (loader_->watchedLoad() >= loader_->peakLoad() && load > 0) {
     peakCmod_ = cmod;
     peakClosure_ = loader_->platenDisplacement();
     peakStep_ = scene.clock.step;

@@ -130,7 +130,7 @@ void PlatenLoader::run(Scene& scene) {
   // The load the stop rules and the peak read: as measured, or smoothed over
   // loadFilterTime (a first-order filter, as a load cell's bandwidth does).
   if (loadFilterTime > 0) filteredLoad_ += (load_ - filteredLoad_) * std::min(1.0, scene.clock.dt / loadFilterTime);
-  const double watched = loadFilterTime > 0 ? filteredLoad_ : load_;
+  const double watched = watchedLoad();
   if (watched > peak_) peak_ = watched;
   std::string reason;
   if (targetLoad > 0 && load_ >= targetLoad) {

@@ -77,6 +77,8 @@ class PlatenLoader : public Engine {
   double loadTop() const { return loadTop_; }                          // N
   double loadBottom() const { return loadBottom_; }                    // N
   double load() const { return load_; }                                // N
+  // The load the peak and the stop rules read: filtered with loadFilterTime, else load().
+  double watchedLoad() const { return loadFilterTime > 0 ? filteredLoad_ : load_; }
   double platenDisplacement() const { return displacement_; }          // m
   double peakLoad() const { return peak_; }                            // N
   bool finished() const { return finished_; }

@@ -52,8 +52,8 @@ void setLoaderParameters(PlatenLoader& loader, const CcnbdSceneOptions& o) {
   loader.failureDropFraction = o.failureDropFraction;
   loader.rampTime = platenRampTime(o);
   // Under the rock law fragments strike the platens: the peak is read over
-  // one wave transit, D / sqrt(Bn / rho), half the ramp.
-  if (o.bondLaw == BondLaw::Rock) loader.loadFilterTime = 0.5 * loader.rampTime;
+  // one wave transit.
+  if (o.bondLaw == BondLaw::Rock) loader.loadFilterTime = waveTransitTime(o);
 }
 void setIntegratorParameters(NewtonIntegrator& integrator, const CcnbdSceneOptions& o) {
   integrator.planar = o.planar;
@@ -70,10 +70,14 @@ void setSolverParameters(QuasiStaticSolver& solver, const CcnbdSceneOptions& o) 
 
 }  // namespace
 
+double waveTransitTime(const CcnbdSceneOptions& o) {
+  return o.specimen.geometry.diameter / std::sqrt(o.bondNormalModulus / o.specimen.material.density);
+}
+
 double platenRampTime(const CcnbdSceneOptions& o) {
   if (o.rampTime >= 0) return o.rampTime;
   if (o.bondLaw == BondLaw::Paper) return 0;
-  return 2 * o.specimen.geometry.diameter / std::sqrt(o.bondNormalModulus / o.specimen.material.density);
+  return 2 * waveTransitTime(o);
 }
 
 namespace {

@@ -121,6 +121,8 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& options);
 
 // The ramp time the options give (rampTime, or the automatic one), s.
 double platenRampTime(const CcnbdSceneOptions& options);
+// D / sqrt(Bn / rho): the time a wave takes across the disc (s).
+double waveTransitTime(const CcnbdSceneOptions& options);
 
 // Checks every option without building anything, by the rules of the disc
 // (specimens/DiscMesh.hpp), the material and the clock (scene/ParameterRules.hpp),

@@ -92,7 +92,9 @@ void addLoader(Scene& scene, const UcsSceneOptions& o, UcsScene& t) {
   loader.targetLoad = o.test.targetLoad;
   loader.failureDropFraction = o.test.failureDropFraction;
   loader.rampTime = ucsRampTime(o);
-  if (o.test.bondLaw == BondLaw::Rock) loader.loadFilterTime = 0.5 * loader.rampTime;  // as the disc's
+  // As the disc's: the peak is read over one wave transit of the prism's height.
+  if (o.test.bondLaw == BondLaw::Rock)
+    loader.loadFilterTime = o.geometry.height / std::sqrt(o.test.bondNormalModulus / o.test.specimen.material.density);
   // The first contact of the flat faces rings (the contacts' dashpots meet the
   // moving platens all at once): a peak before the prism is strained by
   // kSeatingStrain is that, not the test's, and a drop after it no failure.

@@ -79,6 +79,35 @@ TEST(RockBondLaw, ElasticInTensionCompressionAndShear) {
   EXPECT_NEAR(law.elasticEnergy(scene), 0.5 * kt * u * u, 1e-6 * kt * u * u);
 }
 
+// Body 2 turned by a small angle about an axis through the face centre: the
+// face bends (axis in its plane) with moment Bn I theta / h, I = A (2 kH)^2 / 12,
+// or twists (axis along its normal) with torque Bt (I_y + I_z) theta / h; no
+// net force to first order.
+TEST(RockBondLaw, AFaceResistsBendingAndTwistWithItsAreaMoments) {
+  constexpr double kTheta = 1e-6;
+  const double inertia = kArea * (2 * kH) * (2 * kH) / 12;
+  const Vec3 axes[3] = {Vec3::UnitZ(), Vec3::UnitY(), Vec3::UnitX()};
+  for (const Vec3& axis : axes) {
+    Scene scene;
+    bondedPair(scene);
+    RockBondLaw law = rockLaw();
+    law.prepare(scene);
+    const Vec3 centre(kH + kR, 0, 0);
+    const Eigen::AngleAxisd turn(kTheta, axis);
+    scene.bodies[1].position = centre + turn * (Vec3(kBand, 0, 0) - centre);
+    scene.bodies[1].orientation = Eigen::Quaterniond(turn) * scene.bodies[1].orientation;
+    ForceResetter().run(scene);
+    law.run(scene);
+    const bool twist = axis == Vec3::UnitX();
+    const double want = (twist ? law.tangentialModulus * 2 * inertia : law.normalModulus * inertia) * kTheta / kBand;
+    // The moment about the face centre on body 1: its torque about its own
+    // centre less the force's lever from there.
+    const Vec3 moment = scene.torque[0] - (centre - scene.bodies[0].position).cross(scene.force[0]);
+    EXPECT_NEAR(moment.dot(axis), want, 1e-4 * want) << axis.transpose();
+    EXPECT_LT(scene.force[0].norm() * kH, 1e-4 * want) << axis.transpose();
+  }
+}
+
 // Drives body 2 along `direction` from `start` in small steps until the bond
 // breaks; returns the work of the bond's force on body 2 along the path
 // (trapezoid rule), and leaves the largest force component along `direction`.
@@ -218,6 +247,7 @@ TEST(RockBondLaw, EnergyBalancesOverADynamicSofteningRun) {
 TEST(RockBondLaw, OneAndTwoThreadsGiveTheSameBits) {
   auto run = [](int threads) {
     dsem::testing::ScopedThreads scoped(threads);
+    dsem::testing::ScopedForceParallel parallel;  // 39 bonds: below the threshold the loop would run serially
     Scene scene;
     const int shape = scene.addShape(boxShape(Vec3(kH, kH, kH), kR));
     const int mat = scene.addMaterial(Material{});
