@@ -99,6 +99,16 @@ RockBondResponse rockBondResponse(const Bond& bd, const RockBondState& st, const
   return out;
 }
 
+double latticeYoungsModulus(double bn, double bt) {
+  const double a = bt / bn;
+  return 4 * a * bn / (1 + 3 * a);
+}
+
+double latticePoissonRatio(double bn, double bt) {
+  const double a = bt / bn;
+  return (1 - a) / (1 + 3 * a);
+}
+
 BreakMechanism breakMechanism(const RockBondState& s) {
   const double total = s.dissipatedOpening + s.dissipatedSliding;
   const double opening = total > 0 ? s.dissipatedOpening / total : (s.onset == BreakMechanism::Tension ? 1 : 0);

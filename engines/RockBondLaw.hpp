@@ -152,6 +152,14 @@ class RockBondLaw : public Engine {
   OrderedReduction reduction_;
 };
 
+// The plane-stress moduli of the regular triangle lattice under this law,
+// a = Bt / Bn (docs/design.md, "The rock law"; phi = 1, no erosion):
+//   E = 4 a Bn / (1 + 3 a),  nu = (1 - a) / (1 + 3 a).
+// An irregular mesh and the erosion of the faces by r move a specimen's
+// away from these: an estimate and a scale.
+double latticeYoungsModulus(double bn, double bt);
+double latticePoissonRatio(double bn, double bt);
+
 // The mechanism of a rock-law break from its state.
 BreakMechanism breakMechanism(const RockBondState& state);
 

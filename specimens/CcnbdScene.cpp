@@ -70,8 +70,12 @@ void setSolverParameters(QuasiStaticSolver& solver, const CcnbdSceneOptions& o) 
 
 }  // namespace
 
+double waveTransitTime(double length, double bondNormalModulus, double density) {
+  return length / std::sqrt(bondNormalModulus / density);
+}
+
 double waveTransitTime(const CcnbdSceneOptions& o) {
-  return o.specimen.geometry.diameter / std::sqrt(o.bondNormalModulus / o.specimen.material.density);
+  return waveTransitTime(o.specimen.geometry.diameter, o.bondNormalModulus, o.specimen.material.density);
 }
 
 double platenRampTime(const CcnbdSceneOptions& o) {

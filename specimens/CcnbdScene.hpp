@@ -121,7 +121,9 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& options);
 
 // The ramp time the options give (rampTime, or the automatic one), s.
 double platenRampTime(const CcnbdSceneOptions& options);
-// D / sqrt(Bn / rho): the time a wave takes across the disc (s).
+// length / sqrt(Bn / rho): the time a wave takes across a bonded specimen (s).
+double waveTransitTime(double length, double bondNormalModulus, double density);
+// The disc's: D / sqrt(Bn / rho).
 double waveTransitTime(const CcnbdSceneOptions& options);
 
 // Checks every option without building anything, by the rules of the disc

@@ -94,7 +94,7 @@ void addLoader(Scene& scene, const UcsSceneOptions& o, UcsScene& t) {
   loader.rampTime = ucsRampTime(o);
   // As the disc's: the peak is read over one wave transit of the prism's height.
   if (o.test.bondLaw == BondLaw::Rock)
-    loader.loadFilterTime = o.geometry.height / std::sqrt(o.test.bondNormalModulus / o.test.specimen.material.density);
+    loader.loadFilterTime = waveTransitTime(o.geometry.height, o.test.bondNormalModulus, o.test.specimen.material.density);
   // The first contact of the flat faces rings (the contacts' dashpots meet the
   // moving platens all at once): a peak before the prism is strained by
   // kSeatingStrain is that, not the test's, and a drop after it no failure.
@@ -150,22 +150,12 @@ void recordInputs(Scene& scene, const UcsSceneOptions& u, const UcsScene& t) {
 
 }  // namespace
 
-double latticeYoungsModulus(double bn, double bt) {
-  const double a = bt / bn;
-  return 4 * a * bn / (1 + 3 * a);
-}
-
-double latticePoissonRatio(double bn, double bt) {
-  const double a = bt / bn;
-  return (1 - a) / (1 + 3 * a);
-}
-
 double ucsRampTime(const UcsSceneOptions& o) {
   if (o.test.rampTime >= 0) return o.test.rampTime;
   // Under both laws (the CCNBD test has none under the paper's, as it was
   // calibrated): a flat face meets the platen all at once, and at full speed
   // the dashpots of its contacts strike it.
-  return 2 * o.geometry.height / std::sqrt(o.test.bondNormalModulus / o.test.specimen.material.density);
+  return 2 * waveTransitTime(o.geometry.height, o.test.bondNormalModulus, o.test.specimen.material.density);
 }
 
 void validateUcsSceneOptions(const UcsSceneOptions& o) {

@@ -11,6 +11,7 @@
 // sweep radius platenSweepRadiusFactor x r, the specimen's material, moving at
 // strainRate x H. The test runs to failure: the load falling below
 // failureDropFraction of its peak (PlatenLoader).
+#include "engines/RockBondLaw.hpp"  // latticeYoungsModulus, latticePoissonRatio
 #include "specimens/CcnbdScene.hpp"
 #include "specimens/UcsSpecimen.hpp"
 
@@ -53,14 +54,6 @@ void validateUcsSceneOptions(const UcsSceneOptions& options);
 // is not prepared.
 UcsScene buildUcsScene(Scene& scene, const UcsSceneOptions& options);
 
-// The plane-stress Young's modulus and Poisson's ratio of a regular
-// triangular mesh whose cells are bonded across every face with moduli Bn, Bt
-// per unit of the crack band (the rock law's), a = Bt / Bn:
-//   E = 4 a Bn / (1 + 3 a),  nu = (1 - a) / (1 + 3 a).
-// An irregular mesh, the sweep radius's erosion of the faces and the contacts
-// move the prism's away from these: an estimate, and the scale of the test.
-double latticeYoungsModulus(double bn, double bt);
-double latticePoissonRatio(double bn, double bt);
 
 // The axial strain below which a load peak is the platens' first contact
 // ringing, not the prism's strength (PlatenLoader::minimumPeak is the load
