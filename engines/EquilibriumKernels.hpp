@@ -339,4 +339,31 @@ S addBond(const P3<S>& p1, const P3<S>& p2, const P3<S>& n1, const P3<S>& n2, co
   return epsN;
 }
 
+// One point of an intact rock-law bond (RockBondLaw, rockPointResponse with
+// no damage: linear in tension and in compression), between its anchors p1, p2
+// on the two faces, with the face normals n1, n2 (world): weight (A / 4) times
+// the traction Bn (D . n - gap) / h n + Bt / h (D - (D . n) n) on body 1,
+// acting halfway between the anchors, added to `out`. The hybrid method hands
+// over to dynamics before any point softens, so the static solver never needs
+// the softening branch.
+template <class S>
+void addRockBondPoint(const P3<S>& p1, const P3<S>& p2, const P3<S>& n1, const P3<S>& n2, const P2<S>& c1,
+                      const P2<S>& c2, double gap, double band, double weight, double bn, double bt,
+                      PairLoads<S>& out) {
+  P3<S> n = n1 - n2;
+  n /= squareRoot(n.x() * n.x() + n.y() * n.y() + n.z() * n.z());
+  const P3<S> D = p2 - p1;
+  const S dn = D.x() * n.x() + D.y() * n.y() + D.z() * n.z();
+  const P3<S> slide = D - dn * n;
+  const P3<S> f1 = (weight * bn / band) * ((dn - gap) * n) + (weight * bt / band) * slide;
+  const P2<S> x(0.5 * (p1.x() + p2.x()), 0.5 * (p1.y() + p2.y()));
+  const P2<S> f(f1.x(), f1.y());
+  out.f[0] += f.x();
+  out.f[1] += f.y();
+  out.f[2] += cross<S>(x - c1, f);
+  out.f[3] -= f.x();
+  out.f[4] -= f.y();
+  out.f[5] -= cross<S>(x - c2, f);
+}
+
 }  // namespace dsem::equilibrium

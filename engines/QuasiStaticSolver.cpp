@@ -1,6 +1,8 @@
 #include "engines/QuasiStaticSolver.hpp"
 
 #include "engines/BondStrainUpdater.hpp"
+#include "engines/RockBondLaw.hpp"
+#include "scene/Format.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
 #include "engines/EquilibriumKernels.hpp"
@@ -92,7 +94,9 @@ void QuasiStaticSolver::prepare(Scene& scene) {
   contactLaw_ = scene.findEngine<ContactLaw>();
   bondEngine_ = scene.findEngine<BondStrainUpdater>();
   failure_ = scene.findEngine<FailureChecker>();
+  rockLaw_ = scene.findEngine<RockBondLaw>();
   if (!collider_ || !contactLaw_) bad("needs a Collider and a ContactLaw in the engine list");
+  checkRockLaw(scene);
   for (const auto& e : scene.engines)
     if (dynamic_cast<const NewtonIntegrator*>(e.get())) bad("takes the NewtonIntegrator's place: the list has both");
   if (failure_ && !bondEngine_) bad("a FailureChecker needs a BondStrainUpdater");
@@ -367,6 +371,39 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
     }
   };
 
+  auto rockKernel = [&](long k, auto scalar) {
+    using S = decltype(scalar);
+    const Bond& bd = bonds[k];
+    const RockBondState& st = scene.bonds.rock[k];
+    const Body& b1 = scene.bodies[bd.body1];
+    const Body& b2 = scene.bodies[bd.body2];
+    const Eigen::Matrix3d &R1 = rotation[bd.body1], &R2 = rotation[bd.body2];
+    const Vec3 n1 = R1 * bd.normal1, n2 = R2 * bd.normal2;
+    equilibrium::PairLoads<S> loads;
+    loads.clear();
+    static constexpr double kSign[RockBondState::kPoints][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+    for (int j = 0; j < RockBondState::kPoints; ++j) {
+      const Vec3 p1 = b1.position + R1 * (bd.anchor1 + kSign[j][0] * st.spread1[0] + kSign[j][1] * st.spread1[1]);
+      const Vec3 p2 = b2.position + R2 * (bd.anchor2 + kSign[j][0] * st.spread2[0] + kSign[j][1] * st.spread2[1]);
+      if constexpr (std::is_same_v<S, double>) {
+        equilibrium::addRockBondPoint<double>(p1, p2, n1, n2, b1.position.head<2>(), b2.position.head<2>(),
+                                              bd.length, st.band, 0.25 * bd.area, rockModuli_[0], rockModuli_[1],
+                                              loads);
+      } else {
+        const P2<Ad> c1(Ad(b1.position.x(), 6, 0), Ad(b1.position.y(), 6, 1));
+        const P2<Ad> c2(Ad(b2.position.x(), 6, 3), Ad(b2.position.y(), 6, 4));
+        equilibrium::addRockBondPoint<Ad>(adAnchor(p1, b1.position, 0), adAnchor(p2, b2.position, 3),
+                                          adDirection(n1, 0), adDirection(n2, 3), c1, c2, bd.length, st.band,
+                                          0.25 * bd.area, rockModuli_[0], rockModuli_[1], loads);
+      }
+    }
+    for (int a = 0; a < 6; ++a) {
+      bondLoads_[6 * k + a] = equilibrium::val(loads.f[a]);
+      if constexpr (!std::is_same_v<S, double>)
+        for (int d = 0; d < 6; ++d) bondTangent_[36 * k + 6 * a + d] = loads.f[a].derivatives()[d];
+    }
+  };
+
 #pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
   for (long c = 0; c < nc; ++c) {
     if (tangent)
@@ -382,6 +419,15 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
         bondKernel(k, Ad(0.0));
       else
         bondKernel(k, 0.0);
+    }
+  } else if (rockLaw_) {
+#pragma omp parallel for schedule(static) if (nb >= parallelThresholds.contacts)
+    for (long k = 0; k < nb; ++k) {
+      if (bonds[k].broken) continue;
+      if (tangent)
+        rockKernel(k, Ad(0.0));
+      else
+        rockKernel(k, 0.0);
     }
   }
 
@@ -399,7 +445,7 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
     }
   };
   for (long c = 0; c < nc; ++c) gather(list.contacts[c].body1, list.contacts[c].body2, &contactLoads_[6 * c]);
-  if (bondEngine_)
+  if (bondEngine_ || rockLaw_)
     for (long k = 0; k < nb; ++k)
       if (!bonds[k].broken) gather(bonds[k].body1, bonds[k].body2, &bondLoads_[6 * k]);
   reactionScale_ = 0;
@@ -415,7 +461,7 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
           if (offsets[6 * a + d] >= 0) values[offsets[6 * a + d]] += scale[a % 3] * scale[d % 3] * block[6 * a + d];
     };
     for (long c = 0; c < nc; ++c) scatter(&contactTangent_[36 * c], &contactOffsets_[36 * c]);
-    if (bondEngine_)
+    if (bondEngine_ || rockLaw_)
       for (long k = 0; k < nb; ++k)
         if (!bonds[k].broken) scatter(&bondTangent_[36 * k], &bondOffsets_[36 * k]);
     // A body no interaction holds has a zero row; a tiny spring on every
@@ -570,6 +616,7 @@ QuasiStaticSolver::Solve QuasiStaticSolver::newton(Scene& scene, double pseudoSt
 
 double QuasiStaticSolver::worstBond(Scene& scene, int& which) {
   which = -1;
+  if (rockLaw_) return worstRockBond(scene, which);
   if (!failure_ || !bondEngine_) return 0;
   auto& bonds = scene.bonds.bonds;
   rotation_.resize(scene.bodies.size());
@@ -586,6 +633,48 @@ double QuasiStaticSolver::worstBond(Scene& scene, int& which) {
     if (r > worst) worst = r, which = static_cast<int>(k);
   }
   return worst;
+}
+
+// The rock law's onset ratio r (its envelope reached at 1) in place of the
+// paper's criterion ratio.
+double QuasiStaticSolver::worstRockBond(Scene& scene, int& which) {
+  const RockBondConstants k = rockLaw_->constants();
+  auto& bonds = scene.bonds.bonds;
+  double worst = 0;
+  for (std::size_t i = 0; i < bonds.size(); ++i) {
+    Bond& bd = bonds[i];
+    if (bd.broken) continue;
+    const RockBondResponse r =
+        rockBondResponse(bd, scene.bonds.rock[i], scene.bodies[bd.body1], scene.bodies[bd.body2], k);
+    bd.strainNormal = r.strainNormal;
+    bd.strainTangential = r.strainTangential;
+    if (r.worstRatio > worst) worst = r.worstRatio, which = static_cast<int>(i);
+  }
+  return worst;
+}
+
+// The solver follows the rock law's elastic branch only (linear in tension
+// and compression): the softening branch's tangent turns negative as a point
+// softens, and a quasi-static path through it snaps back where the band's
+// energy is released faster than the crack dissipates it, which needs the
+// inertia the dynamic method has. So the static method refuses the rock law,
+// and the hybrid must hand over before any point reaches its envelope.
+void QuasiStaticSolver::checkRockLaw(const Scene& scene) {
+  if (!rockLaw_) return;
+  auto bad = [](const std::string& what) { throw std::invalid_argument("QuasiStaticSolver: " + what); };
+  if (bondEngine_ || failure_) bad("the rock law replaces the BondStrainUpdater and the FailureChecker");
+  if (!(handoverRatio > 0) || handoverRatio > 1)
+    bad("under the rock law (bond-law = rock) the static method follows the elastic branch only: it hands over to "
+        "dynamics before the first bond softens (handover_ratio in (0, 1], got " + formatNumber(handoverRatio) +
+        "); --method static is not available, use hybrid or dynamic");
+  if (scene.bonds.rock.size() != scene.bonds.bonds.size())
+    bad("the rock law's bond states are missing (the RockBondLaw prepares them; it must come before the solver)");
+  for (std::size_t k = 0; k < scene.bonds.rock.size(); ++k)
+    if (!scene.bonds.bonds[k].broken && scene.bonds.rock[k].meanDamage() > 0)
+      bad("bond " + std::to_string(k) + " has softened: the static method follows the rock law's elastic branch "
+          "only; go on with the dynamic method");
+  rockModuli_[0] = rockLaw_->normalModulus;
+  rockModuli_[1] = rockLaw_->tangentialModulus;
 }
 
 void QuasiStaticSolver::commit(Scene& scene) {

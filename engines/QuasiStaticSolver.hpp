@@ -63,6 +63,7 @@ namespace dsem {
 class Collider;
 class BondStrainUpdater;
 class FailureChecker;
+class RockBondLaw;
 
 class QuasiStaticSolver : public Integrator {
  public:
@@ -145,6 +146,8 @@ class QuasiStaticSolver : public Integrator {
   void restoreStart(Scene& scene);
   void commit(Scene& scene);  // the converged state becomes the start of what follows
   double worstBond(Scene& scene, int& which);
+  double worstRockBond(Scene& scene, int& which);
+  void checkRockLaw(const Scene& scene);
   void refreshList(Scene& scene);
   void buildPattern(const Scene& scene);
   void stop(const std::string& why);
@@ -153,6 +156,8 @@ class QuasiStaticSolver : public Integrator {
   Collider* collider_ = nullptr;
   const BondStrainUpdater* bondEngine_ = nullptr;
   const FailureChecker* failure_ = nullptr;
+  const RockBondLaw* rockLaw_ = nullptr;
+  double rockModuli_[2] = {0, 0};  // the rock law's Bn, Bt (Pa)
   const ContactLaw* contactLaw_ = nullptr;
   double lengthScale_ = 1;
   double stepCap_ = INFINITY;  // m: the largest change of one unknown per Newton iteration (prepare)

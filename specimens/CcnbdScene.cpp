@@ -153,11 +153,17 @@ void checkTestOptions(const CcnbdSceneOptions& o) {
                    "platen closure / D per load increment");
   if (o.method != SolutionMethod::Dynamic && !o.planar)
     rules.fail("method", "static and hybrid need planar motion (the solver is planar)");
-  // The solver's planar law is the paper's: it neither carries compression
-  // across a bond nor follows softening.
-  if (o.method != SolutionMethod::Dynamic && o.bondLaw == BondLaw::Rock)
-    rules.fail("method", "static and hybrid solve the paper's bond law only: the rock law (bond-law = rock) runs "
-                         "with --method dynamic");
+  // The solver follows the rock law's elastic branch, not its softening
+  // (QuasiStaticSolver::checkRockLaw): under it the hybrid hands over to
+  // dynamics before the first bond softens, and the static method is refused.
+  if (o.method == SolutionMethod::Static && o.bondLaw == BondLaw::Rock)
+    rules.fail("method", "the static method follows the rock law's elastic branch only, not its softening: "
+                         "under the rock law (bond-law = rock) use --method hybrid or dynamic");
+  if (o.method == SolutionMethod::Hybrid && o.bondLaw == BondLaw::Rock && !(o.handoverRatio > 0 && o.handoverRatio <= 1))
+    rules.fail("handover-ratio",
+               "handover ratio = " + formatNumber(o.handoverRatio) +
+                   " must lie in (0, 1] under the rock law (the hybrid hands over before the first bond softens)",
+               formatNumber(o.handoverRatio), "must lie in (0, 1] under the rock law");
 }
 
 // The bond law's engines, after the contact law.

@@ -14,6 +14,7 @@
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
+#include "engines/RockBondLaw.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/BondFactory.hpp"
 #include "scene/Scene.hpp"
@@ -382,6 +383,162 @@ TEST(QuasiStatic, OneAndTwoThreadsGiveTheSameBits) {
   EXPECT_EQ(0, std::memcmp(state[0].data(), state[1].data(), state[0].size() * sizeof(double)));
 }
 
+// The chain of buildChain under the rock law: bonds carry compression, the
+// Collider skips bonded pairs, and the solver hands over before any softening.
+Chain buildRockChain(Scene& scene, int n, double speed, double increment, RockBondLaw*& law) {
+  Chain c = buildChain(scene, n, speed, increment);
+  scene.engines.clear();
+  scene.addEngine<ForceResetter>();
+  auto& collider = scene.addEngine<Collider>();
+  collider.planarMirror = true;
+  collider.skipBondedPairs = true;
+  scene.addEngine<ContactLaw>().planar = true;
+  law = &scene.addEngine<RockBondLaw>();
+  law->tensileStrength = 50e6;  // far above what the test reaches
+  law->cohesion = 100e6;
+  law->fractureEnergyOpening = law->fractureEnergySliding = 1e4;  // crack-band limits above the pitch
+  auto& solver = scene.addEngine<QuasiStaticSolver>();
+  solver.incrementTime = increment;
+  solver.handoverRatio = 1;
+  c.solver = &solver;
+  return c;
+}
+
+TEST(QuasiStatic, RockLawChainCarriesCompressionAcrossItsBondsAsSpringsInSeries) {
+  // Pushed by D at one end: the rock law's bonds carry the compression (no
+  // contact touches across a bonded face), each with Bn A / h (h the band,
+  // the pitch of the chain), so body i has moved i D / (n - 1) and every bond
+  // carries Bn A D / ((n - 1) h). The explicit law, at the static solution,
+  // leaves every free body in balance.
+  for (double speed : {-0.01, 0.01}) {
+    Scene scene;
+    const int n = 5;
+    RockBondLaw* law = nullptr;
+    const Chain c = buildRockChain(scene, n, speed, 1e-6, law);
+    scene.run(10);
+    ASSERT_FALSE(c.solver->stopped()) << c.solver->stopReason();
+    ASSERT_FALSE(c.solver->handoverDue());
+    const double pull = scene.bodies[n - 1].position.x() - (n - 1) * c.pitch;
+    EXPECT_NEAR(pull, speed * 1e-6 * 10, 1e-15);
+    const double h = scene.bonds.rock[0].band;
+    EXPECT_NEAR(h, c.pitch, 1e-12 * c.pitch);
+    const double expected = law->normalModulus * c.area * pull / ((n - 1) * h);
+    double worst = 0;
+    for (int i = 1; i < n - 1; ++i) {
+      const double moved = scene.bodies[i].position.x() - i * c.pitch;
+      worst = std::max(worst, std::abs(moved - i * pull / (n - 1)) / std::abs(pull / (n - 1)));
+    }
+    EXPECT_LT(worst, 1e-5);
+    for (int k = 0; k < 3; ++k) scene.engines[k]->run(scene);
+    law->run(scene);
+    EXPECT_EQ(scene.findEngine<ContactLaw>()->activePairs(), 0);
+    EXPECT_NEAR(-scene.force[n - 1].x(), expected, 1e-5 * std::abs(expected));
+    double unbalanced = 0;
+    for (int i = 1; i < n - 1; ++i) unbalanced = std::max(unbalanced, scene.force[i].norm() / std::abs(expected));
+    EXPECT_LT(unbalanced, 1e-5);
+    for (const RockBondState& st : scene.bonds.rock) EXPECT_EQ(st.meanDamage(), 0.0);
+    std::printf("[ figures  ] rock-law chain of %d, end moved %.3g m: end force %.8g N (closed form %.8g), "
+                "largest out-of-balance force on a free body %.2g of it\n",
+                n, pull, -scene.force[n - 1].x(), expected, unbalanced);
+  }
+}
+
+// A small disc under the rock law (materials/brisbane-tuff-rock).
+CcnbdSceneOptions smallRockDisc(SolutionMethod method, int cells) {
+  CcnbdSceneOptions o = smallDisc(method, cells);
+  o.bondLaw = BondLaw::Rock;
+  o.specimen.material.normalStiffness = o.specimen.material.tangentialStiffness = 2e8;
+  o.specimen.material.friction = 0.6;
+  o.bondNormalModulus = 35e9;
+  o.bondTangentialModulus = 15.5e9;
+  o.rock.tensileStrength = 9e6;
+  o.rock.cohesion = 60e6;
+  o.rock.frictionAngleDeg = 35;
+  o.rock.fractureEnergyOpening = 12;
+  o.rock.fractureEnergySliding = 1000;
+  return o;
+}
+
+TEST(QuasiStatic, RockLawHybridHandsOverBeforeTheFirstPointSoftensFromABalancedDisc) {
+  Scene scene;
+  const CcnbdScene t = buildCcnbdScene(scene, smallRockDisc(SolutionMethod::Hybrid, 150));
+  const RockBondLaw& law = *scene.findEngine<RockBondLaw>();
+  long handover = -1;
+  for (long k = 0; k < 1000 && handover < 0; ++k) {
+    scene.step();
+    if (t.solver->handoverDue()) handover = scene.clock.step;
+  }
+  ASSERT_GE(handover, 0) << t.solver->stopReason();
+  const double worst = law.worstRatio(scene);
+  EXPECT_LT(worst, 1.0);
+  EXPECT_GE(worst, 1.0 - t.solver->eventTolerance - 1e-12);
+  for (const RockBondState& st : scene.bonds.rock) EXPECT_EQ(st.meanDamage(), 0.0);
+  // The explicit engines' forces at the handover state: every free body in
+  // balance to the solver's tolerance, measured against the platen load.
+  for (const auto& e : scene.engines)
+    if (e->name() == "ForceResetter" || e->name() == "Collider" || e->name() == "ContactLaw" ||
+        e->name() == "RockBondLaw")
+      e->run(scene);
+  const double load = std::abs(scene.force[t.topPlaten].y());
+  ASSERT_GT(load, 100);
+  double unbalanced = 0;
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i)
+    if (!scene.bodies[i].isFixed(kDofAll)) unbalanced = std::max(unbalanced, scene.force[i].head<2>().norm());
+  EXPECT_LT(unbalanced, 2e-3 * load);
+  handOverToDynamics(scene);
+  scene.prepare();
+  for (int k = 0; k < 200; ++k) scene.step();
+  EXPECT_TRUE(std::isfinite(scene.kineticEnergy()));
+  EXPECT_GT(t.loader->load(), 0.5 * load);
+  std::printf("[ figures  ] rock-law hybrid, 150 cells: handover after step %ld at %.1f N, worst point at %.4f of "
+              "its envelope, largest out-of-balance force on a free body %.3g N\n",
+              handover, load, worst, unbalanced);
+}
+
+// The least-squares slope d CMOD / d load (m/N) of a history's rows with the
+// load between `from` and `to`.
+double cmodPerLoad(const std::vector<HistoryRow>& rows, double from, double to) {
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const HistoryRow& r : rows) {
+    if (r.load_N < from || r.load_N > to) continue;
+    n += 1, sx += r.load_N, sy += r.cmod_m, sxx += r.load_N * r.load_N, sxy += r.load_N * r.cmod_m;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+TEST(QuasiStatic, RockLawHybridAgreesWithASlowExplicitRunBeforeTheFirstSoftening) {
+  // The same 150-cell disc to 1.5 kN, the hybrid still static there, against
+  // explicit runs at strain rates 0.25 and 0.125 1/s. An explicit run's CMOD
+  // rings about the static curve with its start-up transient, so the curves
+  // are compared by their slopes over 300-1,500 N, and the slower run, which
+  // rings less, must be the nearer.
+  double slope[3];
+  const double rates[3] = {1, 0.25, 0.125};
+  for (int m = 0; m < 3; ++m) {
+    Scene scene;
+    CcnbdSceneOptions o = smallRockDisc(m == 0 ? SolutionMethod::Hybrid : SolutionMethod::Dynamic, 150);
+    o.targetLoad = 1500;
+    o.strainRate = rates[m];
+    const CcnbdScene t = buildCcnbdScene(scene, o);
+    if (m == 0) {
+      t.solver->incrementTime *= 0.25;  // rows enough to fit
+      scene.findEngine<HistoryRecorder>()->rowEvery = 1;
+    }
+    const HistoryRecorder& h = runToStop(scene, t, m == 0 ? 1000 : 5000000);
+    ASSERT_TRUE(t.loader->finished()) << (t.solver ? t.solver->stopReason() : "");
+    if (m == 0) {
+      ASSERT_NE(scene.findEngine<QuasiStaticSolver>(), nullptr);  // still static at 1.5 kN
+    }
+    slope[m] = cmodPerLoad(h.rows(), 300, 1500);
+  }
+  EXPECT_NEAR(slope[2], slope[0], 0.02 * std::abs(slope[0]));
+  EXPECT_LT(std::abs(slope[2] - slope[0]), std::abs(slope[1] - slope[0]) + 2e-3 * std::abs(slope[0]));
+  std::printf("[ figures  ] rock law, 150 cells, CMOD per load over 300-1,500 N: hybrid (static) %.5g um/kN, "
+              "explicit at 0.25/s %.5g um/kN (%+.2f %%), at 0.125/s %.5g um/kN (%+.2f %%)\n",
+              slope[0] * 1e9, slope[1] * 1e9, 100 * (slope[1] / slope[0] - 1), slope[2] * 1e9,
+              100 * (slope[2] / slope[0] - 1));
+}
+
 TEST(QuasiStatic, RefusesWhatItCannotSolve) {
   {
     Scene scene;
@@ -402,6 +559,19 @@ TEST(QuasiStatic, RefusesWhatItCannotSolve) {
     o.planar = false;
     Scene scene;
     EXPECT_THROW_MESSAGE(buildCcnbdScene(scene, o), std::invalid_argument, "planar");
+  }
+  {
+    Scene scene;
+    EXPECT_THROW_MESSAGE(buildCcnbdScene(scene, smallRockDisc(SolutionMethod::Static, 150)), std::invalid_argument,
+                         "elastic branch only");
+  }
+  {
+    // A scene file can name any handover ratio: the solver itself refuses
+    // the static method under the rock law.
+    Scene scene;
+    const CcnbdScene t = buildCcnbdScene(scene, smallRockDisc(SolutionMethod::Hybrid, 150));
+    t.solver->handoverRatio = 0;
+    EXPECT_THROW_MESSAGE(scene.prepare(), std::invalid_argument, "--method static is not available");
   }
 }
 
