@@ -45,7 +45,8 @@ const std::vector<std::string>& materialKeys() {
                                                 "cohesion",
                                                 "friction-angle",
                                                 "fracture-energy-i",
-                                                "fracture-energy-ii"};
+                                                "fracture-energy-ii",
+                                                "platen-stiffness"};
   return keys;
 }
 
@@ -153,6 +154,8 @@ void applyMaterial(const MaterialSet& m, CcnbdSceneOptions& o) {
       o.rock.fractureEnergyOpening = parseQuantity(flag, v, Quantity::EnergyPerArea);
     } else if (key == "fracture-energy-ii") {
       o.rock.fractureEnergySliding = parseQuantity(flag, v, Quantity::EnergyPerArea);
+    } else if (key == "platen-stiffness") {
+      o.platenStiffness = parseQuantity(flag, v, Quantity::StiffnessPerArea);
     }
   }
 }

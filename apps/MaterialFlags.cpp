@@ -34,6 +34,10 @@ void declareMaterialFlags(CLI::App& app, CcnbdSceneOptions& t) {
            t.rock.fractureEnergyOpening);
   quantity("fracture-energy-ii", Quantity::EnergyPerArea, "rock law: mode II fracture energy G_II",
            t.rock.fractureEnergySliding);
+  quantity("platen-stiffness", Quantity::StiffnessPerArea,
+           "the discs' platen contact stiffness per unit area of the rim: a bearing strip (ASTM D3967);\n"
+           "0: the disc's own Kn and Kt per feature pair",
+           t.platenStiffness);
   quantity("density", Quantity::Density, "particle density", m.density);
 }
 

@@ -24,6 +24,7 @@ const Suffixes& suffixesOf(Quantity q) {
   static const Suffixes time{{"s", 1}, {"ms", 1e-3}, {"us", 1e-6}, {"ns", 1e-9}};
   static const Suffixes angle{{"deg", 1}};
   static const Suffixes energyPerArea{{"J/m2", 1}, {"J/m^2", 1}, {"N/m", 1}};
+  static const Suffixes stiffnessPerArea{{"Pa/m", 1}, {"N/m3", 1}, {"N/m^3", 1}, {"GPa/m", 1e9}, {"GPa/mm", 1e12}};
   static const Suffixes none{};
   switch (q) {
     case Quantity::Length:
@@ -44,6 +45,8 @@ const Suffixes& suffixesOf(Quantity q) {
       return angle;
     case Quantity::EnergyPerArea:
       return energyPerArea;
+    case Quantity::StiffnessPerArea:
+      return stiffnessPerArea;
     case Quantity::Dimensionless:
       break;
   }
@@ -72,6 +75,8 @@ const char* siUnit(Quantity q) {
       return "deg";
     case Quantity::EnergyPerArea:
       return "J/m^2";
+    case Quantity::StiffnessPerArea:
+      return "Pa/m";
     case Quantity::Dimensionless:
       return "-";
   }

@@ -6,7 +6,7 @@
 
 namespace dsem::cli {
 
-enum class Quantity { Length, Pressure, Force, Stiffness, Density, Rate, Time, Angle, EnergyPerArea, Dimensionless };
+enum class Quantity { Length, Pressure, Force, Stiffness, Density, Rate, Time, Angle, EnergyPerArea, StiffnessPerArea, Dimensionless };
 
 // The SI unit name, for help texts and messages ("m", "Pa", "N", ...).
 const char* siUnit(Quantity q);

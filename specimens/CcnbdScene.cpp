@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <initializer_list>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -147,6 +148,7 @@ void checkTestOptions(const CcnbdSceneOptions& o) {
                formatNumber(o.strainRate), "must be at most 1e4 1/s");
   rules.inInterval("platen-sweep-radius-factor", o.platenSweepRadiusFactor, 1, false, 100, false,
                    "platen sweep radius factor");
+  rules.nonNegative("platen-stiffness", o.platenStiffness, "Pa/m, platen stiffness per unit area of the rim");
   // The solver checks the increment's time (this over the strain rate) is > 0;
   // larger increments are read between too few balanced states (docs/methods.md).
   rules.inInterval("static-increment", o.staticIncrementStrain, 0, true, 1e-3, false,
@@ -227,6 +229,32 @@ void validateCcnbdSceneOptions(const CcnbdSceneOptions& o) {
     asOption([&] { e->checkParameters(nullptr); });
 }
 
+double bearingStripPairStiffness(double stiffnessPerArea, double edge, double thickness) {
+  return stiffnessPerArea * edge * thickness / kFlatFacePlatenPairs;
+}
+
+double meanCellEdge(const DiscGeometry& g, long cells) {
+  const double area = 0.25 * std::numbers::pi * g.diameter * g.diameter;
+  return std::sqrt(4 * area / (std::sqrt(3.0) * static_cast<double>(cells)));
+}
+
+Material bearingStripMaterial(const Material& disc, double pairNormal) {
+  // harmonic(a, b) = 2 a b / (a + b) = H  <=>  b = H a / (2 a - H)
+  auto partner = [](double a, double h) {
+    if (!(h < 2 * a))
+      throw std::invalid_argument("platen stiffness: a feature pair's " + formatNumber(h) +
+                                  " N/m is not below twice the disc's " + formatNumber(a) +
+                                  " N/m (ContactLaw::combine takes their harmonic mean): lower --platen-stiffness "
+                                  "or raise --kn/--kt");
+    return h * a / (2 * a - h);
+  };
+  Material m = disc;
+  m.normalStiffness = partner(disc.normalStiffness, pairNormal);
+  m.tangentialStiffness =
+      partner(disc.tangentialStiffness, pairNormal * disc.tangentialStiffness / disc.normalStiffness);
+  return m;
+}
+
 CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   if (!scene.bodies.empty() || !scene.engines.empty())
     throw std::invalid_argument("buildCcnbdScene: the scene must be empty");
@@ -252,8 +280,15 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   const double halfHeight = 0.05 * g.diameter;         // stiff enough to be rigid, it is fixed anyway
   const double halfThickness = 0.5 * g.thickness - r;  // the particles' core thickness
   const int platenShape = scene.addShape(boxShape(Vec3(halfWidth, halfHeight, halfThickness), rp));
-  t.topPlaten = scene.addBody(platenShape, sp.material, Vec3(0, yMax + r + rp + halfHeight, 0));
-  t.bottomPlaten = scene.addBody(platenShape, sp.material, Vec3(0, yMin - r - rp - halfHeight, 0));
+  int platenMaterial = sp.material;
+  double pairStiffness = 0;
+  if (o.platenStiffness > 0) {
+    const double edge = meanCellEdge(g, static_cast<long>(sp.particleBodies.size()));
+    pairStiffness = bearingStripPairStiffness(o.platenStiffness, edge, g.thickness);
+    platenMaterial = scene.addMaterial(bearingStripMaterial(o.specimen.material, pairStiffness));
+  }
+  t.topPlaten = scene.addBody(platenShape, platenMaterial, Vec3(0, yMax + r + rp + halfHeight, 0));
+  t.bottomPlaten = scene.addBody(platenShape, platenMaterial, Vec3(0, yMin - r - rp - halfHeight, 0));
   for (int p : {t.topPlaten, t.bottomPlaten}) scene.bodies[p].fixedDofs = kDofAll;
 
   scene.addEngine<ForceResetter>();
@@ -312,6 +347,10 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   put("restitution", o.specimen.material.restitution);
   put("mu", o.specimen.material.friction);
   put("density_kg_per_m3", o.specimen.material.density);
+  if (o.platenStiffness > 0) {
+    put("platen_stiffness_Pa_per_m", o.platenStiffness);
+    put("platen_pair_kn_N_per_m", pairStiffness);
+  }
   recordBondLaw(scene, o);
   put("strain_rate_per_s", o.strainRate);
   if (platenRampTime(o) > 0) put("ramp_time_s", platenRampTime(o));

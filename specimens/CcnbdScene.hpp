@@ -71,6 +71,10 @@ struct CcnbdSceneOptions {
   double rampTime = -1;
   double failureDropFraction = 0.5;            // failure: load below this fraction of the peak
   double platenSweepRadiusFactor = 5;          // platen sweep radius / particle sweep radius
+  // Pa/m: the platens meet the disc through a bearing strip of this stiffness
+  // per unit area of the rim (bearingStripPairStiffness); 0: the disc's own
+  // Kn and Kt per feature pair, as calibrated for the paper's law.
+  double platenStiffness = 0;
   double timeStep = 0;                         // s; 0 = automatic (timeStepSafety x the stability limit)
   // 0.7 of the Gershgorin limit: measured to change neither the CMOD nor the
   // peak load against 0.35 (docs/ccnbd.md), and twice as fast.
@@ -125,6 +129,25 @@ double platenRampTime(const CcnbdSceneOptions& options);
 double waveTransitTime(double length, double bondNormalModulus, double density);
 // The disc's: D / sqrt(Bn / rho).
 double waveTransitTime(const CcnbdSceneOptions& options);
+
+// The bearing strip (CcnbdSceneOptions::platenStiffness, k_s, Pa/m): a rim
+// face of edge length `edge` pressed flat on a platen is held by
+// kFlatFacePlatenPairs feature pairs (its corners on the platen's face, its
+// edges on the platen's edges: tests/test_platens.cpp counts them), so that
+// each pair's stiffness k_s edge B / kFlatFacePlatenPairs makes it carry k_s
+// per unit of its area. `edge` is the mesh's mean cell edge, the side of the
+// equilateral triangle of the mean cell area: under a flat platen the strip
+// then spreads the load over the same width at every cell size, where one
+// stiffness per pair concentrates it on fewer, smaller cells as the mesh is
+// refined (a line load on one cell splits it as a wedge, under the platen).
+constexpr int kFlatFacePlatenPairs = 18;
+double bearingStripPairStiffness(double stiffnessPerArea, double edge, double thickness);
+// The mean cell edge of a disc of `cells` cells (the side of the equilateral
+// triangle of the mean cell area, m).
+double meanCellEdge(const DiscGeometry& g, long cells);
+// The platens' material: the disc's, with the Kn and Kt whose harmonic means
+// with the disc's (ContactLaw::combine) are `pairNormal` and `pairNormal` Kt / Kn.
+Material bearingStripMaterial(const Material& disc, double pairNormal);
 
 // Checks every option without building anything, by the rules of the disc
 // (specimens/DiscMesh.hpp), the material and the clock (scene/ParameterRules.hpp),

@@ -7,7 +7,9 @@
 //  - on a synthetic load history, failure is flagged at exactly the first step the
 //    load is below 50 % of a peak above minimumPeak, never for a small peak;
 //  - parameters, bodies and engine order are validated with named messages;
-//  - CMOD: opening, closing, sliding and rigid rotation of a gauge pair by hand.
+//  - CMOD: opening, closing, sliding and rigid rotation of a gauge pair by hand;
+//  - the bearing strip: a disc's rim face pressed flat on a platen by delta
+//    carries k_s (face area) delta, in the planar and the 3D kernels.
 #include "engines/CmodRecorder.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
@@ -16,6 +18,7 @@
 #include "engines/PlatenLoader.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
+#include "specimens/CcnbdScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -71,6 +74,54 @@ void buildPress(Press& p, double strainRate, double targetLoad = 0) {
   // carries 8 pairs here, so the step may go close to that limit.
   ni.safetyFactor = 0.9;
   s.prepare();
+}
+
+TEST(PlatenLoader, ABearingStripCarriesItsStiffnessPerUnitAreaOfAFlatRimFace) {
+  // A disc cell: a triangular prism eroded by r, its face y = 0 (edge L,
+  // thickness B) flat under the platen of the disc tests (sweep radius 5 r),
+  // pressed by delta. The pair stiffness from bearingStripPairStiffness with
+  // the platens' bearingStripMaterial must give k_s L B delta.
+  const double r = 5e-5, B = 0.03, L = 1.8e-3, ks = 5e12, delta = 1e-7;
+  for (bool planar : {false, true}) {
+    Scene scene;
+    Material disc;
+    disc.normalStiffness = 2e8;
+    disc.tangentialStiffness = 1e8;
+    const int mat = scene.addMaterial(disc);
+    const double pair = bearingStripPairStiffness(ks, L, B);
+    const Material strip = bearingStripMaterial(disc, pair);
+    EXPECT_NEAR(ContactLaw::combine(disc, strip).kn, pair, 1e-9 * pair);
+    EXPECT_NEAR(ContactLaw::combine(disc, strip).kt, 0.5 * pair, 1e-9 * pair);
+    const int platenMat = scene.addMaterial(strip);
+    std::vector<Vec3> v;
+    for (double z : {-B / 2, B / 2})
+      for (const Vec3& p : {Vec3(-L / 2, 0, z), Vec3(L / 2, 0, z), Vec3(0.2e-3, -1.5e-3, z)}) v.push_back(p);
+    PrincipalFrame f;
+    const int cell = scene.addShape(erodedCellShape(v, r, &f));
+    const int body = scene.addBody(cell, mat, f.centroid);
+    scene.bodies[body].orientation = f.rotation;
+    const double rp = 5 * r, halfHeight = 3e-3;
+    const int plate = scene.addShape(boxShape(Vec3(0.02, halfHeight, B / 2 - r), rp));
+    const int top = scene.addBody(plate, platenMat, Vec3(0, rp + halfHeight - delta, 0));
+    scene.bodies[top].fixedDofs = kDofAll;
+    scene.addEngine<ForceResetter>();
+    scene.addEngine<Collider>().planarMirror = planar;
+    scene.addEngine<ContactLaw>().planar = planar;
+    scene.addEngine<NewtonIntegrator>().planar = planar;
+    scene.clock.dt = 1e-12;
+    scene.prepare();
+    scene.step();
+    const double expected = ks * L * B * delta;
+    EXPECT_EQ(scene.findEngine<ContactLaw>()->activePairs(), kFlatFacePlatenPairs);
+    EXPECT_NEAR(-scene.force[body].y(), expected, 1e-6 * expected);
+    std::printf("[ figures  ] bearing strip %g Pa/m (%s kernels): a flat rim face %g m x %g m pressed by %g m "
+                "carries %.8g N (k_s A delta = %.8g N) over %ld feature pairs of %.4g N/m\n",
+                ks, planar ? "planar" : "3D", L, B, delta, -scene.force[body].y(), expected,
+                static_cast<long>(scene.findEngine<ContactLaw>()->activePairs()), pair);
+  }
+  Material disc;
+  disc.normalStiffness = disc.tangentialStiffness = 1e6;
+  EXPECT_THROW(bearingStripMaterial(disc, 2e6), std::invalid_argument);  // no partner stiffness gives it
 }
 
 TEST(PlatenLoader, BoxShapeKeepsItsAxes) {
