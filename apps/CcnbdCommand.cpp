@@ -44,6 +44,7 @@ struct RunSettings {
   CcnbdSceneOptions test;
   std::string out;
   bool outGiven = false;
+  bool methodGiven = false;  // else the law's default: dynamic (paper), hybrid (rock)
   long historyEvery = 0;  // steps between history rows; 0 = automatic
   // Platen closure / D at which an unfinished run stops: 0.3 % is 225 um on the
   // default disc, half again past the furthest any run here got without failing.
@@ -164,13 +165,15 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
              [&t](std::size_t k) { t.compressionCountsTowardFailure = k == 0; });
   choiceFlag(
       app, "--method", {"dynamic", "static", "hybrid"},
-      "how the test is solved (default dynamic): explicit dynamics;\n"
+      "how the test is solved (default dynamic under the paper's law, hybrid under the rock law):\n"
+      "dynamic: explicit dynamics;\n"
       "static: one equilibrium per load increment (Newton, sparse), bonds breaking one event at a time;\n"
       "hybrid: static until the first bond is about to break, then dynamics at the loading rate\n"
       "(docs/methods.md)",
-      [&t](std::size_t k) {
+      [&t, &s](std::size_t k) {
         const SolutionMethod methods[] = {SolutionMethod::Dynamic, SolutionMethod::Static, SolutionMethod::Hybrid};
         t.method = methods[k];
+        s.methodGiven = true;
       });
   choiceFlag(app, "--contact-kernels", {"planar", "3d"},
              "feature pairs measured in the plane (default planar) or with the 3D kernels",
@@ -268,6 +271,9 @@ void completeSettings(RunSettings& s, bool brazilian) {
     s.out = brazilian ? std::string("brazilian") : "ccnbd_beta" + formatNumber(t.specimen.geometry.notchAngleDeg);
   if (s.threads > 0) omp_set_num_threads(s.threads);
   if (t.bondLaw == BondLaw::Rock && !std::isfinite(s.maxStrain)) s.maxStrain = kRockLawMaxStrain;
+  // Under the rock law the hybrid's static part reads the elastic curve
+  // without the explicit start's ringing (docs/rock-law.md), and is faster.
+  if (t.bondLaw == BondLaw::Rock && !s.methodGiven) t.method = SolutionMethod::Hybrid;
   try {
     validateCcnbdSceneOptions(t);
   } catch (const std::invalid_argument& e) {
