@@ -381,10 +381,10 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
     const Vec3 n1 = R1 * bd.normal1, n2 = R2 * bd.normal2;
     equilibrium::PairLoads<S> loads;
     loads.clear();
-    static constexpr double kSign[RockBondState::kPoints][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
     for (int j = 0; j < RockBondState::kPoints; ++j) {
-      const Vec3 p1 = b1.position + R1 * (bd.anchor1 + kSign[j][0] * st.spread1[0] + kSign[j][1] * st.spread1[1]);
-      const Vec3 p2 = b2.position + R2 * (bd.anchor2 + kSign[j][0] * st.spread2[0] + kSign[j][1] * st.spread2[1]);
+      const double* sign = kRockPointSigns[j];
+      const Vec3 p1 = b1.position + R1 * (bd.anchor1 + sign[0] * st.spread1[0] + sign[1] * st.spread1[1]);
+      const Vec3 p2 = b2.position + R2 * (bd.anchor2 + sign[0] * st.spread2[0] + sign[1] * st.spread2[1]);
       if constexpr (std::is_same_v<S, double>) {
         equilibrium::addRockBondPoint<double>(p1, p2, n1, n2, b1.position.head<2>(), b2.position.head<2>(),
                                               bd.length, st.band, 0.25 * bd.area, rockModuli_[0], rockModuli_[1],

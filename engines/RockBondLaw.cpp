@@ -63,13 +63,13 @@ RockBondResponse rockBondResponse(const Bond& bd, const RockBondState& st, const
   const Vec3 a2 = b2.orientation * st.spread2[0], b2s = b2.orientation * st.spread2[1];
   const double h = st.band, weight = 0.25 * bd.area;
   RockBondResponse out;
-  static constexpr double kSign[RockBondState::kPoints][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
   double meanNormal = 0;
   Vec3 meanSlide = Vec3::Zero();
   bool onsetNow = false;
   for (int j = 0; j < RockBondState::kPoints; ++j) {
-    const Vec3 r1 = c1 + kSign[j][0] * a1 + kSign[j][1] * b1s;  // from body 1's centre
-    const Vec3 r2 = c2 + kSign[j][0] * a2 + kSign[j][1] * b2s;
+    const double* sign = kRockPointSigns[j];
+    const Vec3 r1 = c1 + sign[0] * a1 + sign[1] * b1s;  // from body 1's centre
+    const Vec3 r2 = c2 + sign[0] * a2 + sign[1] * b2s;
     const Vec3 D = (b2.position + r2) - (b1.position + r1);
     const RockPointResponse p = rockPointResponse(D, n, bd.length, h, st.damage[j], k);
     out.damage[j] = p.damage;

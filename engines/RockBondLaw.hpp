@@ -60,6 +60,11 @@
 
 namespace dsem {
 
+// The signs of the two principal half-spreads at each of a face's four
+// points: point j sits at the centre + kRockPointSigns[j][0] spread_0 +
+// kRockPointSigns[j][1] spread_1 (the explicit law and the static solver alike).
+inline constexpr double kRockPointSigns[RockBondState::kPoints][2] = {{1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+
 // The law's constants, as the kernel reads them.
 struct RockBondConstants {
   double bn = 0, bt = 0;            // Pa per unit band: stiffness per area Bn / h, Bt / h
