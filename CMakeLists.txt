@@ -24,11 +24,13 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS serialization iostreams)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOXML)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # The command line's flags and help (CLI11) and every JSON file written or read (nlohmann-json).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# The derivative-free search of dsem calibrate under the rock law (Debian libnlopt-dev).
+find_package(NLopt REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -43,7 +45,7 @@ file(GLOB DSEM_CORE_SOURCES CONFIGURE_DEPENDS
 add_library(dsem_core STATIC ${DSEM_CORE_SOURCES})
 target_include_directories(dsem_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(dsem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX Boost::serialization Boost::iostreams
-  VTK::CommonCore VTK::CommonDataModel VTK::IOXML nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL)
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOXML nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL)
 # CGAL's own headers are not warning-clean under -Wpedantic; they are system headers here.
 target_compile_options(dsem_core PRIVATE -frounding-math)
 
@@ -76,7 +78,7 @@ ${DSEM_EMBEDDED_MATERIALS}  };
 file(COPY_FILE ${CMAKE_BINARY_DIR}/generated/EmbeddedMaterials.cpp.tmp
   ${CMAKE_BINARY_DIR}/generated/EmbeddedMaterials.cpp ONLY_IF_DIFFERENT)
 add_library(dsem_cli STATIC ${DSEM_APP_SOURCES} ${CMAKE_BINARY_DIR}/generated/EmbeddedMaterials.cpp)
-target_link_libraries(dsem_cli PUBLIC dsem_core CLI11::CLI11)
+target_link_libraries(dsem_cli PUBLIC dsem_core CLI11::CLI11 NLopt::nlopt)
 add_executable(dsem ${CMAKE_SOURCE_DIR}/apps/main.cpp)
 target_link_libraries(dsem PRIVATE dsem_cli)
 

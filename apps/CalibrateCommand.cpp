@@ -8,6 +8,7 @@
 #include "apps/Commands.hpp"
 #include "apps/Flags.hpp"
 #include "apps/MaterialFiles.hpp"
+#include "apps/OutputFolder.hpp"
 #include "apps/PointRuns.hpp"
 #include "apps/Units.hpp"
 #include "io/Plots.hpp"
@@ -138,16 +139,20 @@ for t in fit["targets"]:
     os.replace(os.path.join(d, name + ".tmp.png"), os.path.join(d, name))
 )PY";
 
-}  // namespace
+// The material a command line names (the last --material before `--`), or the default.
+std::string materialNamed(const Args& args) {
+  const Args before(args.begin(), std::find(args.begin(), args.end(), "--"));
+  std::string name;
+  std::size_t words = 0;
+  expandMaterial(before, name, words);  // the commands' own reading of --material
+  return name;
+}
 
-int calibrateCommand(const Args& argsIn) {
-  Settings s;
-  const Args args = splitPassThrough(argsIn, s.pool);
-  const auto app =
-      commandApp("calibrate", "usage: dsem calibrate [flags] [-- flags for every dsem ccnbd run]", kAbout, kFooter);
-  addPoolFlags(*app, s.pool, "the inputs held fixed");
+// Declares the grid calibration's flags, storing into `s`.
+void declareGridFlags(CLI::App& app, Settings& s) {
+  addPoolFlags(app, s.pool, "the inputs held fixed");
   auto ratios = [&](const char* name, const char* what, std::vector<double>& target) {
-    textFlag(*app, name, "LIST", std::string(what) + " values (default " + listText(target) + ")",
+    textFlag(app, name, "LIST", std::string(what) + " values (default " + listText(target) + ")",
              [name, &target](const std::string& text) {
                const std::string flag = name;
                auto list = parseList(flag, text);
@@ -161,7 +166,7 @@ int calibrateCommand(const Args& argsIn) {
   ratios("--kn-ratios", "Kn/Knr", s.knRatios);
   ratios("--bt-ratios", "Bt/Btr", s.btRatios);
   // Every --target given counts (each one an angle).
-  app->add_option("--target",
+  app.add_option("--target",
                   "a target, e.g. \"0:5um\"; repeat for each angle\n"
                   "(default the paper's Table 3: 0:5um and 70:-9um)")
       ->type_name("BETA:CMOD")
@@ -175,9 +180,9 @@ int calibrateCommand(const Args& argsIn) {
         if (target.cmod == 0) throw UsageError("--target: a CMOD of zero has no relative error");
         s.targets.push_back(target);
       });
-  switchFlag(*app, "--kt-fixed", "keep the material's Kt (default: Kt/Ktr follows Kn/Knr)", [&] { s.ktFixed = true; });
+  switchFlag(app, "--kt-fixed", "keep the material's Kt (default: Kt/Ktr follows Kn/Knr)", [&] { s.ktFixed = true; });
   auto cells = [&](const char* name, const std::string& help, long& target) {
-    integerFlag(*app, name, "N", help, [name, &target](long n) {
+    integerFlag(app, name, "N", help, [name, &target](long n) {
       checkParticlesFlag(name, n);
       target = n;
     });
@@ -187,7 +192,7 @@ int calibrateCommand(const Args& argsIn) {
             "; the confirmation\nruns use the material's full-size default unless --confirm-particles)",
         s.particles);
   cells("--confirm-particles", "cells of the confirmation runs (default: dsem ccnbd's default)", s.confirmParticles);
-  integerFlag(*app, "--refine", "N",
+  integerFlag(app, "--refine", "N",
               "confirmation rounds (default " + std::to_string(s.refine) +
                   "; 0: none): after each but the last, the\ntargets are corrected by the full-size/map ratio at the "
                   "fit and the\nfit repeated",
@@ -195,46 +200,17 @@ int calibrateCommand(const Args& argsIn) {
                 if (n < 0 || n > 10) throw UsageError("--refine must be in [0, 10]");
                 s.refine = static_cast<int>(n);
               });
-  switchFlag(*app, "--include-damaged",
+  switchFlag(app, "--include-damaged",
              "fit also the grid points where a bond broke before 2 kN (default:\nleft out, the CMOD is read before "
              "damage)",
              [&] { s.includeDamaged = true; });
-  switchFlag(*app, "--quiet", "only the progress lines and the result", [&] { s.quiet = true; });
-  if (parseFlags(*app, args, "dsem calibrate --help; flags for the runs go after --")) return 0;
-  if (s.targets.empty()) s.targets = {{0, 5e-6}, {70, -9e-6}};  // the paper's Table 3
-  // The values the runs take from the material: all but the fitted ones, which
-  // every point sets itself (so a calibrated material, used as the base of the
-  // same calibration, finds its own map finished).
-  MaterialSet held = loadMaterial(s.pool.material);
-  std::erase_if(held.values, [&](const auto& kv) {
-    return kv.first == "kn" || kv.first == "bt" || (kv.first == "kt" && !s.ktFixed);
-  });
-  held.name = "held fixed";
-  const std::string identity = materialFingerprint(held);
+  switchFlag(app, "--quiet", "only the progress lines and the result", [&] { s.quiet = true; });
+}
 
-  const fs::path out = s.pool.out;
-  fs::create_directories(out / "points");
-  std::vector<PointRun> points;
-  for (const auto& t : s.targets)
-    for (double kn : s.knRatios)
-      for (double bt : s.btRatios) {
-        PointRun p;
-        p.dir = (out / "points" / pointName(t.beta, kn, bt)).string();
-        p.args = runArgs(s, t.beta, kn, bt, s.particles, p.dir);
-        p.label = "beta " + formatExact(t.beta) + ", Kn/Knr " + formatExact(kn) + ", Bt/Btr " + formatExact(bt);
-        p.identity = identity;
-        points.push_back(p);
-      }
-  PointPoolOptions pool;
-  pool.jobs = s.pool.jobs;
-  pool.what = "grid points";
-  pool.who = "calibrate";
-  const PointPoolResult mapped = runPointPool(points, pool);
-  if (mapped.interrupted) {
-    std::printf("calibrate: interrupted; run the same command again to go on\n");
-    return 130;
-  }
-
+// calibration.csv, one row per grid point, and the maps the fit reads (a
+// point damaged before 2 kN left out unless --include-damaged).
+std::vector<CmodMap> tabulateGrid(const Settings& s, const fs::path& out, const std::vector<PointRun>& points,
+                                  const PointPoolResult& mapped) {
   // The table, and the maps it makes.
   std::ostringstream csv;
   csv << "kn_ratio,bt_ratio,beta_deg,kn_N_per_m,kt_N_per_m,bt_Pa,particles,cmod_500N_m,cmod_1000N_m,cmod_1500N_m,"
@@ -280,11 +256,29 @@ int calibrateCommand(const Args& argsIn) {
     std::printf("calibrate: %d grid point(s) failed; the fit uses the others (cells next to them are left out)\n",
                 mapped.failed);
 
-  // Fit; confirm at full size; correct the targets by the full-size/map ratio and fit again.
-  std::vector<CalibrationTarget> aims = s.targets;
-  CalibrationFit fit = fitCalibration(maps, aims);
-  std::vector<double> fullSize(s.targets.size(), NAN);
+  return maps;
+}
+
+struct Confirmed {
+  CalibrationFit fit;
+  std::vector<CalibrationTarget> aims;
+  std::vector<double> fullSize;
   Json rounds = Json::array();
+  bool interrupted = false;
+};
+
+// Fits, confirms at full size, then (--refine) corrects the targets by the
+// full-size/map ratio and fits again.
+Confirmed fitAndConfirm(const Settings& s, const fs::path& out, const std::vector<CmodMap>& maps,
+                        const std::string& identity, PointPoolOptions pool) {
+  Confirmed c;
+  std::vector<CalibrationTarget>& aims = c.aims;
+  aims = s.targets;
+  CalibrationFit& fit = c.fit;
+  fit = fitCalibration(maps, aims);
+  std::vector<double>& fullSize = c.fullSize;
+  fullSize.assign(s.targets.size(), NAN);
+  Json& rounds = c.rounds;
   for (int round = 1; round <= s.refine; ++round) {
     std::printf("calibrate: fit %d: Kn/Knr = %.4g, Bt/Btr = %.4g (Kn = %.4g N/m, Bt = %.4g GPa), map misfit %.2g%s\n",
                 round, fit.knRatio, fit.btRatio, fit.knRatio * kKnReference, fit.btRatio * kBtReference * 1e-9,
@@ -301,8 +295,8 @@ int calibrateCommand(const Args& argsIn) {
     pool.what = "confirmation runs";
     const PointPoolResult confirmed = runPointPool(confirm, pool);
     if (confirmed.interrupted) {
-      std::printf("calibrate: interrupted; run the same command again to go on\n");
-      return 130;
+      c.interrupted = true;
+      return c;
     }
     bool allClose = true;
     Json line{{"round", round}, {"kn_ratio", orNull(fit.knRatio)}, {"bt_ratio", orNull(fit.btRatio)}};
@@ -341,6 +335,15 @@ int calibrateCommand(const Args& argsIn) {
                 fit.knRatio, fit.btRatio, fit.knRatio * kKnReference, fit.btRatio * kBtReference * 1e-9,
                 std::sqrt(fit.misfit), fit.onBoundary ? " — ON THE GRID'S EDGE: widen the grid" : "");
 
+  return c;
+}
+
+// fit.json and calibrated.material.
+void writeGridFit(const Settings& s, const fs::path& out, const Confirmed& c) {
+  const CalibrationFit& fit = c.fit;
+  const std::vector<CalibrationTarget>& aims = c.aims;
+  const std::vector<double>& fullSize = c.fullSize;
+  const Json& rounds = c.rounds;
   Json targets = Json::array();
   for (std::size_t ti = 0; ti < s.targets.size(); ++ti)
     targets.push_back(Json{{"beta_deg", s.targets[ti].beta},
@@ -380,6 +383,62 @@ int calibrateCommand(const Args& argsIn) {
     }
     writeFileAtomically((out / "calibrated.material").string(), m.str());
   }
+}
+
+}  // namespace
+
+int calibrateCommand(const Args& argsIn) {
+  // The rock law's figures are fitted by their own search; the grid below is the paper's.
+  if (isRockLawMaterial(materialNamed(argsIn))) return rockCalibrateCommand(argsIn);
+  Settings s;
+  const Args args = splitPassThrough(argsIn, s.pool);
+  const auto app =
+      commandApp("calibrate", "usage: dsem calibrate [flags] [-- flags for every dsem ccnbd run]", kAbout, kFooter);
+  declareGridFlags(*app, s);
+  if (parseFlags(*app, args, "dsem calibrate --help; flags for the runs go after --")) return 0;
+  if (s.targets.empty()) s.targets = {{0, 5e-6}, {70, -9e-6}};  // the paper's Table 3
+  // The values the runs take from the material: all but the fitted ones, which
+  // every point sets itself (so a calibrated material, used as the base of the
+  // same calibration, finds its own map finished).
+  MaterialSet held = loadMaterial(s.pool.material);
+  std::erase_if(held.values, [&](const auto& kv) {
+    return kv.first == "kn" || kv.first == "bt" || (kv.first == "kt" && !s.ktFixed);
+  });
+  held.name = "held fixed";
+  const std::string identity = materialFingerprint(held);
+
+  const fs::path out = s.pool.out;
+  const auto lock = lockOutputFolder(out.string());
+  fs::create_directories(out / "points");
+  std::vector<PointRun> points;
+  for (const auto& t : s.targets)
+    for (double kn : s.knRatios)
+      for (double bt : s.btRatios) {
+        PointRun p;
+        p.dir = (out / "points" / pointName(t.beta, kn, bt)).string();
+        p.args = runArgs(s, t.beta, kn, bt, s.particles, p.dir);
+        p.label = "beta " + formatExact(t.beta) + ", Kn/Knr " + formatExact(kn) + ", Bt/Btr " + formatExact(bt);
+        p.identity = identity;
+        points.push_back(p);
+      }
+  PointPoolOptions pool;
+  pool.jobs = s.pool.jobs;
+  pool.what = "grid points";
+  pool.who = "calibrate";
+  const PointPoolResult mapped = runPointPool(points, pool);
+  if (mapped.interrupted) {
+    std::printf("calibrate: interrupted; run the same command again to go on\n");
+    return 130;
+  }
+
+  const std::vector<CmodMap> maps = tabulateGrid(s, out, points, mapped);
+
+  const Confirmed c = fitAndConfirm(s, out, maps, identity, pool);
+  if (c.interrupted) {
+    std::printf("calibrate: interrupted; run the same command again to go on\n");
+    return 130;
+  }
+  writeGridFit(s, out, c);
   const std::string plotError = runPlotScript(s.pool.out, "plot_calibration.py", kPlotScript, {s.pool.out});
   if (!plotError.empty()) std::fprintf(stderr, "dsem calibrate: warning: no pictures: %s\n", plotError.c_str());
   std::printf("calibrate: wrote %s/calibration.csv, fit.json, calibrated.material%s\n", s.pool.out.c_str(),

@@ -12,6 +12,8 @@ int ccnbdCommand(const Args& args);
 int brazilianCommand(const Args& args);
 int ucsCommand(const Args& args);
 int calibrateCommand(const Args& args);
+// dsem calibrate for a material of the rock law (calibrateCommand hands over to it).
+int rockCalibrateCommand(const Args& args);
 int sweepCommand(const Args& args);
 int studyCommand(const Args& args);
 int runCommand(const Args& args);

@@ -1,5 +1,7 @@
 #include "apps/Flags.hpp"
 
+#include <cstdint>
+
 #include "scene/Engine.hpp"
 #include "specimens/DiscMesh.hpp"
 
@@ -148,7 +150,25 @@ CLI::Option* switchFlag(CLI::App& app, const std::string& name, const std::strin
   return app.add_flag_callback(name, std::move(set), help);
 }
 
+namespace {
+
+// A switch takes no value: CLI11 would read "--no-vtk=false" as given.
+void refuseValuedSwitches(const CLI::App& app, const Args& args) {
+  for (const std::string& a : args) {
+    if (a == "--") break;
+    const auto eq = a.find('=');
+    if (a.rfind("--", 0) != 0 || eq == std::string::npos) continue;
+    const std::string name = a.substr(0, eq);
+    for (const CLI::Option* o : app.get_options())
+      if (o->check_lname(name.substr(2)) && o->get_items_expected_max() == 0)
+        throw UsageError(name + " is a switch and takes no value (not '" + a + "')");
+  }
+}
+
+}  // namespace
+
 bool parseFlags(CLI::App& app, const Args& args, const std::string& seeAlso, std::vector<std::string>* extras) {
+  refuseValuedSwitches(app, args);
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
   try {
     app.parse(reversed);

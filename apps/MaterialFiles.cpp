@@ -1,6 +1,7 @@
 #include "apps/MaterialFiles.hpp"
 
 #include "apps/Commands.hpp"
+#include "apps/MaterialFlags.hpp"
 #include "apps/Units.hpp"
 #include "engines/FailureChecker.hpp"
 #include "specimens/CcnbdScene.hpp"
@@ -30,24 +31,19 @@ std::string trim(const std::string& s) {
 }  // namespace
 
 const std::vector<std::string>& materialKeys() {
-  static const std::vector<std::string> keys = {"kn",
-                                                "kt",
-                                                "restitution",
-                                                "mu",
-                                                "bn",
-                                                "bt",
-                                                "eps-th",
-                                                "criterion",
-                                                "compression-breaks",
-                                                "density",
-                                                "bond-law",
-                                                "tensile-strength",
-                                                "cohesion",
-                                                "friction-angle",
-                                                "fracture-energy-i",
-                                                "fracture-energy-ii",
-                                                "platen-stiffness"};
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const MaterialQuantity& q : materialQuantities()) k.emplace_back(q.key);
+    for (const char* word : {"criterion", "compression-breaks", "bond-law"}) k.emplace_back(word);
+    return k;
+  }();
   return keys;
+}
+
+bool isRockLawMaterial(const std::string& nameOrPath) {
+  const MaterialSet m = loadMaterial(nameOrPath);
+  return std::any_of(m.values.begin(), m.values.end(),
+                     [](const auto& kv) { return kv.first == "bond-law" && kv.second == "rock"; });
 }
 
 std::vector<std::string> builtInMaterialNames() {
@@ -82,6 +78,12 @@ MaterialSet parseMaterial(const std::string& text, const std::string& where) {
     // "1e7 N/m" reads as the flag value "1e7N/m".
     value.erase(std::remove_if(value.begin(), value.end(), [](unsigned char c) { return std::isspace(c); }),
                 value.end());
+    // A word-valued key takes one of its words only: no other word may read as one of them.
+    static const std::vector<std::pair<std::string, std::vector<std::string>>> kWords{
+        {"compression-breaks", {"yes", "no"}}, {"bond-law", {"paper", "rock"}}, {"criterion", {"linear", "quadratic"}}};
+    for (const auto& [k, words] : kWords)
+      if (k == key && std::find(words.begin(), words.end(), value) == words.end())
+        throw UsageError(at + "'" + key + "' must be " + words[0] + " or " + words[1] + ", not '" + value + "'");
     m.values.emplace_back(key, value);
   }
   if (m.values.empty()) throw UsageError(where + ": no material fields (expected lines such as 'kn = 1e7 N/m')");
@@ -114,48 +116,22 @@ MaterialSet loadMaterial(const std::string& nameOrPath) {
 }
 
 void applyMaterial(const MaterialSet& m, CcnbdSceneOptions& o) {
-  Material& mat = o.specimen.material;
   for (const auto& [key, v] : m.values) {
     const std::string flag = "--" + key;
-    if (key == "kn")
-      mat.normalStiffness = parseQuantity(flag, v, Quantity::Stiffness);
-    else if (key == "kt")
-      mat.tangentialStiffness = parseQuantity(flag, v, Quantity::Stiffness);
-    else if (key == "restitution")
-      mat.restitution = parseQuantity(flag, v, Quantity::Dimensionless);
-    else if (key == "mu")
-      mat.friction = parseQuantity(flag, v, Quantity::Dimensionless);
-    else if (key == "density")
-      mat.density = parseQuantity(flag, v, Quantity::Density);
-    else if (key == "bn")
-      o.bondNormalModulus = parseQuantity(flag, v, Quantity::Pressure);
-    else if (key == "bt")
-      o.bondTangentialModulus = parseQuantity(flag, v, Quantity::Pressure);
-    else if (key == "eps-th")
-      o.strainThreshold = parseQuantity(flag, v, Quantity::Dimensionless);
-    else if (key == "criterion") {
+    const auto& table = materialQuantities();
+    const auto q = std::find_if(table.begin(), table.end(), [&](const MaterialQuantity& x) { return key == x.key; });
+    if (q != table.end()) {
+      q->field(o) = parseQuantity(flag, v, q->quantity);
+    } else if (key == "criterion") {
       try {
         o.criterion = criterionOrRefuse(v, flag);
       } catch (const std::invalid_argument& e) {
         throw UsageError(e.what());
       }
     } else if (key == "compression-breaks") {
-      o.compressionCountsTowardFailure = v == "yes";
+      o.compressionCountsTowardFailure = v == "yes";  // parseMaterial refused any word but yes and no
     } else if (key == "bond-law") {
-      if (v != "paper" && v != "rock") throw UsageError(flag + " must be paper or rock, not '" + v + "'");
-      o.bondLaw = v == "rock" ? BondLaw::Rock : BondLaw::Paper;
-    } else if (key == "tensile-strength") {
-      o.rock.tensileStrength = parseQuantity(flag, v, Quantity::Pressure);
-    } else if (key == "cohesion") {
-      o.rock.cohesion = parseQuantity(flag, v, Quantity::Pressure);
-    } else if (key == "friction-angle") {
-      o.rock.frictionAngleDeg = parseQuantity(flag, v, Quantity::Angle);
-    } else if (key == "fracture-energy-i") {
-      o.rock.fractureEnergyOpening = parseQuantity(flag, v, Quantity::EnergyPerArea);
-    } else if (key == "fracture-energy-ii") {
-      o.rock.fractureEnergySliding = parseQuantity(flag, v, Quantity::EnergyPerArea);
-    } else if (key == "platen-stiffness") {
-      o.platenStiffness = parseQuantity(flag, v, Quantity::StiffnessPerArea);
+      o.bondLaw = v == "rock" ? BondLaw::Rock : BondLaw::Paper;  // likewise: paper or rock
     }
   }
 }

@@ -44,6 +44,9 @@ MaterialSet parseMaterial(const std::string& text, const std::string& where);
 
 std::vector<std::string> builtInMaterialNames();
 
+// Whether the material (a built-in name or a file) sets bond-law = rock.
+bool isRockLawMaterial(const std::string& nameOrPath);
+
 // Sets the options a material names, for programs that build the test
 // without the command line (bench_ccnbd_run); values are not range-checked
 // here (buildCcnbdScene checks them). Throws UsageError for a value that does

@@ -8,37 +8,53 @@
 
 namespace dsem::cli {
 
-void declareMaterialFlags(CLI::App& app, CcnbdSceneOptions& t) {
-  Material& m = t.specimen.material;
-  auto def = [](double v) { return " (default " + formatNumber(v) + ")"; };
-  auto quantity = [&](const char* name, Quantity q, const std::string& meaning, double& target) {
-    quantityFlag(app, std::string("--") + name, q, meaning + def(target), [&target](double v) { target = v; });
+const std::vector<MaterialQuantity>& materialQuantities() {
+  using O = CcnbdSceneOptions;
+  static const std::vector<MaterialQuantity> table = {
+      {"kn", Quantity::Stiffness, "contact normal stiffness per feature pair",
+       [](O& o) -> double& { return o.specimen.material.normalStiffness; }},
+      {"kt", Quantity::Stiffness, "contact tangential stiffness per feature pair",
+       [](O& o) -> double& { return o.specimen.material.tangentialStiffness; }},
+      {"restitution", Quantity::Dimensionless, "contact restitution e",
+       [](O& o) -> double& { return o.specimen.material.restitution; }},
+      {"mu", Quantity::Dimensionless, "contact friction coefficient",
+       [](O& o) -> double& { return o.specimen.material.friction; }},
+      {"bn", Quantity::Pressure, "bond normal modulus Bn", [](O& o) -> double& { return o.bondNormalModulus; }},
+      {"bt", Quantity::Pressure, "bond tangential modulus Bt", [](O& o) -> double& { return o.bondTangentialModulus; }},
+      {"eps-th", Quantity::Dimensionless, "bond failure strain threshold (paper law)",
+       [](O& o) -> double& { return o.strainThreshold; }},
+      {"tensile-strength", Quantity::Pressure, "rock law: bond tensile strength sigma_t",
+       [](O& o) -> double& { return o.rock.tensileStrength; }},
+      {"cohesion", Quantity::Pressure, "rock law: bond cohesion c", [](O& o) -> double& { return o.rock.cohesion; }},
+      {"friction-angle", Quantity::Angle, "rock law: bond friction angle phi",
+       [](O& o) -> double& { return o.rock.frictionAngleDeg; }},
+      {"fracture-energy-i", Quantity::EnergyPerArea, "rock law: mode I fracture energy G_I",
+       [](O& o) -> double& { return o.rock.fractureEnergyOpening; }},
+      {"fracture-energy-ii", Quantity::EnergyPerArea, "rock law: mode II fracture energy G_II",
+       [](O& o) -> double& { return o.rock.fractureEnergySliding; }},
+      {"platen-stiffness", Quantity::StiffnessPerArea,
+       "the discs' platen contact stiffness per unit area of the rim: a bearing strip (ASTM D3967);\n"
+       "0: the disc's own Kn and Kt per feature pair",
+       [](O& o) -> double& { return o.platenStiffness; }},
+      {"density", Quantity::Density, "particle density", [](O& o) -> double& { return o.specimen.material.density; }},
   };
-  quantity("kn", Quantity::Stiffness, "contact normal stiffness per feature pair", m.normalStiffness);
-  quantity("kt", Quantity::Stiffness, "contact tangential stiffness per feature pair", m.tangentialStiffness);
-  quantity("restitution", Quantity::Dimensionless, "contact restitution e", m.restitution);
-  quantity("mu", Quantity::Dimensionless, "contact friction coefficient", m.friction);
-  quantity("bn", Quantity::Pressure, "bond normal modulus Bn", t.bondNormalModulus);
-  quantity("bt", Quantity::Pressure, "bond tangential modulus Bt", t.bondTangentialModulus);
-  quantity("eps-th", Quantity::Dimensionless, "bond failure strain threshold (paper law)", t.strainThreshold);
-  choiceFlag(app, "--bond-law", {"paper", "rock"},
-             std::string("the bonds' law: the paper's (Eq. 1-2, tension only, --eps-th) or the rock law\n"
-                         "(elastic in compression, tension cut-off and Mohr-Coulomb, softening with G_I, G_II;\n"
-                         "Bn, Bt per unit of the crack band) (default ") +
-                 bondLawName(t.bondLaw) + ")",
-             [&t](std::size_t k) { t.bondLaw = k == 0 ? BondLaw::Paper : BondLaw::Rock; });
-  quantity("tensile-strength", Quantity::Pressure, "rock law: bond tensile strength sigma_t", t.rock.tensileStrength);
-  quantity("cohesion", Quantity::Pressure, "rock law: bond cohesion c", t.rock.cohesion);
-  quantity("friction-angle", Quantity::Angle, "rock law: bond friction angle phi", t.rock.frictionAngleDeg);
-  quantity("fracture-energy-i", Quantity::EnergyPerArea, "rock law: mode I fracture energy G_I",
-           t.rock.fractureEnergyOpening);
-  quantity("fracture-energy-ii", Quantity::EnergyPerArea, "rock law: mode II fracture energy G_II",
-           t.rock.fractureEnergySliding);
-  quantity("platen-stiffness", Quantity::StiffnessPerArea,
-           "the discs' platen contact stiffness per unit area of the rim: a bearing strip (ASTM D3967);\n"
-           "0: the disc's own Kn and Kt per feature pair",
-           t.platenStiffness);
-  quantity("density", Quantity::Density, "particle density", m.density);
+  return table;
+}
+
+void declareMaterialFlags(CLI::App& app, CcnbdSceneOptions& t) {
+  for (const MaterialQuantity& q : materialQuantities()) {
+    double& target = q.field(t);
+    quantityFlag(app, std::string("--") + q.key, q.quantity,
+                 std::string(q.meaning) + " (default " + formatNumber(target) + ")",
+                 [&target](double v) { target = v; });
+    if (std::string(q.key) == "eps-th")  // the law, between its two sets of values
+      choiceFlag(app, "--bond-law", {"paper", "rock"},
+                 std::string("the bonds' law: the paper's (Eq. 1-2, tension only, --eps-th) or the rock law\n"
+                             "(elastic in compression, tension cut-off and Mohr-Coulomb, softening with G_I, G_II;\n"
+                             "Bn, Bt per unit of the crack band) (default ") +
+                     bondLawName(t.bondLaw) + ")",
+                 [&t](std::size_t k) { t.bondLaw = k == 0 ? BondLaw::Paper : BondLaw::Rock; });
+  }
 }
 
 }  // namespace dsem::cli

@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -91,12 +92,46 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const 
 
 std::string minutes(double s) { return s < 90 ? formatWith("%.0f s", s) : formatWith("%.1f min", s / 60); }
 
+// The text with every byte that is not part of a well-formed UTF-8 sequence
+// replaced by U+FFFD; `replaced` says whether there was one.
+std::string wellFormedUtf8(const std::string& text, bool& replaced) {
+  std::string out;
+  replaced = false;
+  const auto* s = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = s[i];
+    const int len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    bool ok = len > 0 && i + len <= n;
+    for (int k = 1; ok && k < len; ++k) ok = (s[i + k] >> 6) == 0x2;
+    if (ok && len == 2) ok = c >= 0xc2;                                        // no overlong form
+    if (ok && len == 3) ok = !(c == 0xe0 && s[i + 1] < 0xa0) && !(c == 0xed && s[i + 1] >= 0xa0);
+    if (ok && len == 4) ok = !(c == 0xf0 && s[i + 1] < 0x90) && c <= 0xf4 && !(c == 0xf4 && s[i + 1] >= 0x90);
+    if (ok) {
+      out.append(text, i, static_cast<std::size_t>(len));
+      i += static_cast<std::size_t>(len);
+    } else {
+      out += "\xEF\xBF\xBD";
+      replaced = true;
+      ++i;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::map<std::string, std::string> readSummary(const std::string& path) {
   std::map<std::string, std::string> out;
-  // A missing, partial or unreadable file reads as no fields at all.
-  const nlohmann::json j = nlohmann::json::parse(fileText(path), nullptr, false);
+  // A missing, partial or unreadable file reads as no fields at all. A file
+  // whose text is not UTF-8 (a path in a message, written by hand) keeps what
+  // it holds, with the bad bytes replaced, and says so.
+  bool replaced = false;
+  const std::string text = wellFormedUtf8(fileText(path), replaced);
+  static std::set<std::string> warned;  // once per file, however often it is read
+  if (replaced && warned.insert(path).second)
+    std::fprintf(stderr, "dsem: warning: '%s' is not valid UTF-8; its bad bytes read as U+FFFD\n", path.c_str());
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (!j.is_object()) return out;
   for (const auto& [key, value] : j.items())
     // Numbers as nlohmann writes them (the shortest text that reads back as

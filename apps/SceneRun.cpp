@@ -1,5 +1,6 @@
 #include "apps/SceneRun.hpp"
 
+#include "apps/OutputFolder.hpp"
 #include "apps/UcsAnalysis.hpp"
 #include "engines/CmodRecorder.hpp"
 #include "engines/FailureChecker.hpp"
@@ -341,12 +342,16 @@ void printProgress(const Scene& scene, const RunEngines& e, long startStep, long
 // is the standard one.
 class HistoryStream {
  public:
-  HistoryStream(const HistoryRecorder* recorder, const StrainGaugeRecorder* strains, const std::string& dir)
+  HistoryStream(const Scene& scene, const HistoryRecorder* recorder, const StrainGaugeRecorder* strains,
+                const std::string& dir)
       : recorder_(recorder), strains_(strains) {
     if (recorder_) {
       std::vector<std::string> extra;
       if (strains_) extra = {"axial_strain", "lateral_strain"};
-      writer_ = std::make_unique<HistoryWriter>(dir, 100, extra);
+      // A plain disc's gauge is its lateral extension, and its column says so.
+      const auto gauge = scene.info.find("gauge");
+      const bool lateral = gauge != scene.info.end() && gauge->second == "lateral";
+      writer_ = std::make_unique<HistoryWriter>(dir, 100, extra, lateral ? kLateralGaugeColumn : "cmod_m");
       flush();
     }
   }
@@ -367,6 +372,9 @@ class HistoryStream {
   void close() {
     if (writer_) writer_->close();
   }
+  void abandon() noexcept {
+    if (writer_) writer_->abandon();
+  }
 
  private:
   const HistoryRecorder* recorder_;
@@ -382,9 +390,6 @@ double stepUntilStopped(Scene& scene, const SceneRunOptions& o, RunEngines& e, R
   const long startStep = scene.clock.step;
   const auto t0 = WallClock::now();
   auto lastPrint = t0;
-  stopRequested = 0;
-  std::signal(SIGINT, requestStop);
-  std::signal(SIGTERM, requestStop);
   // For the restart tests: the process kills itself with SIGKILL (no cleanup,
   // as a crash or `kill -9` would) when it is about to run this step.
   const char* killAt = std::getenv("DSEM_TEST_KILL_AT_STEP");
@@ -744,6 +749,14 @@ void drawUcsPictures(const SceneRunOptions& o, const RunEngines& e, const RunFac
 void addRunOutputEngines(Scene& scene, const SceneRunOptions& options) { setUpOutputEngines(scene, options); }
 
 int runScene(Scene& scene, const SceneRunOptions& o) {
+  // Ctrl-C and SIGTERM stop the run after the current step and still write
+  // every file: caught from before the folder is locked (a run that holds the
+  // lock can always be stopped cleanly) to the end of the stepping.
+  stopRequested = 0;
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
+  // Held until the last file is written: one run per folder.
+  const auto lock = lockOutputFolder(o.out);
   RunEngines e(scene);
   const bool startedStatic = e.solver != nullptr || scene.info.count("handover_step") > 0;
   const double maxStrain = maxStrainOf(scene, o);
@@ -758,19 +771,25 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   const long stepCap = setStepCap(o, e, out, scene, maxStrain, startedStatic);
   announceRun(scene, o, run.particles, run.startStep);
 
-  HistoryStream rows(e.recorder, e.strains, o.out);
+  HistoryStream rows(scene, e.recorder, e.strains, o.out);
   HandoverWatch watch;
   if (scene.info.count("handover_step")) watch.step = std::atol(scene.info["handover_step"].c_str());
-  run.wall = stepUntilStopped(scene, o, e, out, rows, watch, maxStrain, stepCap, startedStatic);
-
-  // The exact state the run ended in: `dsem run DIR/final.bin` goes on from it.
-  // Saved before the end-of-run row and frame below, which an uninterrupted
-  // run would not have at this step: a resumed run then matches it exactly.
-  saveScene(scene, (std::filesystem::path(o.out) / "final.bin").string());
-  if (e.recorder) {
-    e.recorder->appendLatestRow(scene);  // the history ends where the run ended
-    rows.flush();
-    rows.close();
+  try {
+    run.wall = stepUntilStopped(scene, o, e, out, rows, watch, maxStrain, stepCap, startedStatic);
+    // The exact state the run ended in: `dsem run DIR/final.bin` goes on from it.
+    // Saved before the end-of-run row and frame below, which an uninterrupted
+    // run would not have at this step: a resumed run then matches it exactly.
+    saveScene(scene, (std::filesystem::path(o.out) / "final.bin").string());
+    if (e.recorder) {
+      e.recorder->appendLatestRow(scene);  // the history ends where the run ended
+      rows.flush();
+      rows.close();
+    }
+  } catch (...) {
+    // A run that cannot go on (a full disk, a stability stop) keeps the rows
+    // it wrote completely and leaves no .tmp of its history behind.
+    rows.abandon();
+    throw;
   }
   writeCracksCsv((std::filesystem::path(o.out) / "cracks.csv").string(), scene.bonds.breaks,
                  !scene.bonds.rock.empty());

@@ -9,6 +9,7 @@
 #include "apps/Commands.hpp"
 #include "apps/Flags.hpp"
 #include "apps/MaterialFiles.hpp"
+#include "apps/OutputFolder.hpp"
 #include "apps/PointRuns.hpp"
 #include "apps/Units.hpp"
 #include "io/Plots.hpp"
@@ -21,6 +22,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <thread>
@@ -109,6 +111,7 @@ struct StudyReport {
   double beta;
   std::string docs;  // also write the page and picture here (the repository's docs/), "" none
   std::string command;
+  bool rock = false;  // the material is of the rock law
 };
 
 struct PointResult {
@@ -202,7 +205,7 @@ std::string targetsSection(const std::vector<PointResult>& results, double cellS
     t << "- **Static to 2 kN, CMOD at 500/1,000/1,500/2,000 N within 1 % of the reference, in under 5 s:**";
     for (int m = 0; m < 4; ++m) {
       const double e = static2k->marks[m] / ref.marks[m] - 1;
-      worst = std::max(worst, std::abs(e));
+      worst = std::isfinite(e) ? std::max(worst, std::abs(e)) : INFINITY;
       t << (m ? ", " : " ") << formatWith("%+.2f %%", 100 * e);
     }
     t << "; " << formatWith("%.1f s", static2k->wall);
@@ -238,8 +241,17 @@ std::string adviceSection(const std::vector<PointResult>& results, double cellSi
   struct Best {
     double wall = INFINITY;
     std::string what;
-  } cmod, peak, crack;
+  } cmod, peak, crack, curve;
   const PointResult& ref = results.front();
+  auto worstMark = [&](const PointResult& x) {
+    double w = 0;
+    for (int m = 0; m < 4; ++m) {
+      const double e = std::abs(x.marks[m] / ref.marks[m] - 1);
+      if (!std::isfinite(e)) return std::numeric_limits<double>::infinity();  // a mark missing: not within
+      w = std::max(w, e);
+    }
+    return w;
+  };
   for (const PointResult& x : results) {
     const Point& p = *x.point;
     if (p.series == "resolution (cells)" || p.series == "reference") continue;
@@ -250,6 +262,7 @@ std::string adviceSection(const std::vector<PointResult>& results, double cellSi
     }
     if (std::abs(x.cmodError) <= 0.01 && x.wall < cmod.wall) cmod = {x.wall, name};
     if (std::abs(x.peakError) <= 0.05 && x.wall < peak.wall) peak = {x.wall, name};
+    if (std::abs(x.peakError) <= 0.05 && worstMark(x) <= 0.02 && x.wall < curve.wall) curve = {x.wall, name};
     if (std::abs(x.peakError) <= 0.05 && sameCrackStart(x, ref, cellSize) && x.stop.rfind("failure", 0) == 0 &&
         x.wall < crack.wall)
       crack = {x.wall, name};
@@ -262,6 +275,8 @@ std::string adviceSection(const std::vector<PointResult>& results, double cellSi
   std::string a = "## Which to pick, from these runs\n\n";
   a += line("the CMOD at a load", "within 1 %", cmod);
   a += line("the peak load", "within 5 %", peak);
+  a += line("the CMOD at 500, 1,000, 1,500 and 2,000 N within 2 % and the peak within 5 % (the default method's aim)",
+            "with both", curve);
   a += line("the crack path (run to failure, the peak within 5 %, the first break within a cell of the reference's)",
             "with all three", crack);
   a += "- what no knob here changes: the model. The resolution series moves the answers more than any knob; "
@@ -308,7 +323,9 @@ void writeStudyReport(const StudyReport& r) {
       << "- Its wall time is that of the run, the runs going side by side, --jobs of them at a time, "
          "one thread each when there are as many jobs as cores.\n"
       << "- The errors are against the reference run: explicit, strain rate 0.25 /s, time step 0.3 x the "
-         "stability limit, the slowest and most careful dynamic run here (CMOD at 2 kN "
+         "stability limit"
+      << (r.rock ? ", the platens' speed ramped up over 0.5 ms" : "")
+      << ", the slowest and most careful dynamic run here (CMOD at 2 kN "
       << formatWith("%+.4g um", ref.cmod * 1e6) << ", peak " << formatWith("%.0f N", ref.peak) << ", first break "
       << formatWith("%.1f mm", 1e3 * ref.crackStart) << " from a notch tip, " << formatWith("%.0f s", ref.wall)
       << ").\n"
@@ -336,6 +353,10 @@ void writeStudyReport(const StudyReport& r) {
               plotError.empty() ? " and speed_accuracy.png" : "",
               r.docs.empty() ? "" : (", and " + r.docs + "/speed-accuracy.md").c_str());
 }
+
+// The careful reference's start under the rock law: twelve wave transits
+// of the 75 mm disc (2 D / sqrt(Bn / density) is about 41 us).
+constexpr double kCarefulRampTime = 5e-4;  // s
 
 }  // namespace
 
@@ -385,12 +406,25 @@ int studyCommand(const Args& argsIn) {
   const Args args = splitPassThrough(Args(argsIn.begin() + 1, argsIn.end()), pool);
   if (parseFlags(*app, args, "dsem study speed-accuracy --help; flags for the runs go after --")) return 0;
   const int n = static_cast<int>(cells);
+  // Under the rock law runs default to the hybrid method, and the static
+  // method and the hybrid's late handover are refused (it softens): the
+  // method series is explicit against hybrid.
+  const bool rock = isRockLawMaterial(pool.material);
   std::vector<Point> points;
+  // Under the rock law the command's default is the hybrid method: the
+  // explicit points say so.
   auto add = [&](std::string series, std::string value, std::vector<std::string> flags, int c, double work = 1) {
     const double cost = work * std::pow(static_cast<double>(c), 1.5);
+    if (rock && std::find(flags.begin(), flags.end(), "--method") == flags.end() && series != "resolution (cells)")
+      flags.insert(flags.begin(), {"--method", "dynamic"});
     points.push_back({std::move(series), std::move(value), std::move(flags), c, "", cost});
   };
-  add("reference", "0.25 /s, dt 0.3", {"--strain-rate", "0.25", "--dt-safety", "0.3"}, n, 4 * 0.7 / 0.3);
+  // Under the rock law the reference also starts gently: its platens reach
+  // full speed over kCarefulRampTime, where the default ramp of two wave
+  // transits still leaves the disc ringing by about 3 % at 500 N.
+  std::vector<std::string> reference{"--strain-rate", "0.25", "--dt-safety", "0.3"};
+  if (rock) reference.insert(reference.end(), {"--ramp-time", formatExact(kCarefulRampTime)});
+  add("reference", rock ? "0.25 /s, dt 0.3, ramp 0.5 ms" : "0.25 /s, dt 0.3", reference, n, 4 * 0.7 / 0.3);
   for (const char* r : {"4", "2", "1", "0.5", "0.25"})
     add("strain rate (/s)", r, {"--strain-rate", r}, n, 1 / std::atof(r));
   for (const char* f : {"0.3", "0.5", "0.7", "0.9"}) add("dt safety", f, {"--dt-safety", f}, n, 0.7 / std::atof(f));
@@ -403,17 +437,18 @@ int studyCommand(const Args& argsIn) {
   add("Cundall damping", "0", {}, n);
   add("Cundall damping", "0.2", {"--damping", "0.2"}, n);
   add("method", "dynamic", {}, n);
-  add("method", "static", {"--method", "static"}, n, 0.05);
+  if (!rock) add("method", "static", {"--method", "static"}, n, 0.05);
   add("method", "hybrid", {"--method", "hybrid"}, n, 0.7);
-  add("method", "hybrid, handover 0", {"--method", "hybrid", "--handover-ratio", "0"}, n, 0.6);
+  if (!rock) add("method", "hybrid, handover 0", {"--method", "hybrid", "--handover-ratio", "0"}, n, 0.6);
   // The CMOD at the marks needs no run to failure: the static method's first
   // target is for a run to 2 kN, against the explicit run to the same load.
-  add("to 2 kN", "static", {"--method", "static", "--until-load", "2kN"}, n, 0.02);
+  if (!rock) add("to 2 kN", "static", {"--method", "static", "--until-load", "2kN"}, n, 0.02);
   add("to 2 kN", "dynamic", {"--until-load", "2kN"}, n, 0.45);
   for (double r : resolutions) add("resolution (cells)", formatExact(r), {}, static_cast<int>(r));
 
   const std::string identity = materialFingerprint(loadMaterial(pool.material));
   const fs::path out = pool.out;
+  const auto lock = lockOutputFolder(out.string());
   fs::create_directories(out / "points");
   std::vector<PointRun> runs;
   std::map<std::string, std::size_t> byFolder;  // the same settings run once
@@ -459,7 +494,7 @@ int studyCommand(const Args& argsIn) {
     return 130;
   }
 
-  StudyReport report{points, out, pool, n, beta, docs, commandLine(argsIn)};
+  StudyReport report{points, out, pool, n, beta, docs, commandLine(argsIn), rock};
   writeStudyReport(report);
   return result.failed > 0 ? 1 : 0;
 }

@@ -6,6 +6,7 @@
 #include "apps/Commands.hpp"
 #include "apps/Flags.hpp"
 #include "apps/MaterialFiles.hpp"
+#include "apps/OutputFolder.hpp"
 #include "apps/PointRuns.hpp"
 #include "apps/Units.hpp"
 #include "io/Plots.hpp"
@@ -122,25 +123,20 @@ fig.tight_layout()
 save(fig, "sweep_cracks.png")
 )PY";
 
-}  // namespace
-
-int sweepCommand(const Args& argsIn) {
-  Settings s;
-  const Args args = splitPassThrough(argsIn, s.pool);
-  const auto app =
-      commandApp("sweep", "usage: dsem sweep [flags] [-- flags for every dsem ccnbd run]", kAbout, kFooter);
-  addPoolFlags(*app, s.pool, "the micro-parameters");
-  textFlag(*app, "--betas", "LIST", "notch angles, deg (default 0,28,30,33,45,70: the experiments)",
+// Declares the sweep's flags, storing into `s`.
+void declareSweepFlags(CLI::App& app, Settings& s) {
+  addPoolFlags(app, s.pool, "the micro-parameters");
+  textFlag(app, "--betas", "LIST", "notch angles, deg (default 0,28,30,33,45,70: the experiments)",
            [&](const std::string& text) {
              s.betas = parseList("--betas", text);
              for (double b : s.betas) checkNotchAngleFlag("--betas: an angle", b);
            });
-  textFlag(*app, "--seeds", "LIST", "mesh seeds (default 1)", [&](const std::string& text) {
+  textFlag(app, "--seeds", "LIST", "mesh seeds (default 1)", [&](const std::string& text) {
     s.seeds = parseList("--seeds", text);
     for (double v : s.seeds)
       if (!(v >= 0 && v == std::floor(v))) throw UsageError("--seeds: seeds are whole numbers >= 0");
   });
-  textFlag(*app, "--notch-half-lengths", "LIST", "notch half-lengths a, m (default: dsem ccnbd's, a/R = 0.65)",
+  textFlag(app, "--notch-half-lengths", "LIST", "notch half-lengths a, m (default: dsem ccnbd's, a/R = 0.65)",
            [&](const std::string& text) {
              std::string all = text;
              for (char& c : all)
@@ -150,15 +146,15 @@ int sweepCommand(const Args& argsIn) {
              while (words >> w) s.halfLengths.push_back(parseQuantity("--notch-half-lengths", w, Quantity::Length));
              if (s.halfLengths.empty()) throw UsageError("--notch-half-lengths needs a list of lengths");
            });
-  integerFlag(*app, "--particles", "N", "cells (default: dsem ccnbd's)", [&](long n) {
+  integerFlag(app, "--particles", "N", "cells (default: dsem ccnbd's)", [&](long n) {
     checkParticlesFlag("--particles", n);
     s.particles = n;
   });
-  switchFlag(*app, "--vtk", "VTK frames for each run (default none)", [&] { s.vtk = true; });
-  if (parseFlags(*app, args, "dsem sweep --help; flags for the runs go after --")) return 0;
-  const std::string identity = materialFingerprint(loadMaterial(s.pool.material));
-  const fs::path out = s.pool.out;
-  fs::create_directories(out / "points");
+  switchFlag(app, "--vtk", "VTK frames for each run (default none)", [&] { s.vtk = true; });
+}
+
+// One dsem ccnbd run per notch half-length x seed x angle.
+std::vector<PointRun> sweepPoints(const Settings& s, const fs::path& out, const std::string& identity) {
   std::vector<double> halfLengths = s.halfLengths;
   if (halfLengths.empty()) halfLengths.push_back(NAN);  // dsem ccnbd's own
   std::vector<PointRun> points;
@@ -183,26 +179,26 @@ int sweepCommand(const Args& argsIn) {
         p.identity = identity;
         points.push_back(p);
       }
-  PointPoolOptions pool;
-  pool.jobs = s.pool.jobs;
-  pool.what = "runs";
-  pool.who = "sweep";
-  const PointPoolResult result = runPointPool(points, pool);
-  if (result.interrupted) {
-    std::printf("sweep: interrupted; run the same command again to go on\n");
-    return 130;
-  }
+  return points;
+}
 
+struct AngleStats {
+  std::vector<double> cmod2, peak;
+};
+
+// sweep.csv, a row per run, and the table on the terminal; the finished runs'
+// CMOD and peak by (notch half-length, angle).
+std::map<std::pair<double, double>, AngleStats> writeSweepTable(const std::vector<PointRun>& points,
+                                                                const fs::path& out) {
   std::ostringstream csv;
   csv << "beta_deg,seed,notch_half_length_m,diameter_m,notch_width_m,particles,cmod_500N_m,cmod_1000N_m,"
-         "cmod_1500N_m,cmod_2000N_m,peak_load_N,cmod_at_peak_m,broken_mode1,broken_mode2,first_break_load_N,"
+         "cmod_1500N_m,cmod_2000N_m,peak_load_N,cmod_at_peak_m,broken_mode1,broken_mode2,broken_tension,broken_shear,"
+         "broken_mixed,first_break_s_over_a,first_break_load_N,"
          "first10_breaks_s_over_a,first10_mean_abs_s_over_a,steps,wall_s,particle_steps_per_s,stop_reason,folder\n";
-  struct Stats {
-    std::vector<double> cmod2, peak;
-  };
-  std::map<std::pair<double, double>, Stats> byAngle;  // (a, beta)
-  std::printf("\n%-6s %-5s %-9s %9s %9s %9s %9s %9s %6s %6s  %-22s %8s\n", "beta", "seed", "a (mm)", "CMOD500",
-              "CMOD1000", "CMOD1500", "CMOD2000", "peak (N)", "I", "II", "first 10 breaks |s/a|", "wall (s)");
+  std::map<std::pair<double, double>, AngleStats> byAngle;  // (a, beta)
+  std::printf("\n%-6s %-5s %-9s %9s %9s %9s %9s %9s %6s %6s %5s %5s %5s %7s  %-22s %8s\n", "beta", "seed", "a (mm)",
+              "CMOD500", "CMOD1000", "CMOD1500", "CMOD2000", "peak (N)", "I", "II", "ten", "shear", "mixed", "first",
+              "first 10 breaks |s/a|", "wall (s)");
   for (const auto& p : points) {
     auto sum = readSummary((fs::path(p.dir) / "summary.json").string());
     const bool done = pointFinished(p);
@@ -223,7 +219,10 @@ int sweepCommand(const Args& argsIn) {
         << csvNumber(summaryNumber(sum, "cmod_at_1000N_m")) << ',' << csvNumber(summaryNumber(sum, "cmod_at_1500N_m"))
         << ',' << csvNumber(c2) << ',' << csvNumber(peak) << ',' << csvNumber(summaryNumber(sum, "cmod_at_peak_m"))
         << ',' << csvNumber(summaryNumber(sum, "broken_mode1")) << ',' << csvNumber(summaryNumber(sum, "broken_mode2"))
-        << ',' << csvNumber(summaryNumber(sum, "load_at_first_break_N")) << ',' << alongText << ','
+        << ',' << csvNumber(summaryNumber(sum, "broken_tension")) << ','
+        << csvNumber(summaryNumber(sum, "broken_shear")) << ',' << csvNumber(summaryNumber(sum, "broken_mixed")) << ','
+        << csvNumber(summaryNumber(sum, "first_break_s_over_a")) << ','
+        << csvNumber(summaryNumber(sum, "load_at_first_break_N")) << ',' << alongText << ','
         << csvNumber(meanAbs) << ',' << csvNumber(summaryNumber(sum, "steps")) << ','
         << csvNumber(summaryNumber(sum, "wall_s")) << ',' << csvNumber(summaryNumber(sum, "particle_steps_per_s"))
         << ',' << (done ? sum["stop_reason"] : "not finished") << ',' << fs::relative(p.dir, out).string() << '\n';
@@ -231,15 +230,23 @@ int sweepCommand(const Args& argsIn) {
       auto& st = byAngle[{a, beta}];
       st.cmod2.push_back(c2);
       st.peak.push_back(peak);
-      std::printf("%-6g %-5s %-9.4g %+9.4g %+9.4g %+9.4g %+9.4g %9.0f %6.0f %6.0f  %-22s %8.0f\n", beta,
-                  sum["seed"].c_str(), a * 1e3, summaryNumber(sum, "cmod_at_500N_m") * 1e6,
+      // ten/shear/mixed: the rock law's mechanisms; first: |s/a| of the first break.
+      std::printf("%-6g %-5s %-9.4g %+9.4g %+9.4g %+9.4g %+9.4g %9.0f %6.0f %6.0f %5.0f %5.0f %5.0f %7.3f  %-22s %8.0f\n",
+                  beta, sum["seed"].c_str(), a * 1e3, summaryNumber(sum, "cmod_at_500N_m") * 1e6,
                   summaryNumber(sum, "cmod_at_1000N_m") * 1e6, summaryNumber(sum, "cmod_at_1500N_m") * 1e6, c2 * 1e6,
                   peak, summaryNumber(sum, "broken_mode1"), summaryNumber(sum, "broken_mode2"),
+                  summaryNumber(sum, "broken_tension"), summaryNumber(sum, "broken_shear"),
+                  summaryNumber(sum, "broken_mixed"), std::abs(summaryNumber(sum, "first_break_s_over_a")),
                   (csvNumber(meanAbs) + " (mean)").c_str(), summaryNumber(sum, "wall_s"));
     }
   }
   writeFileAtomically((out / "sweep.csv").string(), csv.str());
 
+  return byAngle;
+}
+
+// sweep_by_angle.csv: the mean and spread over seeds.
+void writeSweepByAngle(const std::map<std::pair<double, double>, AngleStats>& byAngle, const fs::path& out) {
   auto meanSd = [](const std::vector<double>& v, double& mean, double& sd) {
     mean = 0, sd = 0;
     int n = 0;
@@ -268,6 +275,34 @@ int sweepCommand(const Args& argsIn) {
                 std::isfinite(ps) ? 100 * ps / pm : 0.0);
   }
   writeFileAtomically((out / "sweep_by_angle.csv").string(), agg.str());
+}
+
+}  // namespace
+
+int sweepCommand(const Args& argsIn) {
+  Settings s;
+  const Args args = splitPassThrough(argsIn, s.pool);
+  const auto app =
+      commandApp("sweep", "usage: dsem sweep [flags] [-- flags for every dsem ccnbd run]", kAbout, kFooter);
+  declareSweepFlags(*app, s);
+  if (parseFlags(*app, args, "dsem sweep --help; flags for the runs go after --")) return 0;
+  const std::string identity = materialFingerprint(loadMaterial(s.pool.material));
+  const fs::path out = s.pool.out;
+  const auto lock = lockOutputFolder(out.string());
+  fs::create_directories(out / "points");
+  const std::vector<PointRun> points = sweepPoints(s, out, identity);
+  PointPoolOptions pool;
+  pool.jobs = s.pool.jobs;
+  pool.what = "runs";
+  pool.who = "sweep";
+  const PointPoolResult result = runPointPool(points, pool);
+  if (result.interrupted) {
+    std::printf("sweep: interrupted; run the same command again to go on\n");
+    return 130;
+  }
+
+  const auto byAngle = writeSweepTable(points, out);
+  writeSweepByAngle(byAngle, out);
   const std::string plotError = runPlotScript(s.pool.out, "plot_sweep.py", kPlotScript, {s.pool.out});
   if (!plotError.empty()) std::fprintf(stderr, "dsem sweep: warning: no pictures: %s\n", plotError.c_str());
   std::printf("sweep: wrote %s/sweep.csv, sweep_by_angle.csv%s\n", s.pool.out.c_str(),

@@ -1,10 +1,12 @@
-// Whole-run benchmark of the default CCNBD test (3,164 target cells, the default
-// material brisbane-tuff, the scene `dsem ccnbd` builds): loads it from first touch to failure
+// Whole-run benchmark of the full-size CCNBD test (3,164 target cells, the
+// paper-law material brisbane-tuff-eq2 that docs/performance.md's figures and
+// the side by side with YADE are of, the scene `dsem ccnbd --material
+// brisbane-tuff-eq2` builds): loads it from first touch to failure
 // and prints the wall time and particle-steps per second, with a split of the
 // time per engine. Quicker: `--steps N` times only the first N steps.
 //
 //   bench_ccnbd_run [--beta DEG] [--threads N] [--steps N] [--particles N]
-#include "apps/MaterialFiles.hpp"
+#include "bench/BenchDisc.hpp"
 #include "bench/TimedStep.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "scene/HugePages.hpp"
@@ -46,9 +48,7 @@ int main(int argc, char** argv) {
   }
   using Clock = std::chrono::steady_clock;
   dsem::Scene scene;
-  dsem::CcnbdSceneOptions options;  // the command's defaults: its default material
-  dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), options);
-  options.specimen.mesh.targetCells = cells;
+  dsem::CcnbdSceneOptions options = dsem::bench::benchDiscOptions(cells);
   options.specimen.geometry.notchAngleDeg = beta;
   const auto tb = Clock::now();
   const dsem::CcnbdScene test = dsem::buildCcnbdScene(scene, options);

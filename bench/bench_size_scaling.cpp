@@ -24,7 +24,7 @@
 // particle, and the Collider's share of the step (rebuilds included), with the
 // cost relative to the first size without the Collider beside it.
 #include "apps/Commands.hpp"
-#include "apps/MaterialFiles.hpp"
+#include "bench/BenchDisc.hpp"
 #include "bench/TimedStep.hpp"
 #include "engines/Collider.hpp"
 #include "engines/ContactLaw.hpp"
@@ -68,13 +68,11 @@ long prefetchFromPairs = -1;  // --prefetch-from; -1: the contact law's default
 SizeResult measure(long cells, long steps) {
   const long before = residentKiB();
   dsem::Scene scene;
-  dsem::CcnbdSceneOptions options;
-  dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), options);
+  dsem::CcnbdSceneOptions options = dsem::bench::benchDiscOptions(3164);
   const double scale = std::sqrt(static_cast<double>(cells) / 3164.0);
   options.specimen.geometry.diameter *= scale;
   options.specimen.geometry.notchHalfLength *= scale;
   options.specimen.mesh.targetCells = static_cast<int>(cells);
-  options.specimen.mesh.maxTargetCells = std::max<long>(cells, options.specimen.mesh.maxTargetCells);
   const dsem::CcnbdScene built = dsem::buildCcnbdScene(scene, options);
   constexpr double strain = -3e-4;
   for (auto& b : scene.bodies) b.position.y() *= 1.0 + strain;

@@ -9,7 +9,7 @@
 // default dt, each against the same reference.
 //
 //   bench_stability_edge [--particles N] [--load N] [--threads N]
-#include "apps/MaterialFiles.hpp"
+#include "bench/BenchDisc.hpp"
 #include "engines/HistoryRecorder.hpp"
 #include "engines/NewtonIntegrator.hpp"
 #include "engines/PlatenLoader.hpp"
@@ -44,9 +44,7 @@ struct Knobs {
 
 double criticalStep(int cells) {
   dsem::Scene scene;
-  dsem::CcnbdSceneOptions o;
-  dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), o);
-  o.specimen.mesh.targetCells = cells;
+  dsem::CcnbdSceneOptions o = dsem::bench::benchDiscOptions(cells);
   const dsem::CcnbdScene t = dsem::buildCcnbdScene(scene, o);
   scene.prepare();
   return t.integrator->critical().dt;
@@ -54,9 +52,7 @@ double criticalStep(int cells) {
 
 Outcome run(int cells, double load, const Knobs& k, double critical) {
   dsem::Scene scene;
-  dsem::CcnbdSceneOptions o;
-  dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), o);
-  o.specimen.mesh.targetCells = cells;
+  dsem::CcnbdSceneOptions o = dsem::bench::benchDiscOptions(cells);
   o.targetLoad = load;
   o.strainRate = k.strainRate;
   o.numericalDamping = k.damping;

@@ -15,7 +15,7 @@
 //   the same mesh.
 //
 //   bench_static_edge [--particles N] [--load N] [--threads N]
-#include "apps/MaterialFiles.hpp"
+#include "bench/BenchDisc.hpp"
 #include "engines/HistoryRecorder.hpp"
 #include "engines/PlatenLoader.hpp"
 #include "engines/QuasiStaticSolver.hpp"
@@ -52,9 +52,7 @@ struct Outcome {
 
 Outcome run(int cells, const Knobs& k) {
   dsem::Scene scene;
-  dsem::CcnbdSceneOptions o;
-  dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), o);
-  o.specimen.mesh.targetCells = cells;
+  dsem::CcnbdSceneOptions o = dsem::bench::benchDiscOptions(cells);
   o.targetLoad = k.load;
   o.method = k.dynamic ? dsem::SolutionMethod::Dynamic : dsem::SolutionMethod::Static;
   o.staticIncrementStrain = k.increment;

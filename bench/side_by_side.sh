@@ -13,7 +13,8 @@
 #
 # Each round runs, one after the other and alone:
 #   - dsem: the default CCNBD disc (3,185 prisms) loaded explicitly to 1.5 kN,
-#     on 1 thread and on 2 threads (`dsem ccnbd --until-load 1.5kN`);
+#     on 1 thread and on 2 threads (`dsem ccnbd --material brisbane-tuff-eq2 --until-load 1.5kN`,
+#     the paper's law, that docs/performance.md's figures are of);
 #   - YADE, where `yade` is installed (apt-get install yade): the bonded-sphere
 #     disc of ../shared/peers/yade-bonded-disc.py, 3,060 spheres, 5,000 steps,
 #     on 1 thread, as its README says.
@@ -35,7 +36,7 @@ rate_of_summary() {  # particle_steps_per_s from a run's summary.json
 }
 fail() { echo "side_by_side: $1" >&2; [ -f "$2" ] && tail -5 "$2" >&2; exit 1; }
 dsem_rate() {  # threads
-  "$dsem" ccnbd --until-load 1.5kN --no-vtk --no-pictures --quiet --threads "$1" --out "$work/dsem$1" > "$work/dsem$1.log" 2>&1 ||
+  "$dsem" ccnbd --material brisbane-tuff-eq2 --until-load 1.5kN --no-vtk --no-pictures --quiet --threads "$1" --out "$work/dsem$1" > "$work/dsem$1.log" 2>&1 ||
     fail "dsem on $1 thread(s) failed:" "$work/dsem$1.log"
   local r
   r=$(rate_of_summary "$work/dsem$1")

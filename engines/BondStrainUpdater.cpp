@@ -217,6 +217,9 @@ double BondStrainUpdater::stiffnessBound(const Scene& scene) const {
   return k;
 }
 
+// A hot kernel, over 100 lines: the bond loop of every step (the strains, the
+// forces, the reductions in a fixed order) in one pass over the bonds, with
+// its vector (AVX2) and scalar paths side by side (docs/performance.md).
 void BondStrainUpdater::run(Scene& scene) {
   std::vector<Bond>& bonds = scene.bonds.bonds;
   const long nb = static_cast<long>(bonds.size());

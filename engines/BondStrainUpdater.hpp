@@ -51,7 +51,11 @@ class BondStrainUpdater : public Engine {
 
   std::string name() const override { return "BondStrainUpdater"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
   // Per body, the sum over its intact bonds of max(Bn, Bt) A / L0: a bond is a
   // normal and a tangential spring on the same pair, the stiffer one sets the step.

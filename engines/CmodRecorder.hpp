@@ -36,7 +36,11 @@ class CmodRecorder : public Engine {
   void setPoints(const Scene& scene, int bodyA, const Vec3& worldPointA, int bodyB, const Vec3& worldPointB,
                  const Vec3& notchNormalWorld);
   void prepare(Scene& scene) override;  // checks that setPoints() was called for this scene's bodies
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;                             // updates cmod()
 
   // CMOD of the scene as it is now (m); run() stores it.

@@ -236,6 +236,9 @@ void Collider::updateSlack(Scene& scene) const {
   }
 }
 
+// A hot kernel, over 100 lines: the cell list, the large bodies' box tests and
+// the candidate pairs share one pass over the bodies, kept whole so that the
+// per-body data is read once (docs/performance.md, the profile).
 void Collider::broadPhase(const Scene& scene) {
   const int n = static_cast<int>(scene.bodies.size());
   candidates_.clear();

@@ -46,7 +46,11 @@ class Collider : public Engine {
   explicit Collider(double skin = 0) : skin_(skin) {}
   std::string name() const override { return "Collider"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
 
   bool planarMirror = false;

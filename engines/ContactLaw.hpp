@@ -140,7 +140,11 @@ class ContactLaw : public Engine {
 
   std::string name() const override { return "ContactLaw"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
   double stiffnessBound(const Scene& scene) const override;
 

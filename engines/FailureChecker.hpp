@@ -76,7 +76,11 @@ class FailureChecker : public Engine {
 
   std::string name() const override { return "FailureChecker"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
 
   // Whether a bond with these strains fails under the present criterion.

@@ -48,7 +48,11 @@ class HistoryRecorder : public Engine {
 
   std::string name() const override { return "HistoryRecorder"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
 
   // Steps between rows. 0: automatic, chosen by the run driver before the first

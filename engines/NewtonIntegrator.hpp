@@ -66,7 +66,11 @@ class NewtonIntegrator : public Integrator {
 
   std::string name() const override { return "NewtonIntegrator"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
 
   Vec3 gravity = Vec3::Zero();  // m/s^2

@@ -54,7 +54,11 @@ class PlatenLoader : public Engine {
 
   std::string name() const override { return "PlatenLoader"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
 
   int topPlaten = -1, bottomPlaten = -1;  // body indices

@@ -18,7 +18,11 @@ class ProgressReporter : public Engine {
   explicit ProgressReporter(long targetStep = 0) : targetStep(targetStep) {}
   std::string name() const override { return "ProgressReporter"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
 
   long targetStep;  // for the ETA; 0 = unknown

@@ -270,17 +270,28 @@ void QuasiStaticSolver::buildPattern(const Scene& scene) {
 
 double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
   refreshList(scene);
+  interactionLoads(scene, tangent);
+  gatherResidual(scene);
+  if (tangent) assembleTangent(static_cast<long>(scene.contacts.contacts.size()), scene.bonds.bonds);
+  return unknowns_ > 0 ? rhs_.lpNorm<Eigen::Infinity>() : 0.0;
+}
+
+// Each interaction's loads on its two bodies, and with `tangent` their 6x6
+// derivative by forward-mode automatic differentiation.
+void QuasiStaticSolver::interactionLoads(Scene& scene, bool tangent) {
+  contactLoads(scene, tangent);
+  bondLoads(scene, tangent);
+}
+
+// Each contact's loads on its two bodies, summed over its feature pairs (the
+// trial springs kept for the accepted state), and with `tangent` their 6x6
+// blocks; in parallel.
+void QuasiStaticSolver::contactLoads(Scene& scene, bool tangent) {
   ContactList& list = scene.contacts;
   const WorldGeometry& g = scene.geometry;
   const long nc = static_cast<long>(list.contacts.size());
-  const auto& bonds = scene.bonds.bonds;
-  const long nb = static_cast<long>(bonds.size());
   contactLoads_.assign(6 * nc, 0.0);
-  bondLoads_.assign(6 * nb, 0.0);
-  if (tangent) {
-    contactTangent_.assign(36 * nc, 0.0);
-    bondTangent_.assign(36 * nb, 0.0);
-  }
+  if (tangent) contactTangent_.assign(36 * nc, 0.0);
   const int materials = static_cast<int>(scene.materials.size());
 
   auto motion = [&](int body, auto scalar, int base) {
@@ -340,7 +351,22 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
         for (int d = 0; d < 6; ++d) contactTangent_[36 * c + 6 * a + d] = loads.f[a].derivatives()[d];
     }
   };
+#pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
+  for (long c = 0; c < nc; ++c) {
+    if (tangent)
+      contactKernel(c, Ad(0.0));
+    else
+      contactKernel(c, 0.0);
+  }
+}
 
+// Each intact bond's loads (the paper's law or the rock law's four points),
+// and with `tangent` their 6x6 blocks; in parallel.
+void QuasiStaticSolver::bondLoads(Scene& scene, bool tangent) {
+  const auto& bonds = scene.bonds.bonds;
+  const long nb = static_cast<long>(bonds.size());
+  bondLoads_.assign(6 * nb, 0.0);
+  if (tangent) bondTangent_.assign(36 * nb, 0.0);
   std::vector<Eigen::Matrix3d>& rotation = rotation_;
   rotation.resize(scene.bodies.size());
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) rotation[i] = scene.bodies[i].orientation.toRotationMatrix();
@@ -404,13 +430,6 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
     }
   };
 
-#pragma omp parallel for schedule(static) if (nc >= parallelThresholds.contacts)
-  for (long c = 0; c < nc; ++c) {
-    if (tangent)
-      contactKernel(c, Ad(0.0));
-    else
-      contactKernel(c, 0.0);
-  }
   if (bondEngine_) {
 #pragma omp parallel for schedule(static) if (nb >= parallelThresholds.contacts)
     for (long k = 0; k < nb; ++k) {
@@ -431,7 +450,14 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
     }
   }
 
-  // Fixed-order sums: the same bits for any number of threads.
+}
+
+// Fixed-order sums: the same bits for any number of threads.
+void QuasiStaticSolver::gatherResidual(const Scene& scene) {
+  const auto& list = scene.contacts;
+  const auto& bonds = scene.bonds.bonds;
+  const long nc = static_cast<long>(list.contacts.size());
+  const long nb = static_cast<long>(bonds.size());
   rhs_.setZero(unknowns_);
   std::vector<Vec3>& reaction = reaction_;
   reaction.assign(scene.bodies.size(), Vec3::Zero());
@@ -452,7 +478,12 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
   for (std::size_t i = 0; i < scene.bodies.size(); ++i)
     if (scene.bodies[i].isFixed(kDofAll)) reactionScale_ = std::max(reactionScale_, reaction[i].head<2>().norm());
 
-  if (tangent) {
+}
+
+void QuasiStaticSolver::assembleTangent(long nc, const std::vector<Bond>& bonds) {
+  const long nb = static_cast<long>(bonds.size());
+  const double scale[3] = {1.0, 1.0, 1.0 / lengthScale_};
+  {
     double* values = matrix_.valuePtr();
     std::fill(values, values + matrix_.nonZeros(), 0.0);
     auto scatter = [&](const double* block, const long* offsets) {
@@ -471,7 +502,6 @@ double QuasiStaticSolver::evaluate(Scene& scene, bool tangent) {
     for (int u = 0; u < unknowns_; ++u) largest = std::max(largest, std::abs(values[diagonalOffsets_[u]]));
     for (int u = 0; u < unknowns_; ++u) values[diagonalOffsets_[u]] -= regularization_ * largest;
   }
-  return unknowns_ > 0 ? rhs_.lpNorm<Eigen::Infinity>() : 0.0;
 }
 
 QuasiStaticSolver::Solve QuasiStaticSolver::solve(Scene& scene) {

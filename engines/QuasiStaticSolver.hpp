@@ -64,6 +64,7 @@ class Collider;
 class BondStrainUpdater;
 class FailureChecker;
 class RockBondLaw;
+struct Bond;
 
 class QuasiStaticSolver : public Integrator {
  public:
@@ -83,7 +84,11 @@ class QuasiStaticSolver : public Integrator {
   QuasiStaticSolver() { planar = true; }
   std::string name() const override { return "QuasiStaticSolver"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
 
   double incrementTime = 0;         // s per increment; clock.dt when it is 0 (> 0 required)
@@ -140,6 +145,11 @@ class QuasiStaticSolver : public Integrator {
   Solve solveOnList(Scene& scene);  // newton, then continuation if need be
   Solve newton(Scene& scene, double pseudoStep);
   double evaluate(Scene& scene, bool tangent);  // fills residual_ vector (and matrix); returns max norm
+  void interactionLoads(Scene& scene, bool tangent);  // each contact's and bond's loads (and 6x6 blocks)
+  void contactLoads(Scene& scene, bool tangent);
+  void bondLoads(Scene& scene, bool tangent);
+  void gatherResidual(const Scene& scene);              // rhs_ and the reactions, in a fixed order
+  void assembleTangent(long contacts, const std::vector<Bond>& bonds);  // matrix_ from the blocks
   void moveTo(Scene& scene, double fraction);   // the increment's prescribed motion, from the start state
   void applyCorrection(Scene& scene, const Eigen::VectorXd& du, double alpha);
   void saveStart(const Scene& scene);

@@ -118,7 +118,11 @@ class RockBondLaw : public Engine {
 
   std::string name() const override { return "RockBondLaw"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;
+
+ public:
   void run(Scene& scene) override;
   // Per body, the sum over its intact bonds of max(Bn, Bt) A / h.
   double stiffnessBound(const Scene& scene) const override;

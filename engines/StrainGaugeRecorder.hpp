@@ -53,7 +53,11 @@ class StrainGaugeRecorder : public Engine {
   // The lateral gauge: qA at -x, qB at +x. The same checks along x.
   void setLateralPoints(const Scene& scene, int bodyA, const Vec3& worldA, int bodyB, const Vec3& worldB);
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
 
   double axialStrain() const { return axialStrain_; }      // at the last run, compression positive

@@ -27,7 +27,11 @@ class CheckpointWriter : public Engine {
 
   std::string name() const override { return "CheckpointWriter"; }
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override;
 
   std::string path = "checkpoint.bin";

@@ -33,7 +33,8 @@ def save(fig, name):
 
 h = rows("history.csv")
 load = [float(r["load_N"]) / 1e3 for r in h]
-cmod = [float(r["cmod_m"]) * 1e6 for r in h]
+gauge = "lateral_extension_m" if h and "lateral_extension_m" in h[0] else "cmod_m"  # earlier files: cmod_m
+cmod = [float(r[gauge]) * 1e6 for r in h]
 disp = [float(r["platen_disp_m"]) * 1e6 for r in h]
 m1 = [int(r["broken_mode1"]) for r in h]
 m2 = [int(r["broken_mode2"]) for r in h]

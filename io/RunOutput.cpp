@@ -14,15 +14,10 @@ namespace dsem {
 namespace {
 
 std::runtime_error ioError(const std::string& what, const std::string& path, int err) {
-  return std::runtime_error(what + " '" + path + "': " + std::strerror(err));
+  return std::runtime_error(what + " '" + path + "': " + systemErrorText(err));
 }
 
-// %.17g: the shortest printf precision that round-trips every double.
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string num(double v) { return roundTripText(v); }
 
 void requireFinite(double v, const char* column, const std::string& where) {
   if (!std::isfinite(v))
@@ -40,6 +35,14 @@ void commit(const std::string& tmp, const std::string& path) {
 
 }  // namespace
 
+std::string roundTripText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string systemErrorText(int err) { return std::string(std::strerror(err)) + " (errno " + std::to_string(err) + ")"; }
+
 // Whole-file writes: the content is built (and validated) in memory first, so
 // nothing touches the disk unless the data is good.
 void writeFileAtomically(const std::string& path, const std::string& content) {
@@ -56,13 +59,15 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   commit(tmp, path);
 }
 
-HistoryWriter::HistoryWriter(const std::string& dir, int flushEvery, std::vector<std::string> extraColumns)
+HistoryWriter::HistoryWriter(const std::string& dir, int flushEvery, std::vector<std::string> extraColumns,
+                             const std::string& gaugeColumn)
     : path_((std::filesystem::path(dir) / "history.csv").string()),
       tmpPath_(path_ + ".tmp"),
       flushEvery_(flushEvery),
       extraColumns_(std::move(extraColumns)) {
   if (flushEvery < 1) throw std::runtime_error("HistoryWriter: flushEvery must be >= 1");
   std::string header = kHistoryHeader;
+  if (gaugeColumn != "cmod_m") header.replace(header.find("cmod_m"), 6, gaugeColumn);
   for (const std::string& c : extraColumns_) header += "," + c;
   file_ = std::fopen(tmpPath_.c_str(), "w");
   if (!file_) throw ioError("cannot open", tmpPath_, errno);
@@ -114,9 +119,38 @@ void HistoryWriter::close() {
   std::FILE* f = file_;
   file_ = nullptr;
   // fclose flushes; its failure (e.g. disk full) means the .tmp is incomplete,
-  // so it must not replace a good history.csv. The .tmp stays for inspection.
+  // so it must not replace a good history.csv (abandon() then keeps its
+  // complete rows where there is none).
   if (std::fclose(f) != 0) throw ioError("cannot write", tmpPath_, errno);
   commit(tmpPath_, path_);
+  committed_ = true;
+}
+
+void HistoryWriter::abandon() noexcept {
+  // After a close() whose last flush failed, the .tmp is still there to salvage.
+  if (committed_) return;
+  closed_ = true;
+  if (file_) std::fclose(file_);  // what it could not write is lost either way
+  file_ = nullptr;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path_, ec)) {
+    // Cut the .tmp after its last complete line (truncating frees space, so
+    // this works on a full disk) and keep it as the history.
+    std::FILE* f = std::fopen(tmpPath_.c_str(), "rb");
+    long keep = -1;
+    if (f) {
+      long pos = 0;
+      for (int c; (c = std::fgetc(f)) != EOF; ++pos)
+        if (c == '\n') keep = pos + 1;
+      std::fclose(f);
+    }
+    if (keep > 0) {
+      fs::resize_file(tmpPath_, static_cast<std::uintmax_t>(keep), ec);
+      if (!ec) fs::rename(tmpPath_, path_, ec);
+    }
+  }
+  fs::remove(tmpPath_, ec);
 }
 
 void writeCracksCsv(const std::string& path, const std::vector<BondBreak>& breaks, bool mechanisms) {

@@ -33,7 +33,16 @@ namespace dsem {
 inline constexpr const char* kHistoryHeader =
     "step,time_s,platen_disp_m,load_N,load_top_N,load_bottom_N,cmod_m,broken_mode1,"
     "broken_mode2,kinetic_J,unbalanced_force_N";
+// The plain Brazilian disc's gauge column, in place of cmod_m.
+inline constexpr const char* kLateralGaugeColumn = "lateral_extension_m";
 inline constexpr const char* kCracksHeader = "step,time_s,x_m,y_m,z_m,eps_n,eps_t,mode";
+
+// A number as text that reads back as the same double (%.17g, the shortest
+// printf precision that round-trips every double): every number a run writes.
+std::string roundTripText(double v);
+
+// A system error in words with its number: "No space left on device (errno 28)".
+std::string systemErrorText(int err);
 
 class HistoryWriter {
  public:
@@ -43,7 +52,10 @@ class HistoryWriter {
   // leaves most of its history behind.
   // `extraColumns` go after the standard ones, for a test that measures more
   // (the UCS test's strain gauges); without them the file is as it always was.
-  explicit HistoryWriter(const std::string& dir, int flushEvery = 100, std::vector<std::string> extraColumns = {});
+  // `gaugeColumn` names the gauge's column: "cmod_m" (the notch's opening)
+  // or, for the plain Brazilian disc, "lateral_extension_m".
+  explicit HistoryWriter(const std::string& dir, int flushEvery = 100, std::vector<std::string> extraColumns = {},
+                         const std::string& gaugeColumn = "cmod_m");
   // Without close() the .tmp is flushed and kept, and history.csv is left
   // untouched: a writer destroyed by an exception means the run failed.
   ~HistoryWriter();
@@ -55,6 +67,10 @@ class HistoryWriter {
   void append(const HistoryRow& row, const std::vector<double>& extra = {});
   // Flushes, closes and renames history.csv.tmp over history.csv. Idempotent.
   void close();
+  // For a run that failed (a full disk, a stopped solver): the complete rows
+  // written so far become history.csv when there is none yet, and the .tmp
+  // is removed either way; never throws.
+  void abandon() noexcept;
 
   const std::string& path() const { return path_; }        // DIR/history.csv
   const std::string& tmpPath() const { return tmpPath_; }  // DIR/history.csv.tmp
@@ -67,7 +83,8 @@ class HistoryWriter {
   int flushEvery_;
   std::vector<std::string> extraColumns_;
   long rows_ = 0;
-  bool closed_ = false;
+  bool closed_ = false;     // close() or abandon() was called
+  bool committed_ = false;  // history.csv holds this writer's rows
 };
 
 // Writes all breaks to `path` (atomically); mode is written as I or II.

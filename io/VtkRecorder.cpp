@@ -1,11 +1,16 @@
 #include "io/VtkRecorder.hpp"
 
+#include "io/RunOutput.hpp"
 #include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
+#include <vtkLogger.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkIntArray.h>
 #include <vtkLongLongArray.h>
 #include <vtkPoints.h>
@@ -232,7 +237,49 @@ void renameInto(const fs::path& tmp, const fs::path& path) {
 
 fs::path tmpPathOf(const fs::path& path) { return path.string() + ".tmp"; }
 
+// VTK's own messages (a writer's error trace, warnings) go to a log beside the
+// frames, vtk.log in the frames' folder, not to the terminal: the run's
+// own error names the file and the reason in one line.
+constexpr const char* kVtkLogName = "vtk.log";
+
+class VtkLogWindow : public vtkOutputWindow {
+ public:
+  static VtkLogWindow* New();
+  vtkTypeMacro(VtkLogWindow, vtkOutputWindow)
+  void DisplayText(const char* text) override {
+    if (log.empty() || !text) return;
+    if (std::FILE* f = std::fopen(log.c_str(), "a")) {
+      std::fputs(text, f);
+      std::fputc('\n', f);
+      std::fclose(f);
+    }
+  }
+  std::string log;  // "" until a recorder names its folder
+};
+vtkStandardNewMacro(VtkLogWindow);
+
+// Installed once, the first time a frame is written; its log follows the folder.
+void routeVtkMessagesTo(const fs::path& dir) {
+  static vtkSmartPointer<VtkLogWindow> window = [] {
+    auto w = vtkSmartPointer<VtkLogWindow>::New();
+    vtkOutputWindow::SetInstance(w);
+    // VTK 9 also logs errors to stderr itself (vtkLogger); the window has them.
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    return w;
+  }();
+  window->log = (dir / kVtkLogName).string();
+}
+
+// A writer's error code in words: below VTK's own range it is the system's errno.
+std::string vtkErrorText(unsigned long code) {
+  if (code == 0) return "the writer failed without an error code";
+  if (code > 0 && code < vtkErrorCode::FirstVTKErrorCode) return systemErrorText(static_cast<int>(code));
+  const char* text = vtkErrorCode::GetStringFromErrorCode(code);
+  return std::string(text ? text : "unknown error") + " (VTK error code " + std::to_string(code) + ")";
+}
+
 void writeGrid(vtkUnstructuredGrid& grid, const fs::path& path) {
+  routeVtkMessagesTo(path.parent_path());
   const fs::path tmp = tmpPathOf(path);
   auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
   writer->SetInputData(&grid);
@@ -245,8 +292,9 @@ void writeGrid(vtkUnstructuredGrid& grid, const fs::path& path) {
   if (ok != 1 || writer->GetErrorCode() != 0) {
     std::error_code ec;
     fs::remove(tmp, ec);
-    throw std::runtime_error("VtkRecorder: cannot write '" + tmp.string() + "' (VTK error code " +
-                             std::to_string(writer->GetErrorCode()) + ")");
+    throw std::runtime_error("VtkRecorder: cannot write '" + tmp.string() + "': " +
+                             vtkErrorText(writer->GetErrorCode()) + " (VTK's own report: " +
+                             (path.parent_path() / kVtkLogName).string() + ")");
   }
   renameInto(tmp, path);
 }
@@ -267,12 +315,8 @@ void writeText(const std::string& text, const fs::path& path) {
   renameInto(tmp, path);
 }
 
-// %.17g: the times read back bit-identical.
-std::string exact(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+// The times read back bit-identical.
+std::string exact(double v) { return roundTripText(v); }
 
 }  // namespace
 
@@ -522,5 +566,7 @@ void VtkRecorder::writeCollections() const {
   }
   writeText(visit.str(), dir / (baseName + ".visit"));
 }
+
+std::string vtkWriterErrorText(unsigned long code) { return vtkErrorText(code); }
 
 }  // namespace dsem

@@ -60,7 +60,11 @@ class VtkRecorder : public Engine {
   // Checks the parameters (std::invalid_argument). Keeps the frames recorded so
   // far: a scene restored from a checkpoint is prepared again and must go on.
   void prepare(Scene& scene) override;
+
+ protected:
   void checkOwnParameters(const Scene* scene) const override;  // its rules for checkParameters()
+
+ public:
   void run(Scene& scene) override { writeFrame(scene); }
 
   // Writes the scene as it is now as the frame of scene.clock.step, then the
@@ -87,5 +91,9 @@ class VtkRecorder : public Engine {
   // measured from them.
   std::vector<Vec3> referencePositions_;
 };
+
+// A VTK writer's error code in words: the system's reason for an errno
+// ("No space left on device (errno 28)"), VTK's name for its own codes.
+std::string vtkWriterErrorText(unsigned long code);
 
 }  // namespace dsem

@@ -60,7 +60,7 @@
 		</item>
 		<item>
 			<first>material</first>
-			<second>brisbane-tuff</second>
+			<second>brisbane-tuff-eq2</second>
 		</item>
 		<item>
 			<first>material_overrides</first>

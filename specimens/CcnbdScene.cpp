@@ -202,10 +202,42 @@ void recordBondLaw(Scene& scene, const CcnbdSceneOptions& o) {
 
 }  // namespace
 
+// The stiffness a step's sums hold: a bond's or contact's force, squared and
+// summed over the disc (the out-of-balance force, the energies), overflows a
+// double past about 1e150 N/m; no rock comes near 1e18 N/m at any cell size.
+constexpr double kLargestStiffness = 1e18;  // N/m
+
+// Each stiffness input, and what it derives for the step: a bond's stiffness
+// is its modulus per unit of area over the crack band, B A / h, about B times
+// the disc's thickness at any cell size. A value whose derived stiffness is
+// past kLargestStiffness is refused by the option's name, before it turns
+// into an infinite force at the first step.
+void checkStiffnessScale(const CcnbdSceneOptions& o) {
+  const double thickness = o.specimen.geometry.thickness;
+  const struct {
+    const char* option;
+    double value, derived;
+    const char* unit;
+  } inputs[] = {{"bn", o.bondNormalModulus, o.bondNormalModulus * thickness, "Pa"},
+                {"bt", o.bondTangentialModulus, o.bondTangentialModulus * thickness, "Pa"},
+                {"kn", o.specimen.material.normalStiffness, o.specimen.material.normalStiffness, "N/m"},
+                {"kt", o.specimen.material.tangentialStiffness, o.specimen.material.tangentialStiffness, "N/m"}};
+  for (const auto& in : inputs) {
+    if (in.derived <= kLargestStiffness) continue;
+    const double largest = kLargestStiffness / (in.derived / in.value);
+    const std::string rule = "must be at most " + formatNumber(largest) + " " + in.unit +
+                             " (the stiffness it gives a bond or contact, " + formatNumber(in.derived) +
+                             " N/m, is past the 1e+18 N/m a step's sums hold)";
+    throw ParameterError("CCNBD test", in.option, std::string(in.option) + " = " + formatNumber(in.value) + " " + rule,
+                         formatNumber(in.value), rule);
+  }
+}
+
 void validateCcnbdSceneOptions(const CcnbdSceneOptions& o) {
   validateDiscInputs(o.specimen.geometry, o.specimen.mesh);
   checkSweepRadius(o.specimen.sweepRadius);
   asOption([&] { checkMaterial(o.specimen.material); });
+  checkStiffnessScale(o);
   asOption([&] { checkTimeStep(o.timeStep); });
   checkTestOptions(o);
   // Every engine the test may build, the integrator and the solver both, so

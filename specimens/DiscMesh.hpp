@@ -26,8 +26,10 @@ struct DiscGeometry {
   double notchAngleDeg = 0;
 };
 
-// The commands' range of targetCells (--particles).
-inline constexpr long kMinTargetCells = 50, kMaxTargetCells = 200000;
+// The range of targetCells (--particles) of the commands and the benchmarks
+// alike: the size table runs up to 300,000 cells (about a minute to mesh and
+// 3 GB with the scene).
+inline constexpr long kMinTargetCells = 50, kMaxTargetCells = 300000;
 
 // How the cells are numbered. The numbering is the order of every per-body
 // array and of the interaction lists, so it sets both the memory layout and
@@ -49,9 +51,7 @@ struct DiscMeshOptions {
   // mesh bit for bit, another seed another realisation of the same density.
   std::uint64_t seed = 1;
   bool notch = true;  // false: the plain disc (a Brazilian disc)
-  // The largest targetCells accepted. The commands keep the default; a
-  // program that means a larger mesh raises it (bench_size_scaling builds
-  // 300,000 cells, in about a minute and 3 GB with the scene).
+  // The largest targetCells accepted; a test may lower it.
   long maxTargetCells = kMaxTargetCells;
   CellOrder cellOrder = CellOrder::Hilbert;
 };

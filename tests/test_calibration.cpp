@@ -14,6 +14,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <numbers>
 
 namespace {
@@ -61,12 +63,16 @@ TEST(Materials, TheDefaultIsTheCalibratedSetAndFlagsOverrideIt) {
     } else if (key == "bt") {
       EXPECT_EQ(infoNumber(*a, "bt_Pa"), parseQuantity("bt", value, Quantity::Pressure));
       ++checked;
-    } else if (key == "eps-th") {
-      EXPECT_EQ(infoNumber(*a, "eps_th"), parseQuantity("eps-th", value, Quantity::Dimensionless));
+    } else if (key == "tensile-strength") {
+      EXPECT_EQ(infoNumber(*a, "bond_tensile_strength_Pa"), parseQuantity("tensile-strength", value, Quantity::Pressure));
+      ++checked;
+    } else if (key == "bond-law") {
+      EXPECT_EQ(a->info.at("bond_law"), value);
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 3);
+  EXPECT_EQ(checked, 4);
+  EXPECT_EQ(a->info.at("bond_law"), "rock");
   // An explicit flag wins over the material, before or after --material.
   ASSERT_EQ(
       runDsem("ccnbd --kn 3.5e7 --material paper-table4 --beta 30 --particles 100 -o " + dir.file("b.xml")).status, 0);
@@ -88,7 +94,8 @@ TEST(Materials, ApplyingTheDefaultMaterialBuildsTheCommandsDisc) {
   dsem::cli::applyMaterial(dsem::cli::loadMaterial(dsem::cli::kDefaultMaterial), o);
   dsem::buildCcnbdScene(built, o);
   for (const char* key : {"kn_N_per_m", "kt_N_per_m", "restitution", "mu", "density_kg_per_m3", "bn_Pa", "bt_Pa",
-                          "eps_th", "criterion", "compression_breaks"})
+                          "bond_law", "bond_tensile_strength_Pa", "bond_cohesion_Pa", "bond_friction_angle_deg",
+                          "fracture_energy_I_J_per_m2", "fracture_energy_II_J_per_m2", "platen_stiffness_Pa_per_m"})
     EXPECT_EQ(built.info.at(key), command->info.at(key)) << key;
 }
 
@@ -105,10 +112,16 @@ TEST(Materials, BadMaterialFilesGiveOneClearError) {
       {"kn = soft\n", "'soft' is not a number"},
       {"kn = -1e7 N/m\n", "--kn must be > 0"},
       {"bn = 50 GN/m\n", "unknown unit 'GN/m'"},
+      {"kn = 1e7 N/m\ncompression-breaks = maybe\n", "line 2: 'compression-breaks' must be yes or no, not 'maybe'"},
+      // A value that passes its own rule but derives a stiffness no step can sum.
+      {"kn = 1e7 N/m\nbt = 1e300\n", "--bt must be at most 3.33333e+19 Pa (the stiffness it gives a bond or contact"},
   };
   int k = 0;
   for (const auto& c : cases) {
-    const std::string path = dir.file("m" + std::to_string(k++) + ".material");
+    std::string name = "m";  // piece by piece: `"m" + std::string` trips GCC 12's false -Wrestrict (PR 105329)
+    name += std::to_string(k++);
+    name += ".material";
+    const std::string path = dir.file(name);
     std::ofstream(path) << c.text;
     const CommandResult r = runDsem("ccnbd --material " + path + " --particles 100 -o " + dir.file("x.xml"));
     EXPECT_EQ(r.status, 2) << c.text << r.output;
@@ -117,7 +130,7 @@ TEST(Materials, BadMaterialFilesGiveOneClearError) {
   }
   const CommandResult missing = runDsem("ccnbd --material no-such-rock -o " + dir.file("x.xml"));
   EXPECT_EQ(missing.status, 2);
-  EXPECT_NE(missing.output.find("not a built-in material (brisbane-tuff, brisbane-tuff-rock, paper-table4)"), std::string::npos)
+  EXPECT_NE(missing.output.find("not a built-in material (brisbane-tuff, brisbane-tuff-eq2, paper-table4)"), std::string::npos)
       << missing.output;
 }
 
@@ -178,7 +191,7 @@ TEST(BrazilianDisc, LateralExtensionClosedFormMatchesTheIntegratedStrain) {
 TEST(BrazilianDisc, CommandReportsTheStrengthOfItsPeakLoad) {
   TempDir dir;
   const CommandResult r =
-      runDsem("brazilian --particles 120 --strain-rate 20 --no-vtk --quiet --threads 1 --out " + dir.file("run"));
+      runDsem("brazilian --material brisbane-tuff-eq2 --particles 120 --strain-rate 20 --no-vtk --quiet --threads 1 --out " + dir.file("run"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("tensile strength 2P/(pi D B)"), std::string::npos) << r.output;
   const auto s = dsem::cli::readSummary(dir.file("run/summary.json"));
@@ -189,6 +202,15 @@ TEST(BrazilianDisc, CommandReportsTheStrengthOfItsPeakLoad) {
   EXPECT_DOUBLE_EQ(dsem::cli::summaryNumber(s, "tensile_strength_Pa"), 2 * peak / (std::numbers::pi * 0.075 * 0.03));
   EXPECT_TRUE(std::isfinite(dsem::cli::summaryNumber(s, "lateral_extension_per_load_before_damage_m_per_N")));
   EXPECT_EQ(s.count("cmod_at_2000N_m"), 0u);  // a plain disc has no CMOD
+  // Its gauge column is named for what it measures.
+  const std::string history = slurp(dir.file("run/history.csv"));
+  EXPECT_EQ(history.substr(0, history.find('\n')).find("cmod_m"), std::string::npos);
+  EXPECT_NE(history.substr(0, history.find('\n')).find(",lateral_extension_m,"), std::string::npos);
+  // Where matplotlib is there, the picture reads the renamed column.
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0) {
+    EXPECT_TRUE(std::filesystem::exists(dir.file("run/load_cmod.png"))) << r.output;
+    EXPECT_EQ(r.output.find("no pictures"), std::string::npos) << r.output;
+  }
 }
 
 // The CMOD columns of a calibration.csv (all but the wall time and folder).
@@ -216,7 +238,7 @@ std::vector<std::string> tableWithoutWallTimes(const std::string& csv) {
 TEST(Calibrate, ResumesAfterAKillAndReproducesTheTable) {
   TempDir dir;
   const std::string common =
-      "calibrate --particles 60 --kn-ratios 2,8 --bt-ratios 0.1,3 --refine 1 --confirm-particles 60 --jobs 2 -- "
+      "calibrate --material brisbane-tuff-eq2 --particles 60 --kn-ratios 2,8 --bt-ratios 0.1,3 --refine 1 --confirm-particles 60 --jobs 2 -- "
       "--strain-rate 5";
   const CommandResult once = runDsem(common.substr(0, 9) + " --out " + dir.file("once") + common.substr(9));
   ASSERT_EQ(once.status, 0) << once.output;
@@ -246,7 +268,7 @@ TEST(Sweep, ResumesAfterAKillAndWritesTheTable) {
   TempDir dir;
   // One at a time: the pool dies between two runs.
   const std::string args =
-      "sweep --betas 0,70 --seeds 1,2 --particles 60 --jobs 1 --out " + dir.file("s") + " -- --strain-rate 20";
+      "sweep --material brisbane-tuff-eq2 --betas 0,70 --seeds 1,2 --particles 60 --jobs 1 --out " + dir.file("s") + " -- --strain-rate 20";
   const CommandResult killed = runDsem(args, "DSEM_TEST_KILL_POOL_AFTER=1");
   EXPECT_EQ(killed.status, -1) << killed.output;
   const CommandResult resumed = runDsem(args);
@@ -260,6 +282,24 @@ TEST(Sweep, ResumesAfterAKillAndWritesTheTable) {
   EXPECT_NE(resumed.output.find("beta 70: 2 run(s)"), std::string::npos) << resumed.output;
   const std::string byAngle = slurp(dir.file("s/sweep_by_angle.csv"));
   EXPECT_NE(byAngle.find("cmod_2000N_mean_m"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+// A summary.json that is not UTF-8 (bytes 0xff in a string) keeps its fields,
+// the bad bytes read as U+FFFD.
+TEST(PointRuns, ASummaryThatIsNotUtf8KeepsWhatItHolds) {
+  dsem::testing::TempDir dir;
+  std::ofstream(dir.file("summary.json")) << "{\"stop_reason\": \"failure at \xff\xfe\", \"peak_load_N\": 4598.5}";
+  const auto s = dsem::cli::readSummary(dir.file("summary.json"));
+  EXPECT_EQ(dsem::cli::summaryNumber(s, "peak_load_N"), 4598.5);
+  ASSERT_EQ(s.count("stop_reason"), 1u);
+  EXPECT_EQ(s.at("stop_reason"), "failure at \xEF\xBF\xBD\xEF\xBF\xBD");
+  // Well-formed multi-byte text is kept as it is.
+  std::ofstream(dir.file("ok.json")) << "{\"note\": \"\xCE\xBC = 0.6, \xE2\x80\x94\"}";
+  EXPECT_EQ(dsem::cli::readSummary(dir.file("ok.json")).at("note"), "\xCE\xBC = 0.6, \xE2\x80\x94");
 }
 
 }  // namespace

@@ -288,7 +288,7 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path, std::stri
 
 TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
   TempDir dir;
-  const CommandResult r = runDsem("ccnbd --particles 200 --strain-rate 4 --threads 2 --out " + dir.path.string());
+  const CommandResult r = runDsem("ccnbd --material brisbane-tuff-eq2 --particles 200 --strain-rate 4 --threads 2 --out " + dir.path.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("time step: dt ="), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("failure: load fell below 50% of peak"), std::string::npos) << r.output;
@@ -344,7 +344,7 @@ TEST(CcnbdCli, SmallNotchedDiscBreaksWithCompleteFiniteOutput) {
 TEST(CcnbdCli, UntilLoadStopsAtTheTarget) {
   TempDir dir;
   const CommandResult r =
-      runDsem("ccnbd --particles 120 --strain-rate 4 --until-load 0.2kN --quiet --out " + dir.path.string());
+      runDsem("ccnbd --material brisbane-tuff-eq2 --particles 120 --strain-rate 4 --until-load 0.2kN --quiet --out " + dir.path.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("target load reached"), std::string::npos) << r.output;
   std::string header;
@@ -359,7 +359,7 @@ TEST(CcnbdCli, UntilLoadStopsAtTheTarget) {
 TEST(CcnbdCli, SigtermStopsTheRunAndKeepsItsFiles) {
   TempDir dir;
   const CommandResult r =
-      runDsem("ccnbd --particles 200 --strain-rate 0.05 --history-every 5 --quiet --out " + dir.path.string() +
+      runDsem("ccnbd --material brisbane-tuff-eq2 --particles 200 --strain-rate 0.05 --history-every 5 --quiet --out " + dir.path.string() +
               " & PID=$!; sleep 5; kill -TERM $PID; wait $PID; echo \"status $?\"");
   EXPECT_NE(r.output.find("status 130"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("interrupted by SIGTERM before failure"), std::string::npos) << r.output;
@@ -399,7 +399,7 @@ TEST(CcnbdCli, HelpListsEveryFlagWithUnitAndDefault) {
                            "--threads"})
     EXPECT_NE(r.output.find(flag), std::string::npos) << flag;
   EXPECT_NE(r.output.find("--material NAME|FILE"), std::string::npos);
-  EXPECT_NE(r.output.find("(default 5e+10)"), std::string::npos);  // Bn
+  EXPECT_NE(r.output.find("(default 3.66454e+10)"), std::string::npos);  // Bn of the default material
   // The defaults shown are the material's: Table 4's eps_th with paper-table4.
   const CommandResult t4 = runDsem("ccnbd --material paper-table4 --help");
   EXPECT_NE(t4.output.find("(default 0.015)"), std::string::npos) << t4.output;  // eps_th
@@ -429,7 +429,7 @@ TEST(CcnbdCli, BadInputIsRefusedBeforeAnythingIsWritten) {
   for (const auto& c : cases) {
     TempDir dir;
     const std::string out = dir.file("run");
-    const CommandResult r = runDsem("ccnbd --particles 120 --quiet --out " + out + " " + c.args);
+    const CommandResult r = runDsem("ccnbd --material brisbane-tuff-eq2 --particles 120 --quiet --out " + out + " " + c.args);
     EXPECT_NE(r.status, 0) << c.args;
     EXPECT_NE(r.status, 4) << c.args;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << " -> " << r.output;

@@ -71,7 +71,7 @@ TEST(HugePages, DsemRequestsThemAndTheyChangeNoNumber) {
 #endif
   if (dsem::hugePageMode() != "madvise") GTEST_SKIP() << "the kernel's huge-page mode is not madvise";
   dsem::testing::TempDir dir;
-  const std::string args = "ccnbd --particles 150 --until-load 1kN --no-vtk --no-pictures --quiet --threads 2 --out ";
+  const std::string args = "ccnbd --material brisbane-tuff-eq2 --particles 150 --until-load 1kN --no-vtk --no-pictures --quiet --threads 2 --out ";
   const std::string clean = "env -u GLIBC_TUNABLES -u DSEM_HUGE_PAGES_STARTED -u LD_PRELOAD";
   const CommandResult with = runDsem(args + dir.file("with"), clean + " -u DSEM_HUGE_PAGES");
   const CommandResult without = runDsem(args + dir.file("without"), clean + " DSEM_HUGE_PAGES=0");
@@ -92,7 +92,7 @@ TEST(Cli, StaticMethodRunsAPlatenTestAndRefusesBadSettings) {
   dsem::testing::TempDir dir;
   const std::string out = dir.file("static");
   const CommandResult r =
-      runDsem("ccnbd --particles 150 --method static --until-load 1kN --no-vtk --no-pictures --quiet --out " + out);
+      runDsem("ccnbd --material brisbane-tuff-eq2 --particles 150 --method static --until-load 1kN --no-vtk --no-pictures --quiet --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string summary = dsem::testing::slurp(out + "/summary.json");
   EXPECT_NE(summary.find("\"method\": \"static\""), std::string::npos) << summary;
@@ -106,7 +106,7 @@ TEST(Cli, StaticMethodRunsAPlatenTestAndRefusesBadSettings) {
   } cases[] = {
       {"ccnbd --method implicit", "--method must be dynamic, static or hybrid"},
       {"ccnbd --method static --static-increment 0", "--static-increment must be in"},
-      {"ccnbd --method hybrid --handover-ratio 2", "--handover-ratio must be in"},
+      {"ccnbd --method hybrid --handover-ratio 2", "--handover-ratio must"},
       {"ccnbd --contact-kernels curved", "--contact-kernels must be planar or 3d"},
       {"ccnbd --edge-force-point far", "--edge-force-point must be closest or mean"},
       {"study frobnicate", "the one study is speed-accuracy"},
@@ -126,7 +126,7 @@ TEST(Cli, StudyChartsEveryKnobAgainstItsReferenceAndResumes) {
   // chart and the page; a second call reruns nothing.
   dsem::testing::TempDir dir;
   const std::string out = dir.file("study");
-  const std::string args = "study speed-accuracy --particles 60 --resolutions 60,100 --jobs 2 --out " + out +
+  const std::string args = "study speed-accuracy --material brisbane-tuff-eq2 --particles 60 --resolutions 60,100 --jobs 2 --out " + out +
                            " --docs " + dir.file("docs") + " -- --until-load 2kN";
   const CommandResult r = runDsem(args);
   ASSERT_EQ(r.status, 0) << r.output;
@@ -167,6 +167,29 @@ TEST(Cli, StudyChartsEveryKnobAgainstItsReferenceAndResumes) {
   const CommandResult again = runDsem(args);
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(dsem::testing::slurp(out + "/study.csv"), csv);
+}
+
+// Under the rock law (the default material) the method series is explicit
+// against hybrid: the static method and the late handover are refused there,
+// so the study leaves them out, and every explicit point says --method dynamic.
+TEST(Cli, StudyUnderTheRockLawComparesTheHybridWithExplicitRuns) {
+  dsem::testing::TempDir dir;
+  const std::string out = dir.file("study");
+  const CommandResult r = runDsem("study speed-accuracy --particles 200 --resolutions 200,300 --jobs 2 --out " + out +
+                                  " -- --until-load 2kN --threads 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string csv = dsem::testing::slurp(out + "/study.csv");
+  EXPECT_EQ(csv.find("static"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find("handover 0"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("reference,\"0.25 /s, dt 0.3, ramp 0.5 ms\",200,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("--dt-safety 0.3 --ramp-time 0.0005"), std::string::npos) << csv;  // a gentle start
+  EXPECT_NE(csv.find("dsem ccnbd --particles 200 --method dynamic --strain-rate 0.25 --dt-safety 0.3"), std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("method,hybrid,200,"), std::string::npos) << csv;
+  int rows = 0;
+  for (char c : csv) rows += c == '\n';
+  EXPECT_EQ(rows, 1 + 22);  // the reference, 5 + 4 + 3 + 2 + 2 + 2 knob settings, 1 run to 2 kN, 2 resolutions
+  EXPECT_NE(dsem::testing::slurp(out + "/speed-accuracy.md").find("(the default method's aim)"), std::string::npos);
 }
 
 TEST(Cli, HelpAndVersion) {

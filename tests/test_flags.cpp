@@ -108,7 +108,8 @@ TEST(FlagsCli, EveryCommandsHelpListsItsFlagsAndExitsZero) {
       {"run", {"usage: dsem run FILE", "--until-step N", "--until-load N", "--max-strain -", "--no-vtk"}},
       {"info", {"usage: dsem info FILE"}},
       {"convert", {"usage: dsem convert FROM TO"}},
-      {"calibrate",
+      {"calibrate", {"--target KEY=AIM", "--free LIST", "--max-evaluations N", "--jobs N", "(default calibration)"}},
+      {"calibrate --material brisbane-tuff-eq2",
        {"--kn-ratios LIST", "(default 0.5,1,2,4,8)", "--target BETA:CMOD", "--jobs N", "(default calibration)"}},
       {"sweep", {"--betas LIST", "--material NAME|FILE", "(default sweep)", "--vtk"}},
       {"study speed-accuracy", {"--resolutions LIST", "--beta deg", "--docs DIR", "(default study)"}},
@@ -133,9 +134,11 @@ TEST(FlagsCli, TheCommandsRefuseCliErrorsWithExitTwo) {
       {"run a.xml b.xml", "dsem run: one scene file only ('a.xml' and 'b.xml')"},
       {"info a.xml b.xml", "dsem info: usage: dsem info FILE"},
       {"convert a.xml", "dsem convert: usage: dsem convert FROM TO"},
-      {"calibrate --kn-ratios 1", "dsem calibrate: --kn-ratios needs at least 2 values"},
+      {"calibrate --material brisbane-tuff-eq2 --kn-ratios 1", "dsem calibrate: --kn-ratios needs at least 2 values"},
+      {"calibrate --free eps-th", "dsem calibrate: --free: 'eps-th' is not a parameter the fit can move"},
       {"sweep --bogus", "dsem sweep: unknown flag '--bogus' (see dsem sweep --help; flags for the runs go after --)"},
       {"brazilian --threads", "dsem brazilian: --threads needs a value"},
+      {"ccnbd --no-vtk=false", "dsem ccnbd: --no-vtk is a switch and takes no value (not '--no-vtk=false')"},
       {"ccnbd --material=nope", "dsem ccnbd: --material 'nope': no such file"},
   };
   for (const auto& c : cases) {
@@ -150,7 +153,7 @@ TEST(FlagsCli, TheCommandsRefuseCliErrorsWithExitTwo) {
 // was applied in the order given.
 TEST(FlagsCli, TheLastOfPairedFlagsWins) {
   dsem::testing::TempDir dir;
-  const std::string base = "ccnbd --particles 60 --until-load 1kN --quiet --no-pictures ";
+  const std::string base = "ccnbd --material brisbane-tuff-eq2 --particles 60 --until-load 1kN --quiet --no-pictures ";
   ASSERT_EQ(runDsem(base + "--vtk-every 100000 --no-vtk --out " + dir.file("off")).status, 0);
   ASSERT_EQ(runDsem(base + "--no-vtk --vtk-every 100000 --out " + dir.file("on")).status, 0);
   EXPECT_FALSE(std::filesystem::exists(dir.file("off/scene.pvd")));

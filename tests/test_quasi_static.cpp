@@ -159,7 +159,7 @@ TEST(QuasiStatic, ChainInCompressionSharesTheShorteningAndTheForceAlongItsContac
 CcnbdSceneOptions smallDisc(SolutionMethod method, int cells) {
   CcnbdSceneOptions o;
   o.specimen.mesh.targetCells = cells;
-  // The calibrated tuff (materials/brisbane-tuff.material).
+  // The tuff calibrated under the paper's law (materials/brisbane-tuff-eq2.material).
   o.specimen.material.normalStiffness = o.specimen.material.tangentialStiffness = 2.831e7;
   o.bondTangentialModulus = 10e9;
   o.strainThreshold = 1.5e-3;
@@ -443,7 +443,8 @@ TEST(QuasiStatic, RockLawChainCarriesCompressionAcrossItsBondsAsSpringsInSeries)
   }
 }
 
-// A small disc under the rock law (materials/brisbane-tuff-rock).
+// A small disc under the rock law at the hand-set Brisbane tuff values
+// (docs/data/brisbane-tuff-start.material), with stiffer contacts.
 CcnbdSceneOptions smallRockDisc(SolutionMethod method, int cells) {
   CcnbdSceneOptions o = smallDisc(method, cells);
   o.bondLaw = BondLaw::Rock;

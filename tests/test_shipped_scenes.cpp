@@ -5,6 +5,8 @@
 #include "apps/MaterialFiles.hpp"
 #include "engines/FailureChecker.hpp"
 #include "engines/PlatenLoader.hpp"
+#include "engines/QuasiStaticSolver.hpp"
+#include "engines/RockBondLaw.hpp"
 #include "io/SceneArchive.hpp"
 #include "scene/Scene.hpp"
 #include "specimens/CcnbdScene.hpp"
@@ -33,11 +35,15 @@ TEST_P(ShippedCcnbd, IsTheDefaultDiscAtItsNotchAngle) {
   EXPECT_EQ(scene->bonds.intactCount(), static_cast<long>(scene->bonds.bonds.size()));
   ASSERT_NE(scene->findEngine<PlatenLoader>(), nullptr);
   EXPECT_EQ(scene->findEngine<PlatenLoader>()->strainRate, 1.0);
-  // The calibrated default material, by name (materials/brisbane-tuff.material).
+  // The default material, by name (materials/brisbane-tuff.material): the rock
+  // law, solved by the hybrid method until the first point nears its envelope.
   EXPECT_EQ(scene->info.at("material"), "brisbane-tuff");
   EXPECT_EQ(scene->info.at("material_overrides"), "");
-  EXPECT_EQ(scene->findEngine<FailureChecker>()->strainThreshold, std::stod(scene->info.at("eps_th")));
-  EXPECT_EQ(scene->engines.size(), 9u);
+  EXPECT_EQ(scene->info.at("bond_law"), "rock");
+  ASSERT_NE(scene->findEngine<RockBondLaw>(), nullptr);
+  EXPECT_EQ(scene->findEngine<FailureChecker>(), nullptr);
+  ASSERT_NE(scene->findEngine<QuasiStaticSolver>(), nullptr);
+  EXPECT_EQ(scene->engines.size(), 8u);
   if (beta == 30) {  // one angle in full: the same scene as this build's dsem ccnbd makes
     dsem::testing::TempDir dir;
     const auto r = dsem::testing::runDsem("ccnbd --beta 30 -o " + dir.file("fresh.xml"));
@@ -55,7 +61,8 @@ INSTANTIATE_TEST_SUITE_P(PaperAngles, ShippedCcnbd, ::testing::Values(0, 28, 30,
 TEST(ShippedScenes, TheDemoDiscIsWhatMakeScenesWrites) {
   dsem::testing::TempDir dir;
   const auto r =
-      dsem::testing::runDsem("ccnbd --particles 60 --eps-th 0.001 --strain-rate 10 -o " + dir.file("demo.xml"));
+      dsem::testing::runDsem("ccnbd --material brisbane-tuff-eq2 --particles 60 --eps-th 0.001 --strain-rate 10 -o " +
+                             dir.file("demo.xml"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(dsem::testing::slurp(dir.file("demo.xml")) == dsem::testing::slurp(shipped("demo_small_disc.xml")))
       << "scenes/demo_small_disc.xml is not what scenes/make_scenes.sh writes: run it";
@@ -65,13 +72,13 @@ TEST(ShippedScenes, TheDemoDiscIsWhatItsRecipeBuilds) {
   const auto scene = loadScene(shipped("demo_small_disc.xml"));
   Scene fresh;
   CcnbdSceneOptions o;
-  dsem::cli::applyMaterial(dsem::cli::loadMaterial("brisbane-tuff"), o);
+  dsem::cli::applyMaterial(dsem::cli::loadMaterial("brisbane-tuff-eq2"), o);
   o.specimen.mesh.targetCells = 60;
   o.strainThreshold = 0.001;
   o.strainRate = 10;
   buildCcnbdScene(fresh, o);
   // What the command adds: the material's name and the value the recipe overrides.
-  fresh.info["material"] = "brisbane-tuff";
+  fresh.info["material"] = "brisbane-tuff-eq2";
   fresh.info["material_overrides"] = "eps-th";
   EXPECT_TRUE(sceneToBytes(fresh, SceneFormat::Xml) == sceneToBytes(*scene, SceneFormat::Xml))
       << "scenes/demo_small_disc.xml is not what this build makes: run scenes/make_scenes.sh";

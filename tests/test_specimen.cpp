@@ -370,7 +370,7 @@ TEST(DiscMesh, BadInputsThrowClearMessages) {
   expectThrowWith(run([](DiscGeometry& g, DiscMeshOptions&) { g.notchWidth = -0.001; }), "notch width");
   expectThrowWith(run([](DiscGeometry& g, DiscMeshOptions&) { g.notchWidth = 0.08; }), "does not fit");
   expectThrowWith(run([](DiscGeometry&, DiscMeshOptions& o) { o.targetCells = 0; }), "targetCells");
-  expectThrowWith(run([](DiscGeometry&, DiscMeshOptions& o) { o.targetCells = 300000; }), "targetCells");
+  expectThrowWith(run([](DiscGeometry&, DiscMeshOptions& o) { o.targetCells = 300001; }), "targetCells");
   expectThrowWith(run([](DiscGeometry& g, DiscMeshOptions&) { g.diameter = 0; }), "diameter");
   expectThrowWith(run([](DiscGeometry& g, DiscMeshOptions&) { g.thickness = -0.01; }), "thickness");
   expectThrowWith(run([](DiscGeometry& g, DiscMeshOptions&) { g.notchAngleDeg = NAN; }), "angle");

@@ -172,7 +172,7 @@ TEST(UcsMesh, BadInputsThrowParameterErrorNamingTheField) {
       {"height", {0.030, 0.045, 0.030}, 500},
       {"height", {0.030, 0.100, 0.030}, 500},
       {"particles", {}, 10},
-      {"particles", {}, 300000},
+      {"particles", {}, 300001},
   };
   for (const Case& c : cases) {
     DiscMeshOptions o;
