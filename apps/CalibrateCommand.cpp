@@ -40,14 +40,14 @@ constexpr double kKnReference = 1e7;    // Knr, N/m
 constexpr double kKtReference = 1e7;    // Ktr, N/m
 constexpr double kBtReference = 100e9;  // Btr, Pa
 
-const char* kAbout =
+const char* kCalibrateAbout =
     "Maps the CMOD at 2 kN over a grid of Kn/Knr x Bt/Btr (Knr = 1e7 N/m, Btr = 100 GPa, the\n"
     "paper's Table 2) at each notch angle, all other inputs from the material; fits both angles\n"
     "together (least squares in relative error) and confirms the fit with full-size runs.\n"
     "Each grid point is its own dsem ccnbd run in DIR/points/; a rerun skips finished points and\n"
     "resumes interrupted ones, so a calibration survives Ctrl-C and crashes.";
 
-const char* kFooter =
+const char* kCalibrateFooter =
     "Writes DIR/calibration.csv (one row per grid point), DIR/calibration_beta<B>.png (paper Fig. 13),\n"
     "DIR/fit.json and DIR/calibrated.material (the material with the fitted Kn, Kt and Bt).";
 
@@ -96,7 +96,7 @@ std::vector<std::string> runArgs(const Settings& s, double beta, double kn, doub
   return a;
 }
 
-const char* kPlotScript = R"PY(
+const char* kCalibratePlotScript = R"PY(
 import csv, json, math, os, sys
 import matplotlib
 matplotlib.use("Agg")
@@ -393,7 +393,7 @@ int calibrateCommand(const Args& argsIn) {
   Settings s;
   const Args args = splitPassThrough(argsIn, s.pool);
   const auto app =
-      commandApp("calibrate", "usage: dsem calibrate [flags] [-- flags for every dsem ccnbd run]", kAbout, kFooter);
+      commandApp("calibrate", "usage: dsem calibrate [flags] [-- flags for every dsem ccnbd run]", kCalibrateAbout, kCalibrateFooter);
   declareGridFlags(*app, s);
   if (parseFlags(*app, args, "dsem calibrate --help; flags for the runs go after --")) return 0;
   if (s.targets.empty()) s.targets = {{0, 5e-6}, {70, -9e-6}};  // the paper's Table 3
@@ -439,7 +439,7 @@ int calibrateCommand(const Args& argsIn) {
     return 130;
   }
   writeGridFit(s, out, c);
-  const std::string plotError = runPlotScript(s.pool.out, "plot_calibration.py", kPlotScript, {s.pool.out});
+  const std::string plotError = runPlotScript(s.pool.out, "plot_calibration.py", kCalibratePlotScript, {s.pool.out});
   if (!plotError.empty()) std::fprintf(stderr, "dsem calibrate: warning: no pictures: %s\n", plotError.c_str());
   std::printf("calibrate: wrote %s/calibration.csv, fit.json, calibrated.material%s\n", s.pool.out.c_str(),
               plotError.empty() ? " and calibration_beta<B>.png" : "");

@@ -80,7 +80,7 @@ std::string helpAbout(bool brazilian, const std::string& material) {
   return os.str();
 }
 
-const char* kFooter =
+const char* kCcnbdFooter =
     "Writes DIR/history.csv, cracks.csv, summary.json, load_cmod.png, cracks.png and final.bin\n"
     "(the final state: dsem run DIR/final.bin goes on from it).\n"
     "Exit status: 0 finished, 1 error, 2 bad input, 3 numerical stability stop,\n"
@@ -94,17 +94,22 @@ struct PairedFlags {
   CLI::Option *untilLoad = nullptr, *untilFailure = nullptr, *vtkEvery = nullptr, *noVtk = nullptr;
 };
 
-// Every flag of dsem ccnbd and dsem brazilian, in the order the help lists
-// them; the defaults shown are the values in `s` now (the material's).
-PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
+std::string defaultText(double v) { return " (default " + formatNumber(v) + ")"; }
+
+// A quantity stored in `target`, its default shown. Its rules are checked once
+// every flag is read, by validateCcnbdSceneOptions (specimens/CcnbdScene.hpp):
+// the rules of the disc, the material and the engines, each written once.
+void storedQuantityFlag(CLI::App& app, const char* name, Quantity q, const std::string& meaning, double& target) {
+  quantityFlag(app, std::string("--") + name, q, meaning + defaultText(target), [&target](double v) { target = v; });
+}
+
+// The flags of the specimen: the material, the output folder, the mesh, the
+// failure criterion and the disc's geometry.
+void declareSpecimenFlags(CLI::App& app, RunSettings& s, bool brazilian) {
   CcnbdSceneOptions& t = s.test;
   DiscGeometry& g = t.specimen.geometry;
-  auto def = [](double v) { return " (default " + formatNumber(v) + ")"; };
-  // A quantity stored in `target`. Its rules are checked once every flag is
-  // read, by validateCcnbdSceneOptions (specimens/CcnbdScene.hpp): the
-  // rules of the disc, the material and the engines, each written once.
   auto quantity = [&](const char* name, Quantity q, const std::string& meaning, double& target) {
-    quantityFlag(app, std::string("--") + name, q, meaning + def(target), [&target](double v) { target = v; });
+    storedQuantityFlag(app, name, q, meaning, target);
   };
   std::string builtIn;
   for (const auto& n : builtInMaterialNames()) builtIn += " " + n;
@@ -149,6 +154,15 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
   quantity("notch-half-length", Quantity::Length, "notch half-length a", g.notchHalfLength);
   quantity("sweep-radius", Quantity::Length, "particle sweep radius r (bond length 2r)", t.specimen.sweepRadius);
   declareMaterialFlags(app, t);  // --kn to --density (apps/MaterialFlags.hpp)
+}
+
+// The flags of the loading and of the solution method.
+void declareSolverFlags(CLI::App& app, RunSettings& s) {
+  CcnbdSceneOptions& t = s.test;
+  auto def = defaultText;
+  auto quantity = [&](const char* name, Quantity q, const std::string& meaning, double& target) {
+    storedQuantityFlag(app, name, q, meaning, target);
+  };
   quantity("strain-rate", Quantity::Rate, "platen closing speed / D", t.strainRate);
   quantityFlag(app, "--ramp-time", Quantity::Time,
                "time over which the platens' speed rises smoothly from 0 (default automatic: none under\n"
@@ -192,6 +206,11 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
                    "; 1: just before the first break; 0: static, breaks one event at a time,\n"
                    "for as long as static equilibrium holds)",
                [&t](double v) { t.handoverRatio = v; });
+}
+
+// The flags of when the run stops, what it writes and how it runs.
+PairedFlags declareRunFlags(CLI::App& app, RunSettings& s) {
+  CcnbdSceneOptions& t = s.test;
   PairedFlags paired;
   paired.untilFailure = switchFlag(app, "--until-failure", "stop when the load falls below half its peak (the default)",
                                    [&t] { t.targetLoad = 0; });
@@ -228,6 +247,14 @@ PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
   return paired;
 }
 
+// Every flag of dsem ccnbd and dsem brazilian, in the order the help lists
+// them; the defaults shown are the values in `s` now (the material's).
+PairedFlags declareFlags(CLI::App& app, RunSettings& s, bool brazilian) {
+  declareSpecimenFlags(app, s, brazilian);
+  declareSolverFlags(app, s);
+  return declareRunFlags(app, s);
+}
+
 // Reads the command line into `s`: the material's values first (its file is
 // turned into flags), then the user's flags over them. Returns false when
 // --help was asked for (and printed).
@@ -245,7 +272,7 @@ bool readFlags(const Args& userArgs, bool brazilian, RunSettings& s) {
   }
   // Declared again, so that the help shows the material's values as the defaults.
   const auto app =
-      commandApp(who, std::string("usage: dsem ") + who + " [flags]", helpAbout(brazilian, s.material), kFooter);
+      commandApp(who, std::string("usage: dsem ") + who + " [flags]", helpAbout(brazilian, s.material), kCcnbdFooter);
   const PairedFlags paired = declareFlags(*app, s, brazilian);
   if (parseFlags(*app, args, seeAlso)) return false;
   if (const CLI::Option* last = givenLast(*app, {paired.untilLoad, paired.untilFailure}); last == paired.untilFailure)

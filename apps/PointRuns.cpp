@@ -193,6 +193,27 @@ bool pointFinished(const PointRun& p) {
   return reason != s.end() && reason->second.rfind("interrupted", 0) != 0;
 }
 
+namespace {
+
+// Starts one point's run in its folder: from its exact final state when an
+// interrupted run of the same point left one, else from its arguments.
+pid_t startPoint(const PointRun& p, const std::string& exe, int threads) {
+  fs::create_directories(p.dir);
+  const fs::path argsFile = fs::path(p.dir) / "point.args";
+  std::vector<std::string> args = p.args;
+  const bool sameArgs = fileText(argsFile) == pointRecord(p);
+  if (sameArgs && fs::exists(fs::path(p.dir) / "final.bin")) {
+    args = {"run", (fs::path(p.dir) / "final.bin").string(), "--out", p.dir, "--quiet", "--no-vtk"};
+    for (const auto& a : p.args)
+      if (a == "--no-pictures") args.push_back(a);
+  } else {
+    writeFileAtomically(argsFile.string(), pointRecord(p));
+  }
+  return spawn(exe, args, fs::path(p.dir) / "run.log", threads);
+}
+
+}  // namespace
+
 PointPoolResult runPointPool(const std::vector<PointRun>& points, const PointPoolOptions& o) {
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   const int jobs = o.jobs > 0 ? o.jobs : cores;
@@ -247,20 +268,7 @@ PointPoolResult runPointPool(const std::vector<PointRun>& points, const PointPoo
 
   while ((next < todo.size() && !poolStop) || !running.empty()) {
     while (!poolStop && next < todo.size() && static_cast<int>(running.size()) < jobs) {
-      const PointRun& p = points[todo[next]];
-      fs::create_directories(p.dir);
-      const fs::path argsFile = fs::path(p.dir) / "point.args";
-      std::vector<std::string> args = p.args;
-      // An interrupted run of the same point resumes from its exact final state.
-      const bool sameArgs = fileText(argsFile) == pointRecord(p);
-      if (sameArgs && fs::exists(fs::path(p.dir) / "final.bin")) {
-        args = {"run", (fs::path(p.dir) / "final.bin").string(), "--out", p.dir, "--quiet", "--no-vtk"};
-        for (const auto& a : p.args)
-          if (a == "--no-pictures") args.push_back(a);
-      } else {
-        writeFileAtomically(argsFile.string(), pointRecord(p));
-      }
-      const pid_t pid = spawn(exe, args, fs::path(p.dir) / "run.log", threads);
+      const pid_t pid = startPoint(points[todo[next]], exe, threads);
       running[pid] = todo[next];
       started[pid] = Clock::now();
       ++next;

@@ -38,7 +38,7 @@ using Json = nlohmann::ordered_json;
 
 Json orNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
-const char* kAbout =
+const char* kRockCalibrateAbout =
     "Fits the rock law's micro-parameters to named figures of the rock: E, nu and the UCS from\n"
     "dsem ucs, the BTS from dsem brazilian, the CCNBD peak and CMOD at 2 kN from dsem ccnbd.\n"
     "A target is a value or a range with a weight; the misfit is the weighted sum of the squared\n"
@@ -48,7 +48,7 @@ const char* kAbout =
     "(A material of the paper's law, such as brisbane-tuff-eq2, gets the paper's grid calibration:\n"
     "dsem calibrate --material brisbane-tuff-eq2 --help.)";
 
-const char* kFooter =
+const char* kRockCalibrateFooter =
     "Writes DIR/rock_fit.csv (one row per evaluation), DIR/fit.json (each parameter, each\n"
     "target's figure and residual), DIR/fit.png and DIR/calibrated.material.";
 
@@ -256,7 +256,7 @@ std::string csvTable(const Settings& s, const std::vector<Evaluator::Row>& rows)
   return csv.str();
 }
 
-const char* kPlotScript = R"PY(
+const char* kRockCalibratePlotScript = R"PY(
 import csv, json, os, sys
 import matplotlib
 matplotlib.use("Agg")
@@ -463,7 +463,7 @@ void declareFlags(CLI::App& app, Settings& s) {
 int rockCalibrateCommand(const Args& argsIn) {
   Settings s;
   const Args args = splitPassThrough(argsIn, s.pool);
-  const auto app = commandApp("calibrate", "usage: dsem calibrate [flags] [-- flags for every run]", kAbout, kFooter);
+  const auto app = commandApp("calibrate", "usage: dsem calibrate [flags] [-- flags for every run]", kRockCalibrateAbout, kRockCalibrateFooter);
   declareFlags(*app, s);
   if (parseFlags(*app, args, "dsem calibrate --help; flags for the runs go after --")) return 0;
   if (s.targets.empty()) s.targets = defaultRockTargets();
@@ -513,7 +513,7 @@ int rockCalibrateCommand(const Args& argsIn) {
   printResult(s, rows.front(), *best, result);
   std::printf("calibrate: %d run(s) made, %d found finished earlier\n", evaluator.runsMade(),
               evaluator.runsFoundFinished());
-  const std::string plotError = runPlotScript(s.pool.out, "plot_fit.py", kPlotScript, {s.pool.out});
+  const std::string plotError = runPlotScript(s.pool.out, "plot_fit.py", kRockCalibratePlotScript, {s.pool.out});
   if (!plotError.empty()) std::fprintf(stderr, "dsem calibrate: warning: no picture: %s\n", plotError.c_str());
   std::printf("calibrate: wrote %s/rock_fit.csv, fit.json, calibrated.material%s\n", s.pool.out.c_str(),
               plotError.empty() ? " and fit.png" : "");

@@ -33,13 +33,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kAbout =
+const char* kStudyAbout =
     "Runs the CCNBD test to failure once per setting of each knob, each run its own dsem ccnbd\n"
     "in DIR/points/ (N at a time; a rerun skips finished runs and resumes interrupted ones),\n"
     "and measures each run's CMOD at 2 kN and peak load against a reference run: explicit,\n"
     "strain rate 0.25 /s, time step 0.3 x the stability limit.";
 
-const char* kFooter =
+const char* kStudyFooter =
     "The knobs: strain rate 4, 2, 1, 0.5, 0.25 /s; dt safety 0.3, 0.5, 0.7, 0.9; density x1, x10, x100;\n"
     "contact kernels planar, 3d; Cundall damping 0, 0.2; method static, hybrid.\n"
     "Writes DIR/study.csv (a row per point, with its command), DIR/speed_accuracy.png and\n"
@@ -67,7 +67,7 @@ std::string folderName(const Point& p) {
   return n;
 }
 
-const char* kPlotScript = R"PY(
+const char* kStudyPlotScript = R"PY(
 import csv, os, sys
 import matplotlib
 matplotlib.use("Agg")
@@ -311,7 +311,7 @@ void writeStudyReport(const StudyReport& r) {
     table << row;
   }
   writeFileAtomically((r.out / "study.csv").string(), csv.str());
-  const std::string plotError = runPlotScript(r.pool.out, "plot_study.py", kPlotScript, {r.pool.out});
+  const std::string plotError = runPlotScript(r.pool.out, "plot_study.py", kStudyPlotScript, {r.pool.out});
   if (!plotError.empty()) std::fprintf(stderr, "dsem study: warning: no picture: %s\n", plotError.c_str());
   auto page = [&](const std::string& picture, const std::string& methodsLink) {
     std::ostringstream o;
@@ -358,6 +358,89 @@ void writeStudyReport(const StudyReport& r) {
 // of the 75 mm disc (2 D / sqrt(Bn / density) is about 41 us).
 constexpr double kCarefulRampTime = 5e-4;  // s
 
+// The study's points: each series at n cells, the reference first, the
+// resolution series at its own sizes.
+std::vector<Point> studyPoints(bool rock, int n, const std::vector<double>& resolutions) {
+  std::vector<Point> points;
+  // Under the rock law the command's default is the hybrid method: the
+  // explicit points say so.
+  auto add = [&](std::string series, std::string value, std::vector<std::string> flags, int c, double work = 1) {
+    const double cost = work * std::pow(static_cast<double>(c), 1.5);
+    if (rock && std::find(flags.begin(), flags.end(), "--method") == flags.end() && series != "resolution (cells)")
+      flags.insert(flags.begin(), {"--method", "dynamic"});
+    points.push_back({std::move(series), std::move(value), std::move(flags), c, "", cost});
+  };
+  // Under the rock law the reference also starts gently: its platens reach
+  // full speed over kCarefulRampTime, where the default ramp of two wave
+  // transits still leaves the disc ringing by about 3 % at 500 N.
+  std::vector<std::string> reference{"--strain-rate", "0.25", "--dt-safety", "0.3"};
+  if (rock) reference.insert(reference.end(), {"--ramp-time", formatExact(kCarefulRampTime)});
+  add("reference", rock ? "0.25 /s, dt 0.3, ramp 0.5 ms" : "0.25 /s, dt 0.3", reference, n, 4 * 0.7 / 0.3);
+  for (const char* r : {"4", "2", "1", "0.5", "0.25"})
+    add("strain rate (/s)", r, {"--strain-rate", r}, n, 1 / std::atof(r));
+  for (const char* f : {"0.3", "0.5", "0.7", "0.9"}) add("dt safety", f, {"--dt-safety", f}, n, 0.7 / std::atof(f));
+  for (const char* m : {"10", "100"})
+    add("density scaling", std::string("x") + m, {"--density", formatExact(2650 * std::atof(m))}, n,
+        1 / std::sqrt(std::atof(m)));
+  add("density scaling", "x1", {}, n);
+  add("contact kernels", "planar", {}, n);
+  add("contact kernels", "3d", {"--contact-kernels", "3d"}, n, 2);
+  add("Cundall damping", "0", {}, n);
+  add("Cundall damping", "0.2", {"--damping", "0.2"}, n);
+  add("method", "dynamic", {}, n);
+  if (!rock) add("method", "static", {"--method", "static"}, n, 0.05);
+  add("method", "hybrid", {"--method", "hybrid"}, n, 0.7);
+  if (!rock) add("method", "hybrid, handover 0", {"--method", "hybrid", "--handover-ratio", "0"}, n, 0.6);
+  // The CMOD at the marks needs no run to failure: the static method's first
+  // target is for a run to 2 kN, against the explicit run to the same load.
+  if (!rock) add("to 2 kN", "static", {"--method", "static", "--until-load", "2kN"}, n, 0.02);
+  add("to 2 kN", "dynamic", {"--until-load", "2kN"}, n, 0.45);
+  for (double r : resolutions) add("resolution (cells)", formatExact(r), {}, static_cast<int>(r));
+  return points;
+}
+
+// One run of dsem ccnbd per distinct point (the same settings run once), the
+// costliest first so that the pool's last runs are short ones.
+std::vector<PointRun> studyRuns(std::vector<Point>& points, const PoolCommandFlags& pool, double beta,
+                                const fs::path& out) {
+  const std::string identity = materialFingerprint(loadMaterial(pool.material));
+  std::vector<PointRun> runs;
+  std::map<std::string, std::size_t> byFolder;  // the same settings run once
+  std::vector<double> runCost;
+  for (Point& p : points) {
+    p.folder = folderName(p);
+    if (byFolder.count(p.folder)) continue;
+    PointRun r;
+    r.dir = (out / "points" / p.folder).string();
+    r.args = {"ccnbd",
+              "--material",
+              pool.material,
+              "--beta",
+              formatExact(beta),
+              "--particles",
+              std::to_string(p.cells),
+              "--quiet",
+              "--no-vtk",
+              "--no-pictures",
+              "--out",
+              r.dir};
+    r.args.insert(r.args.end(), p.flags.begin(), p.flags.end());
+    r.args.insert(r.args.end(), pool.passThrough.begin(), pool.passThrough.end());
+    r.label = p.series + " " + p.value;
+    r.identity = identity;
+    byFolder[p.folder] = runs.size();
+    runs.push_back(r);
+    runCost.push_back(p.cost);
+  }
+  std::vector<std::size_t> longestFirst(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) longestFirst[i] = i;
+  std::stable_sort(longestFirst.begin(), longestFirst.end(),
+                   [&](std::size_t a, std::size_t b) { return runCost[a] > runCost[b]; });
+  std::vector<PointRun> ordered;
+  for (std::size_t i : longestFirst) ordered.push_back(runs[i]);
+  return ordered;
+}
+
 }  // namespace
 
 int studyCommand(const Args& argsIn) {
@@ -368,7 +451,7 @@ int studyCommand(const Args& argsIn) {
   std::string docs;
   const auto app =
       commandApp("study speed-accuracy", "usage: dsem study speed-accuracy [flags] [-- flags for every dsem ccnbd run]",
-                 kAbout, kFooter);
+                 kStudyAbout, kStudyFooter);
   addPoolFlags(*app, pool, "the micro-parameters");
   integerFlag(*app, "--particles", "N",
               "cells of every run but the resolution series (default " + std::to_string(cells) + ")", [&](long n) {
@@ -410,80 +493,12 @@ int studyCommand(const Args& argsIn) {
   // method and the hybrid's late handover are refused (it softens): the
   // method series is explicit against hybrid.
   const bool rock = isRockLawMaterial(pool.material);
-  std::vector<Point> points;
-  // Under the rock law the command's default is the hybrid method: the
-  // explicit points say so.
-  auto add = [&](std::string series, std::string value, std::vector<std::string> flags, int c, double work = 1) {
-    const double cost = work * std::pow(static_cast<double>(c), 1.5);
-    if (rock && std::find(flags.begin(), flags.end(), "--method") == flags.end() && series != "resolution (cells)")
-      flags.insert(flags.begin(), {"--method", "dynamic"});
-    points.push_back({std::move(series), std::move(value), std::move(flags), c, "", cost});
-  };
-  // Under the rock law the reference also starts gently: its platens reach
-  // full speed over kCarefulRampTime, where the default ramp of two wave
-  // transits still leaves the disc ringing by about 3 % at 500 N.
-  std::vector<std::string> reference{"--strain-rate", "0.25", "--dt-safety", "0.3"};
-  if (rock) reference.insert(reference.end(), {"--ramp-time", formatExact(kCarefulRampTime)});
-  add("reference", rock ? "0.25 /s, dt 0.3, ramp 0.5 ms" : "0.25 /s, dt 0.3", reference, n, 4 * 0.7 / 0.3);
-  for (const char* r : {"4", "2", "1", "0.5", "0.25"})
-    add("strain rate (/s)", r, {"--strain-rate", r}, n, 1 / std::atof(r));
-  for (const char* f : {"0.3", "0.5", "0.7", "0.9"}) add("dt safety", f, {"--dt-safety", f}, n, 0.7 / std::atof(f));
-  for (const char* m : {"10", "100"})
-    add("density scaling", std::string("x") + m, {"--density", formatExact(2650 * std::atof(m))}, n,
-        1 / std::sqrt(std::atof(m)));
-  add("density scaling", "x1", {}, n);
-  add("contact kernels", "planar", {}, n);
-  add("contact kernels", "3d", {"--contact-kernels", "3d"}, n, 2);
-  add("Cundall damping", "0", {}, n);
-  add("Cundall damping", "0.2", {"--damping", "0.2"}, n);
-  add("method", "dynamic", {}, n);
-  if (!rock) add("method", "static", {"--method", "static"}, n, 0.05);
-  add("method", "hybrid", {"--method", "hybrid"}, n, 0.7);
-  if (!rock) add("method", "hybrid, handover 0", {"--method", "hybrid", "--handover-ratio", "0"}, n, 0.6);
-  // The CMOD at the marks needs no run to failure: the static method's first
-  // target is for a run to 2 kN, against the explicit run to the same load.
-  if (!rock) add("to 2 kN", "static", {"--method", "static", "--until-load", "2kN"}, n, 0.02);
-  add("to 2 kN", "dynamic", {"--until-load", "2kN"}, n, 0.45);
-  for (double r : resolutions) add("resolution (cells)", formatExact(r), {}, static_cast<int>(r));
+  std::vector<Point> points = studyPoints(rock, n, resolutions);
 
-  const std::string identity = materialFingerprint(loadMaterial(pool.material));
   const fs::path out = pool.out;
   const auto lock = lockOutputFolder(out.string());
   fs::create_directories(out / "points");
-  std::vector<PointRun> runs;
-  std::map<std::string, std::size_t> byFolder;  // the same settings run once
-  std::vector<double> runCost;
-  for (Point& p : points) {
-    p.folder = folderName(p);
-    if (byFolder.count(p.folder)) continue;
-    PointRun r;
-    r.dir = (out / "points" / p.folder).string();
-    r.args = {"ccnbd",
-              "--material",
-              pool.material,
-              "--beta",
-              formatExact(beta),
-              "--particles",
-              std::to_string(p.cells),
-              "--quiet",
-              "--no-vtk",
-              "--no-pictures",
-              "--out",
-              r.dir};
-    r.args.insert(r.args.end(), p.flags.begin(), p.flags.end());
-    r.args.insert(r.args.end(), pool.passThrough.begin(), pool.passThrough.end());
-    r.label = p.series + " " + p.value;
-    r.identity = identity;
-    byFolder[p.folder] = runs.size();
-    runs.push_back(r);
-    runCost.push_back(p.cost);
-  }
-  std::vector<std::size_t> longestFirst(runs.size());
-  for (std::size_t i = 0; i < runs.size(); ++i) longestFirst[i] = i;
-  std::stable_sort(longestFirst.begin(), longestFirst.end(),
-                   [&](std::size_t a, std::size_t b) { return runCost[a] > runCost[b]; });
-  std::vector<PointRun> ordered;
-  for (std::size_t i : longestFirst) ordered.push_back(runs[i]);
+  const std::vector<PointRun> ordered = studyRuns(points, pool, beta, out);
   PointPoolOptions options;
   options.jobs = pool.jobs;
   options.what = "runs";

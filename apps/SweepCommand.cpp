@@ -28,12 +28,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kAbout =
+const char* kSweepAbout =
     "Runs the CCNBD test to failure at each notch angle (x each mesh seed, x each notch\n"
     "half-length), each run its own dsem ccnbd in DIR/points/, N at a time; a rerun skips\n"
     "finished runs and resumes interrupted ones.";
 
-const char* kFooter =
+const char* kSweepFooter =
     "Writes DIR/sweep.csv (a row per run), DIR/sweep_by_angle.csv (mean and spread over seeds),\n"
     "DIR/sweep_load_cmod.png (paper Fig. 15) and DIR/sweep_cracks.png (paper Fig. 10).";
 
@@ -65,7 +65,7 @@ std::vector<double> firstBreaksAlongNotch(const fs::path& cracks, double betaDeg
   return out;
 }
 
-const char* kPlotScript = R"PY(
+const char* kSweepPlotScript = R"PY(
 import csv, math, os, sys
 import matplotlib
 matplotlib.use("Agg")
@@ -283,7 +283,7 @@ int sweepCommand(const Args& argsIn) {
   Settings s;
   const Args args = splitPassThrough(argsIn, s.pool);
   const auto app =
-      commandApp("sweep", "usage: dsem sweep [flags] [-- flags for every dsem ccnbd run]", kAbout, kFooter);
+      commandApp("sweep", "usage: dsem sweep [flags] [-- flags for every dsem ccnbd run]", kSweepAbout, kSweepFooter);
   declareSweepFlags(*app, s);
   if (parseFlags(*app, args, "dsem sweep --help; flags for the runs go after --")) return 0;
   const std::string identity = materialFingerprint(loadMaterial(s.pool.material));
@@ -303,7 +303,7 @@ int sweepCommand(const Args& argsIn) {
 
   const auto byAngle = writeSweepTable(points, out);
   writeSweepByAngle(byAngle, out);
-  const std::string plotError = runPlotScript(s.pool.out, "plot_sweep.py", kPlotScript, {s.pool.out});
+  const std::string plotError = runPlotScript(s.pool.out, "plot_sweep.py", kSweepPlotScript, {s.pool.out});
   if (!plotError.empty()) std::fprintf(stderr, "dsem sweep: warning: no pictures: %s\n", plotError.c_str());
   std::printf("sweep: wrote %s/sweep.csv, sweep_by_angle.csv%s\n", s.pool.out.c_str(),
               plotError.empty() ? ", sweep_load_cmod.png and sweep_cracks.png" : "");

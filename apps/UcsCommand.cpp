@@ -57,7 +57,7 @@ long discSizedCells(const RectangleGeometry& g) {
   return rectangleCellsForDiscCellSize(g, DiscGeometry{}, DiscMeshOptions{});
 }
 
-const char* kAbout =
+const char* kUcsAbout =
     "Builds the ISRM uniaxial compression test: a bonded prism W x H (H/W in [2, 3]) extruded by B,\n"
     "between two rigid platens closing at a constant strain rate, and loads it until it fails (the\n"
     "load falls below half its peak). Reports the UCS = peak load / (W B), and Young's modulus and\n"
@@ -65,7 +65,7 @@ const char* kAbout =
     "stress against the axial gauge (H/2 long, on the axis) and of the lateral gauge (across W).\n"
     "Strains are compression positive. Values are SI; a unit suffix converts (30mm, 50GPa, 10MPa).";
 
-const char* kFooter =
+const char* kUcsFooter =
     "Writes DIR/history.csv (with axial_strain, lateral_strain), cracks.csv, summary.json,\n"
     "stress_strain.png, cracks.png and final.bin (dsem run DIR/final.bin goes on from it).\n"
     "Exit status: 0 failed (or --until-step), 1 error, 2 bad input, 3 numerical stability stop,\n"
@@ -188,7 +188,7 @@ bool readFlags(const Args& userArgs, UcsSettings& s) {
     parseFlags(*app, materialArgs, seeAlso);
   }
   // Declared again, so that the help shows the material's values as the defaults.
-  const auto app = commandApp("ucs", "usage: dsem ucs [flags]", kAbout, kFooter);
+  const auto app = commandApp("ucs", "usage: dsem ucs [flags]", kUcsAbout, kUcsFooter);
   const PairedFlags paired = declareFlags(*app, s);
   if (parseFlags(*app, args, seeAlso)) return false;
   if (givenLast(*app, {paired.vtkEvery, paired.noVtk}) == paired.noVtk) s.vtkEvery = SceneRunOptions::kVtkOff;

@@ -721,31 +721,30 @@ void QuasiStaticSolver::commit(Scene& scene) {
   saveStart(scene);
 }
 
-void QuasiStaticSolver::run(Scene& scene) {
-  if (stopped_ || handoverDue_) return;  // the driver stops here, or hands over
-  saveStart(scene);
-  int which = -1;
-  const double before = worstBond(scene, which);
-  auto solveAt = [&](double fraction) {
-    restoreStart(scene);
-    moveTo(scene, fraction);
-    ++solves_;
-    return solve(scene);
-  };
-  // Where static equilibrium is lost: the hybrid method hands over to
-  // dynamics from the last equilibrium, the static method stops there.
-  auto lose = [&](const std::string& why) {
-    if (handoverOnInstability) {
-      handoverDue_ = true;
-      handoverReason_ = why;
-    } else {
-      stop(why);
-    }
-  };
+QuasiStaticSolver::Solve QuasiStaticSolver::solveAt(Scene& scene, double fraction) {
+  restoreStart(scene);
+  moveTo(scene, fraction);
+  ++solves_;
+  return solve(scene);
+}
+
+// Where static equilibrium is lost: the hybrid method hands over to dynamics
+// from the last equilibrium, the static method stops there.
+void QuasiStaticSolver::loseEquilibrium(const std::string& why) {
+  if (handoverOnInstability) {
+    handoverDue_ = true;
+    handoverReason_ = why;
+  } else {
+    stop(why);
+  }
+}
+
+// The share of the increment that converges, halved up to maxCuts times.
+double QuasiStaticSolver::convergedFraction(Scene& scene) {
   double fraction = 1;
   int cut = 0;
   Solve result;
-  while ((result = solveAt(fraction)) != Solve::Converged) {
+  while ((result = solveAt(scene, fraction)) != Solve::Converged) {
     if (++cut > maxCuts) {
       restoreStart(scene);
       std::ostringstream msg;
@@ -753,44 +752,91 @@ void QuasiStaticSolver::run(Scene& scene) {
           << (result == Solve::Singular ? "met a singular tangent (a body nothing holds)" : "did not converge")
           << " even with the increment halved " << maxCuts << " times (out-of-balance force " << residual_
           << " N); the load path cannot be followed statically from here";
-      lose(msg.str());
+      loseEquilibrium(msg.str());
       break;
     }
     ++cuts_;
     fraction *= 0.5;
   }
+  return fraction;
+}
+
+// Shortens an increment that carried the worst bond across [low, high) so
+// that it ends inside: regula falsi (Illinois) on the increment's fraction.
+// Under the hybrid an increment not landed keeps its last state below.
+void QuasiStaticSolver::landInWindow(Scene& scene, double before, double low, double high, double& fraction,
+                                     double& worst, int& which) {
+  const bool hybrid = handoverRatio > 0;
+  double a = 0, fa = before - 0.5 * (low + high), b = fraction, fb = worst - 0.5 * (low + high);
+  int side = 0;
+  for (int it = 0; it < 30 && !(worst >= low && worst < high); ++it) {
+    const double f = std::clamp(a - fa * (b - a) / (fb - fa), a + 1e-6 * (b - a), b - 1e-6 * (b - a));
+    if (solveAt(scene, f) != Solve::Converged) break;
+    worst = worstBond(scene, which);
+    fraction = f;
+    const double ff = worst - 0.5 * (low + high);
+    if ((ff > 0) == (fb > 0)) {
+      b = f, fb = ff;
+      if (side == -1) fa *= 0.5;
+      side = -1;
+    } else {
+      a = f, fa = ff;
+      if (side == 1) fb *= 0.5;
+      side = 1;
+    }
+  }
+  if (hybrid && worst >= high) {  // not landed: take the last state below
+    solveAt(scene, a);
+    fraction = a;
+    worst = worstBond(scene, which);
+  }
+}
+
+// The static method at one platen position: the bonds past their criterion
+// break one at a time, the worst first, each followed by a new equilibrium.
+void QuasiStaticSolver::breakOneAtATime(Scene& scene, double& worst, int& which) {
+  long burst = 0;
+  while (!stopped_ && !handoverDue_ && worst > 1.0) {
+    if (++burst > maxEventsPerIncrement) {
+      std::ostringstream msg;
+      msg << "static equilibrium lost at step " << scene.clock.step << ": more than " << maxEventsPerIncrement
+          << " bonds broke at one platen position (unstable crack growth: the quasi-static load path snaps back "
+             "here); the curve so far holds, what follows needs dynamics (--method hybrid or dynamic)";
+      loseEquilibrium(msg.str());
+      break;
+    }
+    breakBond(scene, which);
+    ++events_;
+    ++solves_;
+    const Solve s = solve(scene);
+    if (s != Solve::Converged) {
+      std::ostringstream msg;
+      msg << "static equilibrium lost at step " << scene.clock.step << " after bond " << which << " broke: Newton "
+          << (s == Solve::Singular ? "met a singular tangent (a body nothing holds)" : "did not converge")
+          << " (out-of-balance force " << residual_ << " N); what follows needs dynamics (--method hybrid or dynamic)";
+      restoreStart(scene);
+      loseEquilibrium(msg.str());
+      break;
+    }
+    commit(scene);
+    worst = worstBond(scene, which);
+  }
+}
+
+void QuasiStaticSolver::run(Scene& scene) {
+  if (stopped_ || handoverDue_) return;  // the driver stops here, or hands over
+  saveStart(scene);
+  int which = -1;
+  const double before = worstBond(scene, which);
+  double fraction = convergedFraction(scene);
   const bool lost = stopped_ || handoverDue_;
   double worst = lost ? before : worstBond(scene, which);
   const bool hybrid = handoverRatio > 0;
   // The window an increment that crosses a criterion is shortened into.
   const double low = hybrid ? handoverRatio - eventTolerance : 1.0;
   const double high = hybrid ? handoverRatio : 1.0 + eventTolerance;
-  if (!lost && locateEvents && worst >= high && before < low) {
-    // Regula falsi (Illinois) on the fraction of the increment.
-    double a = 0, fa = before - 0.5 * (low + high), b = fraction, fb = worst - 0.5 * (low + high);
-    int side = 0;
-    for (int it = 0; it < 30 && !(worst >= low && worst < high); ++it) {
-      const double f = std::clamp(a - fa * (b - a) / (fb - fa), a + 1e-6 * (b - a), b - 1e-6 * (b - a));
-      if (solveAt(f) != Solve::Converged) break;
-      worst = worstBond(scene, which);
-      fraction = f;
-      const double ff = worst - 0.5 * (low + high);
-      if ((ff > 0) == (fb > 0)) {
-        b = f, fb = ff;
-        if (side == -1) fa *= 0.5;
-        side = -1;
-      } else {
-        a = f, fa = ff;
-        if (side == 1) fb *= 0.5;
-        side = 1;
-      }
-    }
-    if (hybrid && worst >= high) {  // not landed: take the last state below
-      solveAt(a);
-      fraction = a;
-      worst = worstBond(scene, which);
-    }
-  }
+  if (!lost && locateEvents && worst >= high && before < low)
+    landInWindow(scene, before, low, high, fraction, worst, which);
   const double taken = fraction * incrementTime;
   if (!lost) {
     for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -805,32 +851,7 @@ void QuasiStaticSolver::run(Scene& scene) {
     why << "the most strained bond reached " << handoverRatio << " of its criterion";
     handoverReason_ = why.str();
   }
-  long burst = 0;
-  while (!hybrid && !lost && !stopped_ && !handoverDue_ && worst > 1.0) {
-    if (++burst > maxEventsPerIncrement) {
-      std::ostringstream msg;
-      msg << "static equilibrium lost at step " << scene.clock.step << ": more than " << maxEventsPerIncrement
-          << " bonds broke at one platen position (unstable crack growth: the quasi-static load path snaps back "
-             "here); the curve so far holds, what follows needs dynamics (--method hybrid or dynamic)";
-      lose(msg.str());
-      break;
-    }
-    breakBond(scene, which);
-    ++events_;
-    ++solves_;
-    const Solve s = solve(scene);
-    if (s != Solve::Converged) {
-      std::ostringstream msg;
-      msg << "static equilibrium lost at step " << scene.clock.step << " after bond " << which << " broke: Newton "
-          << (s == Solve::Singular ? "met a singular tangent (a body nothing holds)" : "did not converge")
-          << " (out-of-balance force " << residual_ << " N); what follows needs dynamics (--method hybrid or dynamic)";
-      restoreStart(scene);
-      lose(msg.str());
-      break;
-    }
-    commit(scene);
-    worst = worstBond(scene, which);
-  }
+  if (!hybrid && !lost) breakOneAtATime(scene, worst, which);
   for (Body& b : scene.bodies) {
     b.velocity.setZero();
     b.angularVelocity.setZero();

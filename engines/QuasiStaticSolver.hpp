@@ -161,6 +161,13 @@ class QuasiStaticSolver : public Integrator {
   void refreshList(Scene& scene);
   void buildPattern(const Scene& scene);
   void stop(const std::string& why);
+  // One increment of run(), at its seams.
+  Solve solveAt(Scene& scene, double fraction);  // from the start state, the increment's share `fraction`
+  void loseEquilibrium(const std::string& why);
+  double convergedFraction(Scene& scene);
+  void landInWindow(Scene& scene, double before, double low, double high, double& fraction, double& worst,
+                    int& which);
+  void breakOneAtATime(Scene& scene, double& worst, int& which);
 
   // Found at prepare().
   Collider* collider_ = nullptr;

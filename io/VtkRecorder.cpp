@@ -1,5 +1,7 @@
 #include "io/VtkRecorder.hpp"
 
+#include "io/ParaviewState.hpp"
+
 #include "io/RunOutput.hpp"
 #include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
@@ -427,6 +429,15 @@ void writeBodies(const Scene& scene, bool walls, const std::vector<Vec3>& refere
   writeGrid(*grid, file);
 }
 
+// A bond's state for the pictures: 0 intact, else how it broke, 1 in tension,
+// 2 in shear, 3 both (the rock law's mechanism, or the paper's mode I or II).
+int bondState(const Bond& b, const BondBreak* record) {
+  if (!b.broken) return 0;
+  if (!record) return 1;
+  if (record->mechanism != BreakMechanism::None) return static_cast<int>(record->mechanism);
+  return record->mode == BreakMode::ModeII ? 2 : 1;
+}
+
 // Bonds: a line between the two bodies' centres, two points per bond.
 void writeBonds(const Scene& scene, const BreakTally& tally, const fs::path& file) {
   const std::vector<Body>& bodies = scene.bodies;
@@ -439,6 +450,8 @@ void writeBonds(const Scene& scene, const BreakTally& tally, const fs::path& fil
   auto epsT = addCellArray<vtkDoubleArray>(*grid, "eps_t", 1, n);
   auto intact = addCellArray<vtkIntArray>(*grid, "intact", 1, n);
   auto mode = addCellArray<vtkIntArray>(*grid, "mode", 1, n);
+  auto mechanism = addCellArray<vtkIntArray>(*grid, "mechanism", 1, n);
+  auto state = addCellArray<vtkIntArray>(*grid, "state", 1, n);
   vtkPoints& points = *grid->GetPoints();
   for (vtkIdType k = 0; k < n; ++k) {
     const Bond& b = bonds[k];
@@ -451,7 +464,10 @@ void writeBonds(const Scene& scene, const BreakTally& tally, const fs::path& fil
     intact->SetValue(k, b.broken ? 0 : 1);
     // 0 also for a broken bond without a break record ("intact" tells them apart).
     const int record = tally.breakOf[k];
-    mode->SetValue(k, b.broken && record >= 0 ? static_cast<int>(breaks[record].mode) : 0);
+    const BondBreak* broke = b.broken && record >= 0 ? &breaks[record] : nullptr;
+    mode->SetValue(k, broke ? static_cast<int>(broke->mode) : 0);
+    mechanism->SetValue(k, broke ? static_cast<int>(broke->mechanism) : 0);
+    state->SetValue(k, bondState(b, broke));
   }
   writeGrid(*grid, file);
 }
@@ -467,6 +483,8 @@ void writeCracks(const Scene& scene, const BreakTally& tally, const fs::path& fi
   auto breakTime = addCellArray<vtkDoubleArray>(*grid, "break_time", 1, n);
   auto breakStep = addCellArray<vtkLongLongArray>(*grid, "break_step", 1, n);
   auto mode = addCellArray<vtkIntArray>(*grid, "mode", 1, n);
+  auto mechanism = addCellArray<vtkIntArray>(*grid, "mechanism", 1, n);
+  auto state = addCellArray<vtkIntArray>(*grid, "state", 1, n);
   auto epsN = addCellArray<vtkDoubleArray>(*grid, "eps_n", 1, n);
   auto epsT = addCellArray<vtkDoubleArray>(*grid, "eps_t", 1, n);
   vtkPoints& points = *grid->GetPoints();
@@ -492,11 +510,34 @@ void writeCracks(const Scene& scene, const BreakTally& tally, const fs::path& fi
     breakTime->SetValue(c, record ? record->time : unknown);
     breakStep->SetValue(c, record ? record->step : -1);
     mode->SetValue(c, record ? static_cast<int>(record->mode) : 0);
+    mechanism->SetValue(c, record ? static_cast<int>(record->mechanism) : 0);
+    state->SetValue(c, bondState(b, record));
     epsN->SetValue(c, record ? record->strainNormal : unknown);
     epsT->SetValue(c, record ? record->strainTangential : unknown);
     ++c;
   }
   writeGrid(*grid, file);
+}
+
+// What the state file shows of this frame: every body in view, the
+// displacement colours up to the largest displacement.
+ParaviewView frameView(const Scene& scene, const std::vector<Vec3>& reference, double time) {
+  ParaviewView v;
+  v.time = time;
+  Vec3 low = Vec3::Constant(INFINITY), high = Vec3::Constant(-INFINITY);
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const Body& b = scene.bodies[i];
+    low = low.cwiseMin(b.position);
+    high = high.cwiseMax(b.position);
+    if (!b.isFixed(kDofAll) && i < reference.size())
+      v.largestDisplacement = std::max(v.largestDisplacement, (b.position - reference[i]).norm());
+  }
+  if (scene.bodies.empty()) return v;
+  const Vec3 centre = 0.5 * (low + high);
+  for (int k = 0; k < 3; ++k) v.centre[k] = centre[k];
+  const double half = 0.5 * std::max(high.y() - low.y(), high.x() - low.x());
+  v.halfHeight = half > 0 ? 1.15 * half : 1;
+  return v;
 }
 
 }  // namespace
@@ -528,8 +569,16 @@ void VtkRecorder::writeFrame(const Scene& scene) {
 
   frames_.resize(kept);
   frames_.push_back({step, scene.clock.time});
+  ParaviewView view = frameView(scene, *reference, scene.clock.time);
   if (reference == &newReference) referencePositions_ = std::move(newReference);
   writeCollections();
+  writeParaviewState(view);
+}
+
+void VtkRecorder::writeParaviewState(ParaviewView view) const {
+  const fs::path dir = collectionDirectory.empty() ? fs::path(directory) : fs::path(collectionDirectory);
+  view.collectionFile = fs::absolute(dir / (baseName + ".pvd")).lexically_normal().string();
+  writeText(paraviewStateText(view), dir / (baseName + ".pvsm"));
 }
 
 void VtkRecorder::writeCollections() const {

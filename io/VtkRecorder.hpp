@@ -9,7 +9,9 @@
 //
 // <step> is the clock step padded to 9 digits. After each frame the collection
 // files <baseName>.pvd (ParaView) and <baseName>.visit (VisIt) are rewritten to
-// list every frame so far, the four files of a frame as parts (blocks) 0-3.
+// list every frame so far, the four files of a frame as parts (blocks) 0-3,
+// and <baseName>.pvsm, a ParaView state that opens the last frame with the
+// crack in view (io/ParaviewState.hpp: paraview --state=DIR/scene.pvsm).
 //
 // A body is drawn as its core polyhedron dilated by the sweep radius with sharp
 // edges (every face plane moved out by r), which for the CCNBD prisms is exactly
@@ -34,6 +36,8 @@
 #include <vector>
 
 namespace dsem {
+
+struct ParaviewView;  // io/ParaviewState.hpp
 
 class VtkRecorder : public Engine {
  public:
@@ -85,6 +89,8 @@ class VtkRecorder : public Engine {
 
  private:
   void writeCollections() const;
+  // <baseName>.pvsm beside the collection: ParaView opens the frame `view` shows.
+  void writeParaviewState(ParaviewView view) const;
 
   std::vector<Frame> frames_;  // in increasing step order
   // World positions of the bodies at the first listed frame; displacements are

@@ -1,6 +1,7 @@
 #include "scene/BondFactory.hpp"
 
 #include "scene/Scene.hpp"
+#include "scene/PlanarDistance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,10 +12,6 @@
 
 namespace dsem {
 namespace {
-
-using Vec2 = Eigen::Vector2d;
-
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 double polygonArea(const std::vector<Vec2>& p) {
   double a = 0;

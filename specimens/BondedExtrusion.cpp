@@ -5,6 +5,7 @@
 #include "scene/ParameterRules.hpp"
 #include "scene/Scene.hpp"
 #include "scene/ShapeBuilder.hpp"
+#include "scene/PlanarDistance.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -12,10 +13,6 @@
 
 namespace dsem {
 namespace {
-
-using Vec2 = Eigen::Vector2d;
-
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 double inradius(const TriangleMesh& m, const std::array<int, 3>& t) {
   const Vec2 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];

@@ -287,18 +287,15 @@ Material bearingStripMaterial(const Material& disc, double pairNormal) {
   return m;
 }
 
-CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
-  if (!scene.bodies.empty() || !scene.engines.empty())
-    throw std::invalid_argument("buildCcnbdScene: the scene must be empty");
-  validateCcnbdSceneOptions(o);
-  CcnbdScene t;
-  t.specimen = buildCcnbdSpecimen(scene, o.specimen);
+namespace {
+
+// The two platens, fixed, touching the specimen's extreme core points at zero
+// overlap; returns the bearing strip's stiffness per feature pair (0: none).
+double addPlatens(Scene& scene, const CcnbdSceneOptions& o, CcnbdScene& t) {
   const Specimen& sp = t.specimen;
   const DiscGeometry& g = o.specimen.geometry;
   const double r = o.specimen.sweepRadius;
   const double rp = o.platenSweepRadiusFactor * r;
-
-  // The platens touch the extreme core points of the specimen at zero overlap.
   double yMax = -INFINITY, yMin = INFINITY;
   for (int b : sp.particleBodies) {
     const Body& body = scene.bodies[b];
@@ -322,20 +319,13 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   t.topPlaten = scene.addBody(platenShape, platenMaterial, Vec3(0, yMax + r + rp + halfHeight, 0));
   t.bottomPlaten = scene.addBody(platenShape, platenMaterial, Vec3(0, yMin - r - rp - halfHeight, 0));
   for (int p : {t.topPlaten, t.bottomPlaten}) scene.bodies[p].fixedDofs = kDofAll;
+  return pairStiffness;
+}
 
-  scene.addEngine<ForceResetter>();
-  // Planar runs of the extruded specimen keep its mirror symmetry about z = 0.
-  auto& collider = scene.addEngine<Collider>();
-  collider.planarMirror = o.planar;
-  collider.skipBondedPairs = o.bondLaw == BondLaw::Rock;
-  auto& law = scene.addEngine<ContactLaw>();
-  law.planar = o.planar && o.planarContactKernels;
-  law.segmentMeanForcePoint = o.edgeMeanForcePoint;
-  addBondEngines(scene, o, t);
-  auto& loader = scene.addEngine<PlatenLoader>();
-  loader.topPlaten = t.topPlaten;
-  loader.bottomPlaten = t.bottomPlaten;
-  setLoaderParameters(loader, o);
+// The CMOD gauge across the notch mouth, or a plain disc's lateral gauge.
+void addGauge(Scene& scene, const CcnbdSceneOptions& o, CcnbdScene& t) {
+  const Specimen& sp = t.specimen;
+  const DiscGeometry& g = o.specimen.geometry;
   if (sp.notchBodies[0] >= 0 && sp.notchBodies[1] >= 0) {  // a plain Brazilian disc has no CMOD gauge
     auto& cmod = scene.addEngine<CmodRecorder>();
     const Eigen::Vector2d n = notchFrame(g).normal;
@@ -350,20 +340,12 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
                       Vec3::UnitX());
     t.cmod = &lateral;
   }
-  t.history = &scene.addEngine<HistoryRecorder>();
-  t.history->rowEvery = 0;  // automatic: the run driver spaces ~5,000 rows to its closure cap
-  if (o.method == SolutionMethod::Dynamic) {
-    auto& integrator = scene.addEngine<NewtonIntegrator>();
-    setIntegratorParameters(integrator, o);
-    t.integrator = &integrator;
-  } else {
-    auto& solver = scene.addEngine<QuasiStaticSolver>();
-    setSolverParameters(solver, o);
-    t.solver = &solver;
-  }
-  scene.clock.dt = o.method == SolutionMethod::Dynamic ? o.timeStep : 0.0;
+}
 
-  // The inputs, for the reports of runs made from a saved copy of this scene.
+// The inputs, for the reports of runs made from a saved copy of this scene.
+void recordInputs(Scene& scene, const CcnbdSceneOptions& o, double pairStiffness) {
+  const DiscGeometry& g = o.specimen.geometry;
+  const double r = o.specimen.sweepRadius;
   auto put = [&](const char* key, double v) { scene.info[key] = formatExact(v); };
   scene.info["builder"] = "dsem ccnbd";
   put("beta_deg", g.notchAngleDeg);
@@ -398,7 +380,46 @@ CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
   // Scenes in the mesher's order carry no key, as before the Hilbert order existed.
   if (o.specimen.mesh.cellOrder != CellOrder::Mesher)
     scene.info["cell_order"] = cellOrderName(o.specimen.mesh.cellOrder);
+}
 
+}  // namespace
+
+CcnbdScene buildCcnbdScene(Scene& scene, const CcnbdSceneOptions& o) {
+  if (!scene.bodies.empty() || !scene.engines.empty())
+    throw std::invalid_argument("buildCcnbdScene: the scene must be empty");
+  validateCcnbdSceneOptions(o);
+  CcnbdScene t;
+  t.specimen = buildCcnbdSpecimen(scene, o.specimen);
+  const double pairStiffness = addPlatens(scene, o, t);
+
+  scene.addEngine<ForceResetter>();
+  // Planar runs of the extruded specimen keep its mirror symmetry about z = 0.
+  auto& collider = scene.addEngine<Collider>();
+  collider.planarMirror = o.planar;
+  collider.skipBondedPairs = o.bondLaw == BondLaw::Rock;
+  auto& law = scene.addEngine<ContactLaw>();
+  law.planar = o.planar && o.planarContactKernels;
+  law.segmentMeanForcePoint = o.edgeMeanForcePoint;
+  addBondEngines(scene, o, t);
+  auto& loader = scene.addEngine<PlatenLoader>();
+  loader.topPlaten = t.topPlaten;
+  loader.bottomPlaten = t.bottomPlaten;
+  setLoaderParameters(loader, o);
+  addGauge(scene, o, t);
+  t.history = &scene.addEngine<HistoryRecorder>();
+  t.history->rowEvery = 0;  // automatic: the run driver spaces ~5,000 rows to its closure cap
+  if (o.method == SolutionMethod::Dynamic) {
+    auto& integrator = scene.addEngine<NewtonIntegrator>();
+    setIntegratorParameters(integrator, o);
+    t.integrator = &integrator;
+  } else {
+    auto& solver = scene.addEngine<QuasiStaticSolver>();
+    setSolverParameters(solver, o);
+    t.solver = &solver;
+  }
+  scene.clock.dt = o.method == SolutionMethod::Dynamic ? o.timeStep : 0.0;
+
+  recordInputs(scene, o, pairStiffness);
   t.loader = &loader;
   return t;
 }

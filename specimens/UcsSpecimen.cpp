@@ -1,6 +1,7 @@
 #include "specimens/UcsSpecimen.hpp"
 
 #include "scene/Scene.hpp"
+#include "scene/PlanarDistance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,11 +11,7 @@
 namespace dsem {
 namespace {
 
-using Vec2 = Eigen::Vector2d;
-
-constexpr const char* kOwner = "UCS specimen";
-
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+constexpr const char* kSpecimenOwner = "UCS specimen";
 
 // The least barycentric coordinate of p in triangle t: >= 0 when p is inside
 // or on it, the more negative the further outside.
@@ -69,12 +66,12 @@ std::vector<int> bodiesOnFace(const UcsSpecimen& sp, double level, double tolera
 
 UcsSpecimen buildUcsSpecimen(Scene& scene, const UcsSpecimenOptions& o) {
   const RectangleGeometry& g = o.geometry;
-  checkSweepRadius(o.sweepRadius, kOwner);  // before the mesh: a bad r is refused without meshing
+  checkSweepRadius(o.sweepRadius, kSpecimenOwner);  // before the mesh: a bad r is refused without meshing
   UcsSpecimen sp;
   sp.mesh = meshRectangle(g, o.mesh);  // validates geometry and mesh options
   SceneRollback rollback(scene);
   BondedExtrusion& common = sp;
-  common = buildBondedExtrusion(scene, sp.mesh, g.thickness, o.sweepRadius, o.material, kOwner);
+  common = buildBondedExtrusion(scene, sp.mesh, g.thickness, o.sweepRadius, o.material, kSpecimenOwner);
   const double hw = 0.5 * g.width, hh = 0.5 * g.height;
   // The mesh is scaled from its reference size: the faces are where they are to rounding.
   const double tolerance = 1e-9 * g.height;

@@ -368,7 +368,9 @@ TEST_F(VtkRecorderRun, BondsAreLinesWithStrainsStateAndMode) {
   vtkDataArray* epsT = cellArray(grid, "eps_t");
   vtkDataArray* intact = cellArray(grid, "intact");
   vtkDataArray* mode = cellArray(grid, "mode");
-  ASSERT_TRUE(bond && epsN && epsT && intact && mode);
+  vtkDataArray* mechanism = cellArray(grid, "mechanism");
+  vtkDataArray* state = cellArray(grid, "state");
+  ASSERT_TRUE(bond && epsN && epsT && intact && mode && mechanism && state);
   std::map<int, int> expectedMode = {{brokenBonds[0], 1}, {brokenBonds[1], 2}, {brokenBonds[2], 1}};
   double strained = 0;
   for (vtkIdType k = 0; k < grid->GetNumberOfCells(); ++k) {
@@ -383,6 +385,9 @@ TEST_F(VtkRecorderRun, BondsAreLinesWithStrainsStateAndMode) {
     EXPECT_EQ(static_cast<int>(intact->GetTuple1(k)), b.broken ? 0 : 1);
     const auto m = expectedMode.find(static_cast<int>(k));
     EXPECT_EQ(static_cast<int>(mode->GetTuple1(k)), m == expectedMode.end() ? 0 : m->second) << "bond " << k;
+    // The paper's law records no mechanism: the state is its mode (1 tension, 2 shear), 0 intact.
+    EXPECT_EQ(static_cast<int>(mechanism->GetTuple1(k)), 0) << "bond " << k;
+    EXPECT_EQ(static_cast<int>(state->GetTuple1(k)), m == expectedMode.end() ? 0 : m->second) << "bond " << k;
     strained = std::max(strained, std::abs(b.strainNormal));
   }
   EXPECT_GT(strained, 0);  // the disc is loaded, so the comparison compares numbers
@@ -416,6 +421,8 @@ TEST_F(VtkRecorderRun, CracksArePolygonsOnTheBondMidPlaneWithTheirBreakRecord) {
     EXPECT_EQ(time->GetTuple1(c), record->time);
     EXPECT_EQ(static_cast<long>(step->GetTuple1(c)), record->step);
     EXPECT_EQ(static_cast<int>(mode->GetTuple1(c)), static_cast<int>(record->mode));
+    EXPECT_EQ(static_cast<int>(cellArray(grid, "state")->GetTuple1(c)), static_cast<int>(record->mode));
+    EXPECT_EQ(static_cast<int>(cellArray(grid, "mechanism")->GetTuple1(c)), 0);
     EXPECT_EQ(epsN->GetTuple1(c), record->strainNormal);
     EXPECT_EQ(epsT->GetTuple1(c), record->strainTangential);
 
@@ -467,6 +474,88 @@ std::vector<std::map<std::string, std::string>> pvdDataSets(const std::string& p
 }
 
 const std::array<const char*, 4> kNames = {"particles", "bonds", "cracks", "walls"};
+
+// The ParaView state beside the collection: well-formed XML whose reader
+// opens this run's own .pvd at its last frame, every proxy it refers to
+// defined in it, each part coloured by an array its file holds, and the
+// displacement scale topped at the frame's largest displacement.
+TEST_F(VtkRecorderRun, TheParaviewStateOpensTheLastFrameOfThisRun) {
+  const std::string state = collection(".pvsm");
+  auto attribute = [](vtkXMLDataElement* e, const char* name) {
+    const char* v = e->GetAttribute(name);
+    return std::string(v ? v : "");
+  };
+  vtkNew<vtkXMLDataParser> parser;
+  parser->SetFileName(state.c_str());
+  ASSERT_EQ(parser->Parse(), 1) << state;
+  vtkXMLDataElement* root = parser->GetRootElement();
+  ASSERT_NE(root, nullptr);
+  EXPECT_STREQ(root->GetName(), "GenericParaViewApplication");
+  vtkXMLDataElement* manager = root->FindNestedElementWithName("ServerManagerState");
+  ASSERT_NE(manager, nullptr);
+
+  std::map<std::string, vtkXMLDataElement*> proxies;  // id -> <Proxy>
+  std::vector<std::string> referenced;
+  for (int i = 0; i < manager->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* e = manager->GetNestedElement(i);
+    if (std::string(e->GetName()) == "Proxy") {
+      EXPECT_TRUE(proxies.emplace(attribute(e, "id"), e).second) << "id " << attribute(e, "id") << " twice";
+      for (int p = 0; p < e->GetNumberOfNestedElements(); ++p) {
+        vtkXMLDataElement* property = e->GetNestedElement(p);
+        for (int v = 0; v < property->GetNumberOfNestedElements(); ++v)
+          if (std::string(property->GetNestedElement(v)->GetName()) == "Proxy")
+            referenced.push_back(attribute(property->GetNestedElement(v), "value"));
+      }
+    } else if (std::string(e->GetName()) == "ProxyCollection") {
+      for (int k = 0; k < e->GetNumberOfNestedElements(); ++k)
+        referenced.push_back(attribute(e->GetNestedElement(k), "id"));
+    }
+  }
+  for (const std::string& id : referenced) EXPECT_TRUE(proxies.count(id)) << "proxy " << id << " is not defined";
+
+  // The value(s) of a proxy's property, by type.
+  auto values = [&](const char* type, const char* name) {
+    std::vector<std::string> out;
+    for (const auto& [id, e] : proxies) {
+      if (attribute(e, "type") != type) continue;
+      for (int p = 0; p < e->GetNumberOfNestedElements(); ++p) {
+        vtkXMLDataElement* property = e->GetNestedElement(p);
+        if (attribute(property, "name") != name) continue;
+        for (int v = 0; v < property->GetNumberOfNestedElements(); ++v)
+          out.push_back(attribute(property->GetNestedElement(v), "value"));
+      }
+    }
+    return out;
+  };
+  const std::vector<std::string> opened = values("PVDReader", "FileName");
+  ASSERT_EQ(opened.size(), 1u);
+  EXPECT_EQ(opened[0], fs::absolute(collection(".pvd")).lexically_normal().string());
+  EXPECT_TRUE(fs::path(opened[0]).is_absolute());
+  const double last = recorder->frames().back().time;
+  EXPECT_EQ(std::stod(values("RenderView", "ViewTime").at(0)), last);
+  EXPECT_EQ(std::stod(values("TimeKeeper", "Time").at(0)), last);
+  EXPECT_EQ(std::stod(values("AnimationScene", "AnimationTime").at(0)), last);
+  EXPECT_EQ(values("ExtractBlock", "Selectors"),
+            (std::vector<std::string>{"/Root/particles", "/Root/bonds", "/Root/cracks", "/Root/walls"}));
+
+  // Each part's colour array is in its file at the last frame; the walls are one colour.
+  const std::vector<std::string> colours = values("UnstructuredGridRepresentation", "ColorArrayName");
+  ASSERT_EQ(colours.size(), 3u * 5u);
+  const std::array<const char*, 3> expected = {"displacement", "state", "state"};
+  for (int part = 0; part < 3; ++part) {
+    EXPECT_EQ(colours[5 * part + 4], expected[part]) << kNames[part];
+    auto grid = readGrid(file(part, 15));
+    EXPECT_NE(grid->GetCellData()->GetArray(expected[part]), nullptr) << kNames[part];
+  }
+  double largest = 0;
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i)
+    if (!scene.bodies[i].isFixed(kDofAll))
+      largest = std::max(largest, (scene.bodies[i].position - firstFramePositions[i]).norm());
+  const std::vector<std::string> points = values("PVLookupTable", "RGBPoints");
+  ASSERT_EQ(points.size(), 8u);
+  EXPECT_GT(largest, 0);
+  EXPECT_EQ(std::stod(points[4]), largest);
+}
 
 // The collections list exactly `steps`, in order, with the recorded times.
 void expectCollectionsList(const VtkRecorder& recorder, const std::vector<long>& steps) {
