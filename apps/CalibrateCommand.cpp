@@ -33,7 +33,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // A number, or null where there is none (NaN: a run that did not get there).
-Json orNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+Json jsonOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 // Table 2 of the paper: the reference values the ratios are taken against.
 constexpr double kKnReference = 1e7;    // Knr, N/m
@@ -57,7 +57,7 @@ std::string listText(const std::vector<double>& v) {
   return s;
 }
 
-struct Settings {
+struct CalibrateSettings {
   PoolCommandFlags pool{"calibration", kDefaultMaterial, 0, {}};
   std::vector<double> knRatios{0.5, 1, 2, 4, 8}, btRatios{0.03, 0.1, 0.3, 1, 3};
   std::vector<CalibrationTarget> targets;
@@ -78,7 +78,7 @@ std::string pointName(double beta, double kn, double bt) {
   return name;
 }
 
-std::vector<std::string> runArgs(const Settings& s, double beta, double kn, double bt, long particles,
+std::vector<std::string> runArgs(const CalibrateSettings& s, double beta, double kn, double bt, long particles,
                                  const std::string& dir) {
   std::vector<std::string> a = {"ccnbd",
                                 "--material",
@@ -149,7 +149,7 @@ std::string materialNamed(const Args& args) {
 }
 
 // Declares the grid calibration's flags, storing into `s`.
-void declareGridFlags(CLI::App& app, Settings& s) {
+void declareGridFlags(CLI::App& app, CalibrateSettings& s) {
   addPoolFlags(app, s.pool, "the inputs held fixed");
   auto ratios = [&](const char* name, const char* what, std::vector<double>& target) {
     textFlag(app, name, "LIST", std::string(what) + " values (default " + listText(target) + ")",
@@ -209,7 +209,7 @@ void declareGridFlags(CLI::App& app, Settings& s) {
 
 // calibration.csv, one row per grid point, and the maps the fit reads (a
 // point damaged before 2 kN left out unless --include-damaged).
-std::vector<CmodMap> tabulateGrid(const Settings& s, const fs::path& out, const std::vector<PointRun>& points,
+std::vector<CmodMap> tabulateGrid(const CalibrateSettings& s, const fs::path& out, const std::vector<PointRun>& points,
                                   const PointPoolResult& mapped) {
   // The table, and the maps it makes.
   std::ostringstream csv;
@@ -269,7 +269,7 @@ struct Confirmed {
 
 // Fits, confirms at full size, then (--refine) corrects the targets by the
 // full-size/map ratio and fits again.
-Confirmed fitAndConfirm(const Settings& s, const fs::path& out, const std::vector<CmodMap>& maps,
+Confirmed fitAndConfirm(const CalibrateSettings& s, const fs::path& out, const std::vector<CmodMap>& maps,
                         const std::string& identity, PointPoolOptions pool) {
   Confirmed c;
   std::vector<CalibrationTarget>& aims = c.aims;
@@ -299,7 +299,7 @@ Confirmed fitAndConfirm(const Settings& s, const fs::path& out, const std::vecto
       return c;
     }
     bool allClose = true;
-    Json line{{"round", round}, {"kn_ratio", orNull(fit.knRatio)}, {"bt_ratio", orNull(fit.btRatio)}};
+    Json line{{"round", round}, {"kn_ratio", jsonOrNull(fit.knRatio)}, {"bt_ratio", jsonOrNull(fit.btRatio)}};
     Json runs = Json::array();
     for (std::size_t ti = 0; ti < s.targets.size(); ++ti) {
       const auto sum = readSummary((fs::path(confirm[ti].dir) / "summary.json").string());
@@ -317,8 +317,8 @@ Confirmed fitAndConfirm(const Settings& s, const fs::path& out, const std::vecto
                     summaryNumber(sum, "peak_load_N"));
       allClose = allClose && std::abs(err) < 0.03;
       runs.push_back(Json{{"beta_deg", s.targets[ti].beta},
-                          {"map_cmod_m", orNull(fit.predicted[ti])},
-                          {"full_size_cmod_m", orNull(fullSize[ti])}});
+                          {"map_cmod_m", jsonOrNull(fit.predicted[ti])},
+                          {"full_size_cmod_m", jsonOrNull(fullSize[ti])}});
     }
     line["runs"] = runs;
     rounds.push_back(line);
@@ -339,7 +339,7 @@ Confirmed fitAndConfirm(const Settings& s, const fs::path& out, const std::vecto
 }
 
 // fit.json and calibrated.material.
-void writeGridFit(const Settings& s, const fs::path& out, const Confirmed& c) {
+void writeGridFit(const CalibrateSettings& s, const fs::path& out, const Confirmed& c) {
   const CalibrationFit& fit = c.fit;
   const std::vector<CalibrationTarget>& aims = c.aims;
   const std::vector<double>& fullSize = c.fullSize;
@@ -348,20 +348,20 @@ void writeGridFit(const Settings& s, const fs::path& out, const Confirmed& c) {
   for (std::size_t ti = 0; ti < s.targets.size(); ++ti)
     targets.push_back(Json{{"beta_deg", s.targets[ti].beta},
                            {"cmod_m", s.targets[ti].cmod},
-                           {"map_aim_m", orNull(aims[ti].cmod)},
-                           {"map_cmod_m", orNull(fit.predicted[ti])},
-                           {"full_size_cmod_m", orNull(fullSize[ti])}});
+                           {"map_aim_m", jsonOrNull(aims[ti].cmod)},
+                           {"map_cmod_m", jsonOrNull(fit.predicted[ti])},
+                           {"full_size_cmod_m", jsonOrNull(fullSize[ti])}});
   const Json json{{"material", s.pool.material},
                   {"map_particles", s.particles},
                   {"kn_reference_N_per_m", kKnReference},
                   {"bt_reference_Pa", kBtReference},
                   {"fit",
-                   {{"kn_ratio", orNull(fit.knRatio)},
-                    {"bt_ratio", orNull(fit.btRatio)},
-                    {"kn_N_per_m", orNull(fit.knRatio * kKnReference)},
-                    {"kt_N_per_m", s.ktFixed ? Json(nullptr) : orNull(fit.knRatio * kKtReference)},
-                    {"bt_Pa", orNull(fit.btRatio * kBtReference)},
-                    {"map_rms_relative_error", orNull(std::sqrt(fit.misfit / static_cast<double>(s.targets.size())))},
+                   {{"kn_ratio", jsonOrNull(fit.knRatio)},
+                    {"bt_ratio", jsonOrNull(fit.btRatio)},
+                    {"kn_N_per_m", jsonOrNull(fit.knRatio * kKnReference)},
+                    {"kt_N_per_m", s.ktFixed ? Json(nullptr) : jsonOrNull(fit.knRatio * kKtReference)},
+                    {"bt_Pa", jsonOrNull(fit.btRatio * kBtReference)},
+                    {"map_rms_relative_error", jsonOrNull(std::sqrt(fit.misfit / static_cast<double>(s.targets.size())))},
                     {"on_grid_edge", fit.onBoundary}}},
                   {"targets", targets},
                   {"rounds", rounds}};
@@ -390,7 +390,7 @@ void writeGridFit(const Settings& s, const fs::path& out, const Confirmed& c) {
 int calibrateCommand(const Args& argsIn) {
   // The rock law's figures are fitted by their own search; the grid below is the paper's.
   if (isRockLawMaterial(materialNamed(argsIn))) return rockCalibrateCommand(argsIn);
-  Settings s;
+  CalibrateSettings s;
   const Args args = splitPassThrough(argsIn, s.pool);
   const auto app =
       commandApp("calibrate", "usage: dsem calibrate [flags] [-- flags for every dsem ccnbd run]", kCalibrateAbout, kCalibrateFooter);

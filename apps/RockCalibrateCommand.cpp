@@ -36,7 +36,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json orNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+Json rockJsonOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
 
 const char* kRockCalibrateAbout =
     "Fits the rock law's micro-parameters to named figures of the rock: E, nu and the UCS from\n"
@@ -78,7 +78,7 @@ const ParameterKind& parameterKind(const std::string& key) {
   throw UsageError("--free: '" + key + "' is not a parameter the fit can move (" + all + ")");
 }
 
-struct Settings {
+struct RockCalibrateSettings {
   PoolCommandFlags pool{"calibration", kDefaultMaterial, 0, {}};
   std::vector<FitTarget> targets;
   std::vector<std::string> free{"bn", "bt", "tensile-strength", "cohesion", "fracture-energy-i"};
@@ -129,7 +129,7 @@ std::string valuesHash(const std::vector<std::string>& flags) {
 
 class Evaluator {
  public:
-  Evaluator(const Settings& s, std::string identity) : s_(s), plan_(planRuns(s.targets)), identity_(std::move(identity)) {}
+  Evaluator(const RockCalibrateSettings& s, std::string identity) : s_(s), plan_(planRuns(s.targets)), identity_(std::move(identity)) {}
 
   struct Row {
     std::vector<double> values, figures;
@@ -214,7 +214,7 @@ class Evaluator {
     return NAN;
   }
 
-  const Settings& s_;
+  const RockCalibrateSettings& s_;
   RunPlan plan_;
   std::string identity_;
   std::vector<Row> rows_;
@@ -241,7 +241,7 @@ std::string aimText(const FitTarget& t) {
   return t.low == t.high ? shown(t, t.low) : shown(t, t.low) + " .. " + shown(t, t.high);
 }
 
-std::string csvTable(const Settings& s, const std::vector<Evaluator::Row>& rows) {
+std::string csvTable(const RockCalibrateSettings& s, const std::vector<Evaluator::Row>& rows) {
   std::ostringstream csv;
   csv << "evaluation,misfit";
   for (const auto& k : s.free) csv << ',' << k;
@@ -302,7 +302,7 @@ os.replace(os.path.join(d, "fit.tmp.png"), os.path.join(d, "fit.png"))
 )PY";
 
 // The free parameters at the material's values, each within its spread.
-std::vector<FitParameter> startingPoint(const Settings& s, const MaterialSet& base) {
+std::vector<FitParameter> startingPoint(const RockCalibrateSettings& s, const MaterialSet& base) {
   std::vector<FitParameter> out;
   for (const auto& key : s.free) {
     const ParameterKind& kind = parameterKind(key);
@@ -320,7 +320,7 @@ std::vector<FitParameter> startingPoint(const Settings& s, const MaterialSet& ba
   return out;
 }
 
-void printEvaluation(const Settings& s, const std::vector<Evaluator::Row>& rows) {
+void printEvaluation(const RockCalibrateSettings& s, const std::vector<Evaluator::Row>& rows) {
   const auto& r = rows.back();
   double best = INFINITY;
   for (const auto& x : rows) best = std::min(best, x.misfit);
@@ -332,7 +332,7 @@ void printEvaluation(const Settings& s, const std::vector<Evaluator::Row>& rows)
   std::fflush(stdout);
 }
 
-void printResult(const Settings& s, const Evaluator::Row& start, const Evaluator::Row& best, const FitResult& result) {
+void printResult(const RockCalibrateSettings& s, const Evaluator::Row& start, const Evaluator::Row& best, const FitResult& result) {
   std::printf("calibrate: %d evaluation(s), %s; misfit %.4g at the start, %.4g at the fit\n", result.evaluations,
               result.stopReason.c_str(), start.misfit, best.misfit);
   for (std::size_t i = 0; i < s.free.size(); ++i)
@@ -346,7 +346,7 @@ void printResult(const Settings& s, const Evaluator::Row& start, const Evaluator
   }
 }
 
-void writeResults(const Settings& s, const MaterialSet& base, const std::vector<FitParameter>& parameters,
+void writeResults(const RockCalibrateSettings& s, const MaterialSet& base, const std::vector<FitParameter>& parameters,
                   const std::vector<Evaluator::Row>& rows, const Evaluator::Row& best, const FitResult& result) {
   Json ps = Json::array();
   for (std::size_t i = 0; i < parameters.size(); ++i)
@@ -364,8 +364,8 @@ void writeResults(const Settings& s, const MaterialSet& base, const std::vector<
                       {"low", t.low},
                       {"high", t.high},
                       {"weight", t.weight},
-                      {"start_figure", orNull(rows.front().figures[k])},
-                      {"figure", orNull(best.figures[k])},
+                      {"start_figure", rockJsonOrNull(rows.front().figures[k])},
+                      {"figure", rockJsonOrNull(best.figures[k])},
                       {"residual", t.residual(best.figures[k])},
                       {"met", t.met(best.figures[k])}});
   }
@@ -398,7 +398,7 @@ void writeResults(const Settings& s, const MaterialSet& base, const std::vector<
   writeFileAtomically((fs::path(s.pool.out) / "calibrated.material").string(), m.str());
 }
 
-void declareFlags(CLI::App& app, Settings& s) {
+void declareFlags(CLI::App& app, RockCalibrateSettings& s) {
   addPoolFlags(app, s.pool, "the rock material to start from, and the values held fixed");
   app.add_option("--target",
                  "a target, KEY=VALUE or KEY=LOW..HIGH (KEY: E, nu, ucs, bts, E-brazilian,\n"
@@ -461,7 +461,7 @@ void declareFlags(CLI::App& app, Settings& s) {
 }  // namespace
 
 int rockCalibrateCommand(const Args& argsIn) {
-  Settings s;
+  RockCalibrateSettings s;
   const Args args = splitPassThrough(argsIn, s.pool);
   const auto app = commandApp("calibrate", "usage: dsem calibrate [flags] [-- flags for every run]", kRockCalibrateAbout, kRockCalibrateFooter);
   declareFlags(*app, s);

@@ -37,7 +37,7 @@ const char* kSweepFooter =
     "Writes DIR/sweep.csv (a row per run), DIR/sweep_by_angle.csv (mean and spread over seeds),\n"
     "DIR/sweep_load_cmod.png (paper Fig. 15) and DIR/sweep_cracks.png (paper Fig. 10).";
 
-struct Settings {
+struct SweepSettings {
   PoolCommandFlags pool{"sweep", kDefaultMaterial, 0, {}};
   std::vector<double> betas{0, 28, 30, 33, 45, 70}, seeds{1}, halfLengths;
   long particles = 0;
@@ -124,7 +124,7 @@ save(fig, "sweep_cracks.png")
 )PY";
 
 // Declares the sweep's flags, storing into `s`.
-void declareSweepFlags(CLI::App& app, Settings& s) {
+void declareSweepFlags(CLI::App& app, SweepSettings& s) {
   addPoolFlags(app, s.pool, "the micro-parameters");
   textFlag(app, "--betas", "LIST", "notch angles, deg (default 0,28,30,33,45,70: the experiments)",
            [&](const std::string& text) {
@@ -154,7 +154,7 @@ void declareSweepFlags(CLI::App& app, Settings& s) {
 }
 
 // One dsem ccnbd run per notch half-length x seed x angle.
-std::vector<PointRun> sweepPoints(const Settings& s, const fs::path& out, const std::string& identity) {
+std::vector<PointRun> sweepPoints(const SweepSettings& s, const fs::path& out, const std::string& identity) {
   std::vector<double> halfLengths = s.halfLengths;
   if (halfLengths.empty()) halfLengths.push_back(NAN);  // dsem ccnbd's own
   std::vector<PointRun> points;
@@ -280,7 +280,7 @@ void writeSweepByAngle(const std::map<std::pair<double, double>, AngleStats>& by
 }  // namespace
 
 int sweepCommand(const Args& argsIn) {
-  Settings s;
+  SweepSettings s;
   const Args args = splitPassThrough(argsIn, s.pool);
   const auto app =
       commandApp("sweep", "usage: dsem sweep [flags] [-- flags for every dsem ccnbd run]", kSweepAbout, kSweepFooter);

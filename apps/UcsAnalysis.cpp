@@ -1,5 +1,7 @@
 #include "apps/UcsAnalysis.hpp"
 
+#include "io/RunOutput.hpp"
+
 #include "engines/HistoryRecorder.hpp"
 #include "engines/StrainGaugeRecorder.hpp"
 #include "io/Plots.hpp"
@@ -61,7 +63,7 @@ void locateBreaks(const Scene& scene, UcsMeasures& m) {
 
 // Reads history.csv and cracks.csv by column name with the csv module, so a
 // short file draws a short curve instead of failing.
-const char* kScript = R"PY(
+const char* kUcsPlotScript = R"PY(
 import csv, os, sys
 import matplotlib
 matplotlib.use("Agg")
@@ -125,13 +127,6 @@ fig.tight_layout()
 save(fig, "cracks.png")
 )PY";
 
-std::string exact(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
 bool isUcsScene(const Scene& scene) {
@@ -194,9 +189,9 @@ void printUcsReport(const UcsMeasures& m) {
 }
 
 std::string drawUcsPlots(const std::string& dir, const UcsMeasures& m, const std::string& title) {
-  return runPlotScript(dir, "plot_ucs.py", kScript,
-                       {dir, exact(m.width), exact(m.height), exact(m.width * m.thickness),
-                        std::isfinite(m.youngsModulus) ? exact(m.youngsModulus) : "nan", title});
+  return runPlotScript(dir, "plot_ucs.py", kUcsPlotScript,
+                       {dir, roundTripText(m.width), roundTripText(m.height), roundTripText(m.width * m.thickness),
+                        std::isfinite(m.youngsModulus) ? roundTripText(m.youngsModulus) : "nan", title});
 }
 
 }  // namespace dsem::cli

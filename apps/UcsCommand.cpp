@@ -71,7 +71,7 @@ const char* kUcsFooter =
     "Exit status: 0 failed (or --until-step), 1 error, 2 bad input, 3 numerical stability stop,\n"
     "4 stopped at --max-strain before failure, 130 interrupted.";
 
-struct PairedFlags {
+struct UcsPairedFlags {
   CLI::Option *vtkEvery = nullptr, *noVtk = nullptr;
 };
 
@@ -137,8 +137,8 @@ void declareLoadingFlags(CLI::App& app, CcnbdSceneOptions& t) {
                "automatic time step / stability limit" + def(t.timeStepSafety), [&t](double v) { t.timeStepSafety = v; });
 }
 
-PairedFlags declareRunFlags(CLI::App& app, UcsSettings& s) {
-  PairedFlags paired;
+UcsPairedFlags declareRunFlags(CLI::App& app, UcsSettings& s) {
+  UcsPairedFlags paired;
   textFlag(app, "--out", "DIR", "output directory (default ucs)", [&s](const std::string& v) { s.out = v; });
   maxStrainFlag(app, "stop unfinished at this platen closure / H (default " + formatNumber(kDefaultUcsMaxStrain) + ")",
                 [&s](double v) { s.maxStrain = v; });
@@ -162,7 +162,7 @@ PairedFlags declareRunFlags(CLI::App& app, UcsSettings& s) {
   return paired;
 }
 
-PairedFlags declareFlags(CLI::App& app, UcsSettings& s) {
+UcsPairedFlags declareFlags(CLI::App& app, UcsSettings& s) {
   // Taken out of the arguments before they are parsed (expandMaterial); listed for the help.
   textFlag(app, "--material", "NAME|FILE",
            std::string("micro-parameters from a material (default ") + kDefaultMaterial +
@@ -189,7 +189,7 @@ bool readFlags(const Args& userArgs, UcsSettings& s) {
   }
   // Declared again, so that the help shows the material's values as the defaults.
   const auto app = commandApp("ucs", "usage: dsem ucs [flags]", kUcsAbout, kUcsFooter);
-  const PairedFlags paired = declareFlags(*app, s);
+  const UcsPairedFlags paired = declareFlags(*app, s);
   if (parseFlags(*app, args, seeAlso)) return false;
   if (givenLast(*app, {paired.vtkEvery, paired.noVtk}) == paired.noVtk) s.vtkEvery = SceneRunOptions::kVtkOff;
   const auto& keys = materialKeys();

@@ -10,7 +10,7 @@ namespace dsem {
 namespace {
 
 // The collection's parts, in the order VtkRecorder writes them.
-constexpr std::array<const char*, 4> kParts = {"particles", "bonds", "cracks", "walls"};
+constexpr std::array<const char*, 4> kCollectionParts = {"particles", "bonds", "cracks", "walls"};
 constexpr int kReader = 100, kFirstBlock = 110, kDisplacementColours = 200, kStateColours = 201,
               kFirstRepresentation = 300, kView = 400, kTimeKeeper = 500, kAnimation = 501, kLayout = 600;
 
@@ -68,10 +68,10 @@ void writePipeline(StateWriter& w, const ParaviewView& v) {
   w.open("sources", "PVDReader", kReader);
   w.property(kReader, "FileName", {v.collectionFile});
   w.close();
-  for (int k = 0; k < static_cast<int>(kParts.size()); ++k) {
+  for (int k = 0; k < static_cast<int>(kCollectionParts.size()); ++k) {
     w.open("filters", "ExtractBlock", kFirstBlock + k);
     w.proxies(kFirstBlock + k, "Input", {kReader}, true);
-    w.property(kFirstBlock + k, "Selectors", {std::string("/Root/") + kParts[k]});
+    w.property(kFirstBlock + k, "Selectors", {std::string("/Root/") + kCollectionParts[k]});
     w.close();
   }
 }
@@ -96,9 +96,9 @@ void writeColourMaps(StateWriter& w, const ParaviewView& v) {
 }
 
 void writeRepresentations(StateWriter& w) {
-  for (int k = 0; k < static_cast<int>(kParts.size()); ++k) {
+  for (int k = 0; k < static_cast<int>(kCollectionParts.size()); ++k) {
     const int id = kFirstRepresentation + k;
-    const std::string part = kParts[k];
+    const std::string part = kCollectionParts[k];
     w.open("representations", "UnstructuredGridRepresentation", id);
     w.proxies(id, "Input", {kFirstBlock + k}, true);
     w.property(id, "Visibility", {"1"});
@@ -119,7 +119,7 @@ void writeRepresentations(StateWriter& w) {
 
 void writeViewAndTime(StateWriter& w, const ParaviewView& v) {
   std::vector<int> representations;
-  for (int k = 0; k < static_cast<int>(kParts.size()); ++k) representations.push_back(kFirstRepresentation + k);
+  for (int k = 0; k < static_cast<int>(kCollectionParts.size()); ++k) representations.push_back(kFirstRepresentation + k);
   const double distance = 20 * v.halfHeight;
   w.open("views", "RenderView", kView);
   w.proxies(kView, "Representations", representations);
@@ -151,9 +151,9 @@ void writeViewAndTime(StateWriter& w, const ParaviewView& v) {
 
 void writeCollections(StateWriter& w) {
   std::vector<std::pair<int, std::string>> sources{{kReader, "scene.pvd"}}, representations;
-  for (int k = 0; k < static_cast<int>(kParts.size()); ++k) {
-    sources.emplace_back(kFirstBlock + k, kParts[k]);
-    representations.emplace_back(kFirstRepresentation + k, std::string(kParts[k]) + " representation");
+  for (int k = 0; k < static_cast<int>(kCollectionParts.size()); ++k) {
+    sources.emplace_back(kFirstBlock + k, kCollectionParts[k]);
+    representations.emplace_back(kFirstRepresentation + k, std::string(kCollectionParts[k]) + " representation");
   }
   w.collection("sources", sources);
   w.collection("lookup_tables", {{kDisplacementColours, "displacement.PVLookupTable"},

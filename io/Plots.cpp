@@ -12,7 +12,7 @@ namespace {
 
 // Reads the two CSVs with the csv module only (no numpy-specific parsing), so a
 // short or empty file draws an empty picture instead of failing.
-const char* kScript = R"PY(
+const char* kRunPlotScript = R"PY(
 import csv, math, os, sys
 import matplotlib
 matplotlib.use("Agg")
@@ -154,7 +154,7 @@ std::string drawRunPlots(const std::string& dir, const PlotGeometry& g, const st
     return os.str();
   };
   return runPlotScript(
-      dir, "plot_run.py", kScript,
+      dir, "plot_run.py", kRunPlotScript,
       {dir, number(g.diameter), number(g.notchWidth), number(g.notchHalfLength), number(g.notchAngleDeg),
        g.notch          ? "1"
        : g.lateralGauge ? "L"

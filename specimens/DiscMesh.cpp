@@ -14,7 +14,6 @@ namespace {
 
 using Vec2 = Eigen::Vector2d;
 
-constexpr double kPi = std::numbers::pi;
 // meshDisc meshes the disc scaled to this diameter (m), the default D, and scales
 // the result back, so the mesh does not depend on the unit of length.
 constexpr double kReferenceDiameter = 0.075;
@@ -32,12 +31,12 @@ PlanarDomain discDomain(const DiscGeometry& g, const DiscMeshOptions& o) {
   const double R = 0.5 * g.diameter;
   const double a = g.notchHalfLength, hw = 0.5 * g.notchWidth;
   const double h = discCellSize(g, o);
-  const int nRim = std::max(12, static_cast<int>(std::ceil(2 * kPi * R / h)));
+  const int nRim = std::max(12, static_cast<int>(std::ceil(2 * std::numbers::pi * R / h)));
   PlanarDomain d;
   {
     std::vector<Vec2> rim;
     for (int k = 0; k < nRim; ++k) {
-      const double t = 0.5 * kPi + 2 * kPi * k / nRim;
+      const double t = 0.5 * std::numbers::pi + 2 * std::numbers::pi * k / nRim;
       rim.emplace_back(R * std::cos(t), R * std::sin(t));
     }
     d.loops.push_back(std::move(rim));
@@ -50,7 +49,7 @@ PlanarDomain discDomain(const DiscGeometry& g, const DiscMeshOptions& o) {
     d.holeSeeds.emplace_back(0.0, 0.0);
   }
   // Darts inside the rim polygon's incircle, outside the slot.
-  const double rimInradius = R * std::cos(kPi / nRim);
+  const double rimInradius = R * std::cos(std::numbers::pi / nRim);
   const bool notch = o.notch;
   d.admits = [=](const Vec2& p) {
     return p.norm() < rimInradius && !(notch && std::abs(p.x()) <= hw && std::abs(p.y()) <= a);
@@ -64,11 +63,11 @@ PlanarDomain discDomain(const DiscGeometry& g, const DiscMeshOptions& o) {
 
 double discArea(const DiscGeometry& g, bool notch) {
   const double R = 0.5 * g.diameter;
-  return kPi * R * R - (notch ? 2 * g.notchHalfLength * g.notchWidth : 0.0);
+  return std::numbers::pi * R * R - (notch ? 2 * g.notchHalfLength * g.notchWidth : 0.0);
 }
 
 NotchFrame notchFrame(const DiscGeometry& g) {
-  const double b = g.notchAngleDeg * kPi / 180;
+  const double b = g.notchAngleDeg * std::numbers::pi / 180;
   return {Vec2(-std::sin(b), std::cos(b)), Vec2(std::cos(b), std::sin(b))};
 }
 
