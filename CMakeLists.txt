@@ -12,6 +12,7 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -g -DNDEBUG")
 
 option(DSEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DSEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(DSEM_BUILD_PYTHON "Build the Python module dsem (pybind11)" ON)
 # AddressSanitizer and UndefinedBehaviorSanitizer on everything built here: a
 # memory error or undefined behaviour stops the program with a report (UB is
 # not recovered from, so that a test fails on it). .ci/run builds this too.
@@ -43,6 +44,9 @@ file(GLOB DSEM_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/io/*.cpp
   ${CMAKE_SOURCE_DIR}/specimens/*.cpp)
 add_library(dsem_core STATIC ${DSEM_CORE_SOURCES})
+# The Python module links these libraries into a shared object: position-
+# independent code (bench/side_by_side.sh measured the step's cost with it).
+set_target_properties(dsem_core PROPERTIES POSITION_INDEPENDENT_CODE ${DSEM_BUILD_PYTHON})
 target_include_directories(dsem_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(dsem_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX Boost::serialization Boost::iostreams
   VTK::CommonCore VTK::CommonDataModel VTK::CommonMisc VTK::IOXML nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL)
@@ -78,6 +82,7 @@ ${DSEM_EMBEDDED_MATERIALS}  };
 file(COPY_FILE ${CMAKE_BINARY_DIR}/generated/EmbeddedMaterials.cpp.tmp
   ${CMAKE_BINARY_DIR}/generated/EmbeddedMaterials.cpp ONLY_IF_DIFFERENT)
 add_library(dsem_cli STATIC ${DSEM_APP_SOURCES} ${CMAKE_BINARY_DIR}/generated/EmbeddedMaterials.cpp)
+set_target_properties(dsem_cli PROPERTIES POSITION_INDEPENDENT_CODE ${DSEM_BUILD_PYTHON})
 target_link_libraries(dsem_cli PUBLIC dsem_core CLI11::CLI11 NLopt::nlopt)
 add_executable(dsem ${CMAKE_SOURCE_DIR}/apps/main.cpp)
 target_link_libraries(dsem PRIVATE dsem_cli)
@@ -88,4 +93,14 @@ if(DSEM_BUILD_TESTS)
 endif()
 if(DSEM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(DSEM_BUILD_PYTHON)
+  # Debian's interpreter, whose NumPy and pytest the module and its tests use
+  # (a python3 earlier on PATH may be another build without them).
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(python)
 endif()

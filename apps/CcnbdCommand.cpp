@@ -411,6 +411,19 @@ int platenTestCommand(const Args& args, bool brazilian) {
 }  // namespace
 
 int ccnbdCommand(const Args& args) { return platenTestCommand(args, false); }
+
+std::unique_ptr<Scene> platenTestScene(const Args& args, bool brazilian) {
+  RunSettings s;
+  if (!readFlags(args, brazilian, s)) throw UsageError("--help: nothing to build");
+  if (!s.sceneFile.empty() || s.outGiven || s.vtkEvery != SceneRunOptions::kVtkAutomatic || s.checkpointEvery > 0)
+    throw UsageError("-o, --out, --vtk-every, --no-vtk and --checkpoint-every belong to the run, not to the scene");
+  completeSettings(s, brazilian);
+  s.quiet = true;
+  auto scene = std::make_unique<Scene>();
+  buildScene(*scene, s, brazilian);
+  if (std::isfinite(s.maxStrain)) scene->info["run_max_strain"] = formatNumber(s.maxStrain);
+  return scene;
+}
 int brazilianCommand(const Args& args) { return platenTestCommand(args, true); }
 
 }  // namespace dsem::cli

@@ -1,7 +1,12 @@
 #pragma once
 // One function per `dsem` subcommand; each returns the process exit status.
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace dsem {
+class Scene;
+}
 
 namespace dsem::cli {
 
@@ -26,6 +31,13 @@ struct UsageError : std::exception {
   const char* what() const noexcept override { return message.c_str(); }
   std::string message;
 };
+
+// The scene a test command builds from its flags, as `-o FILE` would write it,
+// not run (the Python module's dsem.ccnbd, dsem.brazilian and dsem.ucs): every
+// check the command makes, its UsageError for bad input. --help, -o and the
+// output flags are refused (UsageError), since nothing is run or written.
+std::unique_ptr<Scene> platenTestScene(const Args& args, bool brazilian);
+std::unique_ptr<Scene> ucsTestScene(const Args& args);
 
 // Integers; quantities with units are parsed by parseQuantity (apps/Units.hpp).
 long parseInteger(const std::string& flag, const std::string& text);

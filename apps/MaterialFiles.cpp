@@ -119,7 +119,9 @@ void applyMaterial(const MaterialSet& m, CcnbdSceneOptions& o) {
   for (const auto& [key, v] : m.values) {
     const std::string flag = "--" + key;
     const auto& table = materialQuantities();
-    const auto q = std::find_if(table.begin(), table.end(), [&](const MaterialQuantity& x) { return key == x.key; });
+    // An init-capture: clang 14 lambdas cannot capture a structured binding.
+    const auto q =
+        std::find_if(table.begin(), table.end(), [&name = key](const MaterialQuantity& x) { return name == x.key; });
     if (q != table.end()) {
       q->field(o) = parseQuantity(flag, v, q->quantity);
     } else if (key == "criterion") {

@@ -44,6 +44,7 @@ using WallClock = std::chrono::steady_clock;
 // still writes all its files, marked as interrupted: hours of loading are not
 // lost to a stop. A second signal kills at once (the default action).
 volatile std::sig_atomic_t stopRequested = 0;
+bool stoppedByCaller = false;  // SceneRunOptions::observer said stop
 extern "C" void requestStop(int sig) {
   stopRequested = sig;
   std::signal(sig, SIG_DFL);
@@ -400,7 +401,7 @@ double stepUntilStopped(Scene& scene, const SceneRunOptions& o, RunEngines& e, R
     return startedStatic && e.loader && e.loader->platenDisplacement() >= maxStrain * e.loader->specimenHeight;
   };
   while ((!e.loader || !e.loader->finished()) && scene.clock.step < stepCap && !stopRequested && !closureCapReached() &&
-         !(e.solver && e.solver->stopped())) {
+         !(e.solver && e.solver->stopped()) && !stoppedByCaller) {
     if (scene.clock.step == killAtStep) std::raise(SIGKILL);
     try {
       scene.step();
@@ -425,6 +426,8 @@ double stepUntilStopped(Scene& scene, const SceneRunOptions& o, RunEngines& e, R
       throw StabilityError(o.source + ": " + err.what());
     }
     rows.flush();
+    if (o.observer && o.everySteps > 0 && (scene.clock.step - startStep) % o.everySteps == 0)
+      stoppedByCaller = o.observer(scene);
     if (!o.quiet && (e.solver || (scene.clock.step & 255) == 0)) {
       const auto now = WallClock::now();
       if (seconds(lastPrint, now) >= 2.0) {
@@ -452,13 +455,16 @@ RunOutcome outcomeOf(const Scene& scene, const SceneRunOptions& o, const RunEngi
   const PlatenLoader* loader = e.loader;
   r.staticStop = e.solver && e.solver->stopped();
   r.finished = loader ? loader->finished() : scene.clock.step >= stepCap;
-  r.untilStepReached = o.untilStep > 0 && scene.clock.step >= o.untilStep && !(loader && loader->finished());
+  r.untilStepReached = (o.untilStep > 0 && scene.clock.step >= o.untilStep && !(loader && loader->finished())) ||
+                       (stoppedByCaller && !(loader && loader->finished()));
   r.interrupted = !r.finished && !r.untilStepReached && !r.staticStop && stopRequested != 0;
   const std::string goal = loader ? (loader->targetLoad > 0 ? "the target load" : "failure") : "the last step";
   if (loader && loader->finished())
     r.reason = loader->stopReason();
   else if (r.staticStop)
     r.reason = e.solver->stopReason();
+  else if (stoppedByCaller)
+    r.reason = "stopped by the caller at step " + std::to_string(scene.clock.step);
   else if (r.untilStepReached)
     r.reason = "reached --until-step " + std::to_string(o.untilStep);
   else if (r.interrupted)
@@ -753,6 +759,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   // every file: caught from before the folder is locked (a run that holds the
   // lock can always be stopped cleanly) to the end of the stepping.
   stopRequested = 0;
+  stoppedByCaller = false;
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
   // Held until the last file is written: one run per folder.

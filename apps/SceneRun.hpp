@@ -8,6 +8,7 @@
 // keeps the rows and the CMOD marks, the PlatenLoader the peak), so a run
 // resumed from a checkpoint reports exactly what an uninterrupted one would:
 // its history.csv is rewritten from the recorded rows and goes on from there.
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -36,6 +37,10 @@ struct SceneRunOptions {
   bool quiet = false;
   bool pictures = true;  // load_cmod.png and cracks.png (off: the numbers only, ~1 s less per run)
   double buildWall = 0;  // s spent building the scene, for the summary
+  // Called every `everySteps` steps of the run (the Python module's callback);
+  // true stops it there, as finished ("stopped by the caller", exit 0).
+  std::function<bool(const Scene&)> observer;
+  long everySteps = 0;
 };
 
 // A fresh run (the scene at step 0) into a folder that holds an earlier run's

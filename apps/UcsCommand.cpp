@@ -279,6 +279,18 @@ int runTest(Scene& scene, const UcsSettings& s, double buildWall) {
 
 }  // namespace
 
+std::unique_ptr<Scene> ucsTestScene(const Args& args) {
+  UcsSettings s;
+  if (!readFlags(args, s)) throw UsageError("--help: nothing to build");
+  if (!s.sceneFile.empty() || s.vtkEvery != SceneRunOptions::kVtkAutomatic)
+    throw UsageError("-o, --vtk-every and --no-vtk belong to the run, not to the scene");
+  completeSettings(s);
+  s.quiet = true;
+  auto scene = std::make_unique<Scene>();
+  buildScene(*scene, s);
+  return scene;
+}
+
 int ucsCommand(const Args& args) {
   UcsSettings s;
   if (!readFlags(args, s)) return 0;

@@ -278,7 +278,9 @@ TEST(RunOutput, UnwritableDirectoryThrowsWithPath) {
   const std::string notDir = dir.file("plain_file");
   const std::pair<std::string, std::string> cases[] = {{missing, std::strerror(ENOENT)},
                                                        {notDir, std::strerror(ENOTDIR)}};
-  for (const auto& [d, reason] : cases) {
+  for (const auto& [dir_, reason_] : cases) {
+    const std::string& d = dir_;  // named: clang 14 lambdas cannot capture structured bindings
+    const std::string& reason = reason_;
     auto expectPath = [&](auto&& write) {
       try {
         write();

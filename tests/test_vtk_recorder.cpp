@@ -590,7 +590,7 @@ TEST_F(VtkRecorderRun, CollectionsListEveryFrameInStepOrder) {
   for (const auto& [step, time] : frameTimes) {
     const auto& frames = recorder->frames();
     const auto f =
-        std::find_if(frames.begin(), frames.end(), [&](const VtkRecorder::Frame& x) { return x.step == step; });
+        std::find_if(frames.begin(), frames.end(), [s = step](const VtkRecorder::Frame& x) { return x.step == s; });
     ASSERT_NE(f, frames.end()) << step;
     EXPECT_EQ(f->time, time);
   }
