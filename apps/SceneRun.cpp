@@ -415,10 +415,12 @@ double stepUntilStopped(Scene& scene, const SceneRunOptions& o, RunEngines& e, R
         const long left = stepsToClosureCap(scene, e.loader, maxStrain, stepCap);
         if (e.recorder && o.historyEvery <= 0) e.recorder->rowEvery = std::max(1L, left / 5000);
         if (out.vtkAutomatic && out.vtk) out.vtk->period = std::max(1L, left / 50);
-        std::printf(
-            "run: handed over to dynamics after step %ld (load %.1f N at the last static row, %zu bonds broken): %s; "
-            "dt %.6g s, kinetic energy of the quasi-static velocity field %.4g J\n",
-            watch.step, watch.rowLoad, scene.bonds.breaks.size(), watch.reason.c_str(), scene.clock.dt, watch.kinetic);
+        if (!o.silent)
+          std::printf(
+              "run: handed over to dynamics after step %ld (load %.1f N at the last static row, %zu bonds broken): "
+              "%s; dt %.6g s, kinetic energy of the quasi-static velocity field %.4g J\n",
+              watch.step, watch.rowLoad, scene.bonds.breaks.size(), watch.reason.c_str(), scene.clock.dt,
+              watch.kinetic);
         std::fflush(stdout);
       }
       watch.observe(scene, e.loader);
@@ -776,7 +778,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   run.dt = scene.clock.dt;
   run.particles = movingBodies(scene);
   const long stepCap = setStepCap(o, e, out, scene, maxStrain, startedStatic);
-  announceRun(scene, o, run.particles, run.startStep);
+  if (!o.silent) announceRun(scene, o, run.particles, run.startStep);
 
   HistoryStream rows(scene, e.recorder, e.strains, o.out);
   HandoverWatch watch;
@@ -805,7 +807,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   const RunOutcome outcome = outcomeOf(scene, o, e, stepCap, maxStrain);
   const RunMeasures m = measureRun(scene, e);
   writeSummary(scene, o, e, run, outcome, m, watch);
-  printReport(scene, e, run, outcome, m);
+  if (!o.silent) printReport(scene, e, run, outcome, m);
   if (m.ccnbd && e.recorder && o.pictures) drawPictures(o, e, run, m);
   if (m.ucs && o.pictures) drawUcsPictures(o, e, run, m);
   return outcome.exitStatus();

@@ -34,7 +34,8 @@ struct SceneRunOptions {
   long vtkEvery = kVtkAutomatic;
   static constexpr long kVtkAutomatic = -1, kVtkOff = 0;
   long checkpointEvery = 0;  // steps between checkpoints; 0 = the scene's CheckpointWriter if any, else none
-  bool quiet = false;
+  bool quiet = false;   // no progress lines
+  bool silent = false;  // nothing printed at all: no set-up lines, no report (the Python module)
   bool pictures = true;  // load_cmod.png and cracks.png (off: the numbers only, ~1 s less per run)
   double buildWall = 0;  // s spent building the scene, for the summary
   // Called every `everySteps` steps of the run (the Python module's callback);

@@ -244,6 +244,7 @@ py::dict PyScene::run(const RunRequest& r) {
   o.vtkEvery = r.vtk ? cli::SceneRunOptions::kVtkAutomatic : cli::SceneRunOptions::kVtkOff;
   o.pictures = r.pictures;
   o.quiet = r.quiet;
+  o.silent = r.quiet;
   std::optional<py::error_already_set> raised;
   if (!r.callback.is_none()) {
     o.everySteps = r.every;
