@@ -302,8 +302,10 @@ void announceRun(const Scene& scene, const SceneRunOptions& o, long particles, l
   const bool resumed = startStep > 0;
   if (!resumed) {
     const std::string moved = moveEarlierResults(o.out);
-    if (!moved.empty()) std::printf("run: the earlier results in %s moved to %s\n", o.out.c_str(), moved.c_str());
+    if (!moved.empty() && !o.silent)
+      std::printf("run: the earlier results in %s moved to %s\n", o.out.c_str(), moved.c_str());
   }
+  if (o.silent) return;
   std::printf(
       "run: %s, %ld moving bodies, %zu bonds (%ld intact), dt %.6g s, %d thread(s), %s step %ld, output in %s\n",
       o.source.c_str(), particles, scene.bonds.bonds.size(), scene.bonds.intactCount(), scene.clock.dt,
@@ -778,7 +780,7 @@ int runScene(Scene& scene, const SceneRunOptions& o) {
   run.dt = scene.clock.dt;
   run.particles = movingBodies(scene);
   const long stepCap = setStepCap(o, e, out, scene, maxStrain, startedStatic);
-  if (!o.silent) announceRun(scene, o, run.particles, run.startStep);
+  announceRun(scene, o, run.particles, run.startStep);
 
   HistoryStream rows(scene, e.recorder, e.strains, o.out);
   HandoverWatch watch;

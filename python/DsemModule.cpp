@@ -20,6 +20,9 @@
 
 #include <array>
 #include <csignal>
+#include <mutex>
+#include <signal.h>
+#include <thread>
 #include <filesystem>
 #include <optional>
 #include <random>
@@ -102,13 +105,31 @@ struct FieldVisitor {
 class PyScene;
 
 // One engine of a scene, by its place in the list.
+// Whether a run of this scene is going on, and on which thread (its callback's).
+struct RunState {
+  bool running = false;
+  std::thread::id thread;
+  // Changes are refused during a run (the driver holds the engines); reads
+  // only from the run's own callback, which holds the GIL.
+  void check(bool change) const {
+    if (!running) return;
+    if (change) throw std::runtime_error("the scene is running: change it before run() or after it returns");
+    if (std::this_thread::get_id() != thread)
+      throw std::runtime_error("the scene is running on another thread: read it from the run's callback");
+  }
+};
+
+// One engine of a scene, found by identity (its place in the list moves as
+// engines are inserted or removed, or a run adds its VtkRecorder).
 struct PyEngine {
   std::shared_ptr<Scene> scene;
-  std::size_t index = 0;
+  const Engine* identity = nullptr;
+  std::shared_ptr<RunState> state;
 
   Engine& engine() const {
-    if (index >= scene->engines.size()) throw py::index_error("the engine is no longer in the scene's list");
-    return *scene->engines[index];
+    for (auto& e : scene->engines)
+      if (e.get() == identity) return *e;
+    throw py::index_error("the engine is no longer in the scene's list");
   }
   std::string type() const { return engine().name(); }
   FieldVisitor visit(FieldVisitor v) const {
@@ -126,6 +147,7 @@ struct PyEngine {
   }
   std::vector<std::string> fieldNames() const { return visit({}).names; }
   py::object get(const std::string& name) const {
+    state->check(false);
     FieldVisitor v;
     v.action = FieldVisitor::Action::Get;
     v.wanted = name;
@@ -137,6 +159,7 @@ struct PyEngine {
   // Sets a field and applies the scene-file reader's checks; a refused value
   // is put back, and the message is the reader's.
   void set(const std::string& name, const py::object& value) {
+    state->check(true);
     const py::object old = get(name);
     FieldVisitor v;
     v.action = FieldVisitor::Action::Set;
@@ -185,6 +208,7 @@ class PyScene {
  public:
   explicit PyScene(std::unique_ptr<Scene> s) : scene_(std::move(s)) {}
   std::shared_ptr<Scene> scene_;
+  std::shared_ptr<RunState> state_ = std::make_shared<RunState>();
 
   long step() const { return scene_->clock.step; }
   double time() const { return scene_->clock.time; }
@@ -193,23 +217,28 @@ class PyScene {
   std::size_t bodyCount() const { return scene_->bodies.size(); }
 
   void save(const std::string& path) const {
+    state_->check(false);
     sceneFormatOf(path);  // a name it cannot write is refused before anything is written
     saveScene(*scene_, path);
   }
   py::list engines() const {
     py::list out;
-    for (std::size_t k = 0; k < scene_->engines.size(); ++k) out.append(PyEngine{scene_, k});
+    state_->check(false);
+    for (const auto& e : scene_->engines) out.append(PyEngine{scene_, e.get(), state_});
     return out;
   }
   PyEngine insertEngine(std::size_t index, const std::string& type) {
+    state_->check(true);
     auto e = makeEngine(type);
     if (!e) throw py::value_error("no engine type '" + type + "' (dsem.engine_types() lists them)");
     if (index > scene_->engines.size()) throw py::index_error("index past the end of the engine list");
+    const Engine* identity = e.get();
     scene_->engines.insert(scene_->engines.begin() + static_cast<long>(index), std::move(e));
     scene_->invalidate();
-    return PyEngine{scene_, index};
+    return PyEngine{scene_, identity, state_};
   }
   void removeEngine(std::size_t index) {
+    state_->check(true);
     if (index >= scene_->engines.size()) throw py::index_error("no engine at that index");
     scene_->engines.erase(scene_->engines.begin() + static_cast<long>(index));
     scene_->invalidate();
@@ -224,7 +253,12 @@ class PyScene {
 // Runs through the command line's driver (apps/SceneRun.hpp), into `out` or
 // a private folder removed afterwards: the same stop rules, the same bits as
 // `dsem run`. The GIL is released while it steps; the callback takes it.
+// One run at a time in this process: the driver's stop flags and signal
+// handlers are the process's.
+std::mutex runMutex;
+
 py::dict PyScene::run(const RunRequest& r) {
+  state_->check(true);
   if (r.every < 1) throw py::value_error("every must be >= 1 (got " + std::to_string(r.every) + ")");
   if (r.untilLoad && !(*r.untilLoad > 0)) throw py::value_error("until_load must be > 0 newtons");
   if (r.steps && *r.steps < 1) throw py::value_error("steps must be >= 1");
@@ -258,21 +292,27 @@ py::dict PyScene::run(const RunRequest& r) {
       }
     };
   }
-  // Python's own handlers, put back after the driver's (which leaves the defaults).
-  auto* oldInt = std::signal(SIGINT, SIG_DFL);
-  auto* oldTerm = std::signal(SIGTERM, SIG_DFL);
   int status = 0;
   std::string error;
+  state_->running = true;
+  state_->thread = std::this_thread::get_id();
   {
     py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> one(runMutex);
+    // Python's own handlers, put back whole (flags too) after the driver's,
+    // which leaves the defaults.
+    struct sigaction oldInt {}, oldTerm {};
+    sigaction(SIGINT, nullptr, &oldInt);
+    sigaction(SIGTERM, nullptr, &oldTerm);
     try {
       status = cli::runScene(*scene_, o);
     } catch (const std::exception& e) {
       error = e.what();
     }
+    sigaction(SIGINT, &oldInt, nullptr);
+    sigaction(SIGTERM, &oldTerm, nullptr);
   }
-  std::signal(SIGINT, oldInt);
-  std::signal(SIGTERM, oldTerm);
+  state_->running = false;
   py::dict summary;
   const fs::path summaryFile = fs::path(o.out) / "summary.json";
   if (fs::exists(summaryFile)) {
@@ -296,6 +336,7 @@ py::dict PyScene::run(const RunRequest& r) {
 }
 
 py::dict PyScene::bonds() const {
+  state_->check(false);
   const auto& bonds = scene_->bonds.bonds;
   const auto n = static_cast<py::ssize_t>(bonds.size());
   py::array_t<int> bodies({n, py::ssize_t{2}});
@@ -336,6 +377,7 @@ py::dict PyScene::bonds() const {
 }
 
 py::dict PyScene::contacts() const {
+  state_->check(false);
   const auto& list = scene_->contacts.contacts;
   const auto n = static_cast<py::ssize_t>(list.size());
   py::array_t<int> bodies({n, py::ssize_t{2}});
@@ -353,6 +395,7 @@ py::dict PyScene::contacts() const {
 }
 
 py::dict PyScene::history() const {
+  state_->check(false);
   const HistoryRecorder* recorder = scene_->findEngine<HistoryRecorder>();
   const std::vector<HistoryRow> none;
   const std::vector<HistoryRow>& rows = recorder ? recorder->rows() : none;
@@ -457,6 +500,7 @@ PYBIND11_MODULE(_dsem, m) {
           "positions",
           [](py::object self) {
             auto& s = self.cast<PyScene&>();
+            s.state_->check(false);
             return bodyView<3>(s.scene_, s.scene_->bodies.empty() ? nullptr : s.scene_->bodies[0].position.data(),
                                self);
           })

@@ -5,6 +5,7 @@ import os
 import signal
 import subprocess
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -145,8 +146,10 @@ def test_ctrl_c_stops_a_run_cleanly_and_the_scene_stays_saveable(tmp_path):
     scene.save(str(tmp_path / "stopped.bin"))
     again = dsem.load(str(tmp_path / "stopped.bin"))
     assert np.array_equal(again.positions, scene.positions)
-    # Python's own Ctrl-C handling is back.
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    # Python's own Ctrl-C handling is back: a SIGINT now is a KeyboardInterrupt here.
+    with pytest.raises(KeyboardInterrupt):
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(5)
 
 
 def test_the_three_scene_formats_round_trip(tmp_path):
@@ -169,3 +172,32 @@ def test_a_run_writes_its_folder_on_request(tmp_path):
 def test_ucs_and_brazilian_build():
     assert len(dsem.ucs(particles=200)) > 200
     assert len(dsem.brazilian(particles=150)) > 150
+
+
+def test_the_scene_cannot_be_changed_while_it_runs():
+    scene = dsem.ccnbd(**SMALL)
+
+    def change(s):
+        s.remove_engine(0)
+
+    with pytest.raises(RuntimeError, match="running"):
+        scene.run(steps=100, callback=change, every=10)
+    assert scene.step == 10
+    assert len(scene.engines) > 0 and scene.engines[0].type == "ForceResetter"
+
+
+def test_an_engine_handle_follows_its_engine_when_the_list_changes():
+    scene = dsem.ccnbd(**SMALL)
+    loader = next(e for e in scene.engines if e.type == "PlatenLoader")
+    scene.insert_engine(0, "VtkRecorder")
+    assert loader.type == "PlatenLoader"
+    scene.remove_engine(0)
+    assert loader.type == "PlatenLoader"
+
+
+def test_a_run_into_a_used_folder_keeps_the_earlier_results(tmp_path):
+    out = tmp_path / "r"
+    dsem.ccnbd(**SMALL).run(until_load=200, out=str(out))
+    dsem.ccnbd(**SMALL).run(until_load=300, out=str(out))
+    assert (out / "earlier-1" / "history.csv").exists()
+    assert (out / "history.csv").exists()
