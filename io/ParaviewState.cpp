@@ -1,6 +1,7 @@
 #include "io/ParaviewState.hpp"
 
 #include "io/RunOutput.hpp"
+#include "io/VtkRecorder.hpp"
 
 #include <array>
 #include <sstream>
@@ -9,8 +10,7 @@
 namespace dsem {
 namespace {
 
-// The collection's parts, in the order VtkRecorder writes them.
-constexpr std::array<const char*, 4> kCollectionParts = {"particles", "bonds", "cracks", "walls"};
+constexpr const auto& kCollectionParts = VtkRecorder::kPartNames;
 constexpr int kReader = 100, kFirstBlock = 110, kDisplacementColours = 200, kStateColours = 201,
               kFirstRepresentation = 300, kView = 400, kTimeKeeper = 500, kAnimation = 501, kLayout = 600;
 

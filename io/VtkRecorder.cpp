@@ -37,8 +37,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kParts = 4;
-constexpr std::array<const char*, kParts> kPartNames = {"particles", "bonds", "cracks", "walls"};
+constexpr int kParts = static_cast<int>(VtkRecorder::kPartNames.size());
+constexpr const auto& kPartNames = VtkRecorder::kPartNames;
 
 // ------------------------------------------------------------------ geometry
 

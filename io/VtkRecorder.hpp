@@ -32,6 +32,7 @@
 #include "scene/Body.hpp"
 #include "scene/Engine.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,9 @@ class VtkRecorder : public Engine {
   // Starts a new series (a run resumed into another folder, where the listed
   // frames are not): the next frame is the first, and displacements count from it.
   void clearFrames() { frames_.clear(); }
+
+  // The four parts of a frame, in their order in the collections (ParaView's blocks).
+  static constexpr std::array<const char*, 4> kPartNames = {"particles", "bonds", "cracks", "walls"};
 
   // File name (no directory) of part 0-3 of the frame at `step`.
   static std::string partFileName(int part, long step);

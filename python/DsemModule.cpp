@@ -454,6 +454,15 @@ PyScene loadSceneFile(const std::string& path) {
   }
 }
 
+// A read-only view of one member of every body, checked as every read is.
+template <int Width, class Member>
+py::array bodyMemberView(py::object self, Member member) {
+  auto& s = self.cast<PyScene&>();
+  s.state_->check(false);
+  const auto& bodies = s.scene_->bodies;
+  return bodyView<Width>(s.scene_, bodies.empty() ? nullptr : member(bodies[0]), self);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_dsem, m) {
@@ -496,32 +505,19 @@ PYBIND11_MODULE(_dsem, m) {
       .def("bonds", &PyScene::bonds)
       .def("contacts", &PyScene::contacts)
       .def("history", &PyScene::history)
-      .def_property_readonly(
-          "positions",
-          [](py::object self) {
-            auto& s = self.cast<PyScene&>();
-            s.state_->check(false);
-            return bodyView<3>(s.scene_, s.scene_->bodies.empty() ? nullptr : s.scene_->bodies[0].position.data(),
-                               self);
-          })
-      .def_property_readonly(
-          "velocities",
-          [](py::object self) {
-            auto& s = self.cast<PyScene&>();
-            return bodyView<3>(s.scene_, s.scene_->bodies.empty() ? nullptr : s.scene_->bodies[0].velocity.data(),
-                               self);
-          })
+      .def_property_readonly("positions",
+                             [](py::object self) {
+                               return bodyMemberView<3>(self, [](const Body& b) { return b.position.data(); });
+                             })
+      .def_property_readonly("velocities",
+                             [](py::object self) {
+                               return bodyMemberView<3>(self, [](const Body& b) { return b.velocity.data(); });
+                             })
       .def_property_readonly("angular_velocities",
                              [](py::object self) {
-                               auto& s = self.cast<PyScene&>();
-                               return bodyView<3>(
-                                   s.scene_,
-                                   s.scene_->bodies.empty() ? nullptr : s.scene_->bodies[0].angularVelocity.data(),
-                                   self);
+                               return bodyMemberView<3>(self, [](const Body& b) { return b.angularVelocity.data(); });
                              })
       .def_property_readonly("orientations", [](py::object self) {
-        auto& s = self.cast<PyScene&>();
-        return bodyView<4>(s.scene_,
-                           s.scene_->bodies.empty() ? nullptr : s.scene_->bodies[0].orientation.coeffs().data(), self);
+        return bodyMemberView<4>(self, [](const Body& b) { return b.orientation.coeffs().data(); });
       });
 }
